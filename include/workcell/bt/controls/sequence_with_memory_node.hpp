@@ -1,0 +1,22 @@
+#pragma once
+
+#include "workcell/bt/tree_node.hpp"
+
+namespace workcell::bt {
+
+/// Like Sequence, but after a failure it resumes from the failed child instead of the first one.
+class SequenceWithMemoryNode : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+  static PortsList providedPorts() { return {}; }
+  void halt() override;
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  std::size_t current_child_ = 0;
+  std::size_t skipped_ = 0;
+};
+
+}  // namespace workcell::bt

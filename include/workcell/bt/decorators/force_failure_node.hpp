@@ -1,0 +1,17 @@
+#pragma once
+
+#include "workcell/bt/tree_node.hpp"
+
+namespace workcell::bt {
+
+/// A completed child gives FAILURE whatever its result.
+class ForceFailureNode : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+  static PortsList providedPorts() { return {}; }
+
+ protected:
+  NodeStatus tick() override;
+};
+
+}  // namespace workcell::bt

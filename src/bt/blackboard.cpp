@@ -1,0 +1,77 @@
+#include "workcell/bt/blackboard.hpp"
+
+#include <algorithm>
+
+namespace workcell::bt {
+
+Blackboard::Ptr Blackboard::create(Ptr parent) { return Ptr(new Blackboard(std::move(parent))); }
+
+std::pair<const Blackboard*, std::string_view> Blackboard::resolve(std::string_view key) const {
+  const Blackboard* bb = this;
+  // follow explicit remappings, then auto-remapping, up to the blackboard that owns the key
+  while (true) {
+    if (bb->entries_.find(std::string(key)) != bb->entries_.end()) return {bb, key};
+    if (bb->parent_ == nullptr) return {bb, key};
+    auto remap = bb->remapping_.find(std::string(key));
+    if (remap != bb->remapping_.end()) {
+      key = remap->second;
+      bb = bb->parent_.get();
+      continue;
+    }
+    if (bb->autoremap_ && (key.empty() || key.front() != '_')) {
+      bb = bb->parent_.get();
+      continue;
+    }
+    return {bb, key};
+  }
+}
+
+const Blackboard::Entry* Blackboard::getEntry(std::string_view key) const {
+  auto [bb, resolved] = resolve(key);
+  auto it = bb->entries_.find(std::string(resolved));
+  return it == bb->entries_.end() ? nullptr : it->second.get();
+}
+
+Blackboard::Entry* Blackboard::getEntry(std::string_view key) {
+  return const_cast<Entry*>(static_cast<const Blackboard*>(this)->getEntry(key));
+}
+
+Blackboard::Entry& Blackboard::createEntry(std::string_view key, const PortInfo& info) {
+  auto [owner, resolved] = resolve(key);
+  auto* bb = const_cast<Blackboard*>(owner);
+  const std::string k(resolved);
+  auto it = bb->entries_.find(k);
+  if (it == bb->entries_.end()) {
+    auto entry = std::make_unique<Entry>();
+    entry->info = info;
+    return *bb->entries_.emplace(k, std::move(entry)).first->second;
+  }
+  Entry& entry = *it->second;
+  // strings convert to anything, so only two different concrete types conflict
+  const bool existing_concrete = entry.info.isStronglyTyped() && entry.info.type() != typeid(std::string);
+  const bool new_concrete = info.isStronglyTyped() && info.type() != typeid(std::string);
+  if (existing_concrete && new_concrete && entry.info.type() != info.type()) {
+    throw RuntimeError("blackboard key '" + std::string(key) + "' was declared with type " + entry.info.typeName() +
+                       " and is now used as " + info.typeName() + "; once declared, the type of a key stays");
+  }
+  if (!existing_concrete && new_concrete) {
+    // lock the type now; a string already stored is converted
+    if (const auto* s = std::any_cast<std::string>(&entry.value)) entry.value = info.parseString(*s);
+    entry.info = info;
+  }
+  return entry;
+}
+
+void Blackboard::addSubtreeRemapping(std::string internal, std::string external) {
+  remapping_[std::move(internal)] = std::move(external);
+}
+
+std::vector<std::string> Blackboard::keys() const {
+  std::vector<std::string> out;
+  out.reserve(entries_.size());
+  for (const auto& [k, v] : entries_) out.push_back(k);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace workcell::bt

@@ -1,0 +1,484 @@
+#include "workcell/bt/factory.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "workcell/bt/actions/always_status_node.hpp"
+#include "workcell/bt/actions/set_blackboard_node.hpp"
+#include "workcell/bt/actions/sleep_node.hpp"
+#include "workcell/bt/controls/fallback_node.hpp"
+#include "workcell/bt/controls/if_then_else_node.hpp"
+#include "workcell/bt/controls/parallel_node.hpp"
+#include "workcell/bt/controls/reactive_fallback_node.hpp"
+#include "workcell/bt/controls/reactive_sequence_node.hpp"
+#include "workcell/bt/controls/sequence_node.hpp"
+#include "workcell/bt/controls/sequence_with_memory_node.hpp"
+#include "workcell/bt/decorators/delay_node.hpp"
+#include "workcell/bt/decorators/force_failure_node.hpp"
+#include "workcell/bt/decorators/force_success_node.hpp"
+#include "workcell/bt/decorators/inverter_node.hpp"
+#include "workcell/bt/decorators/keep_running_until_failure_node.hpp"
+#include "workcell/bt/decorators/repeat_node.hpp"
+#include "workcell/bt/decorators/retry_node.hpp"
+#include "workcell/bt/decorators/subtree_node.hpp"
+#include "workcell/bt/decorators/timeout_node.hpp"
+#include "workcell/bt/errors.hpp"
+
+namespace workcell::bt {
+
+namespace {
+
+// nodes known only from a TreeNodesModel: they can be built and checked, not run
+[[noreturn]] void throwModelOnly(const TreeNode& n) {
+  throw RuntimeError("node type '" + n.registrationName() +
+                     "' is declared in TreeNodesModel but has no implementation in workcell");
+}
+class ModelOnlyAction : public ActionNodeBase {
+ public:
+  using ActionNodeBase::ActionNodeBase;
+  NodeType type() const override { return type_; }
+  NodeType type_ = NodeType::kAction;
+
+ protected:
+  NodeStatus tick() override { throwModelOnly(*this); }
+};
+class ModelOnlyControl : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ protected:
+  NodeStatus tick() override { throwModelOnly(*this); }
+};
+class ModelOnlyDecorator : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override { throwModelOnly(*this); }
+};
+
+class SimpleAction : public SyncActionNode {
+ public:
+  SimpleAction(std::string name, NodeConfig config, std::function<NodeStatus(TreeNode&)> fn)
+      : SyncActionNode(std::move(name), std::move(config)), fn_(std::move(fn)) {}
+
+ protected:
+  NodeStatus syncTick() override { return fn_(*this); }
+
+ private:
+  std::function<NodeStatus(TreeNode&)> fn_;
+};
+class SimpleCondition : public ConditionNode {
+ public:
+  SimpleCondition(std::string name, NodeConfig config, std::function<NodeStatus(TreeNode&)> fn)
+      : ConditionNode(std::move(name), std::move(config)), fn_(std::move(fn)) {}
+
+ protected:
+  NodeStatus tick() override {
+    const NodeStatus s = fn_(*this);
+    if (s == NodeStatus::kRunning) throw LogicError("[" + name() + "]: a condition returned RUNNING");
+    return s;
+  }
+
+ private:
+  std::function<NodeStatus(TreeNode&)> fn_;
+};
+
+PortInfo portFromModel(const PortModel& p) {
+  auto typed = [&]<typename T>() {
+    auto port = detail::makePort<T>(p.direction, p.name, p.description);
+    return port.second;
+  };
+  const std::string& t = p.type;
+  PortInfo info;
+  if (t == "int") info = typed.operator()<int>();
+  else if (t == "unsigned" || t == "unsigned int") info = typed.operator()<unsigned>();
+  else if (t == "long") info = typed.operator()<long>();
+  else if (t == "double") info = typed.operator()<double>();
+  else if (t == "float") info = typed.operator()<float>();
+  else if (t == "bool") info = typed.operator()<bool>();
+  else if (t == "std::string" || t == "string") info = typed.operator()<std::string>();
+  else {
+    // an unknown type (a user type, or none given) accepts any value and keeps the name for writing back
+    info = PortInfo(p.direction, typeid(AnyTypeAllowed), {}, t);
+    info.setDescription(p.description);
+  }
+  if (p.has_default) info.setDefault(p.default_value);
+  return info;
+}
+
+bool isSpecialAttribute(std::string_view name) { return !name.empty() && name.front() == '_'; }
+
+}  // namespace
+
+NodeManifest manifestFromModel(const NodeModel& model) {
+  NodeManifest m;
+  m.type = model.type;
+  m.id = model.id;
+  m.model_only = true;
+  for (const PortModel& p : model.ports) m.ports.emplace(p.name, portFromModel(p));
+  m.min_children = (model.type == NodeType::kControl || model.type == NodeType::kDecorator) ? 1 : 0;
+  m.max_children = model.type == NodeType::kControl ? -1 : m.min_children;
+  return m;
+}
+
+Factory::Factory() {
+  auto builtin = [this]<typename T>(const std::string& id, int min_children = -2, int max_children = -2) {
+    registerNodeType<T>(id);
+    auto& m = registry_.at(id).manifest;
+    m.builtin = true;
+    if (min_children != -2) m.min_children = min_children;
+    if (max_children != -2) m.max_children = max_children;
+  };
+  builtin.operator()<SequenceNode>("Sequence");
+  builtin.operator()<SequenceWithMemoryNode>("SequenceWithMemory");
+  builtin.operator()<ReactiveSequenceNode>("ReactiveSequence");
+  builtin.operator()<FallbackNode>("Fallback");
+  builtin.operator()<ReactiveFallbackNode>("ReactiveFallback");
+  builtin.operator()<ParallelNode>("Parallel");
+  builtin.operator()<IfThenElseNode>("IfThenElse", 2, 3);
+  builtin.operator()<InverterNode>("Inverter");
+  builtin.operator()<ForceSuccessNode>("ForceSuccess");
+  builtin.operator()<ForceFailureNode>("ForceFailure");
+  builtin.operator()<RetryNode>("RetryUntilSuccessful");
+  builtin.operator()<RepeatNode>("Repeat");
+  builtin.operator()<TimeoutNode>("Timeout");
+  builtin.operator()<DelayNode>("Delay");
+  builtin.operator()<KeepRunningUntilFailureNode>("KeepRunningUntilFailure");
+  builtin.operator()<AlwaysSuccessNode>("AlwaysSuccess");
+  builtin.operator()<AlwaysFailureNode>("AlwaysFailure");
+  builtin.operator()<SetBlackboardNode>("SetBlackboard");
+  builtin.operator()<SleepNode>("Sleep");
+}
+
+void Factory::registerBuilder(NodeManifest manifest, NodeBuilder builder) {
+  if (manifest.id.empty()) throw LogicError("registerBuilder: empty node ID");
+  if (registry_.count(manifest.id) != 0) throw LogicError("node type '" + manifest.id + "' is already registered");
+  if (manifest.type == NodeType::kControl && manifest.min_children == 0 && manifest.max_children == 0) {
+    manifest.min_children = 1;
+    manifest.max_children = -1;
+  } else if (manifest.type == NodeType::kDecorator && manifest.min_children == 0 && manifest.max_children == 0) {
+    manifest.min_children = 1;
+    manifest.max_children = 1;
+  }
+  std::string id = manifest.id;
+  registry_.emplace(std::move(id), Registration{std::move(manifest), std::move(builder)});
+}
+
+void Factory::registerSimpleAction(const std::string& id, std::function<NodeStatus(TreeNode&)> fn, PortsList ports) {
+  NodeManifest m;
+  m.type = NodeType::kAction;
+  m.id = id;
+  m.ports = std::move(ports);
+  registerBuilder(std::move(m), [fn = std::move(fn)](const std::string& name, NodeConfig config) {
+    return std::make_unique<SimpleAction>(name, std::move(config), fn);
+  });
+}
+
+void Factory::registerSimpleCondition(const std::string& id, std::function<NodeStatus(TreeNode&)> fn,
+                                      PortsList ports) {
+  NodeManifest m;
+  m.type = NodeType::kCondition;
+  m.id = id;
+  m.ports = std::move(ports);
+  registerBuilder(std::move(m), [fn = std::move(fn)](const std::string& name, NodeConfig config) {
+    return std::make_unique<SimpleCondition>(name, std::move(config), fn);
+  });
+}
+
+void Factory::registerBehaviorTreeFromText(const std::string& xml, const std::string& name) {
+  TreeDocument doc = parseTreeText(xml, name);
+  for (auto& t : doc.trees) {
+    if (registered_.findTree(t.id) != nullptr) throw LogicError("BehaviorTree '" + t.id + "' is already registered");
+    registered_.trees.push_back(std::move(t));
+  }
+  for (auto& m : doc.models) registered_.models.push_back(std::move(m));
+}
+
+const NodeManifest* Factory::manifest(std::string_view id) const {
+  auto it = registry_.find(id);
+  return it == registry_.end() ? nullptr : &it->second.manifest;
+}
+
+std::vector<const NodeManifest*> Factory::manifests() const {
+  std::vector<const NodeManifest*> out;
+  for (const auto& [id, r] : registry_) out.push_back(&r.manifest);
+  return out;
+}
+
+std::optional<NodeManifest> Factory::resolveManifest(std::string_view id, const TreeDocument& document) const {
+  if (const NodeManifest* m = manifest(id)) return *m;
+  if (const NodeModel* model = document.findModel(id)) return manifestFromModel(*model);
+  if (const NodeModel* model = registered_.findModel(id)) return manifestFromModel(*model);
+  return std::nullopt;
+}
+
+namespace {
+
+// builds the nodes of one tree, depth-first, checking each element against its manifest
+class Builder {
+ public:
+  Builder(const Factory& factory, const TreeDocument& doc, const TreeOptions& options, Tree& tree,
+          std::map<std::string, NodeManifest, std::less<>>& manifests, TreeContext& context,
+          std::vector<std::unique_ptr<Subtree>>& subtrees)
+      : factory_(factory), doc_(doc), options_(options), tree_(tree), manifests_(manifests), context_(context),
+        subtrees_(subtrees) {}
+
+  TreeNode* buildSubtree(const std::string& tree_id, Blackboard::Ptr bb, const std::string& instance_name) {
+    const TreeDefinition* def = findDefinition(tree_id);
+    auto subtree = std::make_unique<Subtree>();
+    subtree->tree_id = tree_id;
+    subtree->instance_name = instance_name;
+    subtree->blackboard = bb;
+    Subtree* raw = subtree.get();
+    subtrees_.push_back(std::move(subtree));
+    stack_.push_back(tree_id);
+    TreeNode* root = build(def->root, *raw, instance_name);
+    stack_.pop_back();
+    return root;
+  }
+
+  const TreeDefinition* findDefinition(std::string_view id) const {
+    if (const auto* d = doc_.findTree(id)) return d;
+    return factory_.registeredTrees().findTree(id);
+  }
+
+ private:
+  std::string definedTrees() const {
+    std::string out;
+    for (const auto* d : {&doc_, &factory_.registeredTrees()}) {
+      for (const auto& t : d->trees) out += (out.empty() ? "" : ", ") + t.id;
+    }
+    return out.empty() ? "none" : out;
+  }
+
+  const NodeManifest& manifestFor(const XmlElement& e) {
+    auto it = manifests_.find(e.id);
+    if (it != manifests_.end()) return it->second;
+    auto m = factory_.resolveManifest(e.id, doc_);
+    if (!m) {
+      throw ParseError(e.file, e.line,
+                       "unknown node type '" + e.id + "' (not registered, and not declared in TreeNodesModel)");
+    }
+    if (m->model_only && !options_.allow_model_only) {
+      throw ParseError(e.file, e.line,
+                       "node type '" + e.id + "' is declared in TreeNodesModel but has no implementation here");
+    }
+    return manifests_.emplace(e.id, std::move(*m)).first->second;
+  }
+
+  static std::string portNames(const NodeManifest& m) {
+    std::string out;
+    for (const auto& [name, info] : m.ports) out += (out.empty() ? "" : ", ") + name;
+    return out.empty() ? "none" : out;
+  }
+
+  // declares the key of a "{key}" port value with the port's type
+  void declare(const XmlElement& e, Blackboard& bb, const std::string& port, const std::string& value,
+               const PortInfo& info) {
+    std::string_view key;
+    if (!isBlackboardPointer(value, &key)) return;
+    const std::string k = key == "=" ? port : std::string(key);
+    try {
+      bb.createEntry(k, info);
+    } catch (const RuntimeError& err) {
+      throw ParseError(e.file, e.line, "port '" + port + "' of '" + e.id + "': " + err.what());
+    }
+  }
+
+  TreeNode* build(const XmlElement& e, Subtree& subtree, const std::string& path_prefix) {
+    NodeConfig config;
+    config.blackboard = subtree.blackboard;
+    config.context = &context_;
+    if (next_uid_ == 0xFFFF) throw ParseError(e.file, e.line, "the tree has more than 65534 nodes");
+    config.uid = next_uid_++;
+    const std::string* name_attr = e.attribute("name");
+    const std::string name = name_attr != nullptr ? *name_attr : e.id;
+    config.path = (path_prefix.empty() ? "" : path_prefix + "/") + name + "::" + std::to_string(config.uid);
+
+    if (e.isSubTree()) return buildSubTreeNode(e, subtree, std::move(config), name);
+
+    const NodeManifest& m = manifestFor(e);
+    // ports: every attribute must be a declared port; literals must convert
+    for (const PortRemap& a : e.attributes) {
+      if (a.name == "name") continue;
+      if (isSpecialAttribute(a.name)) {
+        if (a.name == "_uid" || a.name == "_fullpath" || a.name == "_description") continue;
+        throw ParseError(e.file, e.line,
+                         "attribute '" + a.name + "' (BehaviorTree.CPP scripting) is not supported by workcell");
+      }
+      auto port = m.ports.find(a.name);
+      if (port == m.ports.end()) {
+        throw ParseError(e.file, e.line,
+                         "node '" + e.id + "' has no port '" + a.name + "' (its ports: " + portNames(m) + ")");
+      }
+      addPort(e, subtree, config, a.name, a.value, port->second);
+    }
+    for (const auto& [port_name, info] : m.ports) {
+      if (e.attribute(port_name) != nullptr) continue;
+      if (info.hasDefault()) {
+        addPort(e, subtree, config, port_name, info.defaultValue(), info);
+      } else if (info.direction() != PortDirection::kOutput) {
+        throw ParseError(e.file, e.line, "node '" + e.id + "' is missing its required port '" + port_name + "'");
+      }
+    }
+
+    // children count, by kind
+    const int n = static_cast<int>(e.children.size());
+    if (n < m.min_children || (m.max_children >= 0 && n > m.max_children)) {
+      std::string expected;
+      if (m.max_children == 0) expected = "no children";
+      else if (m.min_children == m.max_children) expected = "exactly " + std::to_string(m.min_children) + (m.min_children == 1 ? " child" : " children");
+      else if (m.max_children < 0) expected = "at least " + std::to_string(m.min_children) + (m.min_children == 1 ? " child" : " children");
+      else expected = std::to_string(m.min_children) + " to " + std::to_string(m.max_children) + " children";
+      throw ParseError(e.file, e.line, std::string(toString(m.type)) + " '" + e.id + "' takes " + expected +
+                                           ", found " + std::to_string(n));
+    }
+
+    std::unique_ptr<TreeNode> node = makeNode(m, e, name, std::move(config));
+    TreeNode* raw = node.get();
+    subtree.nodes.push_back(std::move(node));
+    for (const XmlElement& c : e.children) {
+      TreeNode* child = build(c, subtree, path_prefix);
+      if (auto* control = dynamic_cast<ControlNode*>(raw)) control->addChild(child);
+      else if (auto* decorator = dynamic_cast<DecoratorNode*>(raw)) decorator->setChild(child);
+      else throw ParseError(e.file, e.line, "'" + e.id + "' cannot have children");
+    }
+    return raw;
+  }
+
+  void addPort(const XmlElement& e, Subtree& subtree, NodeConfig& config, const std::string& port,
+               const std::string& value, const PortInfo& info) {
+    const bool pointer = isBlackboardPointer(value);
+    if (pointer) {
+      declare(e, *subtree.blackboard, port, value, info);
+    } else if (info.direction() == PortDirection::kOutput) {
+      throw ParseError(e.file, e.line, "output port '" + port + "' of '" + e.id +
+                                           "' must name a blackboard key such as {" + port + "}, not '" + value + "'");
+    } else {
+      try {
+        (void)info.parseString(value);
+      } catch (const RuntimeError& err) {
+        throw ParseError(e.file, e.line, "port '" + port + "' of '" + e.id + "': " + err.what());
+      }
+    }
+    if (info.direction() != PortDirection::kOutput) config.input_ports.push_back({port, value});
+    if (info.direction() != PortDirection::kInput) config.output_ports.push_back({port, value});
+  }
+
+  std::unique_ptr<TreeNode> makeNode(const NodeManifest& m, const XmlElement& e, const std::string& name,
+                                     NodeConfig config) {
+    std::unique_ptr<TreeNode> node;
+    if (m.model_only) {
+      if (m.type == NodeType::kControl) node = std::make_unique<ModelOnlyControl>(name, std::move(config));
+      else if (m.type == NodeType::kDecorator) node = std::make_unique<ModelOnlyDecorator>(name, std::move(config));
+      else {
+        auto leaf = std::make_unique<ModelOnlyAction>(name, std::move(config));
+        leaf->type_ = m.type;
+        node = std::move(leaf);
+      }
+    } else {
+      node = factory_.buildRegistered(m.id, name, std::move(config));
+      if (!node) throw ParseError(e.file, e.line, "the builder of '" + m.id + "' returned no node");
+    }
+    node->setRegistrationName(m.id);
+    return node;
+  }
+
+  TreeNode* buildSubTreeNode(const XmlElement& e, Subtree& subtree, NodeConfig config, const std::string& name) {
+    if (findDefinition(e.id) == nullptr) {
+      throw ParseError(e.file, e.line, "SubTree '" + e.id + "' is not defined (defined trees: " + definedTrees() + ")");
+    }
+    if (std::find(stack_.begin(), stack_.end(), e.id) != stack_.end()) {
+      std::string chain;
+      for (const auto& s : stack_) chain += s + " -> ";
+      throw ParseError(e.file, e.line, "SubTree '" + e.id + "' includes itself (" + chain + e.id + ")");
+    }
+    if (!e.children.empty()) throw ParseError(e.file, e.line, "SubTree '" + e.id + "' takes no children");
+
+    auto child_bb = Blackboard::create(subtree.blackboard);
+    const std::string instance =
+        name_attr_or_path(e, subtree.instance_name, name, config.uid);
+    for (const PortRemap& a : e.attributes) {
+      if (a.name == "name" || a.name == "_uid" || a.name == "_fullpath") continue;
+      if (a.name == "_autoremap") {
+        try {
+          child_bb->enableAutoRemapping(convertFromString<bool>(a.value));
+        } catch (const RuntimeError& err) {
+          throw ParseError(e.file, e.line, "_autoremap: " + std::string(err.what()));
+        }
+        continue;
+      }
+      if (isSpecialAttribute(a.name)) {
+        throw ParseError(e.file, e.line, "attribute '" + a.name + "' is not supported on SubTree");
+      }
+      std::string_view key;
+      if (isBlackboardPointer(a.value, &key)) {
+        child_bb->addSubtreeRemapping(a.name, key == "=" ? a.name : std::string(key));
+      } else {
+        child_bb->set<std::string>(a.name, a.value);
+      }
+    }
+    auto node = std::make_unique<SubTreeNode>(name, std::move(config));
+    node->setRegistrationName("SubTree");
+    node->setSubtreeId(e.id);
+    node->remapping() = e.attributes;
+    SubTreeNode* raw = node.get();
+    subtree.nodes.push_back(std::move(node));
+    raw->setChild(buildSubtree(e.id, child_bb, instance));
+    return raw;
+  }
+
+  static std::string name_attr_or_path(const XmlElement& e, const std::string& parent, const std::string& name,
+                                       std::uint16_t uid) {
+    const std::string leaf = e.attribute("name") != nullptr ? name : e.id + "::" + std::to_string(uid);
+    return parent.empty() ? leaf : parent + "/" + leaf;
+  }
+
+  const Factory& factory_;
+  const TreeDocument& doc_;
+  const TreeOptions& options_;
+  [[maybe_unused]] Tree& tree_;
+  std::map<std::string, NodeManifest, std::less<>>& manifests_;
+  TreeContext& context_;
+  std::vector<std::unique_ptr<Subtree>>& subtrees_;
+  std::vector<std::string> stack_;
+  std::uint16_t next_uid_ = 1;
+};
+
+}  // namespace
+
+std::unique_ptr<TreeNode> Factory::buildRegistered(const std::string& id, const std::string& name,
+                                                   NodeConfig config) const {
+  auto it = registry_.find(id);
+  if (it == registry_.end()) return nullptr;
+  return it->second.builder(name, std::move(config));
+}
+
+Tree Factory::createTree(const TreeDocument& document, std::string tree_id, Blackboard::Ptr blackboard,
+                         const TreeOptions& options) const {
+  if (tree_id.empty()) tree_id = document.main_tree;
+  const std::string file = document.files.empty() ? std::string("<text>") : document.files.front();
+  if (tree_id.empty()) {
+    throw ParseError(file, 1,
+                     document.trees.empty() ? "the file defines no BehaviorTree"
+                                            : "several BehaviorTrees and no main_tree_to_execute to choose one");
+  }
+  Tree tree;
+  Builder builder(*this, document, options, tree, *tree.manifests_, *tree.context_, tree.subtrees_);
+  if (builder.findDefinition(tree_id) == nullptr) {
+    throw ParseError(file, 1, "BehaviorTree '" + tree_id + "' is not defined");
+  }
+  builder.buildSubtree(tree_id, blackboard ? blackboard : Blackboard::create(), "");
+  return tree;
+}
+
+Tree Factory::createTreeFromFile(const std::filesystem::path& file, Blackboard::Ptr blackboard) const {
+  return createTree(parseTreeFile(file), {}, std::move(blackboard));
+}
+
+Tree Factory::createTreeFromText(const std::string& xml, Blackboard::Ptr blackboard) const {
+  return createTree(parseTreeText(xml), {}, std::move(blackboard));
+}
+
+}  // namespace workcell::bt

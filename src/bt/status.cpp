@@ -1,0 +1,28 @@
+#include "workcell/bt/status.hpp"
+
+namespace workcell::bt {
+
+std::string_view toString(NodeStatus status) {
+  switch (status) {
+    case NodeStatus::kIdle: return "IDLE";
+    case NodeStatus::kRunning: return "RUNNING";
+    case NodeStatus::kSuccess: return "SUCCESS";
+    case NodeStatus::kFailure: return "FAILURE";
+    case NodeStatus::kSkipped: return "SKIPPED";
+  }
+  return "UNKNOWN";
+}
+
+std::string_view toString(NodeType type) {
+  switch (type) {
+    case NodeType::kAction: return "Action";
+    case NodeType::kCondition: return "Condition";
+    case NodeType::kControl: return "Control";
+    case NodeType::kDecorator: return "Decorator";
+    case NodeType::kSubTree: return "SubTree";
+    case NodeType::kUndefined: break;
+  }
+  return "Undefined";
+}
+
+}  // namespace workcell::bt

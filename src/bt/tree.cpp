@@ -1,0 +1,60 @@
+#include "workcell/bt/tree.hpp"
+
+#include "workcell/bt/factory.hpp"
+
+namespace workcell::bt {
+
+Tree::Tree()
+    : context_(std::make_unique<TreeContext>()),
+      manifests_(std::make_unique<std::map<std::string, NodeManifest, std::less<>>>()) {}
+Tree::~Tree() {
+  // halt running nodes before they are destroyed, so actions can release what they hold
+  if (!subtrees_.empty() && rootNode() != nullptr && rootNode()->status() == NodeStatus::kRunning) {
+    try {
+      haltTree();
+    } catch (...) {
+    }
+  }
+}
+Tree::Tree(Tree&&) noexcept = default;
+Tree& Tree::operator=(Tree&&) noexcept = default;
+
+TreeNode* Tree::rootNode() const {
+  if (subtrees_.empty() || subtrees_.front()->nodes.empty()) return nullptr;
+  return subtrees_.front()->nodes.front().get();
+}
+
+NodeStatus Tree::tickOnce() {
+  TreeNode* root = rootNode();
+  if (root == nullptr) throw LogicError("tickOnce() on an empty tree");
+  context_->resetWakeUp();
+  return root->executeTick();
+}
+
+void Tree::haltTree() {
+  if (TreeNode* root = rootNode()) {
+    root->haltNode();
+  }
+}
+
+Blackboard::Ptr Tree::rootBlackboard() const { return subtrees_.empty() ? nullptr : subtrees_.front()->blackboard; }
+
+void Tree::applyVisitor(const std::function<void(const TreeNode&)>& visitor) const {
+  std::function<void(const TreeNode*)> visit = [&](const TreeNode* n) {
+    visitor(*n);
+    if (const auto* c = dynamic_cast<const ControlNode*>(n)) {
+      for (const TreeNode* child : c->children()) visit(child);
+    } else if (const auto* d = dynamic_cast<const DecoratorNode*>(n)) {
+      if (d->child() != nullptr) visit(d->child());
+    }
+  };
+  if (const TreeNode* root = rootNode()) visit(root);
+}
+
+std::size_t Tree::nodeCount() const {
+  std::size_t n = 0;
+  for (const auto& s : subtrees_) n += s->nodes.size();
+  return n;
+}
+
+}  // namespace workcell::bt
