@@ -1,0 +1,78 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace workcell::alloc {
+
+/// One joint worker-task budget k: sum_(i,j) usage(i,j) x_ij <= limit.
+struct Budget {
+  std::string name;           ///< Shown in messages; "budget <k>" is used when empty.
+  double limit = 0;           ///< T_k, the limit of the budget.
+  std::vector<double> usage;  ///< t_ij, N*L row-major (worker-major: usage[i * L + j]); empty means all zero.
+};
+
+/// The allocation problem of one RoleAllocator tick (METHOD.md section 3).
+///
+/// N workers, L tasks, cost c_ij >= 0 per pair, a capability flag per pair, an availability
+/// cost g_i >= 0 per worker and optional joint budgets. Indices out of range throw
+/// std::out_of_range; negative or non-finite costs throw std::invalid_argument.
+class Problem {
+ public:
+  /// A problem with every pair capable, every cost 0, every g_i 0 and no budgets.
+  Problem(int workers, int tasks);
+
+  /// N, the number of workers.
+  int workers() const { return workers_; }
+  /// L, the number of tasks.
+  int tasks() const { return tasks_; }
+
+  /// Sets c_ij; throws std::invalid_argument if c is negative or not finite.
+  void setCost(int i, int j, double c);
+  /// c_ij.
+  double cost(int i, int j) const { return cost_[index(i, j)]; }
+
+  /// Marks whether worker i is able to do task j (x_ij = 0 when not).
+  void setCapable(int i, int j, bool capable);
+  /// Whether worker i is able to do task j.
+  bool capable(int i, int j) const { return capable_[index(i, j)] != 0; }
+
+  /// Sets g_i; throws std::invalid_argument if g is negative or not finite.
+  void setAvailabilityCost(int i, double g);
+  /// g_i.
+  double availabilityCost(int i) const { return availability_[worker(i)]; }
+
+  /// Adds a budget row; throws std::invalid_argument if usage is neither empty nor N*L long or holds non-finite values.
+  void addBudget(Budget b);
+  /// The budgets in the order they were added.
+  const std::vector<Budget>& budgets() const { return budgets_; }
+
+  /// The max of c_ij over capable pairs, 0 if there are none (g_i not included).
+  double maxCapableCost() const;
+
+  /// c_ij + g_i, what choosing pair (i, j) adds to the objective.
+  double pairCost(int i, int j) const { return cost_[index(i, j)] + availability_[worker(i)]; }
+
+ private:
+  // always-on range checks, inline so the solvers' O(N L) reads stay cheap
+  std::size_t index(int i, int j) const {
+    if (i < 0 || i >= workers_ || j < 0 || j >= tasks_) throwPairOutOfRange(i, j);
+    return static_cast<std::size_t>(i) * static_cast<std::size_t>(tasks_) + static_cast<std::size_t>(j);
+  }
+  std::size_t worker(int i) const {
+    if (i < 0 || i >= workers_) throwWorkerOutOfRange(i);
+    return static_cast<std::size_t>(i);
+  }
+  [[noreturn]] void throwPairOutOfRange(int i, int j) const;
+  [[noreturn]] void throwWorkerOutOfRange(int i) const;
+
+  int workers_ = 0;
+  int tasks_ = 0;
+  std::vector<double> cost_;           // N*L, worker-major
+  std::vector<unsigned char> capable_;  // N*L, worker-major
+  std::vector<double> availability_;    // N
+  std::vector<Budget> budgets_;
+};
+
+}  // namespace workcell::alloc

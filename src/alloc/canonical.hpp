@@ -1,0 +1,42 @@
+#pragma once
+
+// internal helpers shared by the solvers; not installed, not part of the public API
+
+#include <string>
+#include <vector>
+
+#include "workcell/alloc/problem.hpp"
+#include "workcell/alloc/solver.hpp"
+
+namespace workcell::alloc::detail {
+
+/// Node potentials of the network S -> worker -> task -> T; an arc x->y costs cost + pi(x) - pi(y) reduced.
+struct Potentials {
+  std::vector<double> worker;  ///< pi of each worker node.
+  std::vector<double> task;    ///< pi of each task node.
+  double source = 0;           ///< pi(S).
+  double sink = 0;             ///< pi(T).
+};
+
+/// Tasks with no capable worker, ascending.
+std::vector<int> uncoverableTasks(const Problem& problem);
+
+/// Size of a maximum matching of the capable bipartite graph (ignores costs and budgets).
+int maxMatchingSize(const Problem& problem);
+
+/// Rewrites an optimal assignment (maximum cardinality, minimal cost, no budgets) into the
+/// canonical one of the tie rule: lexicographically smallest worker_of_task, -1 ranking last.
+///
+/// hint, when given and feasible for the residual graph of the assignment, saves the
+/// Bellman-Ford pass that otherwise computes the potentials. A slightly suboptimal input
+/// (negative residual cycles beyond the tolerance) is first repaired by cancelling them. Throws
+/// std::logic_error if the assignment is not a valid one (size, range, capability, a worker twice).
+void canonicalise(const Problem& problem, std::vector<int>& worker_of_task, const Potentials* hint = nullptr);
+
+/// A Solution for a feasible assignment: objective, kOptimal or kPartial, uncoverable tasks, message.
+Solution makeSolution(const Problem& problem, std::vector<int> worker_of_task);
+
+/// A kInfeasible Solution: every task unassigned, objective 0, with this message.
+Solution makeInfeasibleSolution(const Problem& problem, std::string message);
+
+}  // namespace workcell::alloc::detail

@@ -1,0 +1,76 @@
+#include "workcell/alloc/problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace workcell::alloc {
+
+Problem::Problem(int workers, int tasks) : workers_(workers), tasks_(tasks) {
+  if (workers < 0 || tasks < 0) {
+    throw std::invalid_argument("alloc::Problem: negative size (" + std::to_string(workers) + " workers, " +
+                                std::to_string(tasks) + " tasks)");
+  }
+  const auto pairs = static_cast<std::size_t>(workers) * static_cast<std::size_t>(tasks);
+  cost_.assign(pairs, 0.0);
+  capable_.assign(pairs, 1);
+  availability_.assign(static_cast<std::size_t>(workers), 0.0);
+}
+
+void Problem::throwPairOutOfRange(int i, int j) const {
+  throw std::out_of_range("alloc::Problem: pair (" + std::to_string(i) + ", " + std::to_string(j) +
+                          ") out of range for " + std::to_string(workers_) + " workers x " +
+                          std::to_string(tasks_) + " tasks");
+}
+
+void Problem::throwWorkerOutOfRange(int i) const {
+  throw std::out_of_range("alloc::Problem: worker " + std::to_string(i) + " out of range for " +
+                          std::to_string(workers_) + " workers");
+}
+
+void Problem::setCost(int i, int j, double c) {
+  const std::size_t k = index(i, j);
+  if (!std::isfinite(c) || c < 0) {
+    throw std::invalid_argument("alloc::Problem: cost of worker " + std::to_string(i) + " for task " +
+                                std::to_string(j) + " must be finite and >= 0, got " + std::to_string(c));
+  }
+  cost_[k] = c;
+}
+
+void Problem::setCapable(int i, int j, bool capable) { capable_[index(i, j)] = capable ? 1 : 0; }
+
+void Problem::setAvailabilityCost(int i, double g) {
+  const std::size_t k = worker(i);
+  if (!std::isfinite(g) || g < 0) {
+    throw std::invalid_argument("alloc::Problem: availability cost of worker " + std::to_string(i) +
+                                " must be finite and >= 0, got " + std::to_string(g));
+  }
+  availability_[k] = g;
+}
+
+void Problem::addBudget(Budget b) {
+  const std::string label = b.name.empty() ? "budget " + std::to_string(budgets_.size()) : "budget '" + b.name + "'";
+  if (!b.usage.empty() && b.usage.size() != cost_.size()) {
+    throw std::invalid_argument("alloc::Problem: " + label + " has " + std::to_string(b.usage.size()) +
+                                " usage entries, expected 0 or N*L = " + std::to_string(cost_.size()));
+  }
+  if (!std::isfinite(b.limit)) {
+    throw std::invalid_argument("alloc::Problem: " + label + " has a non-finite limit");
+  }
+  if (!std::all_of(b.usage.begin(), b.usage.end(), [](double u) { return std::isfinite(u); })) {
+    throw std::invalid_argument("alloc::Problem: " + label + " has a non-finite usage entry");
+  }
+  budgets_.push_back(std::move(b));
+}
+
+double Problem::maxCapableCost() const {
+  double best = 0;
+  for (std::size_t k = 0; k < cost_.size(); ++k) {
+    if (capable_[k] != 0) best = std::max(best, cost_[k]);
+  }
+  return best;
+}
+
+}  // namespace workcell::alloc
