@@ -8,6 +8,11 @@ Blackboard::Ptr Blackboard::create(Ptr parent) { return Ptr(new Blackboard(std::
 
 std::pair<const Blackboard*, std::string_view> Blackboard::resolve(std::string_view key) const {
   const Blackboard* bb = this;
+  // "@key" names the root blackboard's entry from anywhere, as in BehaviorTree.CPP 4
+  if (!key.empty() && key.front() == '@') {
+    while (bb->parent_ != nullptr) bb = bb->parent_.get();
+    return {bb, key.substr(1)};
+  }
   // follow explicit remappings, then auto-remapping, up to the blackboard that owns the key
   while (true) {
     if (bb->entries_.find(std::string(key)) != bb->entries_.end()) return {bb, key};

@@ -292,6 +292,8 @@ class Builder {
     config.context = &context_;
     if (next_uid_ == 0xFFFF) throw ParseError(e.file, e.line, "the tree has more than 65534 nodes");
     config.uid = next_uid_++;
+    config.file = e.file;
+    config.line = e.line;
     const std::string* name_attr = e.attribute("name");
     const std::string name = name_attr != nullptr ? *name_attr : e.id;
     config.path = (path_prefix.empty() ? "" : path_prefix + "/") + name + "::" + std::to_string(config.uid);
@@ -378,7 +380,14 @@ class Builder {
         node = std::move(leaf);
       }
     } else {
-      node = factory_.buildRegistered(m.id, name, std::move(config));
+      try {
+        node = factory_.buildRegistered(m.id, name, std::move(config));
+      } catch (const ParseError&) {
+        throw;
+      } catch (const RuntimeError& err) {
+        // a builder that rejects its ports (an unknown task, say) is a data error at this element
+        throw ParseError(e.file, e.line, err.what());
+      }
       if (!node) throw ParseError(e.file, e.line, "the builder of '" + m.id + "' returned no node");
     }
     node->setRegistrationName(m.id);

@@ -1,5 +1,7 @@
 #include "workcell/bt/status.hpp"
 
+#include <ostream>
+
 namespace workcell::bt {
 
 std::string_view toString(NodeStatus status) {
@@ -24,5 +26,7 @@ std::string_view toString(NodeType type) {
   }
   return "Undefined";
 }
+
+std::ostream& operator<<(std::ostream& out, NodeStatus status) { return out << toString(status); }
 
 }  // namespace workcell::bt

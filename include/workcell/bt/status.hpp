@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <string_view>
 
 namespace workcell::bt {
@@ -16,6 +17,9 @@ std::string_view toString(NodeStatus status);
 
 /// "Action", "Condition", "Control", "Decorator" or "SubTree".
 std::string_view toString(NodeType type);
+
+/// Prints the status name (also what GoogleTest shows).
+std::ostream& operator<<(std::ostream& out, NodeStatus status);
 
 /// True for SUCCESS and FAILURE.
 constexpr bool isCompleted(NodeStatus s) { return s == NodeStatus::kSuccess || s == NodeStatus::kFailure; }

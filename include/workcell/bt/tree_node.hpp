@@ -63,6 +63,8 @@ struct NodeConfig {
   TreeContext* context = nullptr;
   std::uint16_t uid = 0;
   std::string path;  // "subtree_instance/node_name", as BehaviorTree.CPP's _fullpath
+  std::string file;  // where the node's element is written
+  int line = 0;
 };
 
 /// The base of every node: a status, a name, ports and a tick.
