@@ -29,6 +29,8 @@ include(cmake/FindGLPK.cmake)
 add_subdirectory(src/bt)
 add_subdirectory(src/alloc)
 add_subdirectory(src/report)
+add_subdirectory(src/job)
+add_subdirectory(src/episode)
 add_subdirectory(src/cli)
 
 if(WORKCELL_BUILD_TESTS)

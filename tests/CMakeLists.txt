@@ -1,4 +1,6 @@
 add_subdirectory(bt)
 add_subdirectory(alloc)
 add_subdirectory(report)
+add_subdirectory(job)
+add_subdirectory(episode)
 add_subdirectory(cli)

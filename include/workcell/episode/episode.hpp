@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "workcell/alloc/solver.hpp"
+#include "workcell/bt/tree_document.hpp"
+#include "workcell/episode/episode_context.hpp"
+#include "workcell/episode/event_log.hpp"
+#include "workcell/job/job.hpp"
+#include "workcell/report/gantt.hpp"
+
+namespace workcell::episode {
+
+/// How to run an episode.
+struct EpisodeOptions {
+  std::string policy = "remaining";  // none | binary | remaining
+  alloc::SolverChoice solver = alloc::SolverChoice::kAuto;
+  std::uint64_t seed = 0;
+  std::string executor = "nominal";
+};
+
+/// What an episode produced.
+struct EpisodeResult {
+  bool success = false;
+  std::string failure;  // why it failed, as a sentence
+  double makespan = 0;
+  EventLog events;
+  nlohmann::ordered_json summary;  // summary.json
+  report::GanttPanel gantt;
+};
+
+/// The job's tree: its tree.xml, or the standard tree when the folder has none. Throws bt::ParseError.
+bt::TreeDocument loadJobTree(const job::Job& job);
+
+/// Checks a tree against a job without running it: every node type known, every task it names in the job.
+/// Throws bt::ParseError with the file and line.
+void checkJobTree(const job::Job& job, const bt::TreeDocument& tree);
+
+/// Runs one episode of the job's tree to its end (success, or a reported failure).
+EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options);
+
+/// The solver's name as the CLI writes it.
+std::string solverName(alloc::SolverChoice choice);
+
+/// Writes events.jsonl, summary.json and gantt.svg into dir, all or nothing (a temporary folder renamed).
+void writeEpisodeOutputs(const EpisodeResult& result, const std::filesystem::path& dir);
+
+/// Writes files into dir all or nothing: write(tmp) fills a temporary sibling folder, then it replaces dir.
+void writeFolderAtomically(const std::filesystem::path& dir, const std::function<void(const std::filesystem::path&)>& write);
+
+}  // namespace workcell::episode

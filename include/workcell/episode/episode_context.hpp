@@ -1,0 +1,96 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "workcell/alloc/availability_policy.hpp"
+#include "workcell/alloc/solver.hpp"
+#include "workcell/bt/blackboard.hpp"
+#include "workcell/episode/event_log.hpp"
+#include "workcell/episode/executor.hpp"
+#include "workcell/job/job.hpp"
+
+namespace workcell::episode {
+
+/// One task as it was executed.
+struct TaskRecord {
+  std::string task;
+  std::string worker;
+  std::string group;
+  double start = 0;
+  double end = 0;
+  double estimated = 0;
+  double measured = 0;
+  bool failed = false;
+  std::string reason;
+};
+
+/// One RoleAllocator's span.
+struct GroupRecord {
+  std::string name;
+  double start = 0;
+  double end = -1;
+};
+
+/// What the workcell nodes of one episode share: the job, the executor, the allocation settings, the
+/// event log, each worker's availability (one blackboard entry per worker) and the records.
+class EpisodeContext {
+ public:
+  EpisodeContext(const job::Job& job, Executor& executor, const alloc::AvailabilityPolicy& policy,
+                 alloc::SolverChoice solver);
+
+  const job::Job& job() const { return job_; }
+  Executor& executor() { return executor_; }
+  const alloc::AvailabilityPolicy& policy() const { return policy_; }
+  alloc::SolverChoice solver() const { return solver_; }
+  EventLog& events() { return events_; }
+  const EventLog& events() const { return events_; }
+  double now() const { return executor_.clock().now(); }
+
+  /// The blackboard holding the per-worker entries "busy_<worker>" (the tree's root blackboard).
+  void attach(bt::Blackboard::Ptr root);
+  /// The blackboard key of a worker's busy flag.
+  static std::string busyKey(const std::string& worker) { return "busy_" + worker; }
+  bool isBusy(const std::string& worker) const;
+  /// Starts a task through the executor and marks the worker busy; an error message when it cannot.
+  std::optional<std::string> startTask(const std::string& task, const std::string& worker, const std::string& node);
+  /// Records the end of a task and frees its worker.
+  void endTask(const std::string& task, const TaskProgress& progress);
+  /// The task a busy worker is doing ("" when free).
+  const std::string& currentTask(const std::string& worker) const;
+
+  /// Counts starts and ends, so the episode loop knows a tick changed something.
+  std::uint64_t changes() const { return changes_; }
+  /// Budget already spent by started tasks, by budget name.
+  double consumed(const std::string& budget) const;
+
+  std::vector<TaskRecord>& records() { return records_; }
+  const std::vector<TaskRecord>& records() const { return records_; }
+  std::vector<GroupRecord>& groups() { return groups_; }
+  const std::vector<GroupRecord>& groups() const { return groups_; }
+
+  /// Allocation statistics: MILPs solved and their total wall time (reporting only, never in the log).
+  int solves = 0;
+  double solve_time_ms = 0;
+  /// The first failure of the episode, as a sentence.
+  std::string failure;
+  /// The group each task belongs to (the RoleAllocator that runs it).
+  std::map<std::string, std::string> group_of_task;
+
+ private:
+  const job::Job& job_;
+  Executor& executor_;
+  const alloc::AvailabilityPolicy& policy_;
+  alloc::SolverChoice solver_;
+  EventLog events_;
+  bt::Blackboard::Ptr root_;
+  std::map<std::string, std::string> current_task_;
+  std::map<std::string, std::size_t> record_of_task_;
+  std::map<std::string, double> consumed_;
+  std::vector<TaskRecord> records_;
+  std::vector<GroupRecord> groups_;
+  std::uint64_t changes_ = 0;
+};
+
+}  // namespace workcell::episode

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "workcell/bt/clock.hpp"
+
+namespace workcell::episode {
+
+/// Where a started task is.
+enum class TaskState { kRunning, kSucceeded, kFailed };
+
+/// What an executor reports of a started task.
+struct TaskProgress {
+  TaskState state = TaskState::kRunning;
+  double elapsed = 0;   // t_ij: time spent so far (simulation seconds)
+  double expected = 0;  // T_ij: the nominal (estimated) duration
+  double measured = 0;  // the duration it took, once ended
+  std::string reason;   // why it failed
+};
+
+/// Runs tasks on workers in simulated time; the BT's action nodes talk to it. Implementations: the
+/// nominal executor (durations from the job) and, later, the physics executor (MuJoCo).
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  /// "nominal", "physics", ...
+  virtual std::string_view name() const = 0;
+  /// The simulation clock, which is also the tree's clock.
+  virtual const bt::Clock& clock() const = 0;
+  /// The duration the executor expects for task on worker (T_ij), before running it.
+  virtual double estimate(const std::string& task, const std::string& worker) const = 0;
+  /// Starts task on worker now; an error message when it cannot start.
+  virtual std::optional<std::string> start(const std::string& task, const std::string& worker) = 0;
+  /// The progress of a started task; asserts the task was started.
+  virtual TaskProgress progress(const std::string& task) const = 0;
+  /// Stops a running task (its worker is then free).
+  virtual void halt(const std::string& task) = 0;
+  /// The earliest time something will change (a task ending); kNever when nothing runs.
+  virtual double nextEventTime() const = 0;
+  /// Moves simulated time to t (>= now), completing what ends by then.
+  virtual void advanceTo(double t) = 0;
+};
+
+}  // namespace workcell::episode

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "workcell/alloc/solver.hpp"
+#include "workcell/bt/tree_node.hpp"
+#include "workcell/episode/allocation.hpp"
+#include "workcell/episode/episode_context.hpp"
+
+namespace workcell::episode {
+
+/// The Role Allocator of METHOD.md section 2: a control node over one PAH child per task that may run in
+/// parallel. Each tick it allocates the not-yet-started tasks by solving the MILP of section 3 over all
+/// workers, writes the allocation to its output port, starts the children whose worker is free, polls the
+/// running ones, and fails as soon as one child fails. A task allocated to a busy worker waits and is
+/// allocated again at the next tick.
+class RoleAllocator : public bt::ControlNode {
+ public:
+  RoleAllocator(std::string name, bt::NodeConfig config, EpisodeContext* context);
+  static bt::PortsList providedPorts();
+  void halt() override;
+
+ protected:
+  bt::NodeStatus tick() override;
+
+ private:
+  // the task of each child, from the tasks port or the children's task remapping
+  void resolveTasks();
+  // solves for the tasks not started yet; false when the episode must fail
+  bool allocate();
+  bt::NodeStatus fail(const std::string& reason);
+
+  EpisodeContext* ctx_;
+  std::vector<std::string> tasks_;
+  std::vector<char> started_;
+  Allocation allocation_;
+  // the inputs of the last solve, to skip a solve whose result cannot differ
+  std::string last_key_;
+};
+
+}  // namespace workcell::episode

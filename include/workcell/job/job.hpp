@@ -1,0 +1,78 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace workcell::job {
+
+/// A job file is wrong; what() reads "FILE:LINE: key path: what is wrong, what was expected".
+class JobError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Robots run motion primitives; humans are told what to do.
+enum class WorkerKind { kRobot, kHuman };
+
+/// "robot" or "human".
+std::string_view toString(WorkerKind kind);
+
+/// A member of the team.
+struct Worker {
+  std::string name;
+  WorkerKind kind = WorkerKind::kRobot;
+};
+
+/// One step of a robot task, kept as written for the executors that run primitives.
+struct Primitive {
+  std::string type;                              // move, grasp, release, place, hold, press
+  std::map<std::string, std::string> arguments;  // everything else in the entry, as text
+};
+
+/// A task of the job and what each capable worker needs for it.
+struct Task {
+  std::string name;
+  std::string description;
+  std::map<std::string, double> duration;  // nominal seconds per capable worker (T_ij); the keys are A_i
+  std::map<std::string, double> cost;      // c_ij per capable worker; defaults to the duration
+  std::vector<Primitive> primitives;       // for robot workers (physics executor)
+  /// True when worker may do this task.
+  bool capable(const std::string& worker) const { return duration.count(worker) != 0; }
+};
+
+/// A joint worker-task budget: sum of usage over chosen pairs <= limit (METHOD.md section 3).
+struct Budget {
+  std::string name;
+  double limit = 0;
+  std::map<std::pair<std::string, std::string>, double> usage;  // (worker, task) -> amount
+};
+
+/// A job: workers, tasks, the groups of parallel tasks run in sequence, and budgets.
+struct Job {
+  std::string name;
+  std::string description;
+  std::filesystem::path dir;   // the job folder
+  std::filesystem::path file;  // its job.yaml
+  std::vector<Worker> workers;
+  std::vector<Task> tasks;
+  std::vector<std::vector<std::string>> groups;
+  std::vector<Budget> budgets;
+
+  /// The worker of that name, or nullptr.
+  const Worker* findWorker(std::string_view name) const;
+  /// The task of that name, or nullptr.
+  const Task* findTask(std::string_view name) const;
+  /// The index of the group holding the task, or -1.
+  int groupOf(std::string_view task) const;
+};
+
+/// Loads jobs/NAME (a folder holding job.yaml) or a job.yaml itself; throws JobError.
+Job loadJob(const std::filesystem::path& path);
+/// Parses job.yaml text; file names it in errors.
+Job parseJob(const std::string& yaml, const std::string& file);
+
+}  // namespace workcell::job

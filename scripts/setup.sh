@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Sets up a Debian 12 machine for workcell and builds it: installs the Debian packages that are missing
+# (nothing else is downloaded), configures and builds into ./build. Safe to run again; quick when all is there.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config
+  libtinyxml2-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libglpk-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+build_type="${BUILD_TYPE:-Release}"
+if [ ! -f build/CMakeCache.txt ]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+fi
+echo "setup: building into ./build (log: build/build.log)"
+if ! cmake --build build -j"$(nproc)" >build/build.log 2>&1; then
+  grep -E 'error|Error' -A5 build/build.log | head -60 >&2
+  echo "setup: the build failed; see build/build.log" >&2
+  exit 1
+fi

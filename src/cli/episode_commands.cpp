@@ -1,0 +1,212 @@
+#include "episode_commands.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "workcell/alloc/availability_policy.hpp"
+#include "workcell/bt/errors.hpp"
+#include "workcell/episode/episode.hpp"
+#include "workcell/episode/nodes.hpp"
+#include "workcell/job/job.hpp"
+#include "workcell/report/gantt.hpp"
+
+namespace workcell::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunArgs {
+  std::string job;
+  std::string executor = "nominal";
+  std::string policy = "remaining";
+  std::string solver = "auto";
+  std::uint64_t seed = 0;
+  std::string out;
+  std::string policies = "none,binary,remaining";
+};
+
+std::string fmt(double v, int decimals = 1) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// a bad job, tree or argument: one line on stderr and exit code 2, nothing written
+template <typename F>
+void guarded(F&& f) {
+  int code = 0;
+  try {
+    code = f();
+  } catch (const job::JobError& e) {
+    std::cerr << e.what() << "\n";
+    code = 2;
+  } catch (const bt::RuntimeError& e) {
+    std::cerr << e.what() << "\n";
+    code = 2;
+  }
+  throw CLI::RuntimeError(code);
+}
+
+episode::EpisodeOptions optionsOf(const RunArgs& a, const std::string& policy) {
+  episode::EpisodeOptions o;
+  o.policy = policy;
+  o.solver = *alloc::parseSolverChoice(a.solver);
+  o.seed = a.seed;
+  o.executor = a.executor;
+  return o;
+}
+
+int run(const RunArgs& a) {
+  const job::Job job = job::loadJob(a.job);
+  const bt::TreeDocument tree = episode::loadJobTree(job);
+  const episode::EpisodeResult r = episode::runEpisode(job, tree, optionsOf(a, a.policy));
+  const fs::path out = a.out.empty() ? fs::path("out") / job.name : fs::path(a.out);
+  episode::writeEpisodeOutputs(r, out);
+
+  std::cout << job.name << ": " << (r.success ? "success" : "FAILURE") << ", makespan " << fmt(r.makespan)
+            << " s (policy " << a.policy << ", solver " << a.solver << ", " << a.executor << " executor, seed "
+            << a.seed << ")\n";
+  if (!r.success) std::cout << "  failure: " << r.failure << "\n";
+  std::cout << "  task     worker   start      end\n";
+  for (const auto& t : r.summary["tasks"]) {
+    char line[128];
+    std::snprintf(line, sizeof line, "  %-8s %-8s %6.1f   %6.1f%s\n", t["task"].get<std::string>().c_str(),
+                  t["worker"].get<std::string>().c_str(), t["start"].get<double>(), t["end"].get<double>(),
+                  t.contains("failed") ? "  (failed)" : "");
+    std::cout << line;
+  }
+  std::cout << "  " << r.summary["solves"].get<int>() << " allocation solves in "
+            << fmt(r.summary["solve_time_ms"].get<double>(), 3) << " ms\n";
+  std::cout << "wrote " << (out / "events.jsonl").string() << ", summary.json, gantt.svg\n";
+  return r.success ? 0 : 1;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+int compare(const RunArgs& a) {
+  const std::vector<std::string> policies = splitList(a.policies);
+  for (const auto& p : policies) {
+    if (!alloc::makeAvailabilityPolicy(p)) {
+      std::cerr << "--policies: unknown policy '" << p << "'; expected a comma-separated list of none, binary, remaining\n";
+      return 2;
+    }
+  }
+  if (policies.empty()) {
+    std::cerr << "--policies: expected a comma-separated list of none, binary, remaining\n";
+    return 2;
+  }
+  const job::Job job = job::loadJob(a.job);
+  const bt::TreeDocument tree = episode::loadJobTree(job);
+  std::vector<episode::EpisodeResult> results;
+  for (const auto& p : policies) results.push_back(episode::runEpisode(job, tree, optionsOf(a, p)));
+
+  // the table: makespan, idle time per worker, solves
+  std::ostringstream csv;
+  csv << "policy,status,makespan,solves";
+  for (const auto& w : job.workers) csv << ",idle_" << w.name;
+  csv << "\n";
+  std::cout << job.name << ": " << policies.size() << " policies, " << a.executor << " executor, solver " << a.solver
+            << ", seed " << a.seed << "\n";
+  std::cout << "  policy      status   makespan  solves";
+  for (const auto& w : job.workers) std::cout << "  idle " << w.name;
+  std::cout << "\n";
+  for (std::size_t k = 0; k < policies.size(); ++k) {
+    const auto& r = results[k];
+    char line[96];
+    std::snprintf(line, sizeof line, "  %-10s  %-7s  %8.1f  %6d", policies[k].c_str(), r.success ? "success" : "FAILURE",
+                  r.makespan, r.summary["solves"].get<int>());
+    std::cout << line;
+    csv << policies[k] << "," << (r.success ? "success" : "failure") << "," << r.makespan << ","
+        << r.summary["solves"].get<int>();
+    for (const auto& w : r.summary["workers"]) {
+      std::snprintf(line, sizeof line, "  %7.1f", w["idle"].get<double>());
+      std::cout << line;
+      csv << "," << w["idle"].get<double>();
+    }
+    std::cout << "\n";
+    csv << "\n";
+  }
+  std::vector<report::GanttPanel> panels;
+  for (std::size_t k = 0; k < policies.size(); ++k) {
+    report::GanttPanel p = results[k].gantt;
+    p.title = "policy: " + policies[k];
+    panels.push_back(std::move(p));
+  }
+  const fs::path out = a.out.empty() ? fs::path("out") / (job.name + "-compare") : fs::path(a.out);
+  episode::writeFolderAtomically(out, [&](const fs::path& tmp) {
+    std::ofstream(tmp / "compare.csv") << csv.str();
+    std::ofstream(tmp / "gantt.svg") << report::ganttSvg(panels);
+    for (std::size_t k = 0; k < policies.size(); ++k) {
+      std::ofstream(tmp / ("summary-" + policies[k] + ".json")) << results[k].summary.dump(2) << "\n";
+    }
+  });
+  std::cout << "wrote " << (out / "compare.csv").string() << ", gantt.svg\n";
+  return 0;
+}
+
+int buildTree(const std::string& job_path, bool to_stdout) {
+  const job::Job job = job::loadJob(job_path);
+  const std::string xml = episode::standardTreeXml(job);
+  episode::checkJobTree(job, bt::parseTreeText(xml, (job.dir / "tree.xml").string()));
+  if (to_stdout) {
+    std::cout << xml;
+    return 0;
+  }
+  const fs::path file = job.dir / "tree.xml";
+  const fs::path tmp = job.dir / ".tree.xml.tmp";
+  std::ofstream(tmp) << xml;
+  fs::rename(tmp, file);
+  std::cout << "wrote " << file.string() << "\n";
+  return 0;
+}
+
+void addRunOptions(CLI::App& cmd, RunArgs& a) {
+  cmd.add_option("JOB", a.job, "job folder (holding job.yaml and tree.xml)")->required()->check(CLI::ExistingPath);
+  cmd.add_option("--executor", a.executor, "how tasks are executed")->check(CLI::IsMember({"nominal"}))
+      ->capture_default_str();
+  cmd.add_option("--solver", a.solver, "allocation solver (auto: the exact assignment fast path unless budgets)")
+      ->check(CLI::IsMember({"auto", "glpk", "lsap"}))
+      ->capture_default_str();
+  cmd.add_option("--seed", a.seed, "seed of the episode's random generator")->capture_default_str();
+}
+
+}  // namespace
+
+void addEpisodeCommands(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+
+  auto* run_cmd = app.add_subcommand("run", "Run one episode of a job and write events.jsonl, summary.json, gantt.svg");
+  addRunOptions(*run_cmd, *args);
+  run_cmd->add_option("--policy", args->policy, "availability policy")
+      ->check(CLI::IsMember({"none", "binary", "remaining"}))
+      ->capture_default_str();
+  run_cmd->add_option("--out", args->out, "output folder (default out/NAME)");
+  run_cmd->callback([args] { guarded([&] { return run(*args); }); });
+
+  auto* cmp = app.add_subcommand("compare", "Run a job under several availability policies and compare them");
+  addRunOptions(*cmp, *args);
+  cmp->add_option("--policies", args->policies, "comma-separated policies")->capture_default_str();
+  cmp->add_option("--out", args->out, "output folder (default out/NAME-compare)");
+  cmp->callback([args] { guarded([&] { return compare(*args); }); });
+
+  // tree build sits with the other tree commands
+  auto* tree = app.get_subcommand("tree");
+  auto* build = tree->add_subcommand("build", "Generate JOB/tree.xml from JOB/job.yaml (the standard RoleAllocator + PAH shape)");
+  auto job_path = std::make_shared<std::string>();
+  auto to_stdout = std::make_shared<bool>(false);
+  build->add_option("JOB", *job_path, "job folder")->required()->check(CLI::ExistingPath);
+  build->add_flag("--stdout", *to_stdout, "print the tree instead of writing JOB/tree.xml");
+  build->callback([job_path, to_stdout] { guarded([&] { return buildTree(*job_path, *to_stdout); }); });
+}
+
+}  // namespace workcell::cli

@@ -1,0 +1,204 @@
+#include "workcell/episode/episode.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <random>
+
+#include "workcell/bt/decorators/subtree_node.hpp"
+#include "workcell/bt/errors.hpp"
+#include "workcell/bt/factory.hpp"
+#include "workcell/episode/nodes.hpp"
+#include "workcell/episode/nominal_executor.hpp"
+
+namespace workcell::episode {
+
+namespace fs = std::filesystem;
+
+std::string solverName(alloc::SolverChoice choice) {
+  switch (choice) {
+    case alloc::SolverChoice::kAuto: return "auto";
+    case alloc::SolverChoice::kGlpk: return "glpk";
+    case alloc::SolverChoice::kLsap: return "lsap";
+  }
+  return "auto";
+}
+
+bt::TreeDocument loadJobTree(const job::Job& job) {
+  const fs::path file = job.dir / "tree.xml";
+  if (fs::exists(file)) return bt::parseTreeFile(file);
+  return bt::parseTreeText(standardTreeXml(job), (job.dir / "tree.xml (generated from job.yaml)").string());
+}
+
+namespace {
+
+// builds the tree with the workcell nodes bound to ctx, then checks the tasks the PAH subtrees name
+bt::Tree buildTree(const job::Job& job, const bt::TreeDocument& doc, EpisodeContext* ctx) {
+  bt::Factory factory;
+  registerWorkcellNodes(factory, ctx, &job);
+  bt::Tree tree = factory.createTree(doc);
+  tree.applyVisitor([&](const bt::TreeNode& n) {
+    const auto* sub = dynamic_cast<const bt::SubTreeNode*>(&n);
+    if (sub == nullptr) return;
+    for (const auto& r : sub->remapping()) {
+      if (r.name == "task" && !bt::isBlackboardPointer(r.value) && job.findTask(r.value) == nullptr) {
+        throw bt::ParseError(n.config().file, n.config().line,
+                             "unknown task '" + r.value + "': the job " + job.name + " has no such task (" +
+                                 job.file.string() + ")");
+      }
+    }
+  });
+  return tree;
+}
+
+}  // namespace
+
+void checkJobTree(const job::Job& job, const bt::TreeDocument& tree) { (void)buildTree(job, tree, nullptr); }
+
+EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options) {
+  auto policy = alloc::makeAvailabilityPolicy(options.policy);
+  if (!policy) throw std::invalid_argument("unknown availability policy '" + options.policy + "'");
+  if (options.executor != "nominal") throw std::invalid_argument("unknown executor '" + options.executor + "'");
+  NominalExecutor executor(job);
+  EpisodeContext ctx(job, executor, *policy, options.solver);
+  // every random draw of the episode comes from this generator (human variability draws from it later)
+  std::mt19937_64 rng(options.seed);
+  (void)rng;
+
+  bt::Tree tree = buildTree(job, doc, &ctx);
+  tree.setClock(&executor.clock());
+  ctx.attach(tree.rootBlackboard());
+  {
+    auto& e = ctx.events().add(0, "episode_start");
+    e["job"] = job.name;
+    e["policy"] = options.policy;
+    e["executor"] = std::string(executor.name());
+    e["solver"] = solverName(options.solver);
+    e["seed"] = options.seed;
+  }
+
+  // tick, then tick again at the same time while the tick changed something (a worker freed, a task
+  // started); otherwise jump to the next event
+  bt::NodeStatus status = bt::NodeStatus::kRunning;
+  int ticks_at_this_time = 0;
+  while (true) {
+    const std::uint64_t before = ctx.changes();
+    try {
+      status = tree.tickOnce();
+    } catch (const bt::RuntimeError& e) {
+      ctx.failure = std::string("the tree failed: ") + e.what();
+      status = bt::NodeStatus::kFailure;
+    }
+    if (status != bt::NodeStatus::kRunning) break;
+    if (ctx.changes() != before && ++ticks_at_this_time < 10000) continue;
+    ticks_at_this_time = 0;
+    const double next = std::min(executor.nextEventTime(), tree.nextWakeUp());
+    if (next == bt::kNever) {
+      ctx.failure = "the episode stalled: nothing is running and no waiting task can start";
+      tree.haltTree();
+      status = bt::NodeStatus::kFailure;
+      break;
+    }
+    executor.advanceTo(next);
+  }
+  if (tree.rootNode()->status() == bt::NodeStatus::kRunning) tree.haltTree();
+
+  EpisodeResult result;
+  result.success = status == bt::NodeStatus::kSuccess;
+  if (!result.success && ctx.failure.empty()) ctx.failure = "the tree returned FAILURE";
+  result.failure = result.success ? "" : ctx.failure;
+  for (const auto& r : ctx.records()) result.makespan = std::max(result.makespan, r.end);
+  result.makespan = std::max(result.makespan, result.success ? 0.0 : ctx.now());
+  {
+    auto& e = ctx.events().add(ctx.now(), "episode_end");
+    e["status"] = result.success ? "success" : "failure";
+    e["makespan"] = result.makespan;
+    if (!result.success) e["reason"] = result.failure;
+  }
+
+  // summary.json
+  auto& s = result.summary;
+  s["job"] = job.name;
+  s["policy"] = options.policy;
+  s["executor"] = std::string(executor.name());
+  s["solver"] = solverName(options.solver);
+  s["seed"] = options.seed;
+  s["status"] = result.success ? "success" : "failure";
+  if (!result.success) s["failure"] = result.failure;
+  s["makespan"] = result.makespan;
+  auto tasks = nlohmann::ordered_json::array();
+  for (const auto& r : ctx.records()) {
+    nlohmann::ordered_json t;
+    t["task"] = r.task;
+    t["worker"] = r.worker;
+    t["group"] = r.group;
+    t["start"] = r.start;
+    t["end"] = r.end;
+    t["estimated_duration"] = r.estimated;
+    t["measured_duration"] = r.measured;
+    if (r.failed) t["failed"] = r.reason;
+    tasks.push_back(t);
+  }
+  s["tasks"] = tasks;
+  auto workers = nlohmann::ordered_json::array();
+  for (const auto& w : job.workers) {
+    double busy = 0;
+    for (const auto& r : ctx.records()) busy += r.worker == w.name ? r.end - r.start : 0.0;
+    nlohmann::ordered_json o;
+    o["worker"] = w.name;
+    o["kind"] = std::string(job::toString(w.kind));
+    o["busy"] = busy;
+    o["idle"] = std::max(0.0, result.makespan - busy);
+    workers.push_back(o);
+  }
+  s["workers"] = workers;
+  auto groups = nlohmann::ordered_json::array();
+  for (const auto& g : ctx.groups()) {
+    nlohmann::ordered_json o;
+    o["group"] = g.name;
+    o["start"] = g.start;
+    o["end"] = g.end < 0 ? ctx.now() : g.end;
+    groups.push_back(o);
+  }
+  s["groups"] = groups;
+  s["solves"] = ctx.solves;
+  s["solve_time_ms"] = ctx.solve_time_ms;
+
+  // the Gantt panel: the summary's tasks, one row per worker in job order
+  result.gantt.title = "job " + job.name + ", policy " + options.policy;
+  result.gantt.makespan = result.makespan;
+  for (const auto& w : job.workers) result.gantt.workers.push_back(w.name);
+  for (const auto& r : ctx.records()) result.gantt.bars.push_back({r.worker, r.task, r.start, r.end, r.failed});
+  for (const auto& g : ctx.groups()) result.gantt.group_starts.push_back(g.start);
+  result.events = std::move(ctx.events());
+  return result;
+}
+
+void writeFolderAtomically(const fs::path& dir, const std::function<void(const fs::path&)>& write) {
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  const fs::path tmp = parent / ("." + dir.filename().string() + ".tmp");
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  try {
+    write(tmp);
+  } catch (...) {
+    fs::remove_all(tmp);
+    throw;
+  }
+  fs::remove_all(dir);
+  fs::rename(tmp, dir);
+}
+
+void writeEpisodeOutputs(const EpisodeResult& result, const fs::path& dir) {
+  writeFolderAtomically(dir, [&](const fs::path& tmp) {
+    std::ofstream events(tmp / "events.jsonl");
+    result.events.write(events);
+    std::ofstream summary(tmp / "summary.json");
+    summary << result.summary.dump(2) << '\n';
+    std::ofstream gantt(tmp / "gantt.svg");
+    gantt << report::ganttSvg({result.gantt});
+    if (!events || !summary || !gantt) throw std::runtime_error("cannot write into " + tmp.string());
+  });
+}
+
+}  // namespace workcell::episode

@@ -1,0 +1,71 @@
+#include "workcell/episode/task_action.hpp"
+
+#include "workcell/bt/errors.hpp"
+#include "workcell/episode/allocation.hpp"
+
+namespace workcell::episode {
+
+using bt::NodeStatus;
+
+TaskAction::TaskAction(std::string name, bt::NodeConfig config, EpisodeContext* context, job::WorkerKind kind)
+    : StatefulActionNode(std::move(name), std::move(config)), ctx_(context), kind_(kind) {}
+
+bt::PortsList TaskAction::providedPorts() {
+  return {bt::InputPort<std::string>("task", "the task to run"),
+          bt::InputPort<Allocation>("allocation", "{@allocation}", "the RoleAllocator's output")};
+}
+
+NodeStatus TaskAction::onStart() {
+  if (ctx_ == nullptr) throw bt::LogicError("'" + name() + "' has no episode to run in");
+  auto task = getInput<std::string>("task");
+  auto allocation = getInput<Allocation>("allocation");
+  if (!task) throw bt::RuntimeError(task.error());
+  if (!allocation) throw bt::RuntimeError(allocation.error());
+  task_ = *task;
+  worker_ = allocation->workerOf(task_);
+  const job::Worker* worker = ctx_->job().findWorker(worker_);
+  auto refuse = [&](const std::string& reason) {
+    auto& e = ctx_->events().add(ctx_->now(), "fail");
+    e["task"] = task_;
+    e["worker"] = worker_;
+    e["reason"] = reason;
+    if (ctx_->failure.empty()) ctx_->failure = "task '" + task_ + "': " + reason;
+    return NodeStatus::kFailure;
+  };
+  if (worker == nullptr) return refuse("the task is not allocated to any worker");
+  if (worker->kind != kind_) {
+    return refuse(std::string("'") + registrationName() + "' cannot run on " + std::string(job::toString(worker->kind)) +
+                  " worker '" + worker_ + "'");
+  }
+  if (kind_ == job::WorkerKind::kHuman) {
+    // what the person is told; the channel that carries it to a person comes with the human proxy
+    const job::Task* t = ctx_->job().findTask(task_);
+    auto& e = ctx_->events().add(ctx_->now(), "message");
+    e["worker"] = worker_;
+    e["task"] = task_;
+    e["text"] = t != nullptr && !t->description.empty() ? t->description : "please do task " + task_;
+  }
+  if (auto error = ctx_->startTask(task_, worker_, name())) return refuse(*error);
+  return onRunning();
+}
+
+NodeStatus TaskAction::onRunning() {
+  const TaskProgress p = ctx_->executor().progress(task_);
+  if (p.state == TaskState::kRunning) return NodeStatus::kRunning;
+  return finish(p);
+}
+
+NodeStatus TaskAction::finish(const TaskProgress& p) {
+  ctx_->endTask(task_, p);
+  return p.state == TaskState::kSucceeded ? NodeStatus::kSuccess : NodeStatus::kFailure;
+}
+
+void TaskAction::onHalted() {
+  ctx_->executor().halt(task_);
+  TaskProgress p = ctx_->executor().progress(task_);
+  p.state = TaskState::kFailed;
+  p.reason = "halted";
+  ctx_->endTask(task_, p);
+}
+
+}  // namespace workcell::episode

@@ -1,0 +1,193 @@
+// End-to-end tests of the workcell command line: exit codes, messages and the files it writes.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <tinyxml2.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr together
+};
+
+Result workcell(const std::string& args) {
+  const std::string cmd = std::string(WORKCELL_BIN) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("workcell_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "job");
+    std::ofstream(dir_ / "job" / "job.yaml") << R"(job: small
+workers:
+  - {name: r1, kind: robot}
+  - {name: h1, kind: human}
+tasks:
+  - {name: t1, duration: {r1: 10, h1: 12}}
+  - {name: t2, duration: {r1: 5, h1: 4}}
+  - {name: t3, duration: {r1: 7}}
+groups:
+  - [t1, t2, t3]
+)";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // quotes a path for the shell (built up in steps: GCC 12 warns falsely on "'" + s + "'")
+  static std::string q(const fs::path& p) {
+    std::string s = "'";
+    s += p.string();
+    s += '\'';
+    return s;
+  }
+  fs::path dir_;
+};
+
+// Tests that tree check accepts a good file and names its trees, and export round-trips through check.
+TEST_F(CliTest, TreeCheckAndExport) {
+  ASSERT_EQ(workcell("tree build " + q(dir_ / "job")).code, 0);
+  auto check = workcell("tree check " + q(dir_ / "job" / "tree.xml"));
+  EXPECT_EQ(check.code, 0) << check.out;
+  EXPECT_THAT(check.out, HasSubstr("BehaviorTree Job"));
+  EXPECT_THAT(check.out, HasSubstr("BehaviorTree PAH"));
+  auto exported = workcell("tree export " + q(dir_ / "job" / "tree.xml"));
+  ASSERT_EQ(exported.code, 0);
+  std::ofstream(dir_ / "exported.xml") << exported.out;
+  EXPECT_EQ(workcell("tree check " + q(dir_ / "exported.xml")).code, 0);
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(exported.out.c_str()), tinyxml2::XML_SUCCESS);
+  EXPECT_NE(doc.RootElement()->FirstChildElement("TreeNodesModel"), nullptr);
+}
+
+// Tests that a broken tree file exits 2 with FILE:LINE: and the reason.
+TEST_F(CliTest, TreeCheckRejectsBrokenFile) {
+  std::ofstream(dir_ / "bad.xml") << "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"M\">\n<Sequence>\n<Nope/>\n"
+                                     "</Sequence></BehaviorTree></root>";
+  auto r = workcell("tree check " + q(dir_ / "bad.xml"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr((dir_ / "bad.xml").string() + ":4: unknown node type 'Nope'"));
+}
+
+// Tests that run writes events, summary and Gantt that agree: the Gantt's bars are the summary's tasks.
+TEST_F(CliTest, RunWritesConsistentOutputs) {
+  auto r = workcell("run " + q(dir_ / "job") + " --policy binary --out " + q(dir_ / "out"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto summary = nlohmann::json::parse(read(dir_ / "out" / "summary.json"));
+  for (const char* key : {"job", "policy", "executor", "solver", "seed", "makespan", "tasks", "workers", "solves",
+                          "solve_time_ms"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(summary["policy"], "binary");
+  ASSERT_EQ(summary["tasks"].size(), 3u);
+
+  // every line of events.jsonl is an object with t and type, in time order
+  std::istringstream events(read(dir_ / "out" / "events.jsonl"));
+  double last = 0;
+  int lines = 0;
+  for (std::string line; std::getline(events, line); ++lines) {
+    const auto e = nlohmann::json::parse(line);
+    ASSERT_TRUE(e.contains("t") && e.contains("type"));
+    EXPECT_GE(e["t"].get<double>(), last);
+    last = e["t"].get<double>();
+  }
+  EXPECT_GT(lines, 5);
+
+  tinyxml2::XMLDocument svg;
+  ASSERT_EQ(svg.LoadFile((dir_ / "out" / "gantt.svg").c_str()), tinyxml2::XML_SUCCESS);
+  std::map<std::string, std::pair<std::string, double>> bars;
+  std::function<void(const tinyxml2::XMLElement*)> walk = [&](const tinyxml2::XMLElement* e) {
+    if (e->Attribute("data-task") != nullptr) {
+      bars[e->Attribute("data-task")] = {e->Attribute("data-worker"), e->DoubleAttribute("data-start")};
+    }
+    for (auto* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) walk(c);
+  };
+  walk(svg.RootElement());
+  ASSERT_EQ(bars.size(), summary["tasks"].size());
+  for (const auto& t : summary["tasks"]) {
+    const auto& bar = bars.at(t["task"].get<std::string>());
+    EXPECT_EQ(bar.first, t["worker"].get<std::string>());
+    EXPECT_DOUBLE_EQ(bar.second, t["start"].get<double>());
+  }
+}
+
+// Tests that compare prints one row per policy and writes compare.csv and a stacked Gantt.
+TEST_F(CliTest, CompareWritesTableAndStackedGantt) {
+  auto r = workcell("compare " + q(dir_ / "job") + " --policies none,binary,remaining --out " + q(dir_ / "cmp"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* p : {"none", "binary", "remaining"}) EXPECT_THAT(r.out, HasSubstr(p));
+  std::istringstream csv(read(dir_ / "cmp" / "compare.csv"));
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(csv, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0], "policy,status,makespan,solves,idle_r1,idle_h1");
+  EXPECT_THAT(rows[1], ::testing::StartsWith("none,success,"));
+  const std::string svg = read(dir_ / "cmp" / "gantt.svg");
+  for (const char* p : {"policy: none", "policy: binary", "policy: remaining"}) EXPECT_THAT(svg, HasSubstr(p));
+}
+
+// Tests that a bad job file exits 2 with FILE:LINE: key path, and leaves no output folder.
+TEST_F(CliTest, BadJobLeavesNoOutput) {
+  std::ofstream(dir_ / "job" / "job.yaml", std::ios::app) << "  - [t9]\n";
+  auto r = workcell("run " + q(dir_ / "job") + " --out " + q(dir_ / "out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr("job.yaml:11: groups[1][0]: unknown task 't9'"));
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// Tests that a tree naming a task the job lacks is rejected with the tree file and line.
+TEST_F(CliTest, TreeReferencingUnknownTask) {
+  std::ofstream(dir_ / "job" / "tree.xml") << R"(<root BTCPP_format="4"><BehaviorTree ID="Job">
+<RoleAllocator tasks="t1;t7"><SubTree ID="PAH" task="t1"/><SubTree ID="PAH" task="t7"/></RoleAllocator>
+</BehaviorTree></root>)";
+  auto r = workcell("run " + q(dir_ / "job") + " --out " + q(dir_ / "out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr("tree.xml:2: unknown task 't7'"));
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// Tests that bad arguments exit 2 with CLI11's message.
+TEST_F(CliTest, BadArguments) {
+  auto r = workcell("run " + q(dir_ / "job") + " --policy sometimes");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr("--policy"));
+  EXPECT_EQ(workcell("compare " + q(dir_ / "job") + " --policies none,often").code, 2);
+  EXPECT_EQ(workcell("frobnicate").code, 2);
+  EXPECT_EQ(workcell("run --help").code, 0);
+}
+
+// Tests that the shipped jobs pass tree check and run with every policy.
+TEST(ShippedJobsTest, PaperJobRunsUnderEveryPolicy) {
+  const fs::path out = fs::temp_directory_path() / "workcell_cli_paper";
+  for (const char* p : {"none", "binary", "remaining"}) {
+    auto r = workcell(std::string("run ") + WORKCELL_JOBS_DIR "/paper-table2 --policy " + p + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+  }
+  EXPECT_EQ(workcell(std::string("tree check ") + WORKCELL_JOBS_DIR "/paper-table2/tree.xml").code, 0);
+  fs::remove_all(out);
+}
+
+}  // namespace
