@@ -15,9 +15,9 @@ std::pair<const Blackboard*, std::string_view> Blackboard::resolve(std::string_v
   }
   // follow explicit remappings, then auto-remapping, up to the blackboard that owns the key
   while (true) {
-    if (bb->entries_.find(std::string(key)) != bb->entries_.end()) return {bb, key};
+    if (bb->entries_.find(key) != bb->entries_.end()) return {bb, key};
     if (bb->parent_ == nullptr) return {bb, key};
-    auto remap = bb->remapping_.find(std::string(key));
+    auto remap = bb->remapping_.find(key);
     if (remap != bb->remapping_.end()) {
       key = remap->second;
       bb = bb->parent_.get();
@@ -33,7 +33,7 @@ std::pair<const Blackboard*, std::string_view> Blackboard::resolve(std::string_v
 
 const Blackboard::Entry* Blackboard::getEntry(std::string_view key) const {
   auto [bb, resolved] = resolve(key);
-  auto it = bb->entries_.find(std::string(resolved));
+  auto it = bb->entries_.find(resolved);
   return it == bb->entries_.end() ? nullptr : it->second.get();
 }
 

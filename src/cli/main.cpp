@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "bench_commands.hpp"
 #include "episode_commands.hpp"
 #include "tree_commands.hpp"
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "workcell 0.1.0");
   workcell::cli::addTreeCommands(app);
   workcell::cli::addEpisodeCommands(app);
+  workcell::cli::addBenchCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -19,7 +19,8 @@ bt::NodeStatus AgentHandler::tick() {
   auto allocation = getInput<Allocation>("allocation");
   if (!task) throw bt::RuntimeError(task.error());
   if (!allocation) throw bt::RuntimeError(allocation.error());
-  const job::Worker* worker = ctx_->job().findWorker(allocation->workerOf(*task));
+  const int index = ctx_->workerIndex(allocation->workerOf(*task));
+  const job::Worker* worker = index < 0 ? nullptr : &ctx_->job().workers[static_cast<std::size_t>(index)];
   if (worker == nullptr) {
     throw bt::LogicError("AgentHandler '" + name() + "': task '" + *task + "' is not allocated");
   }

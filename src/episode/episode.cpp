@@ -36,17 +36,19 @@ bt::Tree buildTree(const job::Job& job, const bt::TreeDocument& doc, EpisodeCont
   bt::Factory factory;
   registerWorkcellNodes(factory, ctx, &job);
   bt::Tree tree = factory.createTree(doc);
-  tree.applyVisitor([&](const bt::TreeNode& n) {
-    const auto* sub = dynamic_cast<const bt::SubTreeNode*>(&n);
-    if (sub == nullptr) return;
-    for (const auto& r : sub->remapping()) {
-      if (r.name == "task" && !bt::isBlackboardPointer(r.value) && job.findTask(r.value) == nullptr) {
-        throw bt::ParseError(n.config().file, n.config().line,
-                             "unknown task '" + r.value + "': the job " + job.name + " has no such task (" +
-                                 job.file.string() + ")");
+  for (const auto& subtree : tree.subtrees()) {
+    for (const auto& node : subtree->nodes) {
+      const auto* sub = dynamic_cast<const bt::SubTreeNode*>(node.get());
+      if (sub == nullptr) continue;
+      for (const auto& r : sub->remapping()) {
+        if (r.name == "task" && !bt::isBlackboardPointer(r.value) && job.findTask(r.value) == nullptr) {
+          throw bt::ParseError(sub->config().file, sub->config().line,
+                               "unknown task '" + r.value + "': the job " + job.name + " has no such task (" +
+                                   job.file.string() + ")");
+        }
       }
     }
-  });
+  }
   return tree;
 }
 
@@ -54,26 +56,53 @@ bt::Tree buildTree(const job::Job& job, const bt::TreeDocument& doc, EpisodeCont
 
 void checkJobTree(const job::Job& job, const bt::TreeDocument& tree) { (void)buildTree(job, tree, nullptr); }
 
-EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options) {
-  auto policy = alloc::makeAvailabilityPolicy(options.policy);
-  if (!policy) throw std::invalid_argument("unknown availability policy '" + options.policy + "'");
-  if (options.executor != "nominal") throw std::invalid_argument("unknown executor '" + options.executor + "'");
-  NominalExecutor executor(job);
-  EpisodeContext ctx(job, executor, *policy, options.solver);
+// what one episode owns, in the order it must be built and destroyed
+struct Episode::State {
+  State(const job::Job& j, const bt::TreeDocument& doc, const EpisodeOptions& o)
+      : job(j),
+        options(o),
+        policy(alloc::makeAvailabilityPolicy(o.policy)),
+        executor(j),
+        ctx(j, executor, *checked(policy, o), o.solver),
+        rng(o.seed),
+        tree(buildTree(j, doc, &ctx)) {
+    tree.setClock(&executor.clock());
+    ctx.attach(tree.rootBlackboard());
+  }
+  static const alloc::AvailabilityPolicy* checked(const std::unique_ptr<alloc::AvailabilityPolicy>& p,
+                                                  const EpisodeOptions& o) {
+    if (!p) throw std::invalid_argument("unknown availability policy '" + o.policy + "'");
+    if (o.executor != "nominal") throw std::invalid_argument("unknown executor '" + o.executor + "'");
+    return p.get();
+  }
+  const job::Job& job;
+  EpisodeOptions options;
+  std::unique_ptr<alloc::AvailabilityPolicy> policy;
+  NominalExecutor executor;
+  EpisodeContext ctx;
   // every random draw of the episode comes from this generator (human variability draws from it later)
-  std::mt19937_64 rng(options.seed);
-  (void)rng;
+  std::mt19937_64 rng;
+  bt::Tree tree;
+  bt::NodeStatus status = bt::NodeStatus::kIdle;
+};
 
-  bt::Tree tree = buildTree(job, doc, &ctx);
-  tree.setClock(&executor.clock());
-  ctx.attach(tree.rootBlackboard());
+Episode::Episode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options)
+    : state_(std::make_unique<State>(job, doc, options)) {}
+Episode::~Episode() = default;
+
+void Episode::run() {
+  const job::Job& job = state_->job;
+  const EpisodeOptions& options = state_->options;
+  NominalExecutor& executor = state_->executor;
+  EpisodeContext& ctx = state_->ctx;
+  bt::Tree& tree = state_->tree;
   {
-    auto& e = ctx.events().add(0, "episode_start");
+    auto e = ctx.events().add(0, "episode_start");
     e["job"] = job.name;
     e["policy"] = options.policy;
     e["executor"] = std::string(executor.name());
     e["solver"] = solverName(options.solver);
-    e["seed"] = options.seed;
+    e["seed"] = static_cast<std::uint64_t>(options.seed);
   }
 
   // tick, then tick again at the same time while the tick changed something (a worker freed, a task
@@ -100,6 +129,16 @@ EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const
     }
     executor.advanceTo(next);
   }
+  state_->status = status;
+}
+
+EpisodeResult Episode::finish() {
+  const job::Job& job = state_->job;
+  const EpisodeOptions& options = state_->options;
+  NominalExecutor& executor = state_->executor;
+  EpisodeContext& ctx = state_->ctx;
+  bt::Tree& tree = state_->tree;
+  const bt::NodeStatus status = state_->status;
   if (tree.rootNode()->status() == bt::NodeStatus::kRunning) tree.haltTree();
 
   EpisodeResult result;
@@ -109,7 +148,7 @@ EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const
   for (const auto& r : ctx.records()) result.makespan = std::max(result.makespan, r.end);
   result.makespan = std::max(result.makespan, result.success ? 0.0 : ctx.now());
   {
-    auto& e = ctx.events().add(ctx.now(), "episode_end");
+    auto e = ctx.events().add(ctx.now(), "episode_end");
     e["status"] = result.success ? "success" : "failure";
     e["makespan"] = result.makespan;
     if (!result.success) e["reason"] = result.failure;
@@ -171,6 +210,12 @@ EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const
   for (const auto& g : ctx.groups()) result.gantt.group_starts.push_back(g.start);
   result.events = std::move(ctx.events());
   return result;
+}
+
+EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options) {
+  Episode episode(job, doc, options);
+  episode.run();
+  return episode.finish();
 }
 
 void writeFolderAtomically(const fs::path& dir, const std::function<void(const fs::path&)>& write) {

@@ -4,16 +4,37 @@ namespace workcell::episode {
 
 EpisodeContext::EpisodeContext(const job::Job& job, Executor& executor, const alloc::AvailabilityPolicy& policy,
                                alloc::SolverChoice solver)
-    : job_(job), executor_(executor), policy_(policy), solver_(solver) {}
+    : job_(job), executor_(executor), policy_(policy), solver_(solver) {
+  for (std::size_t i = 0; i < job.workers.size(); ++i) {
+    busy_keys_.push_back(busyKey(job.workers[i].name));
+    worker_index_[job.workers[i].name] = static_cast<int>(i);
+  }
+  for (const auto& t : job.tasks) task_index_[t.name] = &t;
+}
+
+int EpisodeContext::workerIndex(const std::string& worker) const {
+  auto it = worker_index_.find(worker);
+  return it == worker_index_.end() ? -1 : it->second;
+}
+
+const job::Task* EpisodeContext::findTask(const std::string& task) const {
+  auto it = task_index_.find(task);
+  return it == task_index_.end() ? nullptr : it->second;
+}
+
+bool EpisodeContext::isBusy(std::size_t i) const {
+  if (!root_) return !currentTask(job_.workers[i].name).empty();
+  return root_->get<bool>(busy_keys_[i]).value_or(false);
+}
 
 void EpisodeContext::attach(bt::Blackboard::Ptr root) {
   root_ = std::move(root);
-  for (const auto& w : job_.workers) root_->set<bool>(busyKey(w.name), false);
+  for (const auto& key : busy_keys_) root_->set<bool>(key, false);
 }
 
 bool EpisodeContext::isBusy(const std::string& worker) const {
-  if (!root_) return !currentTask(worker).empty();
-  return root_->get<bool>(busyKey(worker)).value_or(false);
+  const int i = workerIndex(worker);
+  return i >= 0 && isBusy(static_cast<std::size_t>(i));
 }
 
 const std::string& EpisodeContext::currentTask(const std::string& worker) const {
@@ -27,7 +48,7 @@ std::optional<std::string> EpisodeContext::startTask(const std::string& task, co
   if (isBusy(worker)) return "worker '" + worker + "' is busy with '" + currentTask(worker) + "'";
   if (auto error = executor_.start(task, worker)) return error;
   current_task_[worker] = task;
-  if (root_) root_->set<bool>(busyKey(worker), true);
+  if (root_) root_->set<bool>(busy_keys_[static_cast<std::size_t>(workerIndex(worker))], true);
   ++changes_;
   const double estimated = executor_.estimate(task, worker);
   for (const auto& b : job_.budgets) {
@@ -43,7 +64,7 @@ std::optional<std::string> EpisodeContext::startTask(const std::string& task, co
   if (g != group_of_task.end()) r.group = g->second;
   record_of_task_[task] = records_.size();
   records_.push_back(r);
-  auto& e = events_.add(now(), "start");
+  auto e = events_.add(now(), "start");
   e["task"] = task;
   e["worker"] = worker;
   e["estimated"] = estimated;
@@ -60,9 +81,9 @@ void EpisodeContext::endTask(const std::string& task, const TaskProgress& progre
   r.failed = progress.state != TaskState::kSucceeded;
   r.reason = progress.reason;
   current_task_.erase(r.worker);
-  if (root_) root_->set<bool>(busyKey(r.worker), false);
+  if (root_) root_->set<bool>(busy_keys_[static_cast<std::size_t>(workerIndex(r.worker))], false);
   ++changes_;
-  auto& e = events_.add(now(), r.failed ? "fail" : "finish");
+  auto e = events_.add(now(), r.failed ? "fail" : "finish");
   e["task"] = task;
   e["worker"] = r.worker;
   e["measured"] = r.measured;

@@ -4,15 +4,21 @@
 
 namespace workcell::episode {
 
+NominalExecutor::NominalExecutor(const job::Job& job) : job_(job) {
+  for (const auto& t : job.tasks) task_index_[t.name] = &t;
+}
+
 double NominalExecutor::estimate(const std::string& task, const std::string& worker) const {
-  const job::Task* t = job_.findTask(task);
+  auto found = task_index_.find(task);
+  const job::Task* t = found == task_index_.end() ? nullptr : found->second;
   if (t == nullptr) return 0;
   auto it = t->duration.find(worker);
   return it == t->duration.end() ? 0 : it->second;
 }
 
 std::optional<std::string> NominalExecutor::start(const std::string& task, const std::string& worker) {
-  const job::Task* t = job_.findTask(task);
+  auto found = task_index_.find(task);
+  const job::Task* t = found == task_index_.end() ? nullptr : found->second;
   if (t == nullptr) return "unknown task '" + task + "'";
   if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
   auto it = tasks_.find(task);

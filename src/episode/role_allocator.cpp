@@ -1,6 +1,8 @@
 #include "workcell/episode/role_allocator.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 
 #include "workcell/bt/decorators/subtree_node.hpp"
@@ -50,16 +52,23 @@ void RoleAllocator::resolveTasks() {
                            "' lists " + std::to_string(tasks_.size()) + " tasks for " +
                            std::to_string(children_.size()) + " children");
   }
+  const auto& workers = ctx_->job().workers;
+  costs_.assign(tasks_.size() * workers.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t k = 0; k < tasks_.size(); ++k) {
+    const job::Task* task = ctx_->findTask(tasks_[k]);
+    if (task == nullptr) throw bt::RuntimeError("RoleAllocator '" + name() + "': unknown task '" + tasks_[k] + "'");
+    for (const auto& [w, c] : task->cost) costs_[k * workers.size() + static_cast<std::size_t>(ctx_->workerIndex(w))] = c;
+  }
 }
 
 NodeStatus RoleAllocator::fail(const std::string& reason) {
   if (ctx_->failure.empty()) ctx_->failure = reason;
-  auto& e = ctx_->events().add(ctx_->now(), "allocator_fail");
+  auto e = ctx_->events().add(ctx_->now(), "allocator_fail");
   e["allocator"] = name();
   e["reason"] = reason;
   resetChildren();
   started_.assign(children_.size(), kNotStarted);
-  last_key_.clear();
+  last_solve_time_ = -1;
   return NodeStatus::kFailure;
 }
 
@@ -74,20 +83,18 @@ bool RoleAllocator::allocate() {
 
   // c_ij and capability over all workers, busy or not (METHOD.md section 3)
   alloc::Problem problem(n, l);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < l; ++j) {
-      const job::Task* task = job.findTask(tasks_[static_cast<std::size_t>(pending[j])]);
-      const std::string& w = job.workers[i].name;
-      if (task != nullptr && task->capable(w)) problem.setCost(i, j, task->cost.at(w));
-      else problem.setCapable(i, j, false);
+  for (int j = 0; j < l; ++j) {
+    const double* row = &costs_[static_cast<std::size_t>(pending[j]) * static_cast<std::size_t>(n)];
+    for (int i = 0; i < n; ++i) {
+      if (std::isnan(row[i])) problem.setCapable(i, j, false);
+      else problem.setCost(i, j, row[i]);
     }
   }
   // g_i from each worker's blackboard entry and the executor's observed progress
   std::vector<alloc::WorkerAvailability> availability(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const std::string& w = job.workers[i].name;
-    if (ctx_->isBusy(w)) {
-      const TaskProgress p = ctx_->executor().progress(ctx_->currentTask(w));
+    if (ctx_->isBusy(static_cast<std::size_t>(i))) {
+      const TaskProgress p = ctx_->executor().progress(ctx_->currentTask(job.workers[i].name));
       availability[i] = {false, p.elapsed, p.expected};
     }
   }
@@ -106,22 +113,10 @@ bool RoleAllocator::allocate() {
     problem.addBudget(std::move(budget));
   }
 
-  // the same inputs give the same allocation: skip the solve
-  std::string key;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g|", ctx_->now());
-  key += buf;
-  for (int j : pending) key += tasks_[static_cast<std::size_t>(j)] + ";";
-  for (int i = 0; i < n; ++i) {
-    std::snprintf(buf, sizeof buf, "%.9g,", problem.availabilityCost(i));
-    key += buf;
-  }
-  for (const auto& b : problem.budgets()) {
-    std::snprintf(buf, sizeof buf, "%.9g,", b.limit);
-    key += buf;
-  }
-  if (key == last_key_) return true;
-  last_key_ = key;
+  // nothing started or ended and no time passed since the last solve: its result stands
+  if (ctx_->now() == last_solve_time_ && ctx_->changes() == last_solve_changes_) return true;
+  last_solve_time_ = ctx_->now();
+  last_solve_changes_ = ctx_->changes();
 
   const auto t0 = std::chrono::steady_clock::now();
   alloc::Solution solution;
@@ -134,7 +129,7 @@ bool RoleAllocator::allocate() {
   ctx_->solve_time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++ctx_->solves;
 
-  auto& e = ctx_->events().add(ctx_->now(), "allocate");
+  auto e = ctx_->events().add(ctx_->now(), "allocate");
   e["allocator"] = name();
   if (!solution.uncoverable_tasks.empty()) {
     std::string names;
@@ -154,48 +149,76 @@ bool RoleAllocator::allocate() {
   }
 
   // record the choice with its cost terms, so a reader sees why a task waits
-  auto pairs = nlohmann::ordered_json::array();
-  auto waiting = nlohmann::ordered_json::array();
+  JsonWriter pairs;
+  pairs.beginArray();
+  std::vector<std::string> waiting;
+  int unassigned = 0;
   for (int j = 0; j < l; ++j) {
     const std::string& task = tasks_[static_cast<std::size_t>(pending[j])];
     const int i = solution.worker_of_task[static_cast<std::size_t>(j)];
+    int& assigned = assigned_[static_cast<std::size_t>(pending[j])];
     if (i < 0) {
-      allocation_.worker_of.erase(task);
-      waiting.push_back(task);
+      if (assigned >= 0) allocation_->erase(task);
+      assigned = -1;
+      ++unassigned;
       continue;
     }
     const std::string& w = job.workers[i].name;
-    allocation_.worker_of[task] = w;
-    nlohmann::ordered_json pair;
-    pair["task"] = task;
-    pair["worker"] = w;
-    pair["c"] = problem.cost(i, j);
-    pair["g"] = problem.availabilityCost(i);
-    pair["busy"] = !availability[i].available;
-    pairs.push_back(pair);
+    if (assigned != i) (*allocation_)[task] = w;
+    assigned = i;
+    pairs.beginObject();
+    pairs.key("task");
+    pairs.value(task);
+    pairs.key("worker");
+    pairs.value(w);
+    pairs.key("c");
+    pairs.value(problem.cost(i, j));
+    pairs.key("g");
+    pairs.value(problem.availabilityCost(i));
+    pairs.key("busy");
+    pairs.value(!availability[i].available);
+    pairs.endObject();
     if (!availability[i].available) waiting.push_back(task);
   }
-  auto terms = nlohmann::ordered_json::object();
-  for (int i = 0; i < n; ++i) terms[job.workers[i].name] = problem.availabilityCost(i);
+  pairs.endArray();
+  // the availability term of every busy worker (a free worker's is 0)
+  JsonWriter terms;
+  terms.beginObject();
+  for (int i = 0; i < n; ++i) {
+    if (availability[i].available) continue;
+    terms.key(job.workers[i].name);
+    terms.value(problem.availabilityCost(i));
+  }
+  terms.endObject();
   e["status"] = solution.status == alloc::SolveStatus::kOptimal ? "optimal" : "partial";
-  e["pairs"] = pairs;
+  e["pairs"] = RawJson{pairs.str()};
   e["waiting"] = waiting;
-  e["availability"] = terms;
+  e["unassigned"] = unassigned;
+  e["availability"] = RawJson{terms.str()};
   e["objective"] = solution.objective;
 
-  // merge into the shared allocation, so parallel allocators do not erase each other's entries
-  Allocation merged;
-  for (const auto& out : config().output_ports) {
-    std::string_view bb_key;
-    if (out.name == "allocation" && bt::isBlackboardPointer(out.value, &bb_key)) {
-      merged = config().blackboard->get<Allocation>(bb_key == "=" ? std::string_view("allocation") : bb_key)
-                   .value_or(Allocation{});
-    }
-  }
-  for (const auto& t : tasks_) merged.worker_of.erase(t);
-  for (const auto& [t, w] : allocation_.worker_of) merged.worker_of[t] = w;
-  if (auto r = setOutput("allocation", merged); !r) throw bt::RuntimeError(r.error());
   return true;
+}
+
+void RoleAllocator::bindAllocation() {
+  // parallel allocators writing one entry share its map, so none erases the others' entries
+  for (const auto& out : config().output_ports) {
+    std::string_view key;
+    if (out.name != "allocation" || !bt::isBlackboardPointer(out.value, &key)) continue;
+    if (key == "=") key = "allocation";
+    auto existing = config().blackboard->get<Allocation>(key);
+    if (existing) {
+      allocation_ = existing->entries;
+    } else {
+      Allocation fresh;
+      allocation_ = fresh.entries;
+      if (auto r = setOutput("allocation", fresh); !r) throw bt::RuntimeError(r.error());
+    }
+    for (const auto& t : tasks_) allocation_->erase(t);
+    assigned_.assign(tasks_.size(), -1);
+    return;
+  }
+  throw bt::RuntimeError("RoleAllocator '" + name() + "': its allocation port must name a blackboard key");
 }
 
 NodeStatus RoleAllocator::tick() {
@@ -203,11 +226,11 @@ NodeStatus RoleAllocator::tick() {
   if (status() == NodeStatus::kIdle) {
     resolveTasks();
     started_.assign(children_.size(), kNotStarted);
-    allocation_ = {};
-    last_key_.clear();
+    bindAllocation();
+    last_solve_time_ = -1;
     for (const auto& t : tasks_) ctx_->group_of_task[t] = name();
     ctx_->groups().push_back({name(), ctx_->now(), -1});
-    auto& e = ctx_->events().add(ctx_->now(), "group_start");
+    auto e = ctx_->events().add(ctx_->now(), "group_start");
     e["allocator"] = name();
     e["tasks"] = tasks_;
   }
@@ -226,8 +249,8 @@ NodeStatus RoleAllocator::tick() {
       continue;
     }
     if (started_[k] == kNotStarted) {
-      const std::string& w = allocation_.workerOf(tasks_[k]);
-      if (w.empty() || ctx_->isBusy(w)) continue;  // waits, and is allocated again next tick
+      auto found = allocation_->find(tasks_[k]);
+      if (found == allocation_->end() || ctx_->isBusy(found->second)) continue;  // waits, and is allocated again next tick
     }
     const NodeStatus s = children_[k]->executeTick();
     switch (s) {
@@ -250,7 +273,7 @@ NodeStatus RoleAllocator::tick() {
   for (auto& g : ctx_->groups()) {
     if (g.name == name() && g.end < 0) g.end = ctx_->now();
   }
-  auto& e = ctx_->events().add(ctx_->now(), "group_end");
+  auto e = ctx_->events().add(ctx_->now(), "group_end");
   e["allocator"] = name();
   resetChildren();
   started_.assign(children_.size(), kNotStarted);
@@ -259,7 +282,7 @@ NodeStatus RoleAllocator::tick() {
 
 void RoleAllocator::halt() {
   started_.assign(children_.size(), kNotStarted);
-  last_key_.clear();
+  last_solve_time_ = -1;
   ControlNode::halt();
 }
 

@@ -23,9 +23,10 @@ NodeStatus TaskAction::onStart() {
   if (!allocation) throw bt::RuntimeError(allocation.error());
   task_ = *task;
   worker_ = allocation->workerOf(task_);
-  const job::Worker* worker = ctx_->job().findWorker(worker_);
+  const int index = ctx_->workerIndex(worker_);
+  const job::Worker* worker = index < 0 ? nullptr : &ctx_->job().workers[static_cast<std::size_t>(index)];
   auto refuse = [&](const std::string& reason) {
-    auto& e = ctx_->events().add(ctx_->now(), "fail");
+    auto e = ctx_->events().add(ctx_->now(), "fail");
     e["task"] = task_;
     e["worker"] = worker_;
     e["reason"] = reason;
@@ -39,8 +40,8 @@ NodeStatus TaskAction::onStart() {
   }
   if (kind_ == job::WorkerKind::kHuman) {
     // what the person is told; the channel that carries it to a person comes with the human proxy
-    const job::Task* t = ctx_->job().findTask(task_);
-    auto& e = ctx_->events().add(ctx_->now(), "message");
+    const job::Task* t = ctx_->findTask(task_);
+    auto e = ctx_->events().add(ctx_->now(), "message");
     e["worker"] = worker_;
     e["task"] = task_;
     e["text"] = t != nullptr && !t->description.empty() ? t->description : "please do task " + task_;

@@ -191,3 +191,39 @@ TEST(ShippedJobsTest, PaperJobRunsUnderEveryPolicy) {
 }
 
 }  // namespace
+
+namespace {
+
+// Tests that bench alloc runs a reduced sweep with both solvers and writes a well-formed CSV and SVG.
+TEST(BenchAllocTest, ReducedSweepWritesCsvAndSvg) {
+  const fs::path out = fs::temp_directory_path() / "workcell_bench_alloc_test";
+  fs::remove_all(out);
+  auto r = workcell("bench alloc --sizes 1,3 --reps 2 --solver all --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("slope"));
+  EXPECT_THAT(r.out, HasSubstr("within 20%"));
+  std::istringstream csv(read(out / "alloc.csv"));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "experiment,n,solver,reps,mean_ms,min_ms,max_ms,solves");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line); ++rows) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 8u) << line;
+    EXPECT_TRUE(cells[2] == "lsap" || cells[2] == "glpk");
+    EXPECT_EQ(cells[3], "2");
+    EXPECT_GT(std::stod(cells[4]), 0);
+    EXPECT_LE(std::stod(cells[5]), std::stod(cells[4]));
+    EXPECT_GE(std::stod(cells[6]), std::stod(cells[4]));
+    EXPECT_GE(std::stoi(cells[7]), 1);
+  }
+  EXPECT_EQ(rows, 3 * 2 * 2);
+  tinyxml2::XMLDocument svg;
+  ASSERT_EQ(svg.LoadFile((out / "alloc.svg").c_str()), tinyxml2::XML_SUCCESS);
+  EXPECT_THAT(read(out / "alloc.svg"), HasSubstr("parallel (glpk)"));
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -76,7 +76,7 @@ TEST_F(PaperJobTest, GroupsRunInSequence) {
 TEST_F(PaperJobTest, RemainingWaitsForANearlyDoneWorker) {
   const auto r = runJob(job_, "remaining");
   bool saw_wait = false;
-  for (const auto& e : r.events.events()) {
+  for (const auto& e : r.events.parsed()) {
     if (e["type"] != "allocate" || e["t"].get<double>() != 61.0) continue;
     ASSERT_EQ(e["pairs"].size(), 1u);
     EXPECT_EQ(e["pairs"][0]["task"], "a12");
@@ -135,7 +135,7 @@ groups: [[weld, inspect]]
   const auto r = runJob(job, "remaining");
   ASSERT_TRUE(r.success) << r.failure;
   int messages = 0;
-  for (const auto& e : r.events.events()) {
+  for (const auto& e : r.events.parsed()) {
     if (e["type"] == "message") {
       ++messages;
       EXPECT_EQ(e["worker"], "h");
@@ -162,7 +162,7 @@ budgets:
   EXPECT_FALSE(r.success);
   EXPECT_THAT(r.failure, HasSubstr("infeasible"));
   EXPECT_EQ(r.summary["status"], "failure");
-  EXPECT_EQ(r.events.events().back()["type"], "episode_end");
+  EXPECT_EQ(r.events.parsed().back()["type"], "episode_end");
 }
 
 // Tests that budgets steer the allocation: the cheap worker would exceed the budget, so the other is used.

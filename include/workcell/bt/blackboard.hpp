@@ -95,9 +95,14 @@ class Blackboard {
   // resolves key to (blackboard, key) where the entry lives or would be created
   std::pair<const Blackboard*, std::string_view> resolve(std::string_view key) const;
 
+  // keys are looked up by string_view without building a std::string
+  struct KeyHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view k) const { return std::hash<std::string_view>{}(k); }
+  };
   Ptr parent_;
-  std::unordered_map<std::string, std::unique_ptr<Entry>> entries_;
-  std::unordered_map<std::string, std::string> remapping_;
+  std::unordered_map<std::string, std::unique_ptr<Entry>, KeyHash, std::equal_to<>> entries_;
+  std::unordered_map<std::string, std::string, KeyHash, std::equal_to<>> remapping_;
   bool autoremap_ = false;
 };
 

@@ -64,9 +64,10 @@ using PortsList = std::map<std::string, PortInfo, std::less<>>;
 
 /// A stable name for a port type in XML models: "int", "double", "bool", "std::string", ...
 template <typename T>
-std::string portTypeName() {
-  if constexpr (std::is_same_v<T, std::string>) return "std::string";
-  else return demangle(typeid(T));
+const std::string& portTypeName() {
+  // demangling is slow; each type is demangled once
+  static const std::string name = std::is_same_v<T, std::string> ? std::string("std::string") : demangle(typeid(T));
+  return name;
 }
 
 namespace detail {

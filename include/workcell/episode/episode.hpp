@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,24 @@ bt::TreeDocument loadJobTree(const job::Job& job);
 /// Checks a tree against a job without running it: every node type known, every task it names in the job.
 /// Throws bt::ParseError with the file and line.
 void checkJobTree(const job::Job& job, const bt::TreeDocument& tree);
+
+/// One episode in three steps: the constructor builds the tree (throws bt::ParseError on a bad tree),
+/// run() ticks it to its end in simulated time, finish() assembles the results.
+class Episode {
+ public:
+  Episode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+  /// Ticks the tree until it succeeds or fails (a failure is recorded, never thrown).
+  void run();
+  /// The events, summary and Gantt panel; call once, after run().
+  EpisodeResult finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 /// Runs one episode of the job's tree to its end (success, or a reported failure).
 EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options);

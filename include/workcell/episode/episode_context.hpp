@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "workcell/alloc/availability_policy.hpp"
@@ -53,6 +54,12 @@ class EpisodeContext {
   /// The blackboard key of a worker's busy flag.
   static std::string busyKey(const std::string& worker) { return "busy_" + worker; }
   bool isBusy(const std::string& worker) const;
+  /// The busy flag of worker i (job order).
+  bool isBusy(std::size_t i) const;
+  /// The index of a worker in job order, or -1.
+  int workerIndex(const std::string& worker) const;
+  /// The task of that name, or nullptr (constant time).
+  const job::Task* findTask(const std::string& task) const;
   /// Starts a task through the executor and marks the worker busy; an error message when it cannot.
   std::optional<std::string> startTask(const std::string& task, const std::string& worker, const std::string& node);
   /// Records the end of a task and frees its worker.
@@ -85,8 +92,11 @@ class EpisodeContext {
   alloc::SolverChoice solver_;
   EventLog events_;
   bt::Blackboard::Ptr root_;
-  std::map<std::string, std::string> current_task_;
-  std::map<std::string, std::size_t> record_of_task_;
+  std::vector<std::string> busy_keys_;
+  std::unordered_map<std::string, int> worker_index_;
+  std::unordered_map<std::string, const job::Task*> task_index_;
+  std::unordered_map<std::string, std::string> current_task_;
+  std::unordered_map<std::string, std::size_t> record_of_task_;
   std::map<std::string, double> consumed_;
   std::vector<TaskRecord> records_;
   std::vector<GroupRecord> groups_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <unordered_map>
 
 #include "workcell/episode/executor.hpp"
 #include "workcell/job/job.hpp"
@@ -11,7 +12,7 @@ namespace workcell::episode {
 /// mode for large studies, and deterministic.
 class NominalExecutor final : public Executor {
  public:
-  explicit NominalExecutor(const job::Job& job) : job_(job) {}
+  explicit NominalExecutor(const job::Job& job);
   std::string_view name() const override { return "nominal"; }
   const bt::Clock& clock() const override { return clock_; }
   double estimate(const std::string& task, const std::string& worker) const override;
@@ -29,8 +30,9 @@ class NominalExecutor final : public Executor {
     bool halted = false;
   };
   const job::Job& job_;
+  std::unordered_map<std::string, const job::Task*> task_index_;
   bt::ManualClock clock_;
-  std::map<std::string, Running> tasks_;
+  std::unordered_map<std::string, Running> tasks_;
 };
 
 }  // namespace workcell::episode

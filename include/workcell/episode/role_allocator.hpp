@@ -29,14 +29,22 @@ class RoleAllocator : public bt::ControlNode {
   void resolveTasks();
   // solves for the tasks not started yet; false when the episode must fail
   bool allocate();
+  // finds or creates the allocation map behind the output port
+  void bindAllocation();
   bt::NodeStatus fail(const std::string& reason);
 
   EpisodeContext* ctx_;
   std::vector<std::string> tasks_;
   std::vector<char> started_;
-  Allocation allocation_;
-  // the inputs of the last solve, to skip a solve whose result cannot differ
-  std::string last_key_;
+  // c_ij of each child's task for each worker, NaN where the worker cannot do it (resolved once)
+  std::vector<double> costs_;
+  // the shared allocation map of the output port's blackboard entry, updated in place
+  std::shared_ptr<Allocation::Map> allocation_;
+  // the worker index each child's task is allocated to (-1: none), mirrored into allocation_ on change
+  std::vector<int> assigned_;
+  // the time and the episode's change count at the last solve: with neither changed, the result cannot
+  double last_solve_time_ = -1;
+  std::uint64_t last_solve_changes_ = 0;
 };
 
 }  // namespace workcell::episode
