@@ -9,6 +9,8 @@ else()
 endif()
 option(WORKCELL_BUILD_TESTS "Build the GoogleTest suite" ${WORKCELL_TOP_LEVEL})
 option(WORKCELL_BUILD_BENCH "Build the Google Benchmark binaries" ${WORKCELL_TOP_LEVEL})
+# the BT engine, the allocator and nominal episodes build without MuJoCo; physics needs it
+option(WORKCELL_WITH_SIM "Build the MuJoCo physics workcell" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,6 +33,9 @@ add_subdirectory(src/alloc)
 add_subdirectory(src/report)
 add_subdirectory(src/job)
 add_subdirectory(src/episode)
+if(WORKCELL_WITH_SIM)
+  add_subdirectory(src/sim)
+endif()
 add_subdirectory(src/cli)
 
 if(WORKCELL_BUILD_TESTS)

@@ -58,27 +58,32 @@ void checkJobTree(const job::Job& job, const bt::TreeDocument& tree) { (void)bui
 
 // what one episode owns, in the order it must be built and destroyed
 struct Episode::State {
-  State(const job::Job& j, const bt::TreeDocument& doc, const EpisodeOptions& o)
+  State(const job::Job& j, const bt::TreeDocument& doc, const EpisodeOptions& o, std::unique_ptr<Executor> e)
       : job(j),
         options(o),
         policy(alloc::makeAvailabilityPolicy(o.policy)),
-        executor(j),
+        owned_executor(e ? std::move(e) : makeNominal(j, o)),
+        executor(*owned_executor),
         ctx(j, executor, *checked(policy, o), o.solver),
         rng(o.seed),
         tree(buildTree(j, doc, &ctx)) {
     tree.setClock(&executor.clock());
     ctx.attach(tree.rootBlackboard());
   }
+  static std::unique_ptr<Executor> makeNominal(const job::Job& j, const EpisodeOptions& o) {
+    if (o.executor != "nominal") throw std::invalid_argument("executor '" + o.executor + "' must be passed in");
+    return std::make_unique<NominalExecutor>(j);
+  }
   static const alloc::AvailabilityPolicy* checked(const std::unique_ptr<alloc::AvailabilityPolicy>& p,
                                                   const EpisodeOptions& o) {
     if (!p) throw std::invalid_argument("unknown availability policy '" + o.policy + "'");
-    if (o.executor != "nominal") throw std::invalid_argument("unknown executor '" + o.executor + "'");
     return p.get();
   }
   const job::Job& job;
   EpisodeOptions options;
   std::unique_ptr<alloc::AvailabilityPolicy> policy;
-  NominalExecutor executor;
+  std::unique_ptr<Executor> owned_executor;
+  Executor& executor;
   EpisodeContext ctx;
   // every random draw of the episode comes from this generator (human variability draws from it later)
   std::mt19937_64 rng;
@@ -86,14 +91,15 @@ struct Episode::State {
   bt::NodeStatus status = bt::NodeStatus::kIdle;
 };
 
-Episode::Episode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options)
-    : state_(std::make_unique<State>(job, doc, options)) {}
+Episode::Episode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options,
+                 std::unique_ptr<Executor> executor)
+    : state_(std::make_unique<State>(job, doc, options, std::move(executor))) {}
 Episode::~Episode() = default;
 
 void Episode::run() {
   const job::Job& job = state_->job;
   const EpisodeOptions& options = state_->options;
-  NominalExecutor& executor = state_->executor;
+  Executor& executor = state_->executor;
   EpisodeContext& ctx = state_->ctx;
   bt::Tree& tree = state_->tree;
   {
@@ -135,7 +141,7 @@ void Episode::run() {
 EpisodeResult Episode::finish() {
   const job::Job& job = state_->job;
   const EpisodeOptions& options = state_->options;
-  NominalExecutor& executor = state_->executor;
+  Executor& executor = state_->executor;
   EpisodeContext& ctx = state_->ctx;
   bt::Tree& tree = state_->tree;
   const bt::NodeStatus status = state_->status;
@@ -201,6 +207,7 @@ EpisodeResult Episode::finish() {
   s["groups"] = groups;
   s["solves"] = ctx.solves;
   s["solve_time_ms"] = ctx.solve_time_ms;
+  executor.annotate(s);
 
   // the Gantt panel: the summary's tasks, one row per worker in job order
   result.gantt.title = "job " + job.name + ", policy " + options.policy;
@@ -212,8 +219,9 @@ EpisodeResult Episode::finish() {
   return result;
 }
 
-EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options) {
-  Episode episode(job, doc, options);
+EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options,
+                         std::unique_ptr<Executor> executor) {
+  Episode episode(job, doc, options, std::move(executor));
   episode.run();
   return episode.finish();
 }

@@ -57,7 +57,12 @@ void RoleAllocator::resolveTasks() {
   for (std::size_t k = 0; k < tasks_.size(); ++k) {
     const job::Task* task = ctx_->findTask(tasks_[k]);
     if (task == nullptr) throw bt::RuntimeError("RoleAllocator '" + name() + "': unknown task '" + tasks_[k] + "'");
-    for (const auto& [w, c] : task->cost) costs_[k * workers.size() + static_cast<std::size_t>(ctx_->workerIndex(w))] = c;
+    for (const auto& [w, c] : task->cost) {
+      const auto i = static_cast<std::size_t>(ctx_->workerIndex(w));
+      // with costs: estimate, a robot's c_ij is the executor's planned duration of the task
+      const bool estimated = ctx_->job().costs == "estimate" && workers[i].kind == job::WorkerKind::kRobot;
+      costs_[k * workers.size() + i] = estimated ? ctx_->executor().estimate(tasks_[k], w) : c;
+    }
   }
 }
 

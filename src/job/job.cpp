@@ -52,6 +52,14 @@ class Reader {
   }
 
   double number(const YAML::Node& n, const std::string& path, bool positive) const {
+    const double v = signedNumber(n, path);
+    if (v < 0 || (positive && v == 0)) {
+      fail(n, path, std::string("expected a ") + (positive ? "positive" : "non-negative") + " number, found " + n.Scalar());
+    }
+    return v;
+  }
+
+  double signedNumber(const YAML::Node& n, const std::string& path) const {
     if (!n.IsScalar()) fail(n, path, "expected a number");
     const std::string& s = n.Scalar();
     std::size_t used = 0;
@@ -62,9 +70,6 @@ class Reader {
       used = 0;
     }
     if (used != s.size() || s.empty() || !std::isfinite(v)) fail(n, path, "expected a number, found '" + s + "'");
-    if (v < 0 || (positive && v == 0)) {
-      fail(n, path, std::string("expected a ") + (positive ? "positive" : "non-negative") + " number, found " + s);
-    }
     return v;
   }
 
@@ -83,7 +88,7 @@ class Reader {
   Job read(const YAML::Node& root) {
     Job job;
     if (!root.IsMap()) fail(root, "(top)", "expected a map with keys job, workers, tasks, groups");
-    onlyKeys(root, "", {"job", "description", "workers", "tasks", "groups", "budgets"});
+    onlyKeys(root, "", {"job", "description", "workers", "tasks", "groups", "budgets", "parts", "costs"});
     if (!root["job"]) fail(root, "job", "missing; expected the job's name");
     job.name = text(root["job"], "job");
     if (root["description"]) job.description = text(root["description"], "description");
@@ -97,7 +102,7 @@ class Reader {
       const YAML::Node w = workers[i];
       const std::string path = "workers[" + std::to_string(i) + "]";
       if (!w.IsMap()) fail(w, path, "expected a map {name, kind}");
-      onlyKeys(w, path, {"name", "kind"});
+      onlyKeys(w, path, {"name", "kind", "mount"});
       if (!w["name"]) fail(w, path + ".name", "missing");
       Worker worker;
       worker.name = text(w["name"], path + ".name");
@@ -107,6 +112,12 @@ class Reader {
       if (kind == "robot") worker.kind = WorkerKind::kRobot;
       else if (kind == "human") worker.kind = WorkerKind::kHuman;
       else fail(w["kind"], path + ".kind", "expected robot or human, found '" + kind + "'");
+      if (const YAML::Node mount = w["mount"]) {
+        if (!mount.IsSequence() || mount.size() != 4) fail(mount, path + ".mount", "expected [x, y, z, yaw_degrees]");
+        std::array<double, 4> m{};
+        for (std::size_t k = 0; k < 4; ++k) m[k] = signedNumber(mount[k], path + ".mount[" + std::to_string(k) + "]");
+        worker.mount = m;
+      }
       job.workers.push_back(worker);
     }
 
@@ -141,6 +152,31 @@ class Reader {
       if (grouped.count(t.name) == 0) fail(groups, "groups", "task '" + t.name + "' is in no group");
     }
 
+    if (const YAML::Node costs = root["costs"]) {
+      job.costs = text(costs, "costs");
+      if (job.costs != "job" && job.costs != "estimate") {
+        fail(costs, "costs", "expected job (the cost tables) or estimate (planned physics durations)");
+      }
+    }
+    if (const YAML::Node parts = root["parts"]) {
+      if (!parts.IsSequence()) fail(parts, "parts", "expected a list of {name, kind, at: [x, y, z], slot}");
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        const std::string path = "parts[" + std::to_string(k) + "]";
+        const YAML::Node p = parts[k];
+        if (!p.IsMap()) fail(p, path, "expected a map {name, kind, at, slot}");
+        onlyKeys(p, path, {"name", "kind", "at", "slot"});
+        for (const char* key : {"name", "kind", "at"}) {
+          if (!p[key]) fail(p, path + "." + key, "missing");
+        }
+        Part part;
+        part.name = text(p["name"], path + ".name");
+        part.kind = text(p["kind"], path + ".kind");
+        if (!p["at"].IsSequence() || p["at"].size() != 3) fail(p["at"], path + ".at", "expected [x, y, z]");
+        for (std::size_t c = 0; c < 3; ++c) part.at[c] = signedNumber(p["at"][c], path + ".at[" + std::to_string(c) + "]");
+        if (p["slot"]) part.slot = text(p["slot"], path + ".slot");
+        job.parts.push_back(std::move(part));
+      }
+    }
     if (const YAML::Node budgets = root["budgets"]) {
       if (!budgets.IsSequence()) fail(budgets, "budgets", "expected a list of {name, limit, usage}");
       for (std::size_t b = 0; b < budgets.size(); ++b) job.budgets.push_back(readBudget(budgets[b], b, job));

@@ -13,6 +13,7 @@
 #include "workcell/bt/tree_document.hpp"
 #include "workcell/episode/episode_context.hpp"
 #include "workcell/episode/event_log.hpp"
+#include "workcell/episode/executor.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/report/gantt.hpp"
 
@@ -47,7 +48,9 @@ void checkJobTree(const job::Job& job, const bt::TreeDocument& tree);
 /// run() ticks it to its end in simulated time, finish() assembles the results.
 class Episode {
  public:
-  Episode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options);
+  /// With no executor, the one options.executor names is made (the episode library knows "nominal").
+  Episode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options,
+          std::unique_ptr<Executor> executor = nullptr);
   ~Episode();
   Episode(const Episode&) = delete;
   Episode& operator=(const Episode&) = delete;
@@ -62,7 +65,8 @@ class Episode {
 };
 
 /// Runs one episode of the job's tree to its end (success, or a reported failure).
-EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options);
+EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options,
+                         std::unique_ptr<Executor> executor = nullptr);
 
 /// The solver's name as the CLI writes it.
 std::string solverName(alloc::SolverChoice choice);

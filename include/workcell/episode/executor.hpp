@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,6 +43,8 @@ class Executor {
   virtual double nextEventTime() const = 0;
   /// Moves simulated time to t (>= now), completing what ends by then.
   virtual void advanceTo(double t) = 0;
+  /// Adds what this executor knows of the episode to summary.json (parts placed, say).
+  virtual void annotate(nlohmann::ordered_json& summary) const { (void)summary; }
 };
 
 }  // namespace workcell::episode

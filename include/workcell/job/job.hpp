@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -25,6 +26,16 @@ std::string_view toString(WorkerKind kind);
 struct Worker {
   std::string name;
   WorkerKind kind = WorkerKind::kRobot;
+  /// Where a robot stands in the physics workcell: x, y, z (metres) and yaw (degrees).
+  std::optional<std::array<double, 4>> mount;
+};
+
+/// A part of the physics workcell: its kind, where it starts, and the slot it must end in.
+struct Part {
+  std::string name;
+  std::string kind;
+  std::array<double, 3> at{};
+  std::string slot;
 };
 
 /// One step of a robot task, kept as written for the executors that run primitives.
@@ -61,6 +72,11 @@ struct Job {
   std::vector<Task> tasks;
   std::vector<std::vector<std::string>> groups;
   std::vector<Budget> budgets;
+  /// The parts of the physics workcell (empty for jobs run only nominally).
+  std::vector<Part> parts;
+  /// Where robot costs c_ij come from: "job" (the cost/duration tables) or "estimate" (the physics
+  /// executor's planned duration of the task's primitives).
+  std::string costs = "job";
 
   /// The worker of that name, or nullptr.
   const Worker* findWorker(std::string_view name) const;

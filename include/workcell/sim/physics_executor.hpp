@@ -1,0 +1,77 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "workcell/episode/executor.hpp"
+#include "workcell/job/job.hpp"
+#include "workcell/sim/arm.hpp"
+#include "workcell/sim/mujoco_handles.hpp"
+#include "workcell/sim/primitives.hpp"
+#include "workcell/sim/scene.hpp"
+
+namespace workcell::sim {
+
+/// Settings of the physics executor.
+struct PhysicsOptions {
+  double tick_rate = 50;  // Hz of tree ticks, in simulation time
+  std::string models_dir = WORKCELL_MODELS_DIR;
+};
+
+/// Runs robot tasks as motion primitives in MuJoCo: steps the physics at the model's timestep, drives every
+/// arm's primitives in parallel, and lets the tree tick at a fixed rate in simulation time. Durations are
+/// what the physics took. Any MuJoCo instability warning fails the running tasks with a clear message,
+/// instead of going on from the state MuJoCo silently reset.
+class PhysicsExecutor final : public episode::Executor {
+ public:
+  /// Builds the workcell of the job (its robots at their mounts, its parts); throws std::runtime_error.
+  PhysicsExecutor(const job::Job& job, PhysicsOptions options = {});
+  ~PhysicsExecutor() override;
+  std::string_view name() const override { return "physics"; }
+  const bt::Clock& clock() const override { return clock_; }
+  /// The planned duration of the task's primitives on the robot from its starting pose (cached); NaN
+  /// when the robot cannot do it (no IK solution, say).
+  double estimate(const std::string& task, const std::string& worker) const override;
+  std::optional<std::string> start(const std::string& task, const std::string& worker) override;
+  episode::TaskProgress progress(const std::string& task) const override;
+  void halt(const std::string& task) override;
+  double nextEventTime() const override;
+  void advanceTo(double t) override;
+  /// parts_placed, parts_expected, parts_lost and the physics steps taken.
+  void annotate(nlohmann::ordered_json& summary) const override;
+
+  const mjModel* model() const { return scene_.model.get(); }
+  mjData* data() const { return data_.get(); }
+  /// Physics steps taken so far.
+  long steps() const { return steps_; }
+
+ private:
+  struct Running {
+    std::string worker;
+    double start = 0;
+    double expected = 0;
+    std::unique_ptr<PrimitiveRunner> runner;
+    episode::TaskState state = episode::TaskState::kRunning;
+    double end = 0;
+    std::string reason;
+  };
+  PrimitiveWorld world() const;
+  void stepOnce();
+
+  const job::Job& job_;
+  PhysicsOptions options_;
+  Scene scene_;
+  DataPtr data_;
+  DataPtr scratch_;
+  std::map<std::string, std::unique_ptr<Arm>> arms_;    // by worker name
+  std::map<std::string, Eigen::VectorXd> home_;         // each arm's starting joint angles
+  std::map<std::string, std::string> busy_;             // worker -> running task
+  std::map<std::string, Running> tasks_;
+  mutable std::map<std::pair<std::string, std::string>, double> estimates_;
+  bt::ManualClock clock_;
+  long steps_ = 0;
+  std::string instability_;
+};
+
+}  // namespace workcell::sim

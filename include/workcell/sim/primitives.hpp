@@ -1,0 +1,68 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "workcell/sim/arm.hpp"
+
+namespace workcell::sim {
+
+/// What the primitives of one arm need from the workcell: the model, the live data, a scratch data for
+/// planning, and where the named parts and slots are.
+struct PrimitiveWorld {
+  const mjModel* model = nullptr;
+  mjData* data = nullptr;
+  mjData* scratch = nullptr;
+  /// The world position of a part (its body) or a slot (its site); nullopt when there is no such name.
+  std::optional<Eigen::Vector3d> positionOf(const std::string& name) const;
+  /// The body id of a part, or -1.
+  int partBody(const std::string& name) const;
+};
+
+/// One motion primitive as written in a job: a type and its arguments (METHOD.md section 2).
+struct PrimitiveSpec {
+  std::string type;  // move, pick, grasp, release, place, hold, press
+  std::map<std::string, std::string> arguments;
+};
+
+/// The outcome of a primitive that ended.
+struct PrimitiveOutcome {
+  bool ok = true;
+  std::string reason;
+};
+
+/// Runs the primitives of one task on one arm: plans each from the arm's state when it starts, estimates
+/// the whole sequence before running, steps the controller every physics step, and fails (as a value) on
+/// no IK solution, a grasp that closed on nothing, a part lost while carrying, or a timeout.
+class PrimitiveRunner {
+ public:
+  PrimitiveRunner(const Arm& arm, std::vector<PrimitiveSpec> primitives);
+  ~PrimitiveRunner();
+  PrimitiveRunner(PrimitiveRunner&&) noexcept;
+  PrimitiveRunner& operator=(PrimitiveRunner&&) noexcept;
+
+  /// The planned duration of the whole sequence from joint angles q0 with the gripper at opening0;
+  /// nullopt (with the reason) when some primitive cannot be planned.
+  std::optional<double> estimate(const PrimitiveWorld& world, const Eigen::VectorXd& q0,
+                                 std::string* reason = nullptr) const;
+  /// Advances by one physics step of dt at time now: writes the arm's controls. Returns the outcome when
+  /// the sequence ended (all done, or one failed), nullopt while it runs.
+  std::optional<PrimitiveOutcome> step(const PrimitiveWorld& world, double now, double dt);
+  /// Holds the arm still at its last command (used while no task runs).
+  void hold(const PrimitiveWorld& world) const;
+  /// The estimate made when the sequence started.
+  double startEstimate() const { return start_estimate_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double start_estimate_ = 0;
+};
+
+/// Holds an idle arm at joint angles q with gravity compensation.
+void holdArm(const Arm& arm, const PrimitiveWorld& world, const Eigen::VectorXd& q, double opening);
+
+}  // namespace workcell::sim

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "workcell/sim/mujoco_handles.hpp"
+#include "workcell/sim/urdf_to_mjcf.hpp"
+
+namespace workcell::sim {
+
+/// One arm of the scene: its name (the prefix without the trailing '_') and mount pose.
+struct ArmMount {
+  std::string name;                          ///< e.g. "left" -> names "left_joint1", ...
+  std::array<double, 3> pos{0.0, 0.0, 0.0};  ///< base position in the world [m]
+  double yaw = 0;                            ///< base rotation about world z [rad]
+};
+
+/// One free part: kind from partKinds(), optional name, and the position of its centre.
+struct PartSpec {
+  std::string kind;                          ///< one of partKinds()
+  std::string name;                          ///< body name; empty -> "part_<kind>_<n>"
+  std::array<double, 3> pos{0.0, 0.0, 0.0};  ///< centre of the part in the world [m]
+};
+
+/// What buildScene() assembles.
+struct SceneSpec {
+  std::vector<ArmMount> arms;  ///< arms, in this order in Scene::arms
+  std::vector<PartSpec> parts; ///< free parts
+  std::string models_dir;      ///< directory of workcell.xml and arm6.urdf; empty -> WORKCELL_MODELS_DIR
+};
+
+/// A compiled scene with the metadata of each generated arm.
+struct Scene {
+  ModelPtr model;                 ///< compiled model
+  std::vector<UrdfArmMjcf> arms;  ///< per arm, same order as SceneSpec::arms
+  std::vector<std::string> parts; ///< part body names, same order as SceneSpec::parts
+  std::string xml;                ///< the full generated MJCF text
+};
+
+/// Geometry and mass of a part kind.
+struct PartKind {
+  std::string kind;              ///< kind name used in PartSpec::kind
+  std::string geom_type;         ///< "box" or "cylinder" (axis vertical)
+  std::array<double, 3> size{};  ///< MJCF half sizes (box: x y z; cylinder: radius halfheight 0)
+  double mass = 0;               ///< [kg]
+  double half_height = 0;        ///< centre height above the surface it rests on [m]
+  std::string rgba;              ///< display colour
+};
+
+/// Names of the available part kinds.
+std::vector<std::string> partKinds();
+
+/// Full table of the available part kinds.
+const std::vector<PartKind>& partKindTable();
+
+/// Looks up a part kind; throws std::runtime_error listing the known kinds if absent.
+const PartKind& partKind(const std::string& kind);
+
+/// Returns the MJCF <body> of one free part (body, geom and site named `name`, freejoint "<name>_joint").
+std::string partToMjcf(const PartKind& kind, const std::string& name,
+                       const std::array<double, 3>& pos);
+
+/// Builds and compiles the scene; throws std::runtime_error naming the file on any error.
+Scene buildScene(const SceneSpec& spec);
+
+}  // namespace workcell::sim

@@ -1,0 +1,216 @@
+#include "workcell/sim/physics_executor.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace workcell::sim {
+
+namespace {
+
+constexpr double kSlotTolerance = 0.025;  // a part within this horizontal distance of its slot is in it
+
+std::vector<PrimitiveSpec> primitivesOf(const job::Task& task) {
+  std::vector<PrimitiveSpec> out;
+  for (const auto& p : task.primitives) out.push_back({p.type, p.arguments});
+  return out;
+}
+
+}  // namespace
+
+PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options) : job_(job), options_(std::move(options)) {
+  SceneSpec spec;
+  spec.models_dir = options_.models_dir;
+  for (const auto& w : job.workers) {
+    if (w.kind != job::WorkerKind::kRobot) continue;
+    if (!w.mount) throw std::runtime_error(job.file.string() + ": worker '" + w.name + "' needs a mount [x, y, z, yaw] for the physics executor");
+    spec.arms.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], (*w.mount)[2]}, (*w.mount)[3] * M_PI / 180});
+  }
+  for (const auto& p : job.parts) spec.parts.push_back({p.kind, p.name, p.at});
+  scene_ = buildScene(spec);
+  const mjModel* m = scene_.model.get();
+  data_.reset(mj_makeData(m));
+  scratch_.reset(mj_makeData(m));
+  for (std::size_t k = 0; k < spec.arms.size(); ++k) {
+    const std::string& name = spec.arms[k].name;
+    arms_[name] = std::make_unique<Arm>(m, name + "_", scene_.arms[k].velocity_limits);
+  }
+  // each arm starts in a ready pose: the tool 0.35 m above the table, 0.4 m in front of its base
+  mj_forward(m, data_.get());
+  for (const auto& [name, arm] : arms_) {
+    const job::Worker* w = job.findWorker(name);
+    const double yaw = (*w->mount)[3] * M_PI / 180;
+    Pose ready;
+    ready.position = Eigen::Vector3d((*w->mount)[0] + 0.4 * std::cos(yaw), (*w->mount)[1] + 0.4 * std::sin(yaw),
+                                     (*w->mount)[2] + 0.35);
+    ready.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+    mj_copyData(scratch_.get(), m, data_.get());
+    const IkResult ik = arm->inverseKinematics(scratch_.get(), ready, arm->jointPositions(data_.get()), true);
+    if (!ik.ok) throw std::runtime_error("arm '" + name + "' cannot reach its ready pose: " + ik.reason);
+    for (int j = 0; j < 6; ++j) {
+      const int id = mj_name2id(m, mjOBJ_JOINT, (name + "_joint" + std::to_string(j + 1)).c_str());
+      data_->qpos[m->jnt_qposadr[id]] = ik.q[j];
+    }
+    home_[name] = ik.q;
+  }
+  mj_forward(m, data_.get());
+  clock_.set(data_->time);
+}
+
+PhysicsExecutor::~PhysicsExecutor() = default;
+
+PrimitiveWorld PhysicsExecutor::world() const {
+  return PrimitiveWorld{scene_.model.get(), data_.get(), scratch_.get()};
+}
+
+double PhysicsExecutor::estimate(const std::string& task, const std::string& worker) const {
+  const auto key = std::make_pair(task, worker);
+  if (auto it = estimates_.find(key); it != estimates_.end()) return it->second;
+  const job::Task* t = job_.findTask(task);
+  double value = std::numeric_limits<double>::quiet_NaN();
+  auto arm = arms_.find(worker);
+  if (t != nullptr && arm != arms_.end()) {
+    // planned from the arm's ready pose with the scene as it is now
+    PrimitiveRunner runner(*arm->second, primitivesOf(*t));
+    if (auto e = runner.estimate(world(), home_.at(worker))) value = *e;
+  } else if (t != nullptr && t->capable(worker)) {
+    value = t->duration.at(worker);
+  }
+  estimates_[key] = value;
+  return value;
+}
+
+std::optional<std::string> PhysicsExecutor::start(const std::string& task, const std::string& worker) {
+  const job::Task* t = job_.findTask(task);
+  if (t == nullptr) return "unknown task '" + task + "'";
+  auto arm = arms_.find(worker);
+  if (arm == arms_.end()) return "worker '" + worker + "' is not a robot of the physics workcell (human workers need the human proxy)";
+  if (busy_.count(worker) != 0) return "worker '" + worker + "' is busy";
+  if (!instability_.empty()) return instability_;
+  Running r;
+  r.worker = worker;
+  r.start = clock_.now();
+  r.expected = estimate(task, worker);
+  r.runner = std::make_unique<PrimitiveRunner>(*arm->second, primitivesOf(*t));
+  tasks_[task] = std::move(r);
+  busy_[worker] = task;
+  return std::nullopt;
+}
+
+episode::TaskProgress PhysicsExecutor::progress(const std::string& task) const {
+  const Running& r = tasks_.at(task);
+  episode::TaskProgress p;
+  p.state = r.state;
+  p.expected = std::isfinite(r.expected) ? r.expected : 0;
+  p.elapsed = (r.state == episode::TaskState::kRunning ? clock_.now() : r.end) - r.start;
+  p.measured = p.elapsed;
+  p.reason = r.reason;
+  return p;
+}
+
+void PhysicsExecutor::halt(const std::string& task) {
+  auto it = tasks_.find(task);
+  if (it == tasks_.end() || it->second.state != episode::TaskState::kRunning) return;
+  it->second.state = episode::TaskState::kFailed;
+  it->second.reason = "halted";
+  it->second.end = clock_.now();
+  busy_.erase(it->second.worker);
+}
+
+double PhysicsExecutor::nextEventTime() const {
+  if (busy_.empty()) return bt::kNever;
+  // the next tree tick, on a fixed grid of simulation time
+  const double period = 1.0 / options_.tick_rate;
+  return (std::floor(clock_.now() / period + 1e-6) + 1) * period;
+}
+
+void PhysicsExecutor::stepOnce() {
+  const mjModel* m = scene_.model.get();
+  mjData* d = data_.get();
+  const PrimitiveWorld w = world();
+  for (auto& [name, arm] : arms_) {
+    auto busy = busy_.find(name);
+    if (busy == busy_.end()) {
+      holdArm(*arm, w, home_[name], arm->gripperOpening(d) > 0.02 ? 0.04 : 0.0);
+      continue;
+    }
+    Running& r = tasks_.at(busy->second);
+    if (auto outcome = r.runner->step(w, d->time, m->opt.timestep)) {
+      r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
+      r.reason = outcome->reason;
+      r.end = d->time;
+      home_[name] = arm->jointPositions(d);
+      busy_.erase(busy);
+      holdArm(*arm, w, home_[name], arm->gripperOpening(d) > 0.02 ? 0.04 : 0.0);
+    }
+  }
+  const int bad_before = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
+                         d->warning[mjWARN_BADQPOS].number;
+  mj_step(m, d);
+  ++steps_;
+  const int bad_after = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
+                        d->warning[mjWARN_BADQPOS].number;
+  if (bad_after > bad_before && instability_.empty()) {
+    // MuJoCo has reset the state silently: nothing after this is physics
+    instability_ = "the simulation became unstable at t=" + std::to_string(d->time) +
+                   " s (MuJoCo reported bad accelerations, velocities or positions and reset the state)";
+    for (auto& [task, r] : tasks_) {
+      if (r.state != episode::TaskState::kRunning) continue;
+      r.state = episode::TaskState::kFailed;
+      r.reason = instability_;
+      r.end = d->time;
+    }
+    busy_.clear();
+  }
+}
+
+void PhysicsExecutor::advanceTo(double t) {
+  const double dt = scene_.model->opt.timestep;
+  while (data_->time < t - 0.5 * dt) {
+    if (!instability_.empty()) {
+      data_->time = t;  // nothing to simulate any more
+      break;
+    }
+    stepOnce();
+  }
+  clock_.set(data_->time);
+}
+
+void PhysicsExecutor::annotate(nlohmann::ordered_json& summary) const {
+  const mjModel* m = scene_.model.get();
+  int placed = 0, expected = 0, lost = 0;
+  auto parts = nlohmann::ordered_json::array();
+  for (const auto& p : job_.parts) {
+    const int body = mj_name2id(m, mjOBJ_BODY, p.name.c_str());
+    const Eigen::Vector3d at(data_->xpos[3 * body], data_->xpos[3 * body + 1], data_->xpos[3 * body + 2]);
+    bool in_slot = false, in_any = false;
+    for (int s = 0; s < m->nsite; ++s) {
+      const char* name = mj_id2name(m, mjOBJ_SITE, s);
+      if (name == nullptr || std::string_view(name).rfind("slot_", 0) != 0) continue;
+      const double dx = at.x() - data_->site_xpos[3 * s], dy = at.y() - data_->site_xpos[3 * s + 1];
+      const double dz = at.z() - data_->site_xpos[3 * s + 2];
+      const bool inside = std::hypot(dx, dy) < kSlotTolerance && std::abs(dz) < 0.08;
+      in_any = in_any || inside;
+      if (inside && p.slot == name) in_slot = true;
+    }
+    if (!p.slot.empty()) ++expected;
+    if (in_slot) ++placed;
+    // a part that fell below the table, or a part meant for a slot that ended outside every slot
+    const bool fell = at.z() < 0.7;
+    if (fell || (!p.slot.empty() && !in_any)) ++lost;
+    nlohmann::ordered_json o;
+    o["part"] = p.name;
+    o["slot"] = p.slot;
+    o["placed"] = in_slot;
+    o["position"] = {at.x(), at.y(), at.z()};
+    parts.push_back(o);
+  }
+  summary["parts_placed"] = placed;
+  summary["parts_expected"] = expected;
+  summary["parts_lost"] = lost;
+  summary["parts"] = parts;
+  summary["physics_steps"] = steps_;
+  if (!instability_.empty()) summary["instability"] = instability_;
+}
+
+}  // namespace workcell::sim

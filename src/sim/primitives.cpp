@@ -1,0 +1,320 @@
+#include "workcell/sim/primitives.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace workcell::sim {
+
+namespace {
+
+constexpr double kApproachHeight = 0.12;  // metres above a part or slot before going straight down
+constexpr double kOpenWidth = 0.04;       // finger opening when open
+constexpr double kLinearSpeed = 0.15;     // m/s for straight-line approach and retreat
+constexpr double kLostDistance = 0.02;    // a carried part that drifts this far from its grasp has slipped
+
+// the tool pointing straight down, turned by yaw about the vertical
+Eigen::Quaterniond toolDown(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) *
+         Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+}
+
+double number(const PrimitiveSpec& p, const std::string& key, double fallback) {
+  auto it = p.arguments.find(key);
+  return it == p.arguments.end() ? fallback : std::stod(it->second);
+}
+
+struct Step {
+  enum Kind { kPath, kClose, kOpen, kWait } kind = kWait;
+  JointPath path;
+  double duration = 0;  // planned (kWait: exact)
+  std::string part;     // kClose: the part to hold
+  std::string what;     // for messages
+};
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> PrimitiveWorld::positionOf(const std::string& name) const {
+  const int body = mj_name2id(model, mjOBJ_BODY, name.c_str());
+  if (body >= 0) return Eigen::Vector3d(data->xpos[3 * body], data->xpos[3 * body + 1], data->xpos[3 * body + 2]);
+  const int site = mj_name2id(model, mjOBJ_SITE, name.c_str());
+  if (site >= 0) {
+    return Eigen::Vector3d(data->site_xpos[3 * site], data->site_xpos[3 * site + 1], data->site_xpos[3 * site + 2]);
+  }
+  return std::nullopt;
+}
+
+int PrimitiveWorld::partBody(const std::string& name) const { return mj_name2id(model, mjOBJ_BODY, name.c_str()); }
+
+struct PrimitiveRunner::Impl {
+  const Arm& arm;
+  std::vector<PrimitiveSpec> specs;
+  std::vector<Step> steps;
+  std::size_t current = 0;
+  double step_start = -1;
+  double sequence_start = -1;
+  double timeout = 0;
+  Eigen::VectorXd last_q;
+  double last_opening = kOpenWidth;
+  // the part held, and where it sat in the tool frame when grasped
+  std::string held;
+  Eigen::Vector3d held_offset = Eigen::Vector3d::Zero();
+  double stable_since = -1;
+  double previous_opening = -1;
+  double open_from = -1;
+
+  explicit Impl(const Arm& a, std::vector<PrimitiveSpec> s) : arm(a), specs(std::move(s)) {}
+
+  // expands the primitives into steps from q0; nullopt with a reason when one cannot be planned
+  std::optional<std::vector<Step>> plan(const PrimitiveWorld& w, Eigen::VectorXd q, std::string* reason) const {
+    std::vector<Step> out;
+    auto fail = [&](const std::string& why) -> std::optional<std::vector<Step>> {
+      if (reason != nullptr) *reason = why;
+      return std::nullopt;
+    };
+    auto jointMoveTo = [&](const Pose& target, const std::string& what) -> bool {
+      const IkResult ik = arm.inverseKinematics(w.scratch, target, q);
+      if (!ik.ok) {
+        if (reason != nullptr) *reason = what + ": " + ik.reason;
+        return false;
+      }
+      Step s;
+      s.kind = Step::kPath;
+      s.path = arm.planJointMove(q, ik.q);
+      s.duration = s.path.duration();
+      s.what = what;
+      out.push_back(std::move(s));
+      q = ik.q;
+      return true;
+    };
+    auto lineTo = [&](const Pose& target, const std::string& what) -> bool {
+      std::string why;
+      auto path = arm.planLinearMove(w.scratch, q, target, kLinearSpeed, &why);
+      if (!path) {
+        if (reason != nullptr) *reason = what + ": " + why;
+        return false;
+      }
+      Step s;
+      s.kind = Step::kPath;
+      s.path = std::move(*path);
+      s.duration = s.path.duration();
+      s.what = what;
+      q = s.path.points.back();
+      out.push_back(std::move(s));
+      return true;
+    };
+    auto gripper = [&](Step::Kind kind, const std::string& part, const std::string& what) {
+      Step s;
+      s.kind = kind;
+      s.duration = kind == Step::kClose ? 0.6 : 0.4;
+      s.part = part;
+      s.what = what;
+      out.push_back(std::move(s));
+    };
+    auto located = [&](const PrimitiveSpec& p, const std::string& key) -> std::optional<Eigen::Vector3d> {
+      auto it = p.arguments.find(key);
+      if (it == p.arguments.end()) return std::nullopt;
+      return w.positionOf(it->second);
+    };
+    std::string held_part = held;
+    for (const PrimitiveSpec& p : specs) {
+      const double yaw = number(p, "yaw", 0) * M_PI / 180;
+      if (p.type == "move") {
+        Pose target;
+        target.orientation = toolDown(yaw);
+        if (auto at = located(p, "to")) {
+          target.position = *at + Eigen::Vector3d(0, 0, number(p, "height", kApproachHeight));
+        } else {
+          std::istringstream xyz(p.arguments.count("position") != 0 ? p.arguments.at("position") : "");
+          double x, y, z;
+          if (!(xyz >> x >> y >> z)) return fail("move: expected 'to: NAME' or 'position: \"x y z\"'");
+          target.position = {x, y, z};
+        }
+        if (!jointMoveTo(target, "move")) return std::nullopt;
+      } else if (p.type == "pick") {
+        auto part = p.arguments.find("part");
+        const auto at = located(p, "part");
+        if (part == p.arguments.end() || !at) return fail("pick: unknown part");
+        Pose above{*at + Eigen::Vector3d(0, 0, kApproachHeight), toolDown(yaw)};
+        // the fingertips a little below the part's centre, so its centre of mass sits between the pads
+        Pose grasp{*at + Eigen::Vector3d(0, 0, number(p, "grasp_height", -0.012)), toolDown(yaw)};
+        gripper(Step::kOpen, "", "open");
+        if (!jointMoveTo(above, "pick: approach " + part->second)) return std::nullopt;
+        if (!lineTo(grasp, "pick: descend to " + part->second)) return std::nullopt;
+        gripper(Step::kClose, part->second, "grasp " + part->second);
+        if (!lineTo(above, "pick: lift " + part->second)) return std::nullopt;
+        held_part = part->second;
+      } else if (p.type == "place") {
+        auto at = located(p, "slot");
+        if (!at && p.arguments.count("position") != 0) {
+          std::istringstream xyz(p.arguments.at("position"));
+          double x, y, z;
+          if (xyz >> x >> y >> z) at = Eigen::Vector3d(x, y, z);
+        }
+        if (!at) return fail("place: expected 'slot: NAME' or 'position: \"x y z\"'");
+        const double height = number(p, "height", 0.03);
+        Pose above{*at + Eigen::Vector3d(0, 0, kApproachHeight + height), toolDown(yaw)};
+        Pose down{*at + Eigen::Vector3d(0, 0, height), toolDown(yaw)};
+        if (!jointMoveTo(above, "place: approach slot")) return std::nullopt;
+        if (!lineTo(down, "place: descend into slot")) return std::nullopt;
+        gripper(Step::kOpen, "", "release");
+        if (!lineTo(above, "place: retreat")) return std::nullopt;
+        held_part.clear();
+      } else if (p.type == "grasp") {
+        auto part = p.arguments.find("part");
+        if (part == p.arguments.end()) return fail("grasp: expected part");
+        gripper(Step::kClose, part->second, "grasp " + part->second);
+        held_part = part->second;
+      } else if (p.type == "release") {
+        gripper(Step::kOpen, "", "release");
+        held_part.clear();
+      } else if (p.type == "hold") {
+        Step s;
+        s.kind = Step::kWait;
+        s.duration = number(p, "duration", 1.0);
+        s.what = "hold";
+        out.push_back(std::move(s));
+      } else {
+        return fail("unknown primitive '" + p.type + "'; expected move, pick, place, grasp, release or hold");
+      }
+    }
+    return out;
+  }
+};
+
+PrimitiveRunner::PrimitiveRunner(const Arm& arm, std::vector<PrimitiveSpec> primitives)
+    : impl_(std::make_unique<Impl>(arm, std::move(primitives))) {}
+PrimitiveRunner::~PrimitiveRunner() = default;
+PrimitiveRunner::PrimitiveRunner(PrimitiveRunner&&) noexcept = default;
+PrimitiveRunner& PrimitiveRunner::operator=(PrimitiveRunner&&) noexcept = default;
+
+std::optional<double> PrimitiveRunner::estimate(const PrimitiveWorld& world, const Eigen::VectorXd& q0,
+                                                std::string* reason) const {
+  mj_copyData(world.scratch, world.model, world.data);
+  auto steps = impl_->plan(world, q0, reason);
+  if (!steps) return std::nullopt;
+  double total = 0;
+  for (const Step& s : *steps) total += s.duration;
+  return total;
+}
+
+void holdArm(const Arm& arm, const PrimitiveWorld& world, const Eigen::VectorXd& q, double opening) {
+  arm.control(world.model, world.data, q, Eigen::VectorXd::Zero(6));
+  arm.commandGripper(world.data, opening);
+}
+
+void PrimitiveRunner::hold(const PrimitiveWorld& world) const {
+  Impl& m = *impl_;
+  if (m.last_q.size() == 0) m.last_q = m.arm.jointPositions(world.data);
+  holdArm(m.arm, world, m.last_q, m.last_opening);
+}
+
+std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& world, double now, double dt) {
+  Impl& m = *impl_;
+  auto failed = [&](const std::string& why) { return std::optional<PrimitiveOutcome>(PrimitiveOutcome{false, why}); };
+  if (m.sequence_start < 0) {
+    // plan everything now, from where the arm is
+    m.sequence_start = now;
+    m.last_q = m.arm.jointPositions(world.data);
+    // keep squeezing what the fingers hold: the command stays, not the measured opening
+    m.last_opening = m.arm.gripperCommand(world.data);
+    mj_copyData(world.scratch, world.model, world.data);
+    std::string why;
+    auto steps = m.plan(world, m.last_q, &why);
+    if (!steps) return failed(why);
+    m.steps = std::move(*steps);
+    double total = 0;
+    for (const Step& s : m.steps) total += s.duration;
+    start_estimate_ = total;
+    m.timeout = 3 * total + 3;
+    m.current = 0;
+    m.step_start = now;
+  }
+  if (now - m.sequence_start > m.timeout) return failed("timeout after " + std::to_string(m.timeout) + " s of simulation time");
+
+  // a carried part must stay where it was grasped, in the tool frame
+  if (!m.held.empty()) {
+    const int body = world.partBody(m.held);
+    const int site = m.arm.tcpSite();
+    Eigen::Map<const Eigen::Vector3d> tcp(world.data->site_xpos + 3 * site);
+    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(world.data->site_xmat + 9 * site);
+    const Eigen::Vector3d offset = rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
+    if ((offset - m.held_offset).norm() > kLostDistance) return failed("part " + m.held + " lost from the gripper");
+  }
+
+  while (m.current < m.steps.size()) {
+    Step& s = m.steps[m.current];
+    const double t = now - m.step_start;
+    bool done = false;
+    switch (s.kind) {
+      case Step::kPath: {
+        Eigen::VectorXd q(6), qd(6);
+        s.path.sample(t, q, qd);
+        m.arm.control(world.model, world.data, q, qd);
+        m.arm.commandGripper(world.data, m.last_opening);
+        m.last_q = s.path.points.back();
+        if (t >= s.duration) {
+          const Eigen::VectorXd err = m.arm.jointPositions(world.data) - m.last_q;
+          // settle at the end before the next step: on target, or at rest as close as the load lets the
+          // controller get; a move that does neither fails
+          const double moving = m.arm.jointVelocities(world.data).cwiseAbs().maxCoeff();
+          if (err.cwiseAbs().maxCoeff() < 2e-3 || (err.cwiseAbs().maxCoeff() < 2e-2 && moving < 5e-3)) done = true;
+          else if (t > s.duration + 1.5) return failed(s.what + ": did not settle at its target");
+        }
+        break;
+      }
+      case Step::kClose:
+      case Step::kOpen: {
+        const double opening = m.arm.gripperOpening(world.data);
+        if (m.open_from < 0) m.open_from = opening;
+        // open by ramping the command up from where the fingers are: both let go together, gently,
+        // instead of one pad kicking the part while the other still squeezes
+        const double target = s.kind == Step::kClose ? 0.0 : std::min(kOpenWidth, m.open_from + 0.08 * t);
+        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(6));
+        m.arm.commandGripper(world.data, target);
+        m.last_opening = s.kind == Step::kClose ? 0.0 : kOpenWidth;
+        // the fingers have stopped: closed on the part (or on nothing), or open
+        if (m.previous_opening >= 0 && std::abs(opening - m.previous_opening) < 1e-5) {
+          if (m.stable_since < 0) m.stable_since = now;
+        } else {
+          m.stable_since = -1;
+        }
+        m.previous_opening = opening;
+        if (m.stable_since >= 0 && now - m.stable_since >= 0.1 && t >= 0.15) {
+          if (s.kind == Step::kClose) {
+            if (opening < 0.003) return failed(s.what + ": the gripper closed on nothing");
+            const int body = world.partBody(s.part);
+            if (body < 0) return failed(s.what + ": no such part");
+            const int site = m.arm.tcpSite();
+            Eigen::Map<const Eigen::Vector3d> tcp(world.data->site_xpos + 3 * site);
+            Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(world.data->site_xmat + 9 * site);
+            const Eigen::Vector3d offset = rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
+            if (offset.norm() > 0.05) return failed(s.what + ": the gripper closed on something else");
+            m.held = s.part;
+            m.held_offset = offset;
+          } else {
+            m.held.clear();
+          }
+          done = true;
+        } else if (t > 3) {
+          return failed(s.what + ": the fingers did not stop moving");
+        }
+        break;
+      }
+      case Step::kWait:
+        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(6));
+        m.arm.commandGripper(world.data, m.last_opening);
+        done = t >= s.duration;
+        break;
+    }
+    if (!done) return std::nullopt;
+    ++m.current;
+    m.step_start = now;
+    m.stable_since = -1;
+    m.previous_opening = -1;
+    m.open_from = -1;
+    (void)dt;
+  }
+  return PrimitiveOutcome{true, ""};
+}
+
+}  // namespace workcell::sim

@@ -1,0 +1,177 @@
+#include "workcell/sim/scene.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace workcell::sim {
+namespace {
+
+constexpr const char* kTemplateFile = "workcell.xml";
+constexpr const char* kArmFile = "arm6.urdf";
+constexpr const char* kVfsName = "workcell_scene.xml";
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << std::setprecision(10) << v;
+  return os.str();
+}
+
+std::string readFile(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("buildScene: cannot read " + std::string(what) + " '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// replaces the single marker comment, which must exist in the template
+void replaceMarker(std::string& xml, const std::string& marker, const std::string& content,
+                   const std::string& template_path) {
+  const auto at = xml.find(marker);
+  if (at == std::string::npos) {
+    throw std::runtime_error("buildScene: template '" + template_path + "' lacks the marker " +
+                             marker);
+  }
+  xml.replace(at, marker.size(), content);
+}
+
+// compiles from memory so no temp files are needed
+ModelPtr compileXml(const std::string& xml, const std::string& template_path) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kVfsName, static_cast<int>(xml.size())) != 0) {
+    mj_deleteVFS(vfs.get());
+    throw std::runtime_error("buildScene: could not allocate the MuJoCo VFS file");
+  }
+  const int idx = mj_findFileVFS(vfs.get(), kVfsName);
+  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
+  char err[2048] = "";
+  mjModel* m = mj_loadXML(kVfsName, vfs.get(), err, sizeof(err));
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) {
+    throw std::runtime_error("buildScene: MuJoCo failed to compile the scene built from '" +
+                             template_path + "': " + err);
+  }
+  return ModelPtr(m);
+}
+
+}  // namespace
+
+const std::vector<PartKind>& partKindTable() {
+  // all graspable with the 0.08 m max opening
+  static const std::vector<PartKind> kinds = {
+      {"small_box", "box", {0.02, 0.02, 0.03}, 0.1, 0.03, "0.85 0.25 0.2 1"},
+      {"cube", "box", {0.025, 0.025, 0.025}, 0.3, 0.025, "0.2 0.6 0.85 1"},
+      {"slim_cylinder", "cylinder", {0.02, 0.04, 0.0}, 0.2, 0.04, "0.95 0.8 0.2 1"},
+      {"heavy_cylinder", "cylinder", {0.025, 0.03, 0.0}, 0.8, 0.03, "0.55 0.3 0.75 1"},
+  };
+  return kinds;
+}
+
+std::vector<std::string> partKinds() {
+  std::vector<std::string> out;
+  for (const auto& k : partKindTable()) out.push_back(k.kind);
+  return out;
+}
+
+const PartKind& partKind(const std::string& kind) {
+  for (const auto& k : partKindTable()) {
+    if (k.kind == kind) return k;
+  }
+  std::string known;
+  for (const auto& k : partKindTable()) known += (known.empty() ? "" : ", ") + k.kind;
+  throw std::runtime_error("unknown part kind '" + kind + "' (known: " + known + ")");
+}
+
+std::string partToMjcf(const PartKind& kind, const std::string& name,
+                       const std::array<double, 3>& pos) {
+  std::ostringstream os;
+  const std::string size = kind.geom_type == "box"
+                               ? num(kind.size[0]) + " " + num(kind.size[1]) + " " + num(kind.size[2])
+                               : num(kind.size[0]) + " " + num(kind.size[1]);
+  os << "    <body name=\"" << name << "\" pos=\"" << num(pos[0]) << " " << num(pos[1]) << " "
+     << num(pos[2]) << "\">\n"
+     << "      <freejoint name=\"" << name << "_joint\"/>\n"
+     << "      <geom name=\"" << name << "\" type=\"" << kind.geom_type << "\" size=\"" << size
+     << "\" mass=\"" << num(kind.mass) << "\" contype=\"" << contact_bits::kPart
+     << "\" conaffinity=\"" << (kind.geom_type == "cylinder" ? contact_bits::kPartAffinity & ~contact_bits::kStatic
+                                                           : contact_bits::kPartAffinity)
+     << "\" condim=\"3\" friction=\"1 0.01 0.001\" rgba=\"" << kind.rgba << "\"/>\n"
+     << "      <site name=\"" << name << "\" pos=\"0 0 0\" size=\"0.005\" group=\"4\"/>\n";
+  if (kind.geom_type == "cylinder") {
+    // MuJoCo 2.2 gives a cylinder standing on a box a single, wandering contact point, so it rocks and
+    // topples; the cylinder itself touches only grippers and parts, and eight small massless spheres on
+    // the rim of its base stand it on the table (the sides stay a true cylinder for grasping)
+    const double r = kind.size[0] - 0.004, z = -kind.size[1] + 0.004;
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * M_PI / 4;
+      os << "      <geom name=\"" << name << "_foot" << k << "\" type=\"sphere\" size=\"0.004\" mass=\"0\" pos=\""
+         << num(r * std::cos(a)) << " " << num(r * std::sin(a)) << " " << num(z) << "\" contype=\""
+         << contact_bits::kPart << "\" conaffinity=\"" << contact_bits::kPartAffinity
+         << "\" condim=\"3\" friction=\"1 0.01 0.001\" rgba=\"" << kind.rgba << "\"/>\n";
+    }
+  }
+  os << "    </body>\n";
+  return os.str();
+}
+
+Scene buildScene(const SceneSpec& spec) {
+  std::string dir = spec.models_dir;
+#ifdef WORKCELL_MODELS_DIR
+  if (dir.empty()) dir = WORKCELL_MODELS_DIR;
+#endif
+  if (dir.empty()) throw std::runtime_error("buildScene: SceneSpec::models_dir is empty");
+  const std::string template_path = dir + "/" + kTemplateFile;
+  const std::string urdf_path = dir + "/" + kArmFile;
+
+  std::string xml = readFile(template_path, "scene template");
+  Scene scene;
+  std::string bodies;
+  std::string actuators;
+  std::string sensors;
+
+  // the urdf is read once and instantiated per arm with its own prefix
+  if (!spec.arms.empty()) {
+    const std::string urdf = readFile(urdf_path, "arm URDF");
+    for (const auto& arm : spec.arms) {
+      if (arm.name.empty()) throw std::runtime_error("buildScene: an arm has an empty name");
+      try {
+        scene.arms.push_back(urdfToMjcf(urdf, arm.name + "_", MountPose{arm.pos, arm.yaw}));
+      } catch (const std::exception& e) {
+        throw std::runtime_error("buildScene: arm '" + arm.name + "' from '" + urdf_path +
+                                 "': " + e.what());
+      }
+      bodies += scene.arms.back().body;
+      actuators += scene.arms.back().actuators;
+      sensors += scene.arms.back().sensors;
+    }
+  }
+
+  // parts without a name are numbered per kind from 1
+  std::string parts;
+  std::map<std::string, int> counters;
+  for (const auto& p : spec.parts) {
+    const PartKind& kind = partKind(p.kind);
+    const std::string name =
+        p.name.empty() ? "part_" + p.kind + "_" + std::to_string(++counters[p.kind]) : p.name;
+    parts += partToMjcf(kind, name, p.pos);
+    scene.parts.push_back(name);
+  }
+
+  replaceMarker(xml, "<!-- ARMS -->", bodies, template_path);
+  replaceMarker(xml, "<!-- PARTS -->", parts, template_path);
+  replaceMarker(xml, "<!-- ACTUATORS -->", actuators, template_path);
+  replaceMarker(xml, "<!-- SENSORS -->", sensors, template_path);
+
+  scene.model = compileXml(xml, template_path);
+  scene.xml = std::move(xml);
+  return scene;
+}
+
+}  // namespace workcell::sim

@@ -1,0 +1,200 @@
+// Physics in the loop: the arm's kinematics, planning and control on the real compiled workcell.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "workcell/sim/arm.hpp"
+#include "workcell/sim/primitives.hpp"
+#include "workcell/sim/scene.hpp"
+
+namespace workcell::sim {
+namespace {
+
+// fails the current test on any MuJoCo warning, as MuJoCo's own tests do
+void failOnWarning(const char* msg) { ADD_FAILURE() << "MuJoCo warning: " << msg; }
+
+class ArmTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    mju_user_warning = failOnWarning;
+    SceneSpec spec;
+    spec.arms.push_back({"left", {-0.45, -0.3, 0.75}, M_PI / 2});
+    for (const auto& kind : partKinds()) spec.parts.push_back({kind, "part_" + kind, {0, 0, 0}});
+    // the parts in a row on the table, in front of the arm
+    for (std::size_t k = 0; k < spec.parts.size(); ++k) {
+      spec.parts[k].pos = {-0.65 + 0.1 * static_cast<double>(k), 0.12, 0.75 + partKind(spec.parts[k].kind).half_height};
+    }
+    scene_ = buildScene(spec);
+    data_.reset(mj_makeData(scene_.model.get()));
+    scratch_.reset(mj_makeData(scene_.model.get()));
+    mj_forward(scene_.model.get(), data_.get());
+    arm_ = std::make_unique<Arm>(scene_.model.get(), "left_", scene_.arms[0].velocity_limits);
+    // start from a ready pose, the tool pointing down 0.35 m above the table in front of the base
+    Pose ready;
+    ready.position = {-0.45, 0.1, 1.1};
+    ready.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+    mj_copyData(scratch_.get(), scene_.model.get(), data_.get());
+    const IkResult ik = arm_->inverseKinematics(scratch_.get(), ready, arm_->jointPositions(data_.get()));
+    ASSERT_TRUE(ik.ok) << ik.reason;
+    for (int k = 0; k < 6; ++k) {
+      const int j = mj_name2id(scene_.model.get(), mjOBJ_JOINT, ("left_joint" + std::to_string(k + 1)).c_str());
+      data_->qpos[scene_.model->jnt_qposadr[j]] = ik.q[k];
+    }
+    mj_forward(scene_.model.get(), data_.get());
+  }
+  void TearDown() override { mju_user_warning = nullptr; }
+
+  PrimitiveWorld world() { return {scene_.model.get(), data_.get(), scratch_.get()}; }
+
+  // runs a primitive sequence to its end; the outcome and the simulated time it took
+  std::pair<PrimitiveOutcome, double> run(PrimitiveRunner& runner, double limit = 30) {
+    const mjModel* m = scene_.model.get();
+    const double t0 = data_->time;
+    while (data_->time - t0 < limit) {
+      if (auto out = runner.step(world(), data_->time, m->opt.timestep)) return {*out, data_->time - t0};
+      mj_step(m, data_.get());
+    }
+    return {PrimitiveOutcome{false, "test limit"}, limit};
+  }
+
+  Scene scene_;
+  DataPtr data_, scratch_;
+  std::unique_ptr<Arm> arm_;
+};
+
+// Tests that IK reaches 20 random reachable poses within 2 mm and 1 degree, from the starting pose.
+TEST_F(ArmTest, IkReachesRandomReachablePoses) {
+  std::mt19937 rng(7);
+  const Eigen::VectorXd lo = arm_->lowerLimits(), hi = arm_->upperLimits();
+  const Eigen::VectorXd seed = arm_->jointPositions(data_.get());
+  for (int n = 0; n < 20; ++n) {
+    Eigen::VectorXd q(6);
+    for (int k = 0; k < 6; ++k) q[k] = std::uniform_real_distribution<double>(0.6 * lo[k], 0.6 * hi[k])(rng);
+    const Pose target = arm_->forwardKinematics(scratch_.get(), q);
+    const IkResult ik = arm_->inverseKinematics(scratch_.get(), target, seed);
+    ASSERT_TRUE(ik.ok) << ik.reason;
+    const Pose reached = arm_->forwardKinematics(scratch_.get(), ik.q);
+    EXPECT_LT((reached.position - target.position).norm(), 2e-3);
+    EXPECT_LT(reached.orientation.angularDistance(target.orientation), M_PI / 180);
+    EXPECT_TRUE((ik.q.array() >= lo.array() - 1e-9).all() && (ik.q.array() <= hi.array() + 1e-9).all());
+  }
+}
+
+// Tests that a pose far out of reach is a result value with a reason, not an exception.
+TEST_F(ArmTest, UnreachableTargetIsAResult) {
+  Pose far;
+  far.position = {3.0, 3.0, 3.0};
+  const IkResult ik = arm_->inverseKinematics(scratch_.get(), far, arm_->jointPositions(data_.get()));
+  EXPECT_FALSE(ik.ok);
+  EXPECT_THAT(ik.reason, ::testing::HasSubstr("no IK solution"));
+  PrimitiveRunner runner(*arm_, {{"move", {{"position", "3 3 3"}}}});
+  std::string why;
+  EXPECT_FALSE(runner.estimate(world(), arm_->jointPositions(data_.get()), &why).has_value());
+  EXPECT_THAT(why, ::testing::HasSubstr("no IK solution"));
+  auto [outcome, t] = run(runner);
+  EXPECT_FALSE(outcome.ok);
+}
+
+// Tests that planned joint moves and straight lines never exceed the URDF velocity limits.
+TEST_F(ArmTest, TrajectoriesRespectVelocityLimits) {
+  std::mt19937 rng(3);
+  const Eigen::VectorXd lo = arm_->lowerLimits(), hi = arm_->upperLimits();
+  for (int n = 0; n < 10; ++n) {
+    Eigen::VectorXd a(6), b(6);
+    for (int k = 0; k < 6; ++k) {
+      a[k] = std::uniform_real_distribution<double>(0.5 * lo[k], 0.5 * hi[k])(rng);
+      b[k] = std::uniform_real_distribution<double>(0.5 * lo[k], 0.5 * hi[k])(rng);
+    }
+    const JointPath path = arm_->planJointMove(a, b);
+    EXPECT_LE(path.velocityRatio(arm_->velocityLimits()), 1.0 + 1e-6);
+    EXPECT_LT((path.points.back() - b).norm(), 1e-9) << path.points.back().transpose() << " vs " << b.transpose();
+  }
+  const Eigen::VectorXd q0 = arm_->jointPositions(data_.get());
+  Pose target = arm_->forwardKinematics(scratch_.get(), q0);
+  target.position += Eigen::Vector3d(0.1, 0.15, -0.1);
+  auto line = arm_->planLinearMove(scratch_.get(), q0, target, 0.5);
+  ASSERT_TRUE(line.has_value());
+  EXPECT_LE(line->velocityRatio(arm_->velocityLimits()), 1.0 + 1e-6);
+}
+
+// Tests that a move ends within 5 mm of its target in closed loop, in about the estimated time.
+TEST_F(ArmTest, MoveEndsAtTargetInEstimatedTime) {
+  PrimitiveRunner runner(*arm_, {{"move", {{"position", "-0.3 0.0 0.95"}}}});
+  const auto estimate = runner.estimate(world(), arm_->jointPositions(data_.get()));
+  ASSERT_TRUE(estimate.has_value());
+  auto [outcome, took] = run(runner);
+  ASSERT_TRUE(outcome.ok) << outcome.reason;
+  const int site = arm_->tcpSite();
+  const Eigen::Vector3d tcp(data_->site_xpos[3 * site], data_->site_xpos[3 * site + 1], data_->site_xpos[3 * site + 2]);
+  EXPECT_LT((tcp - Eigen::Vector3d(-0.3, 0.0, 0.95)).norm(), 5e-3);
+  EXPECT_NEAR(took, *estimate, 0.2 * *estimate);
+}
+
+}  // namespace
+}  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+class GraspTest : public ArmTest, public ::testing::WithParamInterface<int> {
+ protected:
+  Eigen::Vector3d partInTool(const std::string& part) {
+    const int body = mj_name2id(scene_.model.get(), mjOBJ_BODY, part.c_str());
+    const int site = arm_->tcpSite();
+    Eigen::Map<const Eigen::Vector3d> tcp(data_->site_xpos + 3 * site);
+    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(data_->site_xmat + 9 * site);
+    return rot.transpose() * (Eigen::Vector3d(data_->xpos + 3 * body) - tcp);
+  }
+};
+
+// Tests that each part kind is grasped by friction, stays within 1 cm of its grasp pose while carried
+// 0.5 m, and lies in the slot after release.
+TEST_P(GraspTest, PickCarryPlace) {
+  const std::string kind = partKinds()[static_cast<std::size_t>(GetParam())];
+  const std::string part = "part_" + kind;
+  PrimitiveRunner pick(*arm_, {{"pick", {{"part", part}}}});
+  auto [picked, t1] = run(pick);
+  ASSERT_TRUE(picked.ok) << picked.reason;
+  const Eigen::Vector3d grasp = partInTool(part);
+
+  // carry 0.5 m along the table edge and back towards the tray, watching the part in the tool frame
+  PrimitiveRunner carry(*arm_, {{"move", {{"position", "-0.1 0.0 0.95"}}}});
+  double worst = 0;
+  const mjModel* m = scene_.model.get();
+  for (int n = 0; n < 20000; ++n) {
+    if (auto out = carry.step(world(), data_->time, m->opt.timestep)) {
+      ASSERT_TRUE(out->ok) << out->reason;
+      break;
+    }
+    mj_step(m, data_.get());
+    worst = std::max(worst, (partInTool(part) - grasp).norm());
+  }
+  EXPECT_LT(worst, 0.01) << kind;
+
+  const std::string slot = "slot_" + std::to_string(GetParam() % 2 + 1);  // the slots on this arm's side
+  PrimitiveRunner place(*arm_, {{"place", {{"slot", slot}, {"height", std::to_string(partKind(kind).half_height - 0.012 + 0.012)}}}});
+  auto [placed, t2] = run(place);
+  ASSERT_TRUE(placed.ok) << placed.reason;
+  for (int n = 0; n < 250; ++n) mj_step(m, data_.get());  // let it settle
+  const int body = mj_name2id(m, mjOBJ_BODY, part.c_str());
+  const int site = mj_name2id(m, mjOBJ_SITE, slot.c_str());
+  EXPECT_LT(std::hypot(data_->xpos[3 * body] - data_->site_xpos[3 * site],
+                       data_->xpos[3 * body + 1] - data_->site_xpos[3 * site + 1]),
+            0.02)
+      << kind;
+  EXPECT_NEAR(data_->xpos[3 * body + 2], data_->site_xpos[3 * site + 2] + partKind(kind).half_height, 0.01) << kind;
+}
+
+INSTANTIATE_TEST_SUITE_P(EachKind, GraspTest, ::testing::Range(0, 4));
+
+// Tests that closing on nothing fails the grasp as a result value.
+TEST_F(ArmTest, GraspOnNothingFails) {
+  PrimitiveRunner runner(*arm_, {{"release", {}}, {"grasp", {{"part", "part_cube"}}}});
+  auto [outcome, t] = run(runner);
+  EXPECT_FALSE(outcome.ok);
+  EXPECT_THAT(outcome.reason, ::testing::HasSubstr("closed on nothing"));
+}
+
+}  // namespace
+}  // namespace workcell::sim

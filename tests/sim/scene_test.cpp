@@ -1,0 +1,286 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "workcell/sim/scene.hpp"
+
+namespace ws = workcell::sim;
+
+namespace {
+
+std::vector<std::string>& warnings() {
+  static std::vector<std::string> w;
+  return w;
+}
+
+void recordWarning(const char* msg) { warnings().emplace_back(msg); }
+
+// fails the test on any mujoco warning, whether reported through the callback or in mjData
+class MujocoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    warnings().clear();
+    previous_ = mju_user_warning;
+    mju_user_warning = &recordWarning;
+  }
+  void TearDown() override {
+    mju_user_warning = previous_;
+    for (const auto& w : warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
+  }
+  static void expectNoSimWarnings(const mjData* d) {
+    for (int i = 0; i < mjNWARNING; ++i) {
+      EXPECT_EQ(d->warning[i].number, 0) << "mjData warning " << i;
+    }
+  }
+
+ private:
+  void (*previous_)(const char*) = nullptr;
+};
+
+constexpr double kYaw90 = std::numbers::pi / 2;
+constexpr double kTableTop = 0.75;
+
+ws::SceneSpec twoArmSpec() {
+  ws::SceneSpec spec;
+  spec.models_dir = WORKCELL_MODELS_DIR;
+  spec.arms = {{"left", {-0.45, -0.3, kTableTop}, kYaw90}, {"right", {0.45, -0.3, kTableTop}, kYaw90}};
+  return spec;
+}
+
+int id(const mjModel* m, mjtObj type, const std::string& name) {
+  return mj_name2id(m, type, name.c_str());
+}
+
+double partZ(const mjModel* m, const mjData* d, const std::string& name) {
+  return d->xpos[3 * id(m, mjOBJ_BODY, name) + 2];
+}
+
+}  // namespace
+
+using SceneTest = MujocoTest;
+
+TEST_F(SceneTest, TemplateCompilesWithoutArms) {
+  ws::SceneSpec spec;
+  spec.models_dir = WORKCELL_MODELS_DIR;
+  const ws::Scene scene = ws::buildScene(spec);
+  ASSERT_NE(scene.model, nullptr);
+  for (const char* s : {"slot_1", "slot_2", "slot_3", "slot_4", "station_human", "bin_left", "bin_right"}) {
+    EXPECT_GE(id(scene.model.get(), mjOBJ_SITE, s), 0) << s;
+  }
+  for (const char* c : {"overview", "cam_left", "cam_right", "cam_human"}) {
+    EXPECT_GE(id(scene.model.get(), mjOBJ_CAMERA, c), 0) << c;
+  }
+  EXPECT_DOUBLE_EQ(scene.model->opt.timestep, 0.002);
+}
+
+TEST_F(SceneTest, TwoArmSceneHasAllNames) {
+  const ws::Scene scene = ws::buildScene(twoArmSpec());
+  const mjModel* m = scene.model.get();
+  ASSERT_EQ(scene.arms.size(), 2u);
+  for (const std::string p : {"left_", "right_"}) {
+    for (int i = 1; i <= 6; ++i) {
+      const std::string j = p + "joint" + std::to_string(i);
+      EXPECT_GE(id(m, mjOBJ_JOINT, j), 0) << j;
+      EXPECT_GE(id(m, mjOBJ_ACTUATOR, j), 0) << j;
+      EXPECT_GE(id(m, mjOBJ_SENSOR, j + "_pos"), 0) << j;
+      EXPECT_GE(id(m, mjOBJ_SENSOR, j + "_vel"), 0) << j;
+    }
+    for (const std::string f : {"finger_left", "finger_right"}) {
+      EXPECT_GE(id(m, mjOBJ_JOINT, p + f + "_joint"), 0) << f;
+      EXPECT_GE(id(m, mjOBJ_ACTUATOR, p + f), 0) << f;
+      EXPECT_GE(id(m, mjOBJ_SITE, p + f + "_touch"), 0) << f;
+      EXPECT_GE(id(m, mjOBJ_SENSOR, p + f + "_touch"), 0) << f;
+    }
+    EXPECT_GE(id(m, mjOBJ_SITE, p + "tcp"), 0);
+    EXPECT_GE(id(m, mjOBJ_BODY, p + "tcp"), 0);
+    EXPECT_GE(id(m, mjOBJ_BODY, p + "base_link"), 0);
+    EXPECT_GE(id(m, mjOBJ_BODY, p + "gripper_base"), 0);
+  }
+  EXPECT_EQ(scene.arms[0].tcp_site, "left_tcp");
+  EXPECT_EQ(scene.arms[1].arm_joints.front(), "right_joint1");
+}
+
+TEST_F(SceneTest, ArmHasSixHingesAndTwoSlides) {
+  const ws::Scene scene = ws::buildScene(twoArmSpec());
+  const mjModel* m = scene.model.get();
+  for (const auto& arm : scene.arms) {
+    ASSERT_EQ(arm.arm_joints.size(), 6u);
+    ASSERT_EQ(arm.finger_joints.size(), 2u);
+    for (const auto& j : arm.arm_joints) {
+      EXPECT_EQ(m->jnt_type[id(m, mjOBJ_JOINT, j)], mjJNT_HINGE) << j;
+      EXPECT_EQ(m->jnt_limited[id(m, mjOBJ_JOINT, j)], 1) << j;
+    }
+    for (const auto& j : arm.finger_joints) {
+      const int jid = id(m, mjOBJ_JOINT, j);
+      EXPECT_EQ(m->jnt_type[jid], mjJNT_SLIDE) << j;
+      EXPECT_DOUBLE_EQ(m->jnt_range[2 * jid + 1], 0.04);
+    }
+    ASSERT_EQ(arm.velocity_limits.size(), 6u);
+    ASSERT_EQ(arm.effort_limits.size(), 6u);
+    for (double v : arm.velocity_limits) EXPECT_TRUE(v >= 2.0 && v <= 3.0) << v;
+    EXPECT_DOUBLE_EQ(arm.effort_limits[0], 150.0);
+    const int a1 = id(m, mjOBJ_ACTUATOR, arm.arm_actuators[0]);
+    EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[2 * a1 + 1], 150.0);
+    EXPECT_EQ(arm.finger_effort_limits, (std::vector<double>{40.0, 40.0}));
+    EXPECT_EQ(arm.finger_velocity_limits, (std::vector<double>{0.2, 0.2}));
+  }
+}
+
+TEST_F(SceneTest, GravityCompensationHoldsPose) {
+  ws::SceneSpec spec = twoArmSpec();
+  spec.parts = {{"cube", "", {0.0, 0.25, kTableTop + 0.025}}};
+  const ws::Scene scene = ws::buildScene(spec);
+  const mjModel* m = scene.model.get();
+  ws::DataPtr d = ws::makeData(m);
+
+  // a bent pose leaning over the table so that gravity loads every joint
+  const std::vector<double> pose = {0.3, 0.7, 1.0, 0.2, 0.8, 0.0};
+  std::vector<int> qadr;
+  std::vector<int> dadr;
+  std::vector<int> act;
+  for (const auto& arm : scene.arms) {
+    for (std::size_t i = 0; i < arm.arm_joints.size(); ++i) {
+      const int j = id(m, mjOBJ_JOINT, arm.arm_joints[i]);
+      qadr.push_back(m->jnt_qposadr[j]);
+      dadr.push_back(m->jnt_dofadr[j]);
+      act.push_back(id(m, mjOBJ_ACTUATOR, arm.arm_actuators[i]));
+      d->qpos[qadr.back()] = pose[i];
+    }
+    for (const auto& f : arm.finger_actuators) d->ctrl[id(m, mjOBJ_ACTUATOR, f)] = 0.02;
+  }
+  const std::vector<double> q0(pose.begin(), pose.end());
+
+  double max_dev = 0.0;
+  for (int step = 0; step < 1000; ++step) {
+    mj_forward(m, d.get());
+    for (std::size_t k = 0; k < act.size(); ++k) d->ctrl[act[k]] = d->qfrc_bias[dadr[k]];
+    mj_step(m, d.get());
+    for (std::size_t k = 0; k < qadr.size(); ++k) {
+      max_dev = std::max(max_dev, std::abs(d->qpos[qadr[k]] - pose[k % pose.size()]));
+    }
+  }
+  EXPECT_LT(max_dev, 0.02);
+  EXPECT_NEAR(d->time, 2.0, 1e-9);
+  expectNoSimWarnings(d.get());
+}
+
+TEST_F(SceneTest, PartsRestOnTableAndInBins) {
+  ws::SceneSpec spec;
+  spec.models_dir = WORKCELL_MODELS_DIR;
+  double x = -0.3;
+  for (const auto& kind : ws::partKinds()) {
+    const double hh = ws::partKind(kind).half_height;
+    spec.parts.push_back({kind, "", {x, 0.25, kTableTop + hh + 0.002}});
+    spec.parts.push_back({kind, "", {-0.6, 0.15, kTableTop + 0.01 + hh + 0.002}});  // left bin
+    x += 0.15;
+  }
+  const ws::Scene scene = ws::buildScene(spec);
+  const mjModel* m = scene.model.get();
+  ws::DataPtr d = ws::makeData(m);
+  // bin parts are stacked sideways so they do not start overlapping
+  for (std::size_t i = 1; i < spec.parts.size(); i += 2) {
+    const int b = id(m, mjOBJ_BODY, scene.parts[i]);
+    const int q = m->jnt_qposadr[m->body_jntadr[b]];
+    d->qpos[q] += -0.06 + 0.04 * static_cast<double>(i / 2);
+  }
+  for (int step = 0; step < 1000; ++step) mj_step(m, d.get());
+  for (std::size_t i = 0; i < spec.parts.size(); ++i) {
+    const double hh = ws::partKind(spec.parts[i].kind).half_height;
+    const double floor_z = (i % 2 == 0) ? kTableTop : kTableTop + 0.01;
+    EXPECT_NEAR(partZ(m, d.get(), scene.parts[i]), floor_z + hh, 0.003) << scene.parts[i];
+  }
+  EXPECT_EQ(scene.parts[0], "part_small_box_1");
+  expectNoSimWarnings(d.get());
+}
+
+TEST_F(SceneTest, FingersHoldPartByFriction) {
+  // arm straight up, a part between the open pads; closing must hold it against gravity
+  ws::SceneSpec spec;
+  spec.models_dir = WORKCELL_MODELS_DIR;
+  spec.arms = {{"left", {-0.45, -0.3, kTableTop}, kYaw90}};
+  ws::Scene probe = ws::buildScene(spec);
+  ws::DataPtr pd = ws::makeData(probe.model.get());
+  mj_forward(probe.model.get(), pd.get());
+  const int tcp = id(probe.model.get(), mjOBJ_SITE, "left_tcp");
+  const double* tp = pd->site_xpos + 3 * tcp;
+
+  spec.parts = {{"heavy_cylinder", "held", {tp[0], tp[1], tp[2] - 0.03}}};
+  const ws::Scene scene = ws::buildScene(spec);
+  const mjModel* m = scene.model.get();
+  ws::DataPtr d = ws::makeData(m);
+  const auto& arm = scene.arms[0];
+  for (const auto& f : arm.finger_joints) d->qpos[m->jnt_qposadr[id(m, mjOBJ_JOINT, f)]] = 0.04;
+  std::vector<int> dadr;
+  std::vector<int> act;
+  for (std::size_t i = 0; i < arm.arm_joints.size(); ++i) {
+    dadr.push_back(m->jnt_dofadr[id(m, mjOBJ_JOINT, arm.arm_joints[i])]);
+    act.push_back(id(m, mjOBJ_ACTUATOR, arm.arm_actuators[i]));
+  }
+  const double z0 = tp[2] - 0.03;
+  for (int step = 0; step < 1000; ++step) {
+    mj_forward(m, d.get());
+    for (std::size_t k = 0; k < act.size(); ++k) d->ctrl[act[k]] = d->qfrc_bias[dadr[k]];
+    // close only after the part is settled between the pads
+    for (const auto& f : arm.finger_actuators) d->ctrl[id(m, mjOBJ_ACTUATOR, f)] = 0.0;
+    mj_step(m, d.get());
+  }
+  EXPECT_NEAR(partZ(m, d.get(), "held"), z0, 0.01);
+  for (const auto& t : arm.touch_sensors) {
+    const int s = id(m, mjOBJ_SENSOR, t);
+    EXPECT_GT(d->sensordata[m->sensor_adr[s]], 5.0) << t;
+  }
+  expectNoSimWarnings(d.get());
+}
+
+TEST_F(SceneTest, MissingModelsDirGivesClearError) {
+  ws::SceneSpec spec = twoArmSpec();
+  spec.models_dir = "/nonexistent/models";
+  try {
+    ws::buildScene(spec);
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/models/workcell.xml"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(SceneTest, BadUrdfGivesClearError) {
+  const auto dir = std::filesystem::temp_directory_path() / "workcell_scene_test_bad_urdf";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(std::string(WORKCELL_MODELS_DIR) + "/workcell.xml", dir / "workcell.xml",
+                             std::filesystem::copy_options::overwrite_existing);
+  ws::SceneSpec spec = twoArmSpec();
+  spec.models_dir = dir.string();
+
+  // missing urdf file
+  std::filesystem::remove(dir / "arm6.urdf");
+  try {
+    ws::buildScene(spec);
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("arm6.urdf"), std::string::npos) << e.what();
+  }
+
+  // malformed urdf text
+  std::ofstream(dir / "arm6.urdf") << "<robot name=\"broken\"><link name=\"a\"></robot>";
+  try {
+    ws::buildScene(spec);
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("arm6.urdf"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(SceneTest, UnknownPartKindThrows) {
+  ws::SceneSpec spec;
+  spec.models_dir = WORKCELL_MODELS_DIR;
+  spec.parts = {{"anvil", "", {0, 0, 1}}};
+  EXPECT_THROW(ws::buildScene(spec), std::runtime_error);
+}

@@ -1,0 +1,5 @@
+# scene / urdf converter tests (included from tests/sim/CMakeLists.txt)
+add_executable(workcell_scene_tests ${CMAKE_CURRENT_LIST_DIR}/scene_test.cpp)
+target_link_libraries(workcell_scene_tests PRIVATE workcell::sim GTest::gtest_main)
+workcell_warnings(workcell_scene_tests)
+gtest_discover_tests(workcell_scene_tests DISCOVERY_TIMEOUT 60)
