@@ -18,7 +18,9 @@
 <mujoco model="workcell">
   <compiler angle="radian" inertiafromgeom="auto"/>
   <option timestep="0.002" integrator="implicit" cone="elliptic" impratio="10"/>
-  <size njmax="3000" nconmax="600"/>
+  <!-- njmax sizes the per-data stack in MuJoCo 2.2 (3000 made each mjData 360 MB); a few dozen
+       contacts happen at most, so keep it small and the stack explicit -->
+  <size njmax="400" nconmax="100" nstack="600000"/>
 
   <visual>
     <global offwidth="1280" offheight="720"/>

@@ -2,3 +2,7 @@ add_executable(workcell main.cpp tree_commands.cpp episode_commands.cpp bench_co
 target_link_libraries(workcell PRIVATE workcell::bt workcell::episode CLI11::CLI11)
 workcell_warnings(workcell)
 set_target_properties(workcell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+if(WORKCELL_WITH_SIM)
+  target_link_libraries(workcell PRIVATE workcell::sim)
+  target_compile_definitions(workcell PRIVATE WORKCELL_HAS_SIM)
+endif()

@@ -12,6 +12,12 @@
 #include "workcell/episode/alloc_benchmark.hpp"
 #include "workcell/episode/episode.hpp"
 #include "workcell/report/plot.hpp"
+#ifdef WORKCELL_HAS_SIM
+#include <sys/resource.h>
+
+#include "workcell/job/job.hpp"
+#include "workcell/sim/physics_executor.hpp"
+#endif
 
 namespace workcell::cli {
 
@@ -118,6 +124,45 @@ int benchAlloc(const BenchArgs& a) {
   return 0;
 }
 
+#ifdef WORKCELL_HAS_SIM
+// the physics episode against a bare loop of mj_step on the same compiled model for as many steps
+int benchPhysics(const std::string& job_path) {
+  using Clock = std::chrono::steady_clock;
+  const job::Job job = job::loadJob(job_path);
+  const bt::TreeDocument tree = episode::loadJobTree(job);
+  episode::EpisodeOptions options;
+  options.executor = "physics";
+  auto executor = std::make_unique<sim::PhysicsExecutor>(job);
+  sim::PhysicsExecutor* physics = executor.get();
+  const auto t0 = Clock::now();
+  episode::Episode ep(job, tree, options, std::move(executor));
+  ep.run();
+  const double episode_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const long steps = physics->steps();
+  const double sim_s = steps * physics->model()->opt.timestep;
+  const auto result = ep.finish();
+
+  sim::PhysicsExecutor bare(job);
+  const auto t1 = Clock::now();
+  for (long k = 0; k < steps; ++k) mj_step(bare.model(), bare.data());
+  const double bare_s = std::chrono::duration<double>(Clock::now() - t1).count();
+
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("job %s: %s, %ld physics steps, %.2f s simulated\n", job.name.c_str(),
+              result.success ? "success" : "FAILURE", steps, sim_s);
+  std::printf("  physics episode (tree, allocation, control, IK, physics): %.3f s wall\n", episode_s);
+  std::printf("  bare mj_step loop, same model, same steps:               %.3f s wall\n", bare_s);
+  std::printf("  ratio episode / bare: %.2f (target < 1.3)\n", episode_s / bare_s);
+  std::printf("  inside the episode: mj_step %.3f s, everything else %.3f s (%.0f%% of the physics)\n",
+              physics->physicsSeconds(), episode_s - physics->physicsSeconds(),
+              100 * (episode_s - physics->physicsSeconds()) / physics->physicsSeconds());
+  std::printf("  real-time factor of the episode: %.1f\n", sim_s / episode_s);
+  std::printf("  peak memory: %.1f MB (target < 200 MB)\n", usage.ru_maxrss / 1024.0);
+  return result.success ? 0 : 1;
+}
+#endif
+
 }  // namespace
 
 void addBenchCommands(CLI::App& app) {
@@ -147,6 +192,21 @@ void addBenchCommands(CLI::App& app) {
     }
     throw CLI::RuntimeError(code);
   });
+#ifdef WORKCELL_HAS_SIM
+  auto job_path = std::make_shared<std::string>("jobs/kitting");
+  auto* physics_cmd = bench->add_subcommand("physics", "Wall time of a physics episode against a bare mj_step loop");
+  physics_cmd->add_option("JOB", *job_path, "job folder with a physics workcell")->capture_default_str();
+  physics_cmd->callback([job_path] {
+    int code = 0;
+    try {
+      code = benchPhysics(*job_path);
+    } catch (const std::exception& e) {
+      std::cerr << "bench physics: " << e.what() << "\n";
+      code = 2;
+    }
+    throw CLI::RuntimeError(code);
+  });
+#endif
 }
 
 }  // namespace workcell::cli

@@ -1,5 +1,8 @@
 #include "episode_commands.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,6 +14,9 @@
 #include "workcell/episode/nodes.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/report/gantt.hpp"
+#ifdef WORKCELL_HAS_SIM
+#include "workcell/sim/physics_executor.hpp"
+#endif
 
 namespace workcell::cli {
 
@@ -20,7 +26,7 @@ namespace {
 
 struct RunArgs {
   std::string job;
-  std::string executor = "nominal";
+  std::string executor = "auto";
   std::string policy = "remaining";
   std::string solver = "auto";
   std::uint64_t seed = 0;
@@ -50,24 +56,78 @@ void guarded(F&& f) {
   throw CLI::RuntimeError(code);
 }
 
-episode::EpisodeOptions optionsOf(const RunArgs& a, const std::string& policy) {
+// auto: the physics workcell when the job has one (robots with mounts), else the nominal executor
+std::string executorFor(const RunArgs& a, const job::Job& job) {
+  if (a.executor != "auto") return a.executor;
+  for (const auto& w : job.workers) {
+    if (w.mount) return "physics";
+  }
+  return "nominal";
+}
+
+episode::EpisodeOptions optionsOf(const RunArgs& a, const job::Job& job, const std::string& policy) {
   episode::EpisodeOptions o;
   o.policy = policy;
   o.solver = *alloc::parseSolverChoice(a.solver);
   o.seed = a.seed;
-  o.executor = a.executor;
+  o.executor = executorFor(a, job);
   return o;
+}
+
+// shows simulated time and the real-time factor on a terminal, a few times a second; silent otherwise
+class Progress {
+ public:
+  explicit Progress(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
+  ~Progress() {
+    if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+  }
+  void operator()(double sim_time) {
+    if (!tty_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    std::fprintf(stderr, "\r%s: %.1f s simulated, %.1fx real time   ", label_.c_str(), sim_time,
+                 wall > 0 ? sim_time / wall : 0.0);
+    shown_ = true;
+  }
+
+ private:
+  std::string label_;
+  bool tty_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_ = start_;
+};
+
+// runs one episode with the executor the options name, showing progress on a terminal
+episode::EpisodeResult runOne(const job::Job& job, const bt::TreeDocument& tree, episode::EpisodeOptions o) {
+  if (o.executor == "nominal") return episode::runEpisode(job, tree, o);
+  auto progress = std::make_shared<Progress>(job.name + " (" + o.policy + ")");
+  o.on_advance = [progress](double t) { (*progress)(t); };
+#ifdef WORKCELL_HAS_SIM
+  std::unique_ptr<episode::Executor> physics;
+  try {
+    physics = std::make_unique<sim::PhysicsExecutor>(job);
+  } catch (const std::runtime_error& e) {
+    throw job::JobError(std::string(e.what()));
+  }
+  return episode::runEpisode(job, tree, o, std::move(physics));
+#else
+  throw job::JobError("--executor physics: this build of workcell has no MuJoCo (WORKCELL_WITH_SIM=OFF)");
+#endif
 }
 
 int run(const RunArgs& a) {
   const job::Job job = job::loadJob(a.job);
   const bt::TreeDocument tree = episode::loadJobTree(job);
-  const episode::EpisodeResult r = episode::runEpisode(job, tree, optionsOf(a, a.policy));
+  const episode::EpisodeOptions options = optionsOf(a, job, a.policy);
+  const episode::EpisodeResult r = runOne(job, tree, options);
   const fs::path out = a.out.empty() ? fs::path("out") / job.name : fs::path(a.out);
   episode::writeEpisodeOutputs(r, out);
 
   std::cout << job.name << ": " << (r.success ? "success" : "FAILURE") << ", makespan " << fmt(r.makespan)
-            << " s (policy " << a.policy << ", solver " << a.solver << ", " << a.executor << " executor, seed "
+            << " s (policy " << a.policy << ", solver " << a.solver << ", " << options.executor << " executor, seed "
             << a.seed << ")\n";
   if (!r.success) std::cout << "  failure: " << r.failure << "\n";
   std::cout << "  task     worker   start      end\n";
@@ -80,6 +140,10 @@ int run(const RunArgs& a) {
   }
   std::cout << "  " << r.summary["solves"].get<int>() << " allocation solves in "
             << fmt(r.summary["solve_time_ms"].get<double>(), 3) << " ms\n";
+  if (r.summary.contains("parts_expected")) {
+    std::cout << "  parts placed " << r.summary["parts_placed"].get<int>() << " of "
+              << r.summary["parts_expected"].get<int>() << ", lost " << r.summary["parts_lost"].get<int>() << "\n";
+  }
   std::cout << "wrote " << (out / "events.jsonl").string() << ", summary.json, gantt.svg\n";
   return r.success ? 0 : 1;
 }
@@ -108,14 +172,14 @@ int compare(const RunArgs& a) {
   const job::Job job = job::loadJob(a.job);
   const bt::TreeDocument tree = episode::loadJobTree(job);
   std::vector<episode::EpisodeResult> results;
-  for (const auto& p : policies) results.push_back(episode::runEpisode(job, tree, optionsOf(a, p)));
+  for (const auto& p : policies) results.push_back(runOne(job, tree, optionsOf(a, job, p)));
 
   // the table: makespan, idle time per worker, solves
   std::ostringstream csv;
   csv << "policy,status,makespan,solves";
   for (const auto& w : job.workers) csv << ",idle_" << w.name;
   csv << "\n";
-  std::cout << job.name << ": " << policies.size() << " policies, " << a.executor << " executor, solver " << a.solver
+  std::cout << job.name << ": " << policies.size() << " policies, " << executorFor(a, job) << " executor, solver " << a.solver
             << ", seed " << a.seed << "\n";
   std::cout << "  policy      status   makespan  solves";
   for (const auto& w : job.workers) std::cout << "  idle " << w.name;
@@ -172,7 +236,9 @@ int buildTree(const std::string& job_path, bool to_stdout) {
 
 void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("JOB", a.job, "job folder (holding job.yaml and tree.xml)")->required()->check(CLI::ExistingPath);
-  cmd.add_option("--executor", a.executor, "how tasks are executed")->check(CLI::IsMember({"nominal"}))
+  cmd.add_option("--executor", a.executor,
+                 "how tasks are executed (auto: physics when the job has a physics workcell, else nominal)")
+      ->check(CLI::IsMember({"auto", "nominal", "physics"}))
       ->capture_default_str();
   cmd.add_option("--solver", a.solver, "allocation solver (auto: the exact assignment fast path unless budgets)")
       ->check(CLI::IsMember({"auto", "glpk", "lsap"}))

@@ -37,7 +37,7 @@ job::Job makeAllocBenchJob(const std::string& experiment, int n, unsigned seed) 
   job.name = experiment;
   job.name += '-';
   job.name += std::to_string(n);
-  for (int i = 0; i < workers; ++i) job.workers.push_back({numbered('w', i + 1), job::WorkerKind::kRobot});
+  for (int i = 0; i < workers; ++i) job.workers.push_back({numbered('w', i + 1), job::WorkerKind::kRobot, std::nullopt});
   int next = 1;
   for (int size : groups) {
     std::vector<std::string> group;

@@ -232,7 +232,10 @@ std::optional<JointPath> Arm::planLinearMove(mjData* scratch, const Eigen::Vecto
 void Arm::control(const mjModel* m, mjData* d, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
   // computed torque: tau = M (Kp e + Kd de) + bias, which cancels gravity and the arm's own dynamics
   constexpr double kp = 900, kd = 60;
-  std::vector<mjtNum> acc(static_cast<std::size_t>(m->nv), 0.0), tau(static_cast<std::size_t>(m->nv), 0.0);
+  // this runs every physics step: reuse the buffers
+  thread_local std::vector<mjtNum> acc, tau;
+  acc.assign(static_cast<std::size_t>(m->nv), 0.0);
+  tau.assign(static_cast<std::size_t>(m->nv), 0.0);
   for (int k = 0; k < 6; ++k) {
     acc[static_cast<std::size_t>(dof_[k])] = kp * (q[k] - d->qpos[qpos_[k]]) + kd * (qd[k] - d->qvel[dof_[k]]);
   }

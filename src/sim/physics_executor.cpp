@@ -1,5 +1,6 @@
 #include "workcell/sim/physics_executor.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -135,10 +136,10 @@ void PhysicsExecutor::stepOnce() {
       continue;
     }
     Running& r = tasks_.at(busy->second);
-    if (auto outcome = r.runner->step(w, d->time, m->opt.timestep)) {
+    if (auto outcome = r.runner->step(w, clock_.now(), m->opt.timestep)) {
       r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
       r.reason = outcome->reason;
-      r.end = d->time;
+      r.end = clock_.now();
       home_[name] = arm->jointPositions(d);
       busy_.erase(busy);
       holdArm(*arm, w, home_[name], arm->gripperOpening(d) > 0.02 ? 0.04 : 0.0);
@@ -146,19 +147,22 @@ void PhysicsExecutor::stepOnce() {
   }
   const int bad_before = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
                          d->warning[mjWARN_BADQPOS].number;
+  const auto t0 = std::chrono::steady_clock::now();
   mj_step(m, d);
+  physics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++steps_;
+  clock_.set(static_cast<double>(steps_) * m->opt.timestep);
   const int bad_after = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
                         d->warning[mjWARN_BADQPOS].number;
   if (bad_after > bad_before && instability_.empty()) {
     // MuJoCo has reset the state silently: nothing after this is physics
-    instability_ = "the simulation became unstable at t=" + std::to_string(d->time) +
+    instability_ = "the simulation became unstable at t=" + std::to_string(clock_.now()) +
                    " s (MuJoCo reported bad accelerations, velocities or positions and reset the state)";
     for (auto& [task, r] : tasks_) {
       if (r.state != episode::TaskState::kRunning) continue;
       r.state = episode::TaskState::kFailed;
       r.reason = instability_;
-      r.end = d->time;
+      r.end = clock_.now();
     }
     busy_.clear();
   }
@@ -166,14 +170,15 @@ void PhysicsExecutor::stepOnce() {
 
 void PhysicsExecutor::advanceTo(double t) {
   const double dt = scene_.model->opt.timestep;
-  while (data_->time < t - 0.5 * dt) {
+  // the episode clock counts steps, so its times are exact multiples of the timestep
+  while (static_cast<double>(steps_) * dt < t - 0.5 * dt) {
     if (!instability_.empty()) {
-      data_->time = t;  // nothing to simulate any more
-      break;
+      clock_.set(t);  // nothing to simulate any more
+      return;
     }
     stepOnce();
   }
-  clock_.set(data_->time);
+  clock_.set(static_cast<double>(steps_) * dt);
 }
 
 void PhysicsExecutor::annotate(nlohmann::ordered_json& summary) const {

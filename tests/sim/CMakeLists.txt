@@ -1,5 +1,6 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/scene_tests.cmake OPTIONAL)
-add_executable(workcell_sim_tests arm_test.cpp)
+add_executable(workcell_sim_tests arm_test.cpp physics_episode_test.cpp)
 target_link_libraries(workcell_sim_tests PRIVATE workcell::sim GTest::gtest_main GTest::gmock)
+target_compile_definitions(workcell_sim_tests PRIVATE WORKCELL_JOBS_DIR="${PROJECT_SOURCE_DIR}/jobs")
 workcell_warnings(workcell_sim_tests)
 gtest_discover_tests(workcell_sim_tests DISCOVERY_TIMEOUT 60)

@@ -173,7 +173,7 @@ TEST_P(GraspTest, PickCarryPlace) {
   EXPECT_LT(worst, 0.01) << kind;
 
   const std::string slot = "slot_" + std::to_string(GetParam() % 2 + 1);  // the slots on this arm's side
-  PrimitiveRunner place(*arm_, {{"place", {{"slot", slot}, {"height", std::to_string(partKind(kind).half_height - 0.012 + 0.012)}}}});
+  PrimitiveRunner place(*arm_, {{"place", {{"slot", slot}, {"height", std::to_string(partKind(kind).half_height - 0.006)}}}});
   auto [placed, t2] = run(place);
   ASSERT_TRUE(placed.ok) << placed.reason;
   for (int n = 0; n < 250; ++n) mj_step(m, data_.get());  // let it settle

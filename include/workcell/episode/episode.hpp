@@ -25,6 +25,8 @@ struct EpisodeOptions {
   alloc::SolverChoice solver = alloc::SolverChoice::kAuto;
   std::uint64_t seed = 0;
   std::string executor = "nominal";
+  /// Called with the simulation time each time it advances (progress display; it must not change anything).
+  std::function<void(double)> on_advance;
 };
 
 /// What an episode produced.

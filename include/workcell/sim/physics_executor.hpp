@@ -45,6 +45,8 @@ class PhysicsExecutor final : public episode::Executor {
   mjData* data() const { return data_.get(); }
   /// Physics steps taken so far.
   long steps() const { return steps_; }
+  /// Wall time spent inside mj_step so far (for benchmarks; never part of an episode's results).
+  double physicsSeconds() const { return physics_seconds_; }
 
  private:
   struct Running {
@@ -71,6 +73,7 @@ class PhysicsExecutor final : public episode::Executor {
   mutable std::map<std::pair<std::string, std::string>, double> estimates_;
   bt::ManualClock clock_;
   long steps_ = 0;
+  double physics_seconds_ = 0;
   std::string instability_;
 };
 
