@@ -130,10 +130,10 @@ int run(const RunArgs& a) {
             << " s (policy " << a.policy << ", solver " << a.solver << ", " << options.executor << " executor, seed "
             << a.seed << ")\n";
   if (!r.success) std::cout << "  failure: " << r.failure << "\n";
-  std::cout << "  task     worker   start      end\n";
+  std::cout << "  task           worker     start      end\n";
   for (const auto& t : r.summary["tasks"]) {
     char line[128];
-    std::snprintf(line, sizeof line, "  %-8s %-8s %6.1f   %6.1f%s\n", t["task"].get<std::string>().c_str(),
+    std::snprintf(line, sizeof line, "  %-14s %-8s %7.1f  %7.1f%s\n", t["task"].get<std::string>().c_str(),
                   t["worker"].get<std::string>().c_str(), t["start"].get<double>(), t["end"].get<double>(),
                   t.contains("failed") ? "  (failed)" : "");
     std::cout << line;

@@ -249,6 +249,20 @@ void Arm::control(const mjModel* m, mjData* d, const Eigen::VectorXd& q, const E
   }
 }
 
+void Arm::addToolForce(const mjModel* m, mjData* d, const Eigen::Vector3d& force) const {
+  thread_local std::vector<mjtNum> jacp;
+  jacp.assign(3 * static_cast<std::size_t>(m->nv), 0.0);
+  mj_jacSite(m, d, jacp.data(), nullptr, tcp_site_);
+  for (int k = 0; k < 6; ++k) {
+    double tau = 0;
+    for (int r = 0; r < 3; ++r) tau += jacp[static_cast<std::size_t>(r * m->nv + dof_[k])] * force[r];
+    const int a = actuator_[k];
+    double u = d->ctrl[a] + tau;
+    if (m->actuator_ctrllimited[a]) u = std::clamp(u, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    d->ctrl[a] = u;
+  }
+}
+
 void Arm::commandGripper(mjData* d, double opening) const {
   for (int k = 0; k < 2; ++k) d->ctrl[finger_actuator_[k]] = opening;
 }

@@ -24,9 +24,10 @@ double number(const PrimitiveSpec& p, const std::string& key, double fallback) {
 }
 
 struct Step {
-  enum Kind { kPath, kClose, kOpen, kWait } kind = kWait;
+  enum Kind { kPath, kClose, kOpen, kWait, kPress } kind = kWait;
   JointPath path;
-  double duration = 0;  // planned (kWait: exact)
+  double duration = 0;  // planned (kWait, kPress: exact)
+  double force = 0;     // kPress: newtons, pushing down
   std::string part;     // kClose: the part to hold
   std::string what;     // for messages
 };
@@ -173,8 +174,16 @@ struct PrimitiveRunner::Impl {
         s.duration = number(p, "duration", 1.0);
         s.what = "hold";
         out.push_back(std::move(s));
+      } else if (p.type == "press") {
+        // keep the pose and push straight down with a force, for a time
+        Step s;
+        s.kind = Step::kPress;
+        s.duration = number(p, "duration", 1.0);
+        s.force = number(p, "force", 10.0);
+        s.what = "press";
+        out.push_back(std::move(s));
       } else {
-        return fail("unknown primitive '" + p.type + "'; expected move, pick, place, grasp, release or hold");
+        return fail("unknown primitive '" + p.type + "'; expected move, pick, place, grasp, release, hold or press");
       }
     }
     return out;
@@ -301,7 +310,9 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
         break;
       }
       case Step::kWait:
+      case Step::kPress:
         m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(6));
+        if (s.kind == Step::kPress) m.arm.addToolForce(world.model, world.data, Eigen::Vector3d(0, 0, -s.force));
         m.arm.commandGripper(world.data, m.last_opening);
         done = t >= s.duration;
         break;

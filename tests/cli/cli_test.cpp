@@ -187,6 +187,11 @@ TEST(ShippedJobsTest, PaperJobRunsUnderEveryPolicy) {
     EXPECT_EQ(r.code, 0) << r.out;
   }
   EXPECT_EQ(workcell(std::string("tree check ") + WORKCELL_JOBS_DIR "/paper-table2/tree.xml").code, 0);
+  EXPECT_EQ(workcell(std::string("tree check ") + WORKCELL_JOBS_DIR "/kitting/tree.xml").code, 0);
+  // the reference's job has no physics workcell: asking for one is a clear error before anything runs
+  auto physics = workcell(std::string("run ") + WORKCELL_JOBS_DIR "/paper-table2 --executor physics --out " + out.string());
+  EXPECT_EQ(physics.code, 2);
+  EXPECT_THAT(physics.out, HasSubstr("needs a mount"));
   fs::remove_all(out);
 }
 

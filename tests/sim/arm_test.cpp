@@ -198,3 +198,44 @@ TEST_F(ArmTest, GraspOnNothingFails) {
 
 }  // namespace
 }  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+// Tests that a part taken out of the closed gripper while carried fails the task as "lost".
+TEST_F(ArmTest, PartLostWhileCarryingFails) {
+  PrimitiveRunner runner(*arm_, {{"pick", {{"part", "part_cube"}}}, {"move", {{"position", "-0.1 0.0 1.0"}}}});
+  const mjModel* m = scene_.model.get();
+  const int body = mj_name2id(m, mjOBJ_BODY, "part_cube");
+  const int qadr = m->jnt_qposadr[m->body_jntadr[body]];
+  std::optional<PrimitiveOutcome> out;
+  double held_since = -1;
+  bool pulled = false;
+  for (int n = 0; n < 20000 && !out; ++n) {
+    out = runner.step(world(), data_->time, m->opt.timestep);
+    // once the cube is up in the air, take it out of the fingers, as a bad slip would
+    if (held_since < 0 && data_->xpos[3 * body + 2] > 0.82) held_since = data_->time;
+    if (held_since > 0 && data_->time > held_since + 0.1 && !pulled) {
+      data_->qpos[qadr] += 0.06;
+      pulled = true;
+    }
+    mj_step(m, data_.get());
+  }
+  ASSERT_TRUE(out.has_value());
+  EXPECT_FALSE(out->ok);
+  EXPECT_THAT(out->reason, ::testing::HasSubstr("lost from the gripper"));
+}
+
+// Tests that press keeps the tool in place while pushing, then succeeds after its duration.
+TEST_F(ArmTest, HoldAndPressLastTheirDuration) {
+  PrimitiveRunner runner(*arm_, {{"hold", {{"duration", "0.5"}}}, {"press", {{"force", "15"}, {"duration", "0.5"}}}});
+  const auto estimate = runner.estimate(world(), arm_->jointPositions(data_.get()));
+  ASSERT_TRUE(estimate.has_value());
+  EXPECT_DOUBLE_EQ(*estimate, 1.0);
+  auto [outcome, took] = run(runner);
+  ASSERT_TRUE(outcome.ok) << outcome.reason;
+  EXPECT_NEAR(took, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace workcell::sim

@@ -72,6 +72,9 @@ class Arm {
 
   /// Computed-torque control with gravity compensation towards (q, qd) commanded; writes the arm's ctrl.
   void control(const mjModel* m, mjData* d, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  /// Adds the joint torques J^T f that make the tool push with force f (world frame, newtons) to the ctrl
+  /// that control() wrote; d must hold the current kinematics.
+  void addToolForce(const mjModel* m, mjData* d, const Eigen::Vector3d& force) const;
   /// Commands both fingers to an opening per finger (0 closed .. 0.04 open), force-limited by the model.
   void commandGripper(mjData* d, double opening) const;
   /// The opening the fingers are commanded to now.

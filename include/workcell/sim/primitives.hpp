@@ -24,7 +24,7 @@ struct PrimitiveWorld {
 
 /// One motion primitive as written in a job: a type and its arguments (METHOD.md section 2).
 struct PrimitiveSpec {
-  std::string type;  // move, pick, grasp, release, place, hold, press
+  std::string type;  // move, pick, place, grasp, release, hold, press
   std::map<std::string, std::string> arguments;
 };
 
