@@ -6,7 +6,8 @@ workers:
   - {name: w1, kind: robot}
   - {name: w2, kind: robot}
   - {name: w3, kind: robot}
-  - {name: w4, kind: human}   # the table does not say who is human; kinds do not change nominal times
+  # the table does not say who is human; w4 is, with exact times as in the reference (spread 0)
+  - {name: w4, kind: human, variability: {spread: 0}}
 tasks:
   - {name: a1, duration: {w1: 20, w2: 13, w3: 15, w4: 15}}
   - {name: a2, duration: {w1: 17, w2: 20, w3: 22, w4: 16}}

@@ -62,17 +62,17 @@ struct Episode::State {
       : job(j),
         options(o),
         policy(alloc::makeAvailabilityPolicy(o.policy)),
-        owned_executor(e ? std::move(e) : makeNominal(j, o)),
+        rng(o.seed),
+        owned_executor(e ? std::move(e) : makeNominal(j, o, rng)),
         executor(*owned_executor),
         ctx(j, executor, *checked(policy, o), o.solver),
-        rng(o.seed),
         tree(buildTree(j, doc, &ctx)) {
     tree.setClock(&executor.clock());
     ctx.attach(tree.rootBlackboard());
   }
-  static std::unique_ptr<Executor> makeNominal(const job::Job& j, const EpisodeOptions& o) {
+  static std::unique_ptr<Executor> makeNominal(const job::Job& j, const EpisodeOptions& o, std::mt19937_64& rng) {
     if (o.executor != "nominal") throw std::invalid_argument("executor '" + o.executor + "' must be passed in");
-    return std::make_unique<NominalExecutor>(j);
+    return std::make_unique<NominalExecutor>(j, &rng);
   }
   static const alloc::AvailabilityPolicy* checked(const std::unique_ptr<alloc::AvailabilityPolicy>& p,
                                                   const EpisodeOptions& o) {
@@ -82,11 +82,11 @@ struct Episode::State {
   const job::Job& job;
   EpisodeOptions options;
   std::unique_ptr<alloc::AvailabilityPolicy> policy;
+  // every random draw of the episode comes from this generator
+  std::mt19937_64 rng;
   std::unique_ptr<Executor> owned_executor;
   Executor& executor;
   EpisodeContext ctx;
-  // every random draw of the episode comes from this generator (human variability draws from it later)
-  std::mt19937_64 rng;
   bt::Tree tree;
   bt::NodeStatus status = bt::NodeStatus::kIdle;
 };

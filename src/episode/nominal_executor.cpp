@@ -1,10 +1,11 @@
 #include "workcell/episode/nominal_executor.hpp"
 
 #include <cassert>
+#include <cmath>
 
 namespace workcell::episode {
 
-NominalExecutor::NominalExecutor(const job::Job& job) : job_(job) {
+NominalExecutor::NominalExecutor(const job::Job& job, std::mt19937_64* rng) : job_(job), rng_(rng) {
   for (const auto& t : job.tasks) task_index_[t.name] = &t;
 }
 
@@ -22,8 +23,22 @@ std::optional<std::string> NominalExecutor::start(const std::string& task, const
   if (t == nullptr) return "unknown task '" + task + "'";
   if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
   auto it = tasks_.find(task);
-  if (it != tasks_.end() && !it->second.halted) return "task '" + task + "' was already started";
-  tasks_[task] = Running{worker, clock_.now(), t->duration.at(worker), false};
+  // a task may run again once it has ended (a Repeat over its group, say), never twice at once
+  if (it != tasks_.end() && !it->second.halted && clock_.now() < it->second.start + it->second.duration) {
+    return "task '" + task + "' is already running";
+  }
+  double duration = t->duration.at(worker);
+  const job::Worker* w = job_.findWorker(worker);
+  if (w != nullptr && w->kind == job::WorkerKind::kHuman && rng_ != nullptr) {
+    // a person: nominal x lognormal(median 1) x fatigue x learning
+    const double spread = t->spread.value_or(w->spread);
+    if (spread > 0) duration *= std::exp(std::normal_distribution<double>(0.0, spread)(*rng_));
+    duration *= 1 + w->fatigue * worked_[worker] / 3600;
+    const int done = repetitions_[{worker, task}]++;
+    if (w->learning > 0) duration *= std::pow(1.0 + done, -w->learning);
+  }
+  worked_[worker] += duration;
+  tasks_[task] = Running{worker, clock_.now(), duration, false};
   return std::nullopt;
 }
 
@@ -32,7 +47,8 @@ TaskProgress NominalExecutor::progress(const std::string& task) const {
   assert(it != tasks_.end());
   const Running& r = it->second;
   TaskProgress p;
-  p.expected = r.duration;
+  // the allocator is told the nominal time; the person takes what they take
+  p.expected = estimate(task, r.worker);
   p.elapsed = std::min(clock_.now() - r.start, r.duration);
   if (r.halted) {
     p.state = TaskState::kFailed;

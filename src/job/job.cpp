@@ -102,7 +102,7 @@ class Reader {
       const YAML::Node w = workers[i];
       const std::string path = "workers[" + std::to_string(i) + "]";
       if (!w.IsMap()) fail(w, path, "expected a map {name, kind}");
-      onlyKeys(w, path, {"name", "kind", "mount"});
+      onlyKeys(w, path, {"name", "kind", "mount", "variability"});
       if (!w["name"]) fail(w, path + ".name", "missing");
       Worker worker;
       worker.name = text(w["name"], path + ".name");
@@ -112,6 +112,14 @@ class Reader {
       if (kind == "robot") worker.kind = WorkerKind::kRobot;
       else if (kind == "human") worker.kind = WorkerKind::kHuman;
       else fail(w["kind"], path + ".kind", "expected robot or human, found '" + kind + "'");
+      if (worker.kind == WorkerKind::kHuman) worker.spread = 0.2;
+      if (const YAML::Node v = w["variability"]) {
+        if (!v.IsMap()) fail(v, path + ".variability", "expected a map {spread, fatigue, learning}");
+        onlyKeys(v, path + ".variability", {"spread", "fatigue", "learning"});
+        if (v["spread"]) worker.spread = number(v["spread"], path + ".variability.spread", false);
+        if (v["fatigue"]) worker.fatigue = number(v["fatigue"], path + ".variability.fatigue", false);
+        if (v["learning"]) worker.learning = number(v["learning"], path + ".variability.learning", false);
+      }
       if (const YAML::Node mount = w["mount"]) {
         if (!mount.IsSequence() || mount.size() != 4) fail(mount, path + ".mount", "expected [x, y, z, yaw_degrees]");
         std::array<double, 4> m{};
@@ -188,13 +196,14 @@ class Reader {
   Task readTask(const YAML::Node& n, std::size_t i, const Job& job) {
     const std::string path = "tasks[" + std::to_string(i) + "]";
     if (!n.IsMap()) fail(n, path, "expected a map {name, duration, ...}");
-    onlyKeys(n, path, {"name", "description", "duration", "cost", "primitives"});
+    onlyKeys(n, path, {"name", "description", "duration", "cost", "primitives", "spread"});
     Task task;
     if (!n["name"]) fail(n, path + ".name", "missing");
     task.name = text(n["name"], path + ".name");
     if (job.findTask(task.name) != nullptr) fail(n["name"], path + ".name", "task '" + task.name + "' is listed twice");
     const std::string tpath = "tasks." + task.name;
     if (n["description"]) task.description = text(n["description"], tpath + ".description");
+    if (n["spread"]) task.spread = number(n["spread"], tpath + ".spread", false);
     const YAML::Node duration = n["duration"];
     if (!duration || !duration.IsMap() || duration.size() == 0) {
       fail(duration ? duration : n, tpath + ".duration",

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <random>
 #include <unordered_map>
 
 #include "workcell/episode/executor.hpp"
@@ -8,11 +9,14 @@
 
 namespace workcell::episode {
 
-/// Runs each task for exactly its nominal duration from the job, jumping from event to event; the fast
-/// mode for large studies, and deterministic.
+/// Runs each task for its nominal duration from the job, jumping from event to event; the fast mode for
+/// large studies. Robots take exactly the nominal time; a human takes it times a lognormal factor (median
+/// 1, the worker's or task's spread) and the worker's fatigue and learning terms, drawn from the
+/// episode's generator, so the same seed gives the same durations.
 class NominalExecutor final : public Executor {
  public:
-  explicit NominalExecutor(const job::Job& job);
+  /// rng is the episode's generator; without one every worker takes exactly the nominal time.
+  explicit NominalExecutor(const job::Job& job, std::mt19937_64* rng = nullptr);
   std::string_view name() const override { return "nominal"; }
   const bt::Clock& clock() const override { return clock_; }
   double estimate(const std::string& task, const std::string& worker) const override;
@@ -33,6 +37,9 @@ class NominalExecutor final : public Executor {
   std::unordered_map<std::string, const job::Task*> task_index_;
   bt::ManualClock clock_;
   std::unordered_map<std::string, Running> tasks_;
+  std::mt19937_64* rng_;
+  std::unordered_map<std::string, double> worked_;       // seconds each worker has worked so far
+  std::map<std::pair<std::string, std::string>, int> repetitions_;  // (worker, task) -> times done
 };
 
 }  // namespace workcell::episode

@@ -28,6 +28,13 @@ struct Worker {
   WorkerKind kind = WorkerKind::kRobot;
   /// Where a robot stands in the physics workcell: x, y, z (metres) and yaw (degrees).
   std::optional<std::array<double, 4>> mount;
+  /// How a human's durations vary: each task takes nominal x a lognormal factor of median 1 and this
+  /// spread (the sigma of its log); 0 is exact. Humans default to 0.2, robots are exact.
+  double spread = 0;
+  /// Slowing with accumulated work: durations grow by this fraction per hour worked (0: off).
+  double fatigue = 0;
+  /// Speeding with repetition: the n-th repetition of a task takes n^-learning of its time (0: off).
+  double learning = 0;
 };
 
 /// A part of the physics workcell: its kind, where it starts, and the slot it must end in.
@@ -51,6 +58,7 @@ struct Task {
   std::map<std::string, double> duration;  // nominal seconds per capable worker (T_ij); the keys are A_i
   std::map<std::string, double> cost;      // c_ij per capable worker; defaults to the duration
   std::vector<Primitive> primitives;       // for robot workers (physics executor)
+  std::optional<double> spread;            // overrides the human worker's spread for this task
   /// True when worker may do this task.
   bool capable(const std::string& worker) const { return duration.count(worker) != 0; }
 };

@@ -1,0 +1,283 @@
+#include "workcell/render/renderer.hpp"
+
+#include <GL/osmesa.h>
+#include <png.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "workcell/sim/mujoco_handles.hpp"
+
+namespace workcell::render {
+
+namespace {
+
+constexpr int kMinSize = 16;
+constexpr int kMaxSize = 4096;
+// geoms per mjvScene: the workcell has a few hundred, leave room for decor
+constexpr int kMaxGeom = 2000;
+
+/// Owns an OSMesa context and the colour buffer it renders into.
+class OsMesaContext {
+ public:
+  OsMesaContext(int width, int height)
+      : width_(width), height_(height),
+        buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
+    // RGBA, 24-bit depth, 8-bit stencil, no accumulation buffer, no shared context
+    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (ctx_ == nullptr) throw std::runtime_error("OSMesa: OSMesaCreateContextExt failed (is libOSMesa usable here?)");
+    try {
+      makeCurrent();
+    } catch (...) {
+      OSMesaDestroyContext(ctx_);
+      throw;
+    }
+  }
+  ~OsMesaContext() {
+    if (OSMesaGetCurrentContext() == ctx_) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(ctx_);
+  }
+  OsMesaContext(const OsMesaContext&) = delete;
+  OsMesaContext& operator=(const OsMesaContext&) = delete;
+
+  /// Makes this context current on the calling thread unless it already is.
+  void makeCurrent() {
+    if (OSMesaGetCurrentContext() == ctx_) return;
+    if (OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_) == 0)
+      throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed for " + std::to_string(width_) + "x" +
+                               std::to_string(height_));
+  }
+
+ private:
+  OSMesaContext ctx_ = nullptr;
+  int width_, height_;
+  std::vector<unsigned char> buffer_;
+};
+
+/// Owns an mjvScene.
+struct SceneHandle {
+  mjvScene scn;
+  SceneHandle(const mjModel* m, int maxgeom) {
+    mjv_defaultScene(&scn);
+    mjv_makeScene(m, &scn, maxgeom);
+  }
+  ~SceneHandle() { mjv_freeScene(&scn); }
+  SceneHandle(const SceneHandle&) = delete;
+  SceneHandle& operator=(const SceneHandle&) = delete;
+};
+
+/// Owns an mjrContext (its GL context must be current when it is created and freed).
+struct RenderContextHandle {
+  mjrContext con;
+  explicit RenderContextHandle(const mjModel* m) {
+    mjr_defaultContext(&con);
+    mjr_makeContext(m, &con, mjFONTSCALE_100);
+  }
+  ~RenderContextHandle() { mjr_freeContext(&con); }
+  RenderContextHandle(const RenderContextHandle&) = delete;
+  RenderContextHandle& operator=(const RenderContextHandle&) = delete;
+};
+
+// mjr_makeContext ends the process through mju_error when GL is unusable, so check it first
+void checkGl(int width, int height) {
+  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  if (version == nullptr) throw std::runtime_error("OSMesa: no GL version string; the GL context is unusable");
+  int major = 0, minor = 0;
+  if (std::sscanf(version, "%d.%d", &major, &minor) != 2 || major * 10 + minor < 15)
+    throw std::runtime_error(std::string("OSMesa: OpenGL 1.5 or newer needed, got ") + version);
+  GLint maxRenderbuffer = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
+  if (maxRenderbuffer > 0 && (width > maxRenderbuffer || height > maxRenderbuffer))
+    throw std::runtime_error("MuJoCo: offscreen size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " exceeds GL_MAX_RENDERBUFFER_SIZE " + std::to_string(maxRenderbuffer));
+}
+
+void checkSize(int width, int height) {
+  if (width < kMinSize || width > kMaxSize || height < kMinSize || height > kMaxSize)
+    throw std::runtime_error("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " outside " + std::to_string(kMinSize) + ".." + std::to_string(kMaxSize));
+}
+
+sim::ModelPtr renderModel(const mjModel* model, int width, int height) {
+  if (model == nullptr) throw std::runtime_error("renderer: null model");
+  sim::ModelPtr copy(mj_copyModel(nullptr, model));
+  if (!copy) throw std::runtime_error("renderer: mj_copyModel failed");
+  // the offscreen framebuffer must hold the image; multisampling is expensive in software GL
+  copy->vis.global.offwidth = std::max(copy->vis.global.offwidth, width);
+  copy->vis.global.offheight = std::max(copy->vis.global.offheight, height);
+  copy->vis.quality.offsamples = 0;
+  return copy;
+}
+
+}  // namespace
+
+struct OffscreenRenderer::Impl {
+  int width, height;
+  sim::ModelPtr model;
+  OsMesaContext gl;
+  SceneHandle scene;
+  std::optional<RenderContextHandle> con;
+  mjvOption opt{};
+  mjvCamera cam{};
+
+  Impl(const mjModel* m, int w, int h)
+      : width(w), height(h), model(renderModel(m, w, h)), gl(w, h), scene(model.get(), kMaxGeom) {
+    checkGl(model->vis.global.offwidth, model->vis.global.offheight);
+    con.emplace(model.get());
+    if (con->offFBO == 0) throw std::runtime_error("MuJoCo: mjr_makeContext created no offscreen framebuffer");
+    mjr_setBuffer(mjFB_OFFSCREEN, &*con);
+    if (con->currentBuffer != mjFB_OFFSCREEN)
+      throw std::runtime_error("MuJoCo: offscreen framebuffer not available");
+    // cheap software rendering: no shadow map pass, no mirrored pass, no skybox
+    scene.scn.flags[mjRND_SHADOW] = 0;
+    scene.scn.flags[mjRND_REFLECTION] = 0;
+    scene.scn.flags[mjRND_SKYBOX] = 0;
+    mjv_defaultOption(&opt);
+    mjv_defaultFreeCamera(model.get(), &cam);
+    if (mj_name2id(model.get(), mjOBJ_CAMERA, "overview") >= 0) setCamera(CameraSpec{});
+  }
+
+  void setCamera(const CameraSpec& spec) {
+    validateCamera(model.get(), spec);
+    if (!spec.free) {
+      cam.type = mjCAMERA_FIXED;
+      cam.fixedcamid = mj_name2id(model.get(), mjOBJ_CAMERA, spec.name.c_str());
+      return;
+    }
+    // MuJoCo's free camera sits at lookat - distance * (cos el cos az, cos el sin az, sin el)
+    const double dx = spec.target[0] - spec.position[0];
+    const double dy = spec.target[1] - spec.position[1];
+    const double dz = spec.target[2] - spec.position[2];
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    cam.type = mjCAMERA_FREE;
+    for (int i = 0; i < 3; ++i) cam.lookat[i] = spec.target[static_cast<std::size_t>(i)];
+    cam.distance = dist;
+    cam.azimuth = std::atan2(dy, dx) * 180.0 / std::numbers::pi;
+    cam.elevation = std::asin(std::clamp(dz / dist, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  }
+};
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height) {
+  checkSize(width, height);
+  impl_ = std::make_unique<Impl>(model, width, height);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  // mjr_freeContext deletes GL objects, which needs this renderer's context current
+  if (impl_) {
+    try {
+      impl_->gl.makeCurrent();
+    } catch (...) {
+    }
+  }
+}
+
+void OffscreenRenderer::setCamera(const CameraSpec& camera) { impl_->setCamera(camera); }
+
+void OffscreenRenderer::render(const mjData* d, std::vector<unsigned char>& rgb, const std::string& overlay) {
+  Impl& s = *impl_;
+  s.gl.makeCurrent();
+  const mjrRect viewport{0, 0, s.width, s.height};
+  // mjv_updateScene takes mjData* but only reads the state (it borrows and restores the stack)
+  mjv_updateScene(s.model.get(), const_cast<mjData*>(d), &s.opt, nullptr, &s.cam, mjCAT_ALL, &s.scene.scn);
+  mjr_setBuffer(mjFB_OFFSCREEN, &*s.con);
+  mjr_render(viewport, &s.scene.scn, &*s.con);
+  if (!overlay.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.c_str(), nullptr, &*s.con);
+  const std::size_t row = static_cast<std::size_t>(s.width) * 3;
+  rgb.resize(row * static_cast<std::size_t>(s.height));
+  mjr_readPixels(rgb.data(), nullptr, viewport, &*s.con);
+  // GL's origin is bottom-left: swap rows in place so row 0 is the top
+  for (std::size_t top = 0, bottom = static_cast<std::size_t>(s.height) - 1; top < bottom; ++top, --bottom)
+    std::swap_ranges(rgb.begin() + static_cast<std::ptrdiff_t>(top * row),
+                     rgb.begin() + static_cast<std::ptrdiff_t>((top + 1) * row),
+                     rgb.begin() + static_cast<std::ptrdiff_t>(bottom * row));
+}
+
+int OffscreenRenderer::width() const { return impl_->width; }
+int OffscreenRenderer::height() const { return impl_->height; }
+
+std::string cameraNames(const mjModel* model) {
+  std::string names;
+  for (int i = 0; i < model->ncam; ++i) {
+    if (!names.empty()) names += ", ";
+    const char* n = mj_id2name(model, mjOBJ_CAMERA, i);
+    names += n != nullptr ? n : ("#" + std::to_string(i));
+  }
+  return names.empty() ? "(none)" : names;
+}
+
+void validateCamera(const mjModel* model, const CameraSpec& camera) {
+  if (camera.free) {
+    if (camera.position == camera.target)
+      throw std::invalid_argument("free camera: position equals target, no view direction");
+    return;
+  }
+  if (mj_name2id(model, mjOBJ_CAMERA, camera.name.c_str()) < 0)
+    throw std::invalid_argument("unknown camera '" + camera.name + "'; the scene has: " + cameraNames(model));
+}
+
+namespace {
+
+// plain C-style libpng writer: only trivially destructible locals live across setjmp
+bool writePngStream(std::FILE* fp, int width, int height, const unsigned char* rgb) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, fp);
+  // fastest deflate and one fixed filter: frames are written at video rate by the recorder
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_write_info(png, info);
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
+  for (int y = 0; y < height; ++y) png_write_row(png, rgb + static_cast<std::size_t>(y) * row);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+void writePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb) {
+  if (width <= 0 || height <= 0 ||
+      rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3)
+    throw std::runtime_error("writePng " + path + ": buffer of " + std::to_string(rgb.size()) +
+                             " bytes does not match " + std::to_string(width) + "x" + std::to_string(height) + " RGB");
+  std::FILE* fp = std::fopen(path.c_str(), "wb");
+  if (fp == nullptr) throw std::runtime_error("writePng: cannot open " + path + " for writing");
+  const bool ok = writePngStream(fp, width, height, rgb.data());
+  const bool closed = std::fclose(fp) == 0;
+  if (!ok || !closed) throw std::runtime_error("writePng: failed to write " + path);
+}
+
+std::optional<std::pair<int, int>> parseSize(std::string_view text) {
+  const auto x = text.find('x');
+  if (x == std::string_view::npos || x == 0 || x + 1 >= text.size()) return std::nullopt;
+  const auto parse = [](std::string_view part) -> std::optional<int> {
+    if (part.empty() || part.front() < '0' || part.front() > '9') return std::nullopt;
+    int value = 0;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (ec != std::errc{} || end != part.data() + part.size()) return std::nullopt;
+    if (value < kMinSize || value > kMaxSize) return std::nullopt;
+    return value;
+  };
+  const auto w = parse(text.substr(0, x));
+  const auto h = parse(text.substr(x + 1));
+  if (!w || !h) return std::nullopt;
+  return std::pair{*w, *h};
+}
+
+}  // namespace workcell::render
