@@ -79,12 +79,12 @@ void bareLoop(benchmark::State& state) {
   OSMesaDestroyContext(ctx);
 }
 
-void rendererLoop(benchmark::State& state) {
+void rendererLoop(benchmark::State& state, const char* overlay) {
   BenchScene& s = benchScene();
   workcell::render::OffscreenRenderer renderer(s.scene.model.get(), kW, kH);
   std::vector<unsigned char> rgb;
   for (auto _ : state) {
-    renderer.render(s.data.get(), rgb, "t = 0.020 s  frame 000000");
+    renderer.render(s.data.get(), rgb, overlay);
     benchmark::DoNotOptimize(rgb.data());
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -93,6 +93,7 @@ void rendererLoop(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(bareLoop)->Name("BareMujocoLoop_640x480")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
-BENCHMARK(rendererLoop)->Name("OffscreenRenderer_640x480")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(rendererLoop, overlay, "t = 0.020 s  frame 000000")->Name("OffscreenRenderer_640x480_overlay")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK_CAPTURE(rendererLoop, plain, "")->Name("OffscreenRenderer_640x480")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -128,9 +128,9 @@ struct OffscreenRenderer::Impl {
       : width(w), height(h), model(renderModel(m, w, h)), gl(w, h), scene(model.get(), kMaxGeom) {
     checkGl(model->vis.global.offwidth, model->vis.global.offheight);
     con.emplace(model.get());
-    if (con->offFBO == 0) throw std::runtime_error("MuJoCo: mjr_makeContext created no offscreen framebuffer");
-    mjr_setBuffer(mjFB_OFFSCREEN, &*con);
-    if (con->currentBuffer != mjFB_OFFSCREEN)
+    if (con->con.offFBO == 0) throw std::runtime_error("MuJoCo: mjr_makeContext created no offscreen framebuffer");
+    mjr_setBuffer(mjFB_OFFSCREEN, &con->con);
+    if (con->con.currentBuffer != mjFB_OFFSCREEN)
       throw std::runtime_error("MuJoCo: offscreen framebuffer not available");
     // cheap software rendering: no shadow map pass, no mirrored pass, no skybox
     scene.scn.flags[mjRND_SHADOW] = 0;
@@ -184,12 +184,12 @@ void OffscreenRenderer::render(const mjData* d, std::vector<unsigned char>& rgb,
   const mjrRect viewport{0, 0, s.width, s.height};
   // mjv_updateScene takes mjData* but only reads the state (it borrows and restores the stack)
   mjv_updateScene(s.model.get(), const_cast<mjData*>(d), &s.opt, nullptr, &s.cam, mjCAT_ALL, &s.scene.scn);
-  mjr_setBuffer(mjFB_OFFSCREEN, &*s.con);
-  mjr_render(viewport, &s.scene.scn, &*s.con);
-  if (!overlay.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.c_str(), nullptr, &*s.con);
+  mjr_setBuffer(mjFB_OFFSCREEN, &s.con->con);
+  mjr_render(viewport, &s.scene.scn, &s.con->con);
+  if (!overlay.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.c_str(), nullptr, &s.con->con);
   const std::size_t row = static_cast<std::size_t>(s.width) * 3;
   rgb.resize(row * static_cast<std::size_t>(s.height));
-  mjr_readPixels(rgb.data(), nullptr, viewport, &*s.con);
+  mjr_readPixels(rgb.data(), nullptr, viewport, &s.con->con);
   // GL's origin is bottom-left: swap rows in place so row 0 is the top
   for (std::size_t top = 0, bottom = static_cast<std::size_t>(s.height) - 1; top < bottom; ++top, --bottom)
     std::swap_ranges(rgb.begin() + static_cast<std::ptrdiff_t>(top * row),
@@ -205,7 +205,12 @@ std::string cameraNames(const mjModel* model) {
   for (int i = 0; i < model->ncam; ++i) {
     if (!names.empty()) names += ", ";
     const char* n = mj_id2name(model, mjOBJ_CAMERA, i);
-    names += n != nullptr ? n : ("#" + std::to_string(i));
+    if (n != nullptr) {
+      names += n;
+    } else {
+      names += '#';
+      names += std::to_string(i);
+    }
   }
   return names.empty() ? "(none)" : names;
 }

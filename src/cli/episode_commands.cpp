@@ -12,6 +12,8 @@
 #include "workcell/bt/errors.hpp"
 #include "workcell/episode/episode.hpp"
 #include "workcell/episode/nodes.hpp"
+#include "workcell/episode/nominal_executor.hpp"
+#include "workcell/episode/text_channel.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/report/gantt.hpp"
 #ifdef WORKCELL_HAS_SIM
@@ -32,6 +34,8 @@ struct RunArgs {
   std::uint64_t seed = 0;
   std::string out;
   std::string policies = "none,binary,remaining";
+  std::string human_in;   // text channel: reports from this file ("-" = stdin)
+  std::string human_out;  // text channel: task messages to this file ("-" = stdout)
 };
 
 std::string fmt(double v, int decimals = 1) {
@@ -101,7 +105,27 @@ class Progress {
 };
 
 // runs one episode with the executor the options name, showing progress on a terminal
-episode::EpisodeResult runOne(const job::Job& job, const bt::TreeDocument& tree, episode::EpisodeOptions o) {
+episode::EpisodeResult runOne(const job::Job& job, const bt::TreeDocument& tree, episode::EpisodeOptions o,
+                              const RunArgs* text = nullptr) {
+  if (text != nullptr && !text->human_in.empty()) {
+    // a person (or a program) plays the human workers over text; robots run nominally
+    if (o.executor != "nominal") throw job::JobError("--human-in: the text channel works with --executor nominal");
+    std::ifstream in_file;
+    std::ofstream out_file;
+    if (text->human_in != "-") {
+      in_file.open(text->human_in);
+      if (!in_file) throw job::JobError(text->human_in + ":0: --human-in: cannot open the file");
+    }
+    if (!text->human_out.empty() && text->human_out != "-") {
+      out_file.open(text->human_out);
+      if (!out_file) throw job::JobError(text->human_out + ":0: --human-out: cannot open the file");
+    }
+    std::istream& in = text->human_in == "-" ? std::cin : in_file;
+    std::ostream& out = text->human_out.empty() || text->human_out == "-" ? std::cout : out_file;
+    auto channel = std::make_unique<episode::TextChannelExecutor>(
+        job, std::make_unique<episode::NominalExecutor>(job, o.seed), in, out);
+    return episode::runEpisode(job, tree, o, std::move(channel));
+  }
   if (o.executor == "nominal") return episode::runEpisode(job, tree, o);
   auto progress = std::make_shared<Progress>(job.name + " (" + o.policy + ")");
   o.on_advance = [progress](double t) { (*progress)(t); };
@@ -122,7 +146,7 @@ int run(const RunArgs& a) {
   const job::Job job = job::loadJob(a.job);
   const bt::TreeDocument tree = episode::loadJobTree(job);
   const episode::EpisodeOptions options = optionsOf(a, job, a.policy);
-  const episode::EpisodeResult r = runOne(job, tree, options);
+  const episode::EpisodeResult r = runOne(job, tree, options, &a);
   const fs::path out = a.out.empty() ? fs::path("out") / job.name : fs::path(a.out);
   episode::writeEpisodeOutputs(r, out);
 
@@ -257,6 +281,9 @@ void addEpisodeCommands(CLI::App& app) {
       ->check(CLI::IsMember({"none", "binary", "remaining"}))
       ->capture_default_str();
   run_cmd->add_option("--out", args->out, "output folder (default out/NAME)");
+  run_cmd->add_option("--human-in", args->human_in,
+                      "play the human workers over text: read their reports from FILE (- for stdin); nominal executor");
+  run_cmd->add_option("--human-out", args->human_out, "where the human workers' task messages go (default stdout)");
   run_cmd->callback([args] { guarded([&] { return run(*args); }); });
 
   auto* cmp = app.add_subcommand("compare", "Run a job under several availability policies and compare them");

@@ -5,6 +5,11 @@
 
 namespace workcell::episode {
 
+NominalExecutor::NominalExecutor(const job::Job& job, std::uint64_t seed) : NominalExecutor(job, nullptr) {
+  own_rng_.seed(seed);
+  rng_ = &own_rng_;
+}
+
 NominalExecutor::NominalExecutor(const job::Job& job, std::mt19937_64* rng) : job_(job), rng_(rng) {
   for (const auto& t : job.tasks) task_index_[t.name] = &t;
 }

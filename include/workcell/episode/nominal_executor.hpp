@@ -17,6 +17,8 @@ class NominalExecutor final : public Executor {
  public:
   /// rng is the episode's generator; without one every worker takes exactly the nominal time.
   explicit NominalExecutor(const job::Job& job, std::mt19937_64* rng = nullptr);
+  /// With a generator of its own, seeded (when the episode's generator is not at hand).
+  NominalExecutor(const job::Job& job, std::uint64_t seed);
   std::string_view name() const override { return "nominal"; }
   const bt::Clock& clock() const override { return clock_; }
   double estimate(const std::string& task, const std::string& worker) const override;
@@ -37,6 +39,7 @@ class NominalExecutor final : public Executor {
   std::unordered_map<std::string, const job::Task*> task_index_;
   bt::ManualClock clock_;
   std::unordered_map<std::string, Running> tasks_;
+  std::mt19937_64 own_rng_;
   std::mt19937_64* rng_;
   std::unordered_map<std::string, double> worked_;       // seconds each worker has worked so far
   std::map<std::pair<std::string, std::string>, int> repetitions_;  // (worker, task) -> times done
