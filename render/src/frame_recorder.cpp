@@ -77,11 +77,10 @@ bool onPath(const std::string& program) {
   std::string_view rest(path);
   while (true) {
     const auto colon = rest.find(':');
-    std::string dir(rest.substr(0, colon));
-    if (dir.empty()) dir = ".";
-    std::string candidate = std::move(dir);
-    candidate += '/';
-    candidate += program;
+    // an empty PATH entry means the current directory
+    const std::string_view dir = rest.substr(0, colon);
+    const std::string candidate =
+        (dir.empty() ? std::filesystem::path(".") : std::filesystem::path(dir)) / program;
     struct stat st {};
     if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0)
       return true;

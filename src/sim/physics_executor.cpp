@@ -152,6 +152,7 @@ void PhysicsExecutor::stepOnce() {
   physics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++steps_;
   clock_.set(static_cast<double>(steps_) * m->opt.timestep);
+  if (observer_) observer_(d, clock_.now());
   const int bad_after = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
                         d->warning[mjWARN_BADQPOS].number;
   if (bad_after > bad_before && instability_.empty()) {
@@ -179,6 +180,15 @@ void PhysicsExecutor::advanceTo(double t) {
     stepOnce();
   }
   clock_.set(static_cast<double>(steps_) * dt);
+}
+
+std::string PhysicsExecutor::activity() const {
+  std::string out;
+  for (const auto& [name, arm] : arms_) {
+    auto busy = busy_.find(name);
+    out += name + ": " + (busy == busy_.end() ? std::string("idle") : busy->second) + "\n";
+  }
+  return out;
 }
 
 void PhysicsExecutor::annotate(nlohmann::ordered_json& summary) const {

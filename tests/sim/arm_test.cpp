@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 
 #include "workcell/sim/arm.hpp"
 #include "workcell/sim/primitives.hpp"
@@ -158,18 +159,28 @@ TEST_P(GraspTest, PickCarryPlace) {
   ASSERT_TRUE(picked.ok) << picked.reason;
   const Eigen::Vector3d grasp = partInTool(part);
 
-  // carry 0.5 m along the table edge and back towards the tray, watching the part in the tool frame
-  PrimitiveRunner carry(*arm_, {{"move", {{"position", "-0.1 0.0 0.95"}}}});
-  double worst = 0;
+  // carry it 0.5 m: 0.25 m along the table and back, watching the part in the tool frame
+  const int tcp = arm_->tcpSite();
+  const Eigen::Vector3d start(data_->site_xpos[3 * tcp], data_->site_xpos[3 * tcp + 1], data_->site_xpos[3 * tcp + 2]);
+  double worst = 0, travelled = 0;
+  Eigen::Vector3d last = start;
   const mjModel* m = scene_.model.get();
-  for (int n = 0; n < 20000; ++n) {
-    if (auto out = carry.step(world(), data_->time, m->opt.timestep)) {
-      ASSERT_TRUE(out->ok) << out->reason;
-      break;
+  for (const Eigen::Vector3d& to : {Eigen::Vector3d(start + Eigen::Vector3d(0.25, 0, 0)), start}) {
+    std::ostringstream where;
+    where << to.x() << " " << to.y() << " " << to.z();
+    PrimitiveRunner carry(*arm_, {{"move", {{"position", where.str()}, {"height", "0"}}}});
+    std::optional<PrimitiveOutcome> out;
+    for (int n = 0; n < 20000 && !out; ++n) {
+      out = carry.step(world(), data_->time, m->opt.timestep);
+      mj_step(m, data_.get());
+      worst = std::max(worst, (partInTool(part) - grasp).norm());
+      const Eigen::Vector3d now(data_->site_xpos[3 * tcp], data_->site_xpos[3 * tcp + 1], data_->site_xpos[3 * tcp + 2]);
+      travelled += (now - last).norm();
+      last = now;
     }
-    mj_step(m, data_.get());
-    worst = std::max(worst, (partInTool(part) - grasp).norm());
+    ASSERT_TRUE(out.has_value() && out->ok) << (out ? out->reason : "did not end");
   }
+  EXPECT_GE(travelled, 0.5);
   EXPECT_LT(worst, 0.01) << kind;
 
   const std::string slot = "slot_" + std::to_string(GetParam() % 2 + 1);  // the slots on this arm's side

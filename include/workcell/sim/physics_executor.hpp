@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -41,6 +42,13 @@ class PhysicsExecutor final : public episode::Executor {
   /// parts_placed, parts_expected, parts_lost and the physics steps taken.
   void annotate(nlohmann::ordered_json& summary) const override;
 
+  /// Called with the live data and the time after every physics step (and once at the start): what a
+  /// recorder needs to take frames; it must only read.
+  using StepObserver = std::function<void(const mjData*, double)>;
+  void setStepObserver(StepObserver observer) { observer_ = std::move(observer); }
+  /// What each robot is doing now, one line per robot ("left: kit_box"), for overlays.
+  std::string activity() const;
+
   const mjModel* model() const { return scene_.model.get(); }
   mjData* data() const { return data_.get(); }
   /// Physics steps taken so far.
@@ -74,6 +82,7 @@ class PhysicsExecutor final : public episode::Executor {
   bt::ManualClock clock_;
   long steps_ = 0;
   double physics_seconds_ = 0;
+  StepObserver observer_;
   std::string instability_;
 };
 
