@@ -35,6 +35,8 @@ add_subdirectory(src/job)
 add_subdirectory(src/episode)
 if(WORKCELL_WITH_SIM)
   add_subdirectory(src/sim)
+  # the only code that touches GL: offscreen rendering through OSMesa
+  add_subdirectory(render)
 endif()
 add_subdirectory(src/cli)
 

@@ -3,6 +3,6 @@ target_link_libraries(workcell PRIVATE workcell::bt workcell::episode CLI11::CLI
 workcell_warnings(workcell)
 set_target_properties(workcell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 if(WORKCELL_WITH_SIM)
-  target_link_libraries(workcell PRIVATE workcell::sim)
+  target_link_libraries(workcell PRIVATE workcell::sim workcell::render)
   target_compile_definitions(workcell PRIVATE WORKCELL_HAS_SIM)
 endif()

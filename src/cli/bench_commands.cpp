@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -16,6 +18,8 @@
 #include <sys/resource.h>
 
 #include "workcell/job/job.hpp"
+#include "workcell/render/frame_recorder.hpp"
+#include "workcell/render/renderer.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #endif
 
@@ -161,6 +165,77 @@ int benchPhysics(const std::string& job_path) {
   std::printf("  peak memory: %.1f MB (target < 200 MB)\n", usage.ru_maxrss / 1024.0);
   return result.success ? 0 : 1;
 }
+
+// the default episode without rendering, with rendering, and rendering alone, in one run
+int benchRender(const std::string& job_path, double fps, const std::string& size_text) {
+  using Clock = std::chrono::steady_clock;
+  const auto size = render::parseSize(size_text);
+  if (!size) throw std::runtime_error("--size: expected WIDTHxHEIGHT, found '" + size_text + "'");
+  const job::Job job = job::loadJob(job_path);
+  const bt::TreeDocument tree = episode::loadJobTree(job);
+  episode::EpisodeOptions options;
+  options.executor = "physics";
+  const auto frames_dir = std::filesystem::temp_directory_path() / "workcell_bench_render";
+
+  auto timeEpisode = [&](bool rendering, int* frames) {
+    auto executor = std::make_unique<sim::PhysicsExecutor>(job);
+    sim::PhysicsExecutor* ex = executor.get();
+    std::unique_ptr<render::FrameRecorder> recorder;
+    if (rendering) {
+      render::RecorderOptions ro;
+      ro.dir = frames_dir.string();
+      ro.width = size->first;
+      ro.height = size->second;
+      ro.fps = fps;
+      recorder = std::make_unique<render::FrameRecorder>(ex->model(), ro);
+      auto next = std::make_shared<long>(1);
+      ex->setStepObserver([r = recorder.get(), next, fps](const mjData* d, double t) {
+        if (t + 1e-9 < static_cast<double>(*next) / fps) return;
+        r->offer(d, t, "bench");
+        *next = static_cast<long>(std::floor(t * fps + 1e-9)) + 1;
+      });
+    }
+    const auto t0 = Clock::now();
+    if (recorder) recorder->offer(ex->data(), 0, "bench");
+    episode::Episode ep(job, tree, options, std::move(executor));
+    ep.run();
+    if (recorder) {
+      recorder->finish(ex->data(), ex->clock().now(), "bench");
+      if (frames != nullptr) *frames = recorder->framesWritten();
+    }
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    (void)ep.finish();
+    return s;
+  };
+  int frames = 0;
+  const double sim_alone = timeEpisode(false, nullptr);
+  const double both = timeEpisode(true, &frames);
+
+  // rendering alone: the same number of frames of one state, rendered and written the same way
+  sim::PhysicsExecutor still(job);
+  render::RecorderOptions ro;
+  ro.dir = frames_dir.string();
+  ro.width = size->first;
+  ro.height = size->second;
+  ro.fps = fps;
+  double render_alone = 0;
+  {
+    const auto t0 = Clock::now();
+    render::FrameRecorder recorder(still.model(), ro);
+    for (int k = 0; k < frames; ++k) recorder.offer(still.data(), k / fps, "bench");
+    recorder.finish(still.data(), (frames - 1) / fps, "bench");
+    render_alone = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  std::filesystem::remove_all(frames_dir);
+  const double larger = std::max(sim_alone, render_alone);
+  std::printf("job %s, %d frames of %dx%d at %.1f fps of simulation time\n", job.name.c_str(), frames, size->first,
+              size->second, fps);
+  std::printf("  episode without rendering: %.3f s\n", sim_alone);
+  std::printf("  rendering alone:           %.3f s (%.1f frames/s, PNGs written)\n", render_alone, frames / render_alone);
+  std::printf("  episode with rendering:    %.3f s = %.2f x the larger of the two (target <= 1.2)\n", both,
+              both / larger);
+  return 0;
+}
 #endif
 
 }  // namespace
@@ -202,6 +277,23 @@ void addBenchCommands(CLI::App& app) {
       code = benchPhysics(*job_path);
     } catch (const std::exception& e) {
       std::cerr << "bench physics: " << e.what() << "\n";
+      code = 2;
+    }
+    throw CLI::RuntimeError(code);
+  });
+  auto render_job = std::make_shared<std::string>("jobs/kitting");
+  auto render_fps = std::make_shared<double>(10);
+  auto render_size = std::make_shared<std::string>("640x480");
+  auto* render_cmd = bench->add_subcommand("render", "The default episode without rendering, with it, and rendering alone");
+  render_cmd->add_option("JOB", *render_job, "job folder with a physics workcell")->capture_default_str();
+  render_cmd->add_option("--fps", *render_fps, "frames per second of simulation time")->capture_default_str();
+  render_cmd->add_option("--size", *render_size, "frame size")->capture_default_str();
+  render_cmd->callback([render_job, render_fps, render_size] {
+    int code = 0;
+    try {
+      code = benchRender(*render_job, *render_fps, *render_size);
+    } catch (const std::exception& e) {
+      std::cerr << "bench render: " << e.what() << "\n";
       code = 2;
     }
     throw CLI::RuntimeError(code);

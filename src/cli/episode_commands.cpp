@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cmath>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -17,6 +19,8 @@
 #include "workcell/job/job.hpp"
 #include "workcell/report/gantt.hpp"
 #ifdef WORKCELL_HAS_SIM
+#include "workcell/render/frame_recorder.hpp"
+#include "workcell/render/renderer.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #endif
 
@@ -36,6 +40,11 @@ struct RunArgs {
   std::string policies = "none,binary,remaining";
   std::string human_in;   // text channel: reports from this file ("-" = stdin)
   std::string human_out;  // text channel: task messages to this file ("-" = stdout)
+  std::string render_dir;  // frames of the episode, when set
+  double fps = 10;
+  std::string size = "640x480";
+  std::string camera = "overview";
+  std::string video;
 };
 
 std::string fmt(double v, int decimals = 1) {
@@ -126,17 +135,62 @@ episode::EpisodeResult runOne(const job::Job& job, const bt::TreeDocument& tree,
         job, std::make_unique<episode::NominalExecutor>(job, o.seed), in, out);
     return episode::runEpisode(job, tree, o, std::move(channel));
   }
-  if (o.executor == "nominal") return episode::runEpisode(job, tree, o);
+  if (o.executor == "nominal") {
+    if (text != nullptr && (!text->render_dir.empty() || !text->video.empty())) {
+      throw job::JobError("--render/--video: rendering needs the physics executor (a job with a physics workcell)");
+    }
+    return episode::runEpisode(job, tree, o);
+  }
   auto progress = std::make_shared<Progress>(job.name + " (" + o.policy + ")");
   o.on_advance = [progress](double t) { (*progress)(t); };
 #ifdef WORKCELL_HAS_SIM
-  std::unique_ptr<episode::Executor> physics;
+  std::unique_ptr<sim::PhysicsExecutor> physics;
   try {
     physics = std::make_unique<sim::PhysicsExecutor>(job);
   } catch (const std::runtime_error& e) {
     throw job::JobError(std::string(e.what()));
   }
-  return episode::runEpisode(job, tree, o, std::move(physics));
+  const bool rendering = text != nullptr && (!text->render_dir.empty() || !text->video.empty());
+  if (!rendering) return episode::runEpisode(job, tree, o, std::move(physics));
+
+  // rendering: every check (camera, size, ffmpeg) happens here, before any simulation
+  render::RecorderOptions ro;
+  const auto size = render::parseSize(text->size);
+  if (!size) throw job::JobError("--size: expected WIDTHxHEIGHT between 16 and 4096, found '" + text->size + "'");
+  ro.width = size->first;
+  ro.height = size->second;
+  ro.fps = text->fps;
+  ro.camera.name = text->camera;
+  ro.video = text->video;
+  ro.dir = text->render_dir.empty() ? (fs::path("out") / (job.name + "-frames")).string() : text->render_dir;
+  std::unique_ptr<render::FrameRecorder> recorder;
+  try {
+    recorder = std::make_unique<render::FrameRecorder>(physics->model(), ro);
+  } catch (const std::exception& e) {
+    throw job::JobError(e.what());
+  }
+  sim::PhysicsExecutor* ex = physics.get();
+  auto overlay = [ex](double t) {
+    char head[48];
+    std::snprintf(head, sizeof head, "t = %.2f s\n", t);
+    return head + ex->activity();
+  };
+  // frames are taken on a fixed grid of simulation time; the recorder renders them on its own thread
+  auto next_frame = std::make_shared<long>(0);
+  const double fps = ro.fps;
+  ex->setStepObserver([recorder = recorder.get(), next_frame, fps, overlay](const mjData* d, double t) {
+    if (t + 1e-9 < static_cast<double>(*next_frame) / fps) return;
+    recorder->offer(d, t, overlay(t));
+    *next_frame = static_cast<long>(std::floor(t * fps + 1e-9)) + 1;
+  });
+  recorder->offer(ex->data(), 0, overlay(0));
+  *next_frame = 1;
+  episode::Episode ep(job, tree, o, std::move(physics));
+  ep.run();
+  recorder->finish(ex->data(), ex->clock().now(), overlay(ex->clock().now()));
+  std::cerr << "rendered " << recorder->framesWritten() << " frames into " << ro.dir
+            << (ro.video.empty() ? "" : " and " + ro.video) << "\n";
+  return ep.finish();
 #else
   throw job::JobError("--executor physics: this build of workcell has no MuJoCo (WORKCELL_WITH_SIM=OFF)");
 #endif
@@ -284,6 +338,13 @@ void addEpisodeCommands(CLI::App& app) {
   run_cmd->add_option("--human-in", args->human_in,
                       "play the human workers over text: read their reports from FILE (- for stdin); nominal executor");
   run_cmd->add_option("--human-out", args->human_out, "where the human workers' task messages go (default stdout)");
+  run_cmd->add_option("--render", args->render_dir, "render the physics episode to DIR/frame_000000.png, ...");
+  run_cmd->add_option("--fps", args->fps, "frames per second of simulation time")->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  run_cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
+  run_cmd->add_option("--camera", args->camera, "a camera of the scene (overview, cam_left, cam_right, cam_human)")
+      ->capture_default_str();
+  run_cmd->add_option("--video", args->video, "also encode FILE.mp4 with ffmpeg (frames go to --render or out/NAME-frames)");
   run_cmd->callback([args] { guarded([&] { return run(*args); }); });
 
   auto* cmp = app.add_subcommand("compare", "Run a job under several availability policies and compare them");

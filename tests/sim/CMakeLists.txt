@@ -4,3 +4,11 @@ target_link_libraries(workcell_sim_tests PRIVATE workcell::sim GTest::gtest_main
 target_compile_definitions(workcell_sim_tests PRIVATE WORKCELL_JOBS_DIR="${PROJECT_SOURCE_DIR}/jobs")
 workcell_warnings(workcell_sim_tests)
 gtest_discover_tests(workcell_sim_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(workcell_render_cli_tests render_cli_test.cpp)
+target_link_libraries(workcell_render_cli_tests PRIVATE GTest::gtest_main GTest::gmock)
+target_compile_definitions(workcell_render_cli_tests PRIVATE
+  WORKCELL_BIN="$<TARGET_FILE:workcell>" WORKCELL_JOBS_DIR="${PROJECT_SOURCE_DIR}/jobs")
+add_dependencies(workcell_render_cli_tests workcell)
+workcell_warnings(workcell_render_cli_tests)
+gtest_discover_tests(workcell_render_cli_tests DISCOVERY_TIMEOUT 60)

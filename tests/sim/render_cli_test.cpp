@@ -1,0 +1,102 @@
+// End-to-end rendering of physics episodes through the workcell command line.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result workcell(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + WORKCELL_BIN + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class RenderCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("workcell_render_cli_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string run(const std::string& frames, const std::string& out) {
+    std::string args = "run " WORKCELL_JOBS_DIR "/kitting --render ";
+    args += (dir_ / frames).string();
+    args += " --fps 2 --size 64x48 --out ";
+    args += (dir_ / out).string();
+    return args;
+  }
+  fs::path dir_;
+};
+
+// Tests that a rendered episode writes duration x rate + 1 frames, and that two renders of the same
+// seeded episode give identical frames.
+TEST_F(RenderCliTest, FrameCountAndReproducibleFrames) {
+  auto first = workcell(run("a", "out_a"));
+  ASSERT_EQ(first.code, 0) << first.out;
+  auto second = workcell(run("b", "out_b"));
+  ASSERT_EQ(second.code, 0) << second.out;
+  // the episode's end time, from its summary
+  const std::string summary = read(dir_ / "out_a" / "summary.json");
+  const auto pos = summary.find("\"makespan\": ");
+  ASSERT_NE(pos, std::string::npos);
+  const double makespan = std::stod(summary.substr(pos + 12));
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "a")) frames += e.path().extension() == ".png" ? 1 : 0;
+  EXPECT_EQ(frames, static_cast<int>(std::floor(makespan * 2 + 1e-6)) + 1);
+  EXPECT_TRUE(fs::exists(dir_ / "a" / "frame_000000.png"));
+  for (int k = 0; k < frames; k += 7) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    EXPECT_EQ(read(dir_ / "a" / name), read(dir_ / "b" / name)) << name;
+  }
+  EXPECT_NE(read(dir_ / "a" / "frame_000000.png"), read(dir_ / "a" / "frame_000010.png"));  // the arms moved
+}
+
+// Tests that a missing camera, a bad size, --video without ffmpeg and rendering a nominal episode fail
+// with clear messages before any simulation, leaving no output.
+TEST_F(RenderCliTest, BadRenderOptionsFailUpFront) {
+  auto camera = workcell(run("f", "o") + " --camera nope");
+  EXPECT_EQ(camera.code, 2);
+  EXPECT_THAT(camera.out, HasSubstr("unknown camera 'nope'"));
+  EXPECT_THAT(camera.out, HasSubstr("overview"));
+  auto size = workcell(run("f", "o") + " --size 10x10");
+  EXPECT_EQ(size.code, 2);
+  EXPECT_THAT(size.out, HasSubstr("--size"));
+  fs::create_directories(dir_ / "emptybin");
+  auto video = workcell(run("f", "o") + " --video " + (dir_ / "v.mp4").string(), "PATH=" + (dir_ / "emptybin").string());
+  EXPECT_EQ(video.code, 2);
+  EXPECT_THAT(video.out, HasSubstr("--video needs ffmpeg, which is not installed"));
+  auto nominal = workcell(run("f", "o") + " --executor nominal");
+  EXPECT_EQ(nominal.code, 2);
+  EXPECT_THAT(nominal.out, HasSubstr("rendering needs the physics executor"));
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+}
+
+}  // namespace
