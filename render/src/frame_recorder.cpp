@@ -307,6 +307,10 @@ FrameRecorder::~FrameRecorder() {
 
 void FrameRecorder::offer(const mjData* d, double t, const std::string& overlay) { impl_->offer(d, t, overlay); }
 
+bool FrameRecorder::due(double t) const {
+  return static_cast<double>(impl_->nextFrame) / impl_->opt.fps <= t + 1e-9;
+}
+
 void FrameRecorder::finish(const mjData* d, double t, const std::string& overlay) {
   impl_->offer(d, t, overlay);
   impl_->close();

@@ -188,11 +188,8 @@ int benchRender(const std::string& job_path, double fps, const std::string& size
       ro.height = size->second;
       ro.fps = fps;
       recorder = std::make_unique<render::FrameRecorder>(ex->model(), ro);
-      auto next = std::make_shared<long>(1);
-      ex->setStepObserver([r = recorder.get(), next, fps](const mjData* d, double t) {
-        if (t + 1e-9 < static_cast<double>(*next) / fps) return;
-        r->offer(d, t, "bench");
-        *next = static_cast<long>(std::floor(t * fps + 1e-9)) + 1;
+      ex->setStepObserver([r = recorder.get()](const mjData* d, double t) {
+        if (r->due(t)) r->offer(d, t, "bench");
       });
     }
     const auto t0 = Clock::now();

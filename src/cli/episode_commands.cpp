@@ -160,7 +160,18 @@ episode::EpisodeResult runOne(const job::Job& job, const bt::TreeDocument& tree,
   ro.width = size->first;
   ro.height = size->second;
   ro.fps = text->fps;
-  ro.camera.name = text->camera;
+  if (text->camera.rfind("free:", 0) == 0) {
+    // free:x,y,z:tx,ty,tz -- a camera at a position looking at a target
+    double v[6];
+    if (std::sscanf(text->camera.c_str(), "free:%lf,%lf,%lf:%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]) != 6) {
+      throw job::JobError("--camera: expected a scene camera or free:x,y,z:tx,ty,tz, found '" + text->camera + "'");
+    }
+    ro.camera.free = true;
+    ro.camera.position = {v[0], v[1], v[2]};
+    ro.camera.target = {v[3], v[4], v[5]};
+  } else {
+    ro.camera.name = text->camera;
+  }
   ro.video = text->video;
   ro.dir = text->render_dir.empty() ? (fs::path("out") / (job.name + "-frames")).string() : text->render_dir;
   std::unique_ptr<render::FrameRecorder> recorder;
@@ -176,15 +187,10 @@ episode::EpisodeResult runOne(const job::Job& job, const bt::TreeDocument& tree,
     return head + ex->activity();
   };
   // frames are taken on a fixed grid of simulation time; the recorder renders them on its own thread
-  auto next_frame = std::make_shared<long>(0);
-  const double fps = ro.fps;
-  ex->setStepObserver([recorder = recorder.get(), next_frame, fps, overlay](const mjData* d, double t) {
-    if (t + 1e-9 < static_cast<double>(*next_frame) / fps) return;
-    recorder->offer(d, t, overlay(t));
-    *next_frame = static_cast<long>(std::floor(t * fps + 1e-9)) + 1;
+  ex->setStepObserver([recorder = recorder.get(), overlay](const mjData* d, double t) {
+    if (recorder->due(t)) recorder->offer(d, t, overlay(t));
   });
   recorder->offer(ex->data(), 0, overlay(0));
-  *next_frame = 1;
   episode::Episode ep(job, tree, o, std::move(physics));
   ep.run();
   recorder->finish(ex->data(), ex->clock().now(), overlay(ex->clock().now()));
@@ -342,7 +348,7 @@ void addEpisodeCommands(CLI::App& app) {
   run_cmd->add_option("--fps", args->fps, "frames per second of simulation time")->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();
   run_cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
-  run_cmd->add_option("--camera", args->camera, "a camera of the scene (overview, cam_left, cam_right, cam_human)")
+  run_cmd->add_option("--camera", args->camera, "a camera of the scene (overview, cam_left, cam_right, cam_human), or free:x,y,z:tx,ty,tz")
       ->capture_default_str();
   run_cmd->add_option("--video", args->video, "also encode FILE.mp4 with ffmpeg (frames go to --render or out/NAME-frames)");
   run_cmd->callback([args] { guarded([&] { return run(*args); }); });

@@ -85,6 +85,9 @@ TEST_F(RenderCliTest, BadRenderOptionsFailUpFront) {
   EXPECT_EQ(camera.code, 2);
   EXPECT_THAT(camera.out, HasSubstr("unknown camera 'nope'"));
   EXPECT_THAT(camera.out, HasSubstr("overview"));
+  auto free = workcell(run("f", "o") + " --camera free:1,2");
+  EXPECT_EQ(free.code, 2);
+  EXPECT_THAT(free.out, HasSubstr("free:x,y,z:tx,ty,tz"));
   auto size = workcell(run("f", "o") + " --size 10x10");
   EXPECT_EQ(size.code, 2);
   EXPECT_THAT(size.out, HasSubstr("--size"));

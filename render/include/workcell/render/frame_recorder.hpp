@@ -39,6 +39,8 @@ class FrameRecorder {
   FrameRecorder(const FrameRecorder&) = delete;
   FrameRecorder& operator=(const FrameRecorder&) = delete;
 
+  /// True when a frame is due by t, so a caller builds the overlay only for the steps that need one.
+  bool due(double t) const;
   /// Called after each physics step with the current time; queues every frame k with k/fps <= t
   /// not yet queued (blocks while the queue is full). Rethrows a render thread failure.
   void offer(const mjData* d, double t, const std::string& overlay);
