@@ -134,6 +134,7 @@ void Episode::run() {
       break;
     }
     executor.advanceTo(next);
+    executor.takeEvents(ctx.events());
     if (options.on_advance) options.on_advance(executor.clock().now());
   }
   state_->status = status;

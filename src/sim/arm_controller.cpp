@@ -77,6 +77,18 @@ Arm::Arm(const mjModel* model, const std::string& prefix, std::vector<double> ve
     finger_actuator_[k] = require(model, mjOBJ_ACTUATOR, prefix + fingers[k], "actuator");
   }
   tcp_site_ = require(model, mjOBJ_SITE, prefix + "tcp", "site");
+  for (const char* link : {"base_link", "shoulder_link", "upper_arm_link", "forearm_link", "wrist1_link",
+                           "wrist2_link", "wrist3_link", "gripper_base", "tcp"}) {
+    const int b = mj_name2id(model, mjOBJ_BODY, (prefix + link).c_str());
+    if (b >= 0) chain_bodies_.push_back(b);
+  }
+}
+
+std::vector<Eigen::Vector3d> Arm::linkChain(const mjData* d) const {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(chain_bodies_.size());
+  for (int b : chain_bodies_) out.emplace_back(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+  return out;
 }
 
 Eigen::VectorXd Arm::jointPositions(const mjData* d) const {

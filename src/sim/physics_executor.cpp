@@ -129,6 +129,7 @@ void PhysicsExecutor::stepOnce() {
   const mjModel* m = scene_.model.get();
   mjData* d = data_.get();
   const PrimitiveWorld w = world();
+  const std::vector<Eigen::Vector3d> people = human_points_ ? human_points_(d) : std::vector<Eigen::Vector3d>{};
   for (auto& [name, arm] : arms_) {
     auto busy = busy_.find(name);
     if (busy == busy_.end()) {
@@ -136,7 +137,20 @@ void PhysicsExecutor::stepOnce() {
       continue;
     }
     Running& r = tasks_.at(busy->second);
-    if (auto outcome = r.runner->step(w, clock_.now(), m->opt.timestep)) {
+    // speed and separation monitoring: slow down near a person, stop close to one
+    double speed = 1.0;
+    if (!people.empty()) {
+      const double distance = separation(people, arm->linkChain(d));
+      speed = monitor_.scale(distance);
+      double& reported = reported_scale_.try_emplace(name, 1.0).first->second;
+      // log a change of state (full, slowed, stopped), or a change of more than a quarter while slowed
+      const auto state = [](double s) { return s >= 1 ? 2 : (s <= 0 ? 0 : 1); };
+      if (state(speed) != state(reported) || std::abs(speed - reported) > 0.25) {
+        pending_.push_back({clock_.now(), name, busy->second, speed, distance});
+        reported = speed;
+      }
+    }
+    if (auto outcome = r.runner->step(w, clock_.now(), m->opt.timestep, speed)) {
       r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
       r.reason = outcome->reason;
       r.end = clock_.now();
@@ -180,6 +194,17 @@ void PhysicsExecutor::advanceTo(double t) {
     stepOnce();
   }
   clock_.set(static_cast<double>(steps_) * dt);
+}
+
+void PhysicsExecutor::takeEvents(episode::EventLog& log) {
+  for (const auto& p : pending_) {
+    auto e = log.add(p.t, p.scale >= 1 ? "resume" : (p.scale <= 0 ? "stop" : "slowdown"));
+    e["worker"] = p.worker;
+    e["task"] = p.task;
+    e["speed"] = p.scale;
+    e["separation"] = p.distance;
+  }
+  pending_.clear();
 }
 
 std::string PhysicsExecutor::activity() const {

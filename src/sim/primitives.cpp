@@ -62,6 +62,7 @@ struct PrimitiveRunner::Impl {
   double stable_since = -1;
   double previous_opening = -1;
   double open_from = -1;
+  double path_time = 0;  // time along the current path, advanced by dt x speed
 
   explicit Impl(const Arm& a, std::vector<PrimitiveSpec> s) : arm(a), specs(std::move(s)) {}
 
@@ -217,7 +218,8 @@ void PrimitiveRunner::hold(const PrimitiveWorld& world) const {
   holdArm(m.arm, world, m.last_q, m.last_opening);
 }
 
-std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& world, double now, double dt) {
+std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& world, double now, double dt,
+                                                      double speed) {
   Impl& m = *impl_;
   auto failed = [&](const std::string& why) { return std::optional<PrimitiveOutcome>(PrimitiveOutcome{false, why}); };
   if (m.sequence_start < 0) {
@@ -256,18 +258,21 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
     bool done = false;
     switch (s.kind) {
       case Step::kPath: {
+        // a path runs on its own clock, which slows and stops with the speed scale
         Eigen::VectorXd q(6), qd(6);
-        s.path.sample(t, q, qd);
-        m.arm.control(world.model, world.data, q, qd);
+        const double path_t = m.path_time;
+        m.path_time += dt * speed;
+        s.path.sample(path_t, q, qd);
+        m.arm.control(world.model, world.data, q, qd * speed);
         m.arm.commandGripper(world.data, m.last_opening);
         m.last_q = s.path.points.back();
-        if (t >= s.duration) {
+        if (path_t >= s.duration) {
           const Eigen::VectorXd err = m.arm.jointPositions(world.data) - m.last_q;
           // settle at the end before the next step: on target, or at rest as close as the load lets the
           // controller get; a move that does neither fails
           const double moving = m.arm.jointVelocities(world.data).cwiseAbs().maxCoeff();
           if (err.cwiseAbs().maxCoeff() < 2e-3 || (err.cwiseAbs().maxCoeff() < 2e-2 && moving < 5e-3)) done = true;
-          else if (t > s.duration + 1.5) return failed(s.what + ": did not settle at its target");
+          else if (path_t > s.duration + 1.5) return failed(s.what + ": did not settle at its target");
         }
         break;
       }
@@ -323,7 +328,7 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
     m.stable_since = -1;
     m.previous_opening = -1;
     m.open_from = -1;
-    (void)dt;
+    m.path_time = 0;
   }
   return PrimitiveOutcome{true, ""};
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <sstream>
 
 #include "workcell/episode/episode.hpp"
@@ -70,6 +71,56 @@ TEST(PhysicsEpisodeTest, UnreachableTaskIsNotEstimated) {
   PhysicsExecutor executor(job);
   EXPECT_TRUE(std::isnan(executor.estimate(job.tasks[0].name, "left")));
   EXPECT_TRUE(std::isfinite(executor.estimate(job.tasks[1].name, "right")));
+}
+
+}  // namespace
+}  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+// runs one task to its end on a fresh executor; its measured duration
+double runTask(PhysicsExecutor& ex, const std::string& task, const std::string& worker) {
+  EXPECT_FALSE(ex.start(task, worker).has_value());
+  while (ex.progress(task).state == episode::TaskState::kRunning) ex.advanceTo(ex.nextEventTime());
+  EXPECT_EQ(ex.progress(task).state, episode::TaskState::kSucceeded) << ex.progress(task).reason;
+  return ex.progress(task).measured;
+}
+
+// Tests that speed and separation monitoring slows and stops an arm while a person is close, lets it
+// resume when they leave, logs it, and lengthens the measured duration.
+TEST(SeparationTest, ArmSlowsStopsAndResumes) {
+  const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
+  PhysicsExecutor alone(job);
+  const double free_run = runTask(alone, "stage_box", "left");
+
+  PhysicsExecutor shared(job);
+  // a person leaning over the left bin for the first two seconds, then gone
+  shared.setHumanPoints([](const mjData* d) {
+    return std::vector<Eigen::Vector3d>{d->time < 2.0 ? Eigen::Vector3d(-0.6, 0.1, 1.1) : Eigen::Vector3d(5, 5, 1)};
+  });
+  const double slowed = runTask(shared, "stage_box", "left");
+  EXPECT_GT(slowed, free_run + 0.5);
+  episode::EventLog log;
+  shared.takeEvents(log);
+  std::vector<std::string> types;
+  for (const auto& e : log.parsed()) types.push_back(e["type"]);
+  ASSERT_FALSE(types.empty());
+  EXPECT_NE(std::find(types.begin(), types.end(), "stop"), types.end());
+  EXPECT_EQ(types.back(), "resume");
+  EXPECT_TRUE(std::find(types.begin(), types.end(), "slowdown") != types.end() ||
+              std::find(types.begin(), types.end(), "stop") != types.end());
+}
+
+// Tests the monitor's scale: full at or beyond the protective distance, zero within the minimum.
+TEST(SeparationTest, ScaleIsLinearBetweenTheDistances) {
+  SeparationMonitor m;
+  EXPECT_DOUBLE_EQ(m.scale(1.5), 1.0);
+  EXPECT_DOUBLE_EQ(m.scale(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(m.scale(0.65), 0.5);
+  EXPECT_DOUBLE_EQ(m.scale(0.3), 0.0);
+  EXPECT_DOUBLE_EQ(m.scale(0.1), 0.0);
+  EXPECT_NEAR(separation({Eigen::Vector3d(0, 1, 0)}, {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0)}), 1.0, 1e-12);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "workcell/bt/clock.hpp"
+#include "workcell/episode/event_log.hpp"
 
 namespace workcell::episode {
 
@@ -43,6 +44,9 @@ class Executor {
   virtual double nextEventTime() const = 0;
   /// Moves simulated time to t (>= now), completing what ends by then.
   virtual void advanceTo(double t) = 0;
+  /// Moves what happened inside the executor since the last call (robots slowing for a person, say) into
+  /// the episode's log; called after each advanceTo, so the log stays in time order.
+  virtual void takeEvents(EventLog& log) { (void)log; }
   /// Adds what this executor knows of the episode to summary.json (parts placed, say).
   virtual void annotate(nlohmann::ordered_json& summary) const { (void)summary; }
 };

@@ -84,6 +84,8 @@ class Arm {
 
   /// The tcp site's id.
   int tcpSite() const { return tcp_site_; }
+  /// The world positions of the arm's link frames from the base to the tool, for separation monitoring.
+  std::vector<Eigen::Vector3d> linkChain(const mjData* d) const;
 
  private:
   const mjModel* model_;
@@ -94,6 +96,7 @@ class Arm {
   int finger_qpos_[2];
   int finger_actuator_[2];
   int tcp_site_;
+  std::vector<int> chain_bodies_;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd velocity_limits_;
   double acceleration_limit_;

@@ -11,6 +11,7 @@
 #include "workcell/sim/mujoco_handles.hpp"
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"
+#include "workcell/sim/separation.hpp"
 
 namespace workcell::sim {
 
@@ -46,6 +47,13 @@ class PhysicsExecutor final : public episode::Executor {
   /// recorder needs to take frames; it must only read.
   using StepObserver = std::function<void(const mjData*, double)>;
   void setStepObserver(StepObserver observer) { observer_ = std::move(observer); }
+  /// Where the people in the workcell are: world points of their bodies, for speed and separation
+  /// monitoring (the human proxy provides them).
+  using HumanPoints = std::function<std::vector<Eigen::Vector3d>(const mjData*)>;
+  void setHumanPoints(HumanPoints points) { human_points_ = std::move(points); }
+  /// The distances of speed and separation monitoring.
+  void setSeparation(SeparationMonitor monitor) { monitor_ = monitor; }
+  void takeEvents(episode::EventLog& log) override;
   /// What each robot is doing now, one line per robot ("left: kit_box"), for overlays.
   std::string activity() const;
 
@@ -83,6 +91,16 @@ class PhysicsExecutor final : public episode::Executor {
   long steps_ = 0;
   double physics_seconds_ = 0;
   StepObserver observer_;
+  HumanPoints human_points_;
+  SeparationMonitor monitor_;
+  // per arm: the speed scale last reported (1 full, 0 stopped), and what is waiting to be logged
+  std::map<std::string, double> reported_scale_;
+  struct PendingEvent {
+    double t;
+    std::string worker, task;
+    double scale, distance;
+  };
+  std::vector<PendingEvent> pending_;
   std::string instability_;
 };
 

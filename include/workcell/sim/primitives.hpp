@@ -48,9 +48,10 @@ class PrimitiveRunner {
   /// nullopt (with the reason) when some primitive cannot be planned.
   std::optional<double> estimate(const PrimitiveWorld& world, const Eigen::VectorXd& q0,
                                  std::string* reason = nullptr) const;
-  /// Advances by one physics step of dt at time now: writes the arm's controls. Returns the outcome when
+  /// Advances by one physics step of dt at time now: writes the arm's controls. speed scales the motion
+  /// along planned paths (1 full, 0 stopped: speed and separation monitoring). Returns the outcome when
   /// the sequence ended (all done, or one failed), nullopt while it runs.
-  std::optional<PrimitiveOutcome> step(const PrimitiveWorld& world, double now, double dt);
+  std::optional<PrimitiveOutcome> step(const PrimitiveWorld& world, double now, double dt, double speed = 1.0);
   /// Holds the arm still at its last command (used while no task runs).
   void hold(const PrimitiveWorld& world) const;
   /// The estimate made when the sequence started.
