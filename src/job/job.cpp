@@ -196,7 +196,7 @@ class Reader {
   Task readTask(const YAML::Node& n, std::size_t i, const Job& job) {
     const std::string path = "tasks[" + std::to_string(i) + "]";
     if (!n.IsMap()) fail(n, path, "expected a map {name, duration, ...}");
-    onlyKeys(n, path, {"name", "description", "duration", "cost", "primitives", "spread"});
+    onlyKeys(n, path, {"name", "description", "duration", "cost", "primitives", "skills", "spread"});
     Task task;
     if (!n["name"]) fail(n, path + ".name", "missing");
     task.name = text(n["name"], path + ".name");
@@ -226,28 +226,35 @@ class Reader {
       }
     }
     for (const auto& [w, d] : task.duration) task.cost.emplace(w, d);
-    if (const YAML::Node prims = n["primitives"]) {
-      if (!prims.IsSequence()) fail(prims, tpath + ".primitives", "expected a list of {type, ...}");
-      for (std::size_t k = 0; k < prims.size(); ++k) {
-        const std::string p = tpath + ".primitives[" + std::to_string(k) + "]";
-        if (!prims[k].IsMap() || !prims[k]["type"]) fail(prims[k], p, "expected a map with a type");
-        Primitive prim;
-        prim.type = text(prims[k]["type"], p + ".type");
-        for (const auto& kv : prims[k]) {
-          const std::string key = kv.first.as<std::string>();
-          if (key == "type") continue;
-          if (kv.second.IsScalar()) {
-            prim.arguments[key] = kv.second.Scalar();
-          } else {
-            YAML::Emitter e;
-            e << YAML::Flow << kv.second;
-            prim.arguments[key] = e.c_str();
-          }
-        }
-        task.primitives.push_back(std::move(prim));
-      }
-    }
+    task.primitives = readSteps(n["primitives"], tpath + ".primitives");
+    task.skills = readSteps(n["skills"], tpath + ".skills");
     return task;
+  }
+
+  // a list of {type, ...}: a robot's primitives or a human's skills, arguments kept as text
+  std::vector<Primitive> readSteps(const YAML::Node& list, const std::string& path) {
+    std::vector<Primitive> out;
+    if (!list) return out;
+    if (!list.IsSequence()) fail(list, path, "expected a list of {type, ...}");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string p = path + "[" + std::to_string(k) + "]";
+      if (!list[k].IsMap() || !list[k]["type"]) fail(list[k], p, "expected a map with a type");
+      Primitive prim;
+      prim.type = text(list[k]["type"], p + ".type");
+      for (const auto& kv : list[k]) {
+        const std::string key = kv.first.as<std::string>();
+        if (key == "type") continue;
+        if (kv.second.IsScalar()) {
+          prim.arguments[key] = kv.second.Scalar();
+        } else {
+          YAML::Emitter e;
+          e << YAML::Flow << kv.second;
+          prim.arguments[key] = e.c_str();
+        }
+      }
+      out.push_back(std::move(prim));
+    }
+    return out;
   }
 
   Budget readBudget(const YAML::Node& n, std::size_t b, const Job& job) {

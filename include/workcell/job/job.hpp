@@ -58,6 +58,7 @@ struct Task {
   std::map<std::string, double> duration;  // nominal seconds per capable worker (T_ij); the keys are A_i
   std::map<std::string, double> cost;      // c_ij per capable worker; defaults to the duration
   std::vector<Primitive> primitives;       // for robot workers (physics executor)
+  std::vector<Primitive> skills;           // for human workers (the human proxy): goto, reach, pick, place, work
   std::optional<double> spread;            // overrides the human worker's spread for this task
   /// True when worker may do this task.
   bool capable(const std::string& worker) const { return duration.count(worker) != 0; }
