@@ -17,6 +17,12 @@
                 <SubTree ID="PAH" name="kit_pin" task="kit_pin"/>
                 <SubTree ID="PAH" name="kit_weight" task="kit_weight"/>
             </RoleAllocator>
+            <RoleAllocator name="group5" tasks="place_cap">
+                <SubTree ID="PAH" name="place_cap" task="place_cap"/>
+            </RoleAllocator>
+            <RoleAllocator name="group6" tasks="inspect">
+                <SubTree ID="PAH" name="inspect" task="inspect"/>
+            </RoleAllocator>
         </Sequence>
     </BehaviorTree>
     <BehaviorTree ID="PAH">

@@ -146,7 +146,9 @@ episode::EpisodeResult runOne(const job::Job& job, const bt::TreeDocument& tree,
 #ifdef WORKCELL_HAS_SIM
   std::unique_ptr<sim::PhysicsExecutor> physics;
   try {
-    physics = std::make_unique<sim::PhysicsExecutor>(job);
+    sim::PhysicsOptions po;
+    po.seed = o.seed;
+    physics = std::make_unique<sim::PhysicsExecutor>(job, po);
   } catch (const std::runtime_error& e) {
     throw job::JobError(std::string(e.what()));
   }

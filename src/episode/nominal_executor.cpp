@@ -5,6 +5,16 @@
 
 namespace workcell::episode {
 
+double humanPace(const job::Worker& worker, const job::Task& task, std::mt19937_64& rng, double worked_seconds,
+                 int repetition) {
+  double pace = 1;
+  const double spread = task.spread.value_or(worker.spread);
+  if (spread > 0) pace *= std::exp(std::normal_distribution<double>(0.0, spread)(rng));
+  pace *= 1 + worker.fatigue * worked_seconds / 3600;
+  if (worker.learning > 0) pace *= std::pow(static_cast<double>(repetition), -worker.learning);
+  return pace;
+}
+
 NominalExecutor::NominalExecutor(const job::Job& job, std::uint64_t seed) : NominalExecutor(job, nullptr) {
   own_rng_.seed(seed);
   rng_ = &own_rng_;
@@ -35,12 +45,8 @@ std::optional<std::string> NominalExecutor::start(const std::string& task, const
   double duration = t->duration.at(worker);
   const job::Worker* w = job_.findWorker(worker);
   if (w != nullptr && w->kind == job::WorkerKind::kHuman && rng_ != nullptr) {
-    // a person: nominal x lognormal(median 1) x fatigue x learning
-    const double spread = t->spread.value_or(w->spread);
-    if (spread > 0) duration *= std::exp(std::normal_distribution<double>(0.0, spread)(*rng_));
-    duration *= 1 + w->fatigue * worked_[worker] / 3600;
-    const int done = repetitions_[{worker, task}]++;
-    if (w->learning > 0) duration *= std::pow(1.0 + done, -w->learning);
+    // a person takes what they take
+    duration *= humanPace(*w, *t, *rng_, worked_[worker], ++repetitions_[{worker, task}]);
   }
   worked_[worker] += duration;
   tasks_[task] = Running{worker, clock_.now(), duration, false};

@@ -239,11 +239,12 @@ std::string humanToMjcf(const std::string& name, const std::array<double, 3>& st
 }
 
 std::string humanWeldsMjcf(const std::string& name, const std::vector<std::string>& parts) {
-  // a stiff reference (2 timesteps) keeps the carry lag of a mocap-driven weld below a centimetre
+  // mocap bodies have no velocity, so the weld damps the carried part against the walk; a stiff,
+  // slightly underdamped reference (2 timesteps, ratio 0.7) keeps that lag near 5 mm at 1.2 m/s
   std::string out;
   for (const auto& p : parts) {
     out += "    <weld name=\"" + name + "_holds_" + p + "\" body1=\"" + name + "_hand\" body2=\"" + p +
-           "\" active=\"false\" solref=\"0.004 1\"/>\n";
+           "\" active=\"false\" solref=\"0.004 0.7\"/>\n";
   }
   return out;
 }
@@ -323,7 +324,7 @@ HumanPose HumanProxy::pose(const mjData* d) const {
   const mjtNum* q = d->mocap_quat + 4 * root_mocap_;
   const mjtNum* h = d->mocap_pos + 3 * hand_mocap_;
   p.root = {r[0], r[1], r[2]};
-  p.yaw = 2.0 * std::atan2(q[3], q[0]);
+  p.yaw = wrapAngle(2.0 * std::atan2(q[3], q[0]));
   p.hand = {h[0], h[1], h[2]};
   return p;
 }

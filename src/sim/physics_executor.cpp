@@ -1,5 +1,7 @@
 #include "workcell/sim/physics_executor.hpp"
 
+#include "workcell/episode/nominal_executor.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -19,11 +21,17 @@ std::vector<PrimitiveSpec> primitivesOf(const job::Task& task) {
 
 }  // namespace
 
-PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options) : job_(job), options_(std::move(options)) {
+PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
+    : job_(job), options_(std::move(options)), rng_(options_.seed) {
   SceneSpec spec;
   spec.models_dir = options_.models_dir;
   for (const auto& w : job.workers) {
-    if (w.kind != job::WorkerKind::kRobot) continue;
+    if (w.kind == job::WorkerKind::kHuman) {
+      // a person stands on the floor: the mount's z is ignored
+      if (!w.mount) throw std::runtime_error(job.file.string() + ": human worker '" + w.name + "' needs a mount [x, y, z, yaw] for the physics executor");
+      spec.humans.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], 0.0}, (*w.mount)[3] * M_PI / 180});
+      continue;
+    }
     if (!w.mount) throw std::runtime_error(job.file.string() + ": worker '" + w.name + "' needs a mount [x, y, z, yaw] for the physics executor");
     spec.arms.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], (*w.mount)[2]}, (*w.mount)[3] * M_PI / 180});
   }
@@ -35,6 +43,18 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options) : 
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
     const std::string& name = spec.arms[k].name;
     arms_[name] = std::make_unique<Arm>(m, name + "_", scene_.arms[k].velocity_limits);
+  }
+  for (const auto& h : spec.humans) humans_[h.name] = std::make_unique<HumanProxy>(m, h.name);
+  if (!humans_.empty()) {
+    // the robots keep their distance from every person's body
+    human_points_ = [this](const mjData* d) {
+      std::vector<Eigen::Vector3d> points;
+      for (const auto& [name, proxy] : humans_) {
+        auto p = proxy->bodyPoints(d);
+        points.insert(points.end(), p.begin(), p.end());
+      }
+      return points;
+    };
   }
   // each arm starts in a ready pose: the tool 0.35 m above the table, 0.4 m in front of its base
   mj_forward(m, data_.get());
@@ -75,6 +95,7 @@ double PhysicsExecutor::estimate(const std::string& task, const std::string& wor
     PrimitiveRunner runner(*arm->second, primitivesOf(*t));
     if (auto e = runner.estimate(world(), home_.at(worker))) value = *e;
   } else if (t != nullptr && t->capable(worker)) {
+    // a person: the allocator is told the nominal time
     value = t->duration.at(worker);
   }
   estimates_[key] = value;
@@ -84,10 +105,27 @@ double PhysicsExecutor::estimate(const std::string& task, const std::string& wor
 std::optional<std::string> PhysicsExecutor::start(const std::string& task, const std::string& worker) {
   const job::Task* t = job_.findTask(task);
   if (t == nullptr) return "unknown task '" + task + "'";
-  auto arm = arms_.find(worker);
-  if (arm == arms_.end()) return "worker '" + worker + "' is not a robot of the physics workcell (human workers need the human proxy)";
   if (busy_.count(worker) != 0) return "worker '" + worker + "' is busy";
   if (!instability_.empty()) return instability_;
+  if (auto human = humans_.find(worker); human != humans_.end()) {
+    if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
+    const job::Worker& w = *job_.findWorker(worker);
+    const double pace = episode::humanPace(w, *t, rng_, worked_[worker], ++repetitions_[{worker, task}]);
+    std::vector<HumanSkill> skills;
+    for (const auto& s : t->skills) skills.push_back({s.type, s.arguments});
+    // a task with no skills is manual work in place, for its nominal time
+    if (skills.empty()) skills.push_back({"work", {{"duration", std::to_string(t->duration.at(worker))}}});
+    Running r;
+    r.worker = worker;
+    r.start = clock_.now();
+    r.expected = t->duration.at(worker);
+    r.human = std::make_unique<HumanSkillRunner>(*human->second, std::move(skills), pace);
+    tasks_[task] = std::move(r);
+    busy_[worker] = task;
+    return std::nullopt;
+  }
+  auto arm = arms_.find(worker);
+  if (arm == arms_.end()) return "worker '" + worker + "' is not in the physics workcell";
   Running r;
   r.worker = worker;
   r.start = clock_.now();
@@ -159,6 +197,19 @@ void PhysicsExecutor::stepOnce() {
       holdArm(*arm, w, home_[name], arm->gripperOpening(d) > 0.02 ? 0.04 : 0.0);
     }
   }
+  // people: their skills move the mocap bodies
+  for (auto& [name, proxy] : humans_) {
+    auto busy = busy_.find(name);
+    if (busy == busy_.end()) continue;
+    Running& r = tasks_.at(busy->second);
+    if (auto outcome = r.human->step(scene_.model.get(), d, clock_.now(), m->opt.timestep)) {
+      r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
+      r.reason = outcome->reason;
+      r.end = clock_.now();
+      worked_[name] += r.end - r.start;
+      busy_.erase(busy);
+    }
+  }
   const int bad_before = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
                          d->warning[mjWARN_BADQPOS].number;
   const auto t0 = std::chrono::steady_clock::now();
@@ -209,9 +260,10 @@ void PhysicsExecutor::takeEvents(episode::EventLog& log) {
 
 std::string PhysicsExecutor::activity() const {
   std::string out;
-  for (const auto& [name, arm] : arms_) {
-    auto busy = busy_.find(name);
-    out += name + ": " + (busy == busy_.end() ? std::string("idle") : busy->second) + "\n";
+  for (const auto& w : job_.workers) {
+    if (arms_.count(w.name) == 0 && humans_.count(w.name) == 0) continue;
+    auto busy = busy_.find(w.name);
+    out += w.name + ": " + (busy == busy_.end() ? std::string("idle") : busy->second) + "\n";
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "workcell/sim/scene.hpp"
 
+#include "workcell/sim/human_proxy.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -162,6 +164,18 @@ Scene buildScene(const SceneSpec& spec) {
         p.name.empty() ? "part_" + p.kind + "_" + std::to_string(++counters[p.kind]) : p.name;
     parts += partToMjcf(kind, name, p.pos);
     scene.parts.push_back(name);
+  }
+
+  // people: a mocap body each, and an inactive weld per part that their hand may carry
+  std::string welds;
+  for (const auto& h : spec.humans) {
+    bodies += humanToMjcf(h.name, h.pos, h.yaw);
+    welds += humanWeldsMjcf(h.name, scene.parts);
+  }
+  if (!welds.empty()) {
+    const auto end = xml.rfind("</mujoco>");
+    if (end == std::string::npos) throw std::runtime_error(template_path + ": no </mujoco>");
+    xml.insert(end, "  <equality>\n" + welds + "  </equality>\n");
   }
 
   replaceMarker(xml, "<!-- ARMS -->", bodies, template_path);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <set>
 #include <sstream>
 
 #include "workcell/episode/episode.hpp"
@@ -34,14 +35,22 @@ TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
   EXPECT_EQ(first.summary["parts_placed"], 4);
   EXPECT_EQ(first.summary["parts_lost"], 0);
   EXPECT_EQ(first.summary["executor"], "physics");
+  std::set<std::string> workers;
   for (const auto& t : first.summary["tasks"]) {
+    workers.insert(t["worker"].get<std::string>());
+    // a robot's estimate is its planned duration; a person's time varies by design
+    if (t["worker"] == "ana") continue;
     const double est = t["estimated_duration"].get<double>(), got = t["measured_duration"].get<double>();
     EXPECT_NEAR(got, est, 0.2 * est) << t["task"];
   }
-  // both arms work: the allocation follows who is closer
-  std::set<std::string> workers;
-  for (const auto& t : first.summary["tasks"]) workers.insert(t["worker"].get<std::string>());
-  EXPECT_EQ(workers.size(), 2u);
+  // both arms work, the allocation following who is closer, and the person does the human tasks
+  EXPECT_EQ(workers, (std::set<std::string>{"left", "right", "ana"}));
+  // the person walked round, picked the cap and set it down by the tray
+  for (const auto& p : first.summary["parts"]) {
+    if (p["part"] != "cap") continue;
+    EXPECT_NEAR(p["position"][0].get<double>(), 0.0, 0.03);
+    EXPECT_NEAR(p["position"][1].get<double>(), 0.12, 0.03);
+  }
   const auto second = runKitting();
   EXPECT_EQ(eventsOf(first), eventsOf(second));
 }
@@ -121,6 +130,36 @@ TEST(SeparationTest, ScaleIsLinearBetweenTheDistances) {
   EXPECT_DOUBLE_EQ(m.scale(0.3), 0.0);
   EXPECT_DOUBLE_EQ(m.scale(0.1), 0.0);
   EXPECT_NEAR(separation({Eigen::Vector3d(0, 1, 0)}, {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0)}), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+// Tests that the default job, robots and person together, places every part under each availability
+// policy, and that the person's durations change with the seed.
+TEST(PhysicsEpisodeTest, EveryPolicyPlacesAllPartsAndSeedsVaryThePerson) {
+  const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
+  std::set<double> cap_times;
+  std::uint64_t seed = 1;
+  for (const char* policy : {"none", "binary", "remaining"}) {
+    episode::EpisodeOptions options;
+    options.executor = "physics";
+    options.policy = policy;
+    options.seed = seed;
+    PhysicsOptions physics;
+    physics.seed = seed++;
+    const auto r = episode::runEpisode(job, episode::loadJobTree(job), options, std::make_unique<PhysicsExecutor>(job, physics));
+    ASSERT_TRUE(r.success) << policy << ": " << r.failure;
+    EXPECT_EQ(r.summary["parts_placed"], 4) << policy;
+    EXPECT_EQ(r.summary["parts_lost"], 0) << policy;
+    for (const auto& t : r.summary["tasks"]) {
+      if (t["task"] == "place_cap") cap_times.insert(t["measured_duration"].get<double>());
+    }
+  }
+  EXPECT_EQ(cap_times.size(), 3u);
 }
 
 }  // namespace

@@ -9,6 +9,12 @@
 
 namespace workcell::episode {
 
+/// How much longer than nominal a person takes for a task: a lognormal factor of median 1 (the task's
+/// spread, else the worker's), times 1 + fatigue x hours already worked, times n^-learning for the n-th
+/// repetition (1-based). Draws from rng only when the spread is positive.
+double humanPace(const job::Worker& worker, const job::Task& task, std::mt19937_64& rng, double worked_seconds,
+                 int repetition);
+
 /// Runs each task for its nominal duration from the job, jumping from event to event; the fast mode for
 /// large studies. Robots take exactly the nominal time; a human takes it times a lognormal factor (median
 /// 1, the worker's or task's spread) and the worker's fatigue and learning terms, drawn from the

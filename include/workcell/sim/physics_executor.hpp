@@ -2,12 +2,14 @@
 
 #include <functional>
 #include <map>
+#include <random>
 #include <memory>
 #include <string>
 
 #include "workcell/episode/executor.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/sim/arm.hpp"
+#include "workcell/sim/human_proxy.hpp"
 #include "workcell/sim/mujoco_handles.hpp"
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"
@@ -18,6 +20,7 @@ namespace workcell::sim {
 /// Settings of the physics executor.
 struct PhysicsOptions {
   double tick_rate = 50;  // Hz of tree ticks, in simulation time
+  std::uint64_t seed = 0; // the episode's seed: human paces are drawn from it
   std::string models_dir = WORKCELL_MODELS_DIR;
 };
 
@@ -70,6 +73,7 @@ class PhysicsExecutor final : public episode::Executor {
     double start = 0;
     double expected = 0;
     std::unique_ptr<PrimitiveRunner> runner;
+    std::unique_ptr<HumanSkillRunner> human;
     episode::TaskState state = episode::TaskState::kRunning;
     double end = 0;
     std::string reason;
@@ -83,6 +87,10 @@ class PhysicsExecutor final : public episode::Executor {
   DataPtr data_;
   DataPtr scratch_;
   std::map<std::string, std::unique_ptr<Arm>> arms_;    // by worker name
+  std::map<std::string, std::unique_ptr<HumanProxy>> humans_;  // by worker name
+  std::mt19937_64 rng_;
+  std::map<std::string, double> worked_;                       // seconds each person has worked
+  std::map<std::pair<std::string, std::string>, int> repetitions_;
   std::map<std::string, Eigen::VectorXd> home_;         // each arm's starting joint angles
   std::map<std::string, std::string> busy_;             // worker -> running task
   std::map<std::string, Running> tasks_;

@@ -24,9 +24,17 @@ struct PartSpec {
 };
 
 /// What buildScene() assembles.
+/// A person in the workcell: the human proxy, standing on the floor at pos, facing yaw (radians).
+struct HumanMount {
+  std::string name;
+  std::array<double, 3> pos{0.0, 0.0, 0.0};
+  double yaw = 0;
+};
+
 struct SceneSpec {
   std::vector<ArmMount> arms;  ///< arms, in this order in Scene::arms
   std::vector<PartSpec> parts; ///< free parts
+  std::vector<HumanMount> humans;  ///< human proxies, each with a weld per part for carrying
   std::string models_dir;      ///< directory of workcell.xml and arm6.urdf; empty -> WORKCELL_MODELS_DIR
 };
 
