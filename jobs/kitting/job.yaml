@@ -1,5 +1,7 @@
 # Two arms kit four parts: each part goes from its bin to a staging spot on the table, then into its
-# slot of the kit tray. Then a person walks round, sets the cap by the tray and inspects the kit. Robot costs are the planned durations of each task's primitives (costs: estimate),
+# slot of the kit tray. Then a person walks round, sets the cap by the tray and inspects the kit. The
+# person could do most tasks (slower than the arms: 14 s); the heavy weight is for the arms only, the cap
+# and the inspection for the person only. Robot costs are the planned durations of each task's primitives (costs: estimate),
 # so the allocator sees which arm reaches a spot sooner; the durations below serve --executor nominal.
 job: kitting
 description: two arms move four parts from the bins through a staging row into the kit tray
@@ -16,40 +18,58 @@ parts:
   - {name: cap, kind: cube, at: [0.0, 0.30, 0.775]}
 tasks:
   - name: stage_box
-    duration: {left: 9, right: 12}
+    duration: {left: 9, right: 12, ana: 14}
     primitives:
       - {type: pick, part: box}
       - {type: place, position: "-0.25 0.15 0.75", height: 0.03}
+    skills:
+      - {type: pick, part: box}
+      - {type: place, part: box, position: "-0.25 0.15 0.75"}
   - name: stage_cube
-    duration: {left: 12, right: 9}
+    duration: {left: 12, right: 9, ana: 14}
     primitives:
       - {type: pick, part: cube}
       - {type: place, position: "0.25 0.15 0.75", height: 0.025}
+    skills:
+      - {type: pick, part: cube}
+      - {type: place, part: cube, position: "0.25 0.15 0.75"}
   - name: stage_pin
-    duration: {left: 9, right: 12}
+    duration: {left: 9, right: 12, ana: 14}
     primitives:
       - {type: pick, part: pin}
       - {type: place, position: "-0.15 0.2 0.75", height: 0.04}
+    skills:
+      - {type: pick, part: pin}
+      - {type: place, part: pin, position: "-0.15 0.2 0.75"}
   - name: stage_weight
     duration: {left: 12, right: 9}
     primitives:
       - {type: pick, part: weight}
       - {type: place, position: "0.15 0.2 0.75", height: 0.03}
   - name: kit_box
-    duration: {left: 8, right: 10}
+    duration: {left: 8, right: 10, ana: 14}
     primitives:
       - {type: pick, part: box}
       - {type: place, slot: slot_1, height: 0.03}
+    skills:
+      - {type: pick, part: box}
+      - {type: place, part: box, slot: slot_1}
   - name: kit_cube
-    duration: {left: 10, right: 8}
+    duration: {left: 10, right: 8, ana: 14}
     primitives:
       - {type: pick, part: cube}
       - {type: place, slot: slot_4, height: 0.025}
+    skills:
+      - {type: pick, part: cube}
+      - {type: place, part: cube, slot: slot_4}
   - name: kit_pin
-    duration: {left: 8, right: 10}
+    duration: {left: 8, right: 10, ana: 14}
     primitives:
       - {type: pick, part: pin}
       - {type: place, slot: slot_2, height: 0.04}
+    skills:
+      - {type: pick, part: pin}
+      - {type: place, part: pin, slot: slot_2}
   - name: kit_weight
     duration: {left: 10, right: 8}
     primitives:

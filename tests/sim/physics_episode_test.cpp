@@ -164,3 +164,33 @@ TEST(PhysicsEpisodeTest, EveryPolicyPlacesAllPartsAndSeedsVaryThePerson) {
 
 }  // namespace
 }  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+// Tests that the arm slows down and stops as the proxy walks up to it, and resumes when the person walks
+// away: the whole loop of speed and separation monitoring with the human proxy's body.
+TEST(SeparationTest, ProxyApproachingSlowsTheArm) {
+  job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
+  job::Task visit;
+  visit.name = "visit";
+  visit.duration["ana"] = 5;
+  visit.skills = {{"goto", {{"position", "-1.15 -0.25"}}}, {"work", {{"duration", "1.5"}}}, {"goto", {{"position", "0 1.4"}}}};
+  job.tasks.push_back(visit);
+  PhysicsExecutor alone(job);
+  const double free_run = runTask(alone, "stage_box", "left");
+
+  PhysicsExecutor shared(job);
+  ASSERT_FALSE(shared.start("visit", "ana").has_value());
+  const double slowed = runTask(shared, "stage_box", "left");
+  episode::EventLog log;
+  shared.takeEvents(log);
+  std::set<std::string> types;
+  for (const auto& e : log.parsed()) types.insert(e["type"].get<std::string>());
+  EXPECT_TRUE(types.count("slowdown") == 1 || types.count("stop") == 1);
+  EXPECT_EQ(types.count("resume"), 1u);
+  EXPECT_GT(slowed, free_run + 0.2);
+}
+
+}  // namespace
+}  // namespace workcell::sim
