@@ -88,7 +88,7 @@ class Reader {
   Job read(const YAML::Node& root) {
     Job job;
     if (!root.IsMap()) fail(root, "(top)", "expected a map with keys job, workers, tasks, groups");
-    onlyKeys(root, "", {"job", "description", "workers", "tasks", "groups", "budgets", "parts", "costs"});
+    onlyKeys(root, "", {"job", "description", "workers", "tasks", "groups", "budgets", "parts", "costs", "separation"});
     if (!root["job"]) fail(root, "job", "missing; expected the job's name");
     job.name = text(root["job"], "job");
     if (root["description"]) job.description = text(root["description"], "description");
@@ -102,7 +102,7 @@ class Reader {
       const YAML::Node w = workers[i];
       const std::string path = "workers[" + std::to_string(i) + "]";
       if (!w.IsMap()) fail(w, path, "expected a map {name, kind}");
-      onlyKeys(w, path, {"name", "kind", "mount", "variability"});
+      onlyKeys(w, path, {"name", "kind", "mount", "variability", "walk_speed"});
       if (!w["name"]) fail(w, path + ".name", "missing");
       Worker worker;
       worker.name = text(w["name"], path + ".name");
@@ -120,6 +120,7 @@ class Reader {
         if (v["fatigue"]) worker.fatigue = number(v["fatigue"], path + ".variability.fatigue", false);
         if (v["learning"]) worker.learning = number(v["learning"], path + ".variability.learning", false);
       }
+      if (w["walk_speed"]) worker.walk_speed = number(w["walk_speed"], path + ".walk_speed", true);
       if (const YAML::Node mount = w["mount"]) {
         if (!mount.IsSequence() || mount.size() != 4) fail(mount, path + ".mount", "expected [x, y, z, yaw_degrees]");
         std::array<double, 4> m{};
@@ -160,6 +161,15 @@ class Reader {
       if (grouped.count(t.name) == 0) fail(groups, "groups", "task '" + t.name + "' is in no group");
     }
 
+    if (const YAML::Node sep = root["separation"]) {
+      if (!sep.IsMap()) fail(sep, "separation", "expected a map {protective, minimum} in metres");
+      onlyKeys(sep, "separation", {"protective", "minimum"});
+      if (sep["protective"]) job.separation_protective = number(sep["protective"], "separation.protective", true);
+      if (sep["minimum"]) job.separation_minimum = number(sep["minimum"], "separation.minimum", false);
+      if (job.separation_minimum >= job.separation_protective) {
+        fail(sep, "separation", "expected minimum below protective");
+      }
+    }
     if (const YAML::Node costs = root["costs"]) {
       job.costs = text(costs, "costs");
       if (job.costs != "job" && job.costs != "estimate") {

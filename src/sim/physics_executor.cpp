@@ -44,7 +44,11 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     const std::string& name = spec.arms[k].name;
     arms_[name] = std::make_unique<Arm>(m, name + "_", scene_.arms[k].velocity_limits);
   }
-  for (const auto& h : spec.humans) humans_[h.name] = std::make_unique<HumanProxy>(m, h.name);
+  for (const auto& h : spec.humans) {
+    humans_[h.name] = std::make_unique<HumanProxy>(m, h.name, job.findWorker(h.name)->walk_speed);
+  }
+  monitor_.protective = job.separation_protective;
+  monitor_.minimum = job.separation_minimum;
   if (!humans_.empty()) {
     // the robots keep their distance from every person's body
     human_points_ = [this](const mjData* d) {

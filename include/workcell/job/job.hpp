@@ -35,6 +35,8 @@ struct Worker {
   double fatigue = 0;
   /// Speeding with repetition: the n-th repetition of a task takes n^-learning of its time (0: off).
   double learning = 0;
+  /// How fast the human proxy walks, m/s.
+  double walk_speed = 1.2;
 };
 
 /// A part of the physics workcell: its kind, where it starts, and the slot it must end in.
@@ -86,6 +88,10 @@ struct Job {
   /// Where robot costs c_ij come from: "job" (the cost/duration tables) or "estimate" (the physics
   /// executor's planned duration of the task's primitives).
   std::string costs = "job";
+  /// Speed and separation monitoring: full robot speed at or beyond protective metres from a person,
+  /// stopped at or within minimum metres.
+  double separation_protective = 1.0;
+  double separation_minimum = 0.3;
 
   /// The worker of that name, or nullptr.
   const Worker* findWorker(std::string_view name) const;
