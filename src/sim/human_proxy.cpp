@@ -1,3 +1,4 @@
+#include "mjcf_text.hpp"
 #include "workcell/sim/human_proxy.hpp"
 
 #include <algorithm>
@@ -42,13 +43,9 @@ constexpr double kWorkPeriod = 1.0;
 
 constexpr const char* kVfsName = "workcell_human_scene.xml";
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
-}
+using mjcf::num;
 
-std::string vec(double a, double b, double c) { return num(a) + " " + num(b) + " " + num(c); }
+std::string vec(double a, double b, double c) { return mjcf::vec3(a, b, c); }
 
 double minJerk(double tau) {
   tau = std::clamp(tau, 0.0, 1.0);
@@ -175,28 +172,6 @@ double walkDuration(double len, double v) {
   return len / v + ramp;
 }
 
-ModelPtr compileXml(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), kVfsName, static_cast<int>(xml.size())) != 0) {
-    mj_deleteVFS(vfs.get());
-    throw std::runtime_error("buildHumanScene: could not allocate the MuJoCo VFS file");
-  }
-  const int idx = mj_findFileVFS(vfs.get(), kVfsName);
-  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
-  char err[2048] = "";
-  mjModel* m = mj_loadXML(kVfsName, vfs.get(), err, sizeof(err));
-  mj_deleteVFS(vfs.get());
-  if (m == nullptr) throw std::runtime_error(std::string("buildHumanScene: MuJoCo failed: ") + err);
-  return ModelPtr(m);
-}
-
-void replaceMarker(std::string& xml, const std::string& marker, const std::string& content) {
-  const auto at = xml.find(marker);
-  if (at == std::string::npos) throw std::runtime_error("buildHumanScene: template lacks " + marker);
-  xml.replace(at, marker.size(), content);
-}
-
 }  // namespace
 
 std::string humanToMjcf(const std::string& name, const std::array<double, 3>& start, double yaw) {
@@ -251,38 +226,13 @@ std::string humanWeldsMjcf(const std::string& name, const std::vector<std::strin
 
 ModelPtr buildHumanScene(const std::string& human, const std::array<double, 3>& start,
                          const std::vector<PartSpec>& parts, std::string* xml_out) {
-  std::string dir;
-#ifdef WORKCELL_MODELS_DIR
-  dir = WORKCELL_MODELS_DIR;
-#endif
-  const std::string path = dir + "/workcell.xml";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("buildHumanScene: cannot read scene template '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  std::string xml = ss.str();
-
-  // parts are named as buildScene names them
-  std::string part_xml;
-  std::vector<std::string> names;
-  std::map<std::string, int> counters;
-  for (const auto& p : parts) {
-    const std::string n = p.name.empty() ? "part_" + p.kind + "_" + std::to_string(++counters[p.kind]) : p.name;
-    part_xml += partToMjcf(partKind(p.kind), n, p.pos);
-    names.push_back(n);
-  }
-  // the human starts facing the table centre
-  const double yaw = std::atan2(-start[1], -start[0]);
-  replaceMarker(xml, "<!-- ARMS -->", humanToMjcf(human, start, yaw) + "    <!-- ARMS -->");
-  replaceMarker(xml, "<!-- PARTS -->", part_xml);
-  if (!names.empty()) {
-    const auto end = xml.rfind("</mujoco>");
-    if (end == std::string::npos) throw std::runtime_error("buildHumanScene: template lacks </mujoco>");
-    xml.insert(end, "  <equality>\n" + humanWeldsMjcf(human, names) + "  </equality>\n");
-  }
-  auto model = compileXml(xml);
-  if (xml_out != nullptr) *xml_out = std::move(xml);
-  return model;
+  // one way to compose a scene: the scene builder, with a person facing the table centre
+  SceneSpec spec;
+  spec.parts = parts;
+  spec.humans.push_back({human, start, std::atan2(-start[1], -start[0])});
+  Scene scene = buildScene(spec);
+  if (xml_out != nullptr) *xml_out = std::move(scene.xml);
+  return std::move(scene.model);
 }
 
 // ---------------------------------------------------------------------------------------------------

@@ -1,3 +1,4 @@
+#include "mjcf_text.hpp"
 #include "workcell/sim/scene.hpp"
 
 #include "workcell/sim/human_proxy.hpp"
@@ -18,11 +19,7 @@ constexpr const char* kTemplateFile = "workcell.xml";
 constexpr const char* kArmFile = "arm6.urdf";
 constexpr const char* kVfsName = "workcell_scene.xml";
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
-}
+using mjcf::num;
 
 std::string readFile(const std::string& path, const char* what) {
   std::ifstream in(path, std::ios::binary);

@@ -1,3 +1,4 @@
+#include "mjcf_text.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
 #include <cmath>
@@ -23,13 +24,9 @@ constexpr const char* kPadSolref = "0.004 1";
 constexpr const char* kPadSolimp = "0.95 0.99 0.001";
 constexpr const char* kTcpLink = "tcp";
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
-}
+using mjcf::num;
 
-std::string vec3(double x, double y, double z) { return num(x) + " " + num(y) + " " + num(z); }
+using mjcf::vec3;
 
 // mujoco quaternions are w x y z
 std::string poseAttrs(const urdf::Pose& p) {
