@@ -1,6 +1,8 @@
 // End-to-end tests of the workcell command line: exit codes, messages and the files it writes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "../support/run_command.hpp"
 #include <tinyxml2.h>
 #include <sys/wait.h>
 
@@ -16,27 +18,10 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr together
-};
+using Result = workcell::testing::CommandResult;
+using workcell::testing::readFile;
 
-Result workcell(const std::string& args) {
-  const std::string cmd = std::string(WORKCELL_BIN) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+Result workcell(const std::string& args) { return workcell::testing::runCommand(std::string(WORKCELL_BIN) + " " + args); }
 
 class CliTest : public ::testing::Test {
  protected:
@@ -96,7 +81,7 @@ TEST_F(CliTest, TreeCheckRejectsBrokenFile) {
 TEST_F(CliTest, RunWritesConsistentOutputs) {
   auto r = workcell("run " + q(dir_ / "job") + " --policy binary --out " + q(dir_ / "out"));
   ASSERT_EQ(r.code, 0) << r.out;
-  const auto summary = nlohmann::json::parse(read(dir_ / "out" / "summary.json"));
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "out" / "summary.json"));
   for (const char* key : {"job", "policy", "executor", "solver", "seed", "makespan", "tasks", "workers", "solves",
                           "solve_time_ms"}) {
     EXPECT_TRUE(summary.contains(key)) << key;
@@ -105,7 +90,7 @@ TEST_F(CliTest, RunWritesConsistentOutputs) {
   ASSERT_EQ(summary["tasks"].size(), 3u);
 
   // every line of events.jsonl is an object with t and type, in time order
-  std::istringstream events(read(dir_ / "out" / "events.jsonl"));
+  std::istringstream events(readFile(dir_ / "out" / "events.jsonl"));
   double last = 0;
   int lines = 0;
   for (std::string line; std::getline(events, line); ++lines) {
@@ -139,13 +124,13 @@ TEST_F(CliTest, CompareWritesTableAndStackedGantt) {
   auto r = workcell("compare " + q(dir_ / "job") + " --policies none,binary,remaining --out " + q(dir_ / "cmp"));
   ASSERT_EQ(r.code, 0) << r.out;
   for (const char* p : {"none", "binary", "remaining"}) EXPECT_THAT(r.out, HasSubstr(p));
-  std::istringstream csv(read(dir_ / "cmp" / "compare.csv"));
+  std::istringstream csv(readFile(dir_ / "cmp" / "compare.csv"));
   std::vector<std::string> rows;
   for (std::string line; std::getline(csv, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0], "policy,status,makespan,solves,idle_r1,idle_h1");
   EXPECT_THAT(rows[1], ::testing::StartsWith("none,success,"));
-  const std::string svg = read(dir_ / "cmp" / "gantt.svg");
+  const std::string svg = readFile(dir_ / "cmp" / "gantt.svg");
   for (const char* p : {"policy: none", "policy: binary", "policy: remaining"}) EXPECT_THAT(svg, HasSubstr(p));
 }
 
@@ -207,7 +192,7 @@ TEST(BenchAllocTest, ReducedSweepWritesCsvAndSvg) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("slope"));
   EXPECT_THAT(r.out, HasSubstr("within 20%"));
-  std::istringstream csv(read(out / "alloc.csv"));
+  std::istringstream csv(readFile(out / "alloc.csv"));
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "experiment,n,solver,reps,mean_ms,min_ms,max_ms,solves");
@@ -227,7 +212,7 @@ TEST(BenchAllocTest, ReducedSweepWritesCsvAndSvg) {
   EXPECT_EQ(rows, 3 * 2 * 2);
   tinyxml2::XMLDocument svg;
   ASSERT_EQ(svg.LoadFile((out / "alloc.svg").c_str()), tinyxml2::XML_SUCCESS);
-  EXPECT_THAT(read(out / "alloc.svg"), HasSubstr("parallel (glpk)"));
+  EXPECT_THAT(readFile(out / "alloc.svg"), HasSubstr("parallel (glpk)"));
   fs::remove_all(out);
 }
 

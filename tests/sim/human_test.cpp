@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/mujoco_test.hpp"
 #include "workcell/sim/human_proxy.hpp"
 
 namespace ws = workcell::sim;
@@ -15,33 +16,13 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::vector<std::string>& warnings() {
-  static std::vector<std::string> w;
-  return w;
-}
-
-void recordWarning(const char* msg) { warnings().emplace_back(msg); }
-
 constexpr double kDt = 0.002;
 constexpr const char* kHuman = "worker";
 const std::array<double, 3> kStart{0.0, 1.4, 0.0};
 
-// fails the test on any mujoco warning, through the callback or in mjData
-class HumanTest : public ::testing::Test {
+// every test fails on any MuJoCo warning
+class HumanTest : public workcell::testing::MujocoTest {
  protected:
-  void SetUp() override {
-    warnings().clear();
-    previous_ = mju_user_warning;
-    mju_user_warning = &recordWarning;
-  }
-  void TearDown() override {
-    mju_user_warning = previous_;
-    for (const auto& w : warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
-  }
-  static void expectNoSimWarnings(const mjData* d) {
-    for (int i = 0; i < mjNWARNING; ++i) EXPECT_EQ(d->warning[i].number, 0) << "mjData warning " << i;
-  }
-
   // one cube on the +y half of the table
   void build() {
     model_ = ws::buildHumanScene(kHuman, kStart, {{"cube", "cube", {0.3, 0.25, 0.775}}});
@@ -68,9 +49,6 @@ class HumanTest : public ::testing::Test {
   ws::ModelPtr model_;
   ws::DataPtr data_;
   double end_time_ = 0;
-
- private:
-  void (*previous_)(const char*) = nullptr;
 };
 
 double distToTable(const Eigen::Vector3d& p) {

@@ -1,6 +1,8 @@
 // End-to-end rendering of physics episodes through the workcell command line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "../support/run_command.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -14,26 +16,11 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Result {
-  int code;
-  std::string out;
-};
+using Result = workcell::testing::CommandResult;
+using workcell::testing::readFile;
 
 Result workcell(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + WORKCELL_BIN + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return workcell::testing::runCommand(env + " " + WORKCELL_BIN + " " + args);
 }
 
 class RenderCliTest : public ::testing::Test {
@@ -62,7 +49,7 @@ TEST_F(RenderCliTest, FrameCountAndReproducibleFrames) {
   auto second = workcell(run("b", "out_b"));
   ASSERT_EQ(second.code, 0) << second.out;
   // the episode's end time, from its summary
-  const std::string summary = read(dir_ / "out_a" / "summary.json");
+  const std::string summary = readFile(dir_ / "out_a" / "summary.json");
   const auto pos = summary.find("\"makespan\": ");
   ASSERT_NE(pos, std::string::npos);
   const double makespan = std::stod(summary.substr(pos + 12));
@@ -73,9 +60,9 @@ TEST_F(RenderCliTest, FrameCountAndReproducibleFrames) {
   for (int k = 0; k < frames; k += 7) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06d.png", k);
-    EXPECT_EQ(read(dir_ / "a" / name), read(dir_ / "b" / name)) << name;
+    EXPECT_EQ(readFile(dir_ / "a" / name), readFile(dir_ / "b" / name)) << name;
   }
-  EXPECT_NE(read(dir_ / "a" / "frame_000000.png"), read(dir_ / "a" / "frame_000010.png"));  // the arms moved
+  EXPECT_NE(readFile(dir_ / "a" / "frame_000000.png"), readFile(dir_ / "a" / "frame_000010.png"));  // the arms moved
 }
 
 // Tests that a missing camera, a bad size, --video without ffmpeg and rendering a nominal episode fail

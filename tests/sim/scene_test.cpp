@@ -8,40 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "../support/mujoco_test.hpp"
 #include "workcell/sim/scene.hpp"
 
 namespace ws = workcell::sim;
 
 namespace {
 
-std::vector<std::string>& warnings() {
-  static std::vector<std::string> w;
-  return w;
-}
-
-void recordWarning(const char* msg) { warnings().emplace_back(msg); }
-
-// fails the test on any mujoco warning, whether reported through the callback or in mjData
-class MujocoTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    warnings().clear();
-    previous_ = mju_user_warning;
-    mju_user_warning = &recordWarning;
-  }
-  void TearDown() override {
-    mju_user_warning = previous_;
-    for (const auto& w : warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
-  }
-  static void expectNoSimWarnings(const mjData* d) {
-    for (int i = 0; i < mjNWARNING; ++i) {
-      EXPECT_EQ(d->warning[i].number, 0) << "mjData warning " << i;
-    }
-  }
-
- private:
-  void (*previous_)(const char*) = nullptr;
-};
+using MujocoTest = workcell::testing::MujocoTest;
 
 constexpr double kYaw90 = std::numbers::pi / 2;
 constexpr double kTableTop = 0.75;
