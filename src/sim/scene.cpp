@@ -1,7 +1,7 @@
-#include "mjcf_text.hpp"
+#include "workcell/mujoco/mjcf_text.hpp"
 #include "workcell/sim/scene.hpp"
 
-#include "workcell/sim/human_proxy.hpp"
+#include "workcell/human/human_proxy.hpp"
 
 #include <cmath>
 #include <cstring>

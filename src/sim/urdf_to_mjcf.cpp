@@ -1,4 +1,4 @@
-#include "mjcf_text.hpp"
+#include "workcell/mujoco/mjcf_text.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
 #include <cmath>

@@ -138,7 +138,7 @@ TEST_F(ControlsTest, ReactiveFallbackHaltsRunningChildWhenEarlierSucceeds) {
   EXPECT_EQ(a("a1").halts, 1);
 }
 
-// Tests that Parallel with the defaults (all must succeed, one failure fails) follows METHOD.md's table.
+// Tests that Parallel with the defaults (all must succeed, one failure fails) follows docs/method.md's table.
 TEST_F(ControlsTest, ParallelDefaultNeedsAllSuccesses) {
   Tree t = build(std::string("<Parallel>") + kThree + "</Parallel>");
   a("a1").setNext(R);

@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "../support/mujoco_test.hpp"
-#include "workcell/sim/human_proxy.hpp"
+#include "workcell/human/human_proxy.hpp"
+#include "workcell/sim/scene.hpp"
 
 namespace ws = workcell::sim;
 using ::testing::HasSubstr;
@@ -20,12 +21,25 @@ constexpr double kDt = 0.002;
 constexpr const char* kHuman = "worker";
 const std::array<double, 3> kStart{0.0, 1.4, 0.0};
 
+// Compiles the workcell with one person and the parts.
+ws::ModelPtr buildHumanScene(const std::string& human, const std::array<double, 3>& start,
+                         const std::vector<ws::PartSpec>& parts, std::string* xml_out = nullptr) {
+  // one way to compose a scene: the scene builder, with a person facing the table centre
+  ws::SceneSpec spec;
+  spec.parts = parts;
+  spec.humans.push_back({human, start, std::atan2(-start[1], -start[0])});
+  ws::Scene scene = ws::buildScene(spec);
+  if (xml_out != nullptr) *xml_out = std::move(scene.xml);
+  return std::move(scene.model);
+}
+
+
 // every test fails on any MuJoCo warning
 class HumanTest : public workcell::testing::MujocoTest {
  protected:
   // one cube on the +y half of the table
   void build() {
-    model_ = ws::buildHumanScene(kHuman, kStart, {{"cube", "cube", {0.3, 0.25, 0.775}}});
+    model_ = buildHumanScene(kHuman, kStart, {{"cube", "cube", {0.3, 0.25, 0.775}}});
     data_ = ws::makeData(model_.get());
     mj_forward(model_.get(), data_.get());
   }
@@ -61,7 +75,7 @@ Eigen::Vector3d bodyPos(const mjData* d, int b) { return {d->xpos[3 * b], d->xpo
 
 TEST_F(HumanTest, MjcfHasMocapBodiesAndInactiveWelds) {
   std::string xml;
-  model_ = ws::buildHumanScene(kHuman, kStart, {{"cube", "", {0.3, 0.25, 0.775}}}, &xml);
+  model_ = buildHumanScene(kHuman, kStart, {{"cube", "", {0.3, 0.25, 0.775}}}, &xml);
   EXPECT_THAT(xml, HasSubstr("name=\"worker_holds_part_cube_1\""));
   const mjModel* m = model_.get();
   const int root = mj_name2id(m, mjOBJ_BODY, "worker");

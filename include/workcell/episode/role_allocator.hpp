@@ -10,7 +10,7 @@
 
 namespace workcell::episode {
 
-/// The Role Allocator of METHOD.md section 2: a control node over one PAH child per task that may run in
+/// The Role Allocator of docs/method.md section 2: a control node over one PAH child per task that may run in
 /// parallel. Each tick it allocates the not-yet-started tasks by solving the MILP of section 3 over all
 /// workers, writes the allocation to its output port, starts the children whose worker is free, polls the
 /// running ones, and fails as soon as one child fails. A task allocated to a busy worker waits and is

@@ -66,7 +66,7 @@ struct Task {
   bool capable(const std::string& worker) const { return duration.count(worker) != 0; }
 };
 
-/// A joint worker-task budget: sum of usage over chosen pairs <= limit (METHOD.md section 3).
+/// A joint worker-task budget: sum of usage over chosen pairs <= limit (docs/method.md section 3).
 struct Budget {
   std::string name;
   double limit = 0;

@@ -9,7 +9,7 @@
 #include "workcell/episode/executor.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/sim/arm.hpp"
-#include "workcell/sim/human_proxy.hpp"
+#include "workcell/human/human_proxy.hpp"
 #include "workcell/sim/mujoco_handles.hpp"
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"

@@ -22,7 +22,7 @@ struct PrimitiveWorld {
   int partBody(const std::string& name) const;
 };
 
-/// One motion primitive as written in a job: a type and its arguments (METHOD.md section 2).
+/// One motion primitive as written in a job: a type and its arguments (docs/method.md section 2).
 struct PrimitiveSpec {
   std::string type;  // move, pick, place, grasp, release, hold, press
   std::map<std::string, std::string> arguments;

@@ -1,5 +1,5 @@
-#include "mjcf_text.hpp"
-#include "workcell/sim/human_proxy.hpp"
+#include "workcell/mujoco/mjcf_text.hpp"
+#include "workcell/human/human_proxy.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -222,17 +222,6 @@ std::string humanWeldsMjcf(const std::string& name, const std::vector<std::strin
            "\" active=\"false\" solref=\"0.004 0.7\"/>\n";
   }
   return out;
-}
-
-ModelPtr buildHumanScene(const std::string& human, const std::array<double, 3>& start,
-                         const std::vector<PartSpec>& parts, std::string* xml_out) {
-  // one way to compose a scene: the scene builder, with a person facing the table centre
-  SceneSpec spec;
-  spec.parts = parts;
-  spec.humans.push_back({human, start, std::atan2(-start[1], -start[0])});
-  Scene scene = buildScene(spec);
-  if (xml_out != nullptr) *xml_out = std::move(scene.xml);
-  return std::move(scene.model);
 }
 
 // ---------------------------------------------------------------------------------------------------

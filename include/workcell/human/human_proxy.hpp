@@ -10,7 +10,6 @@
 #include <Eigen/Core>
 
 #include "workcell/sim/mujoco_handles.hpp"
-#include "workcell/sim/scene.hpp"
 
 namespace workcell::sim {
 
@@ -27,10 +26,6 @@ std::string humanToMjcf(const std::string& name, const std::array<double, 3>& st
 /// Returns one inactive weld "<name>_holds_<part>" (body1 "<name>_hand", body2 part) per part.
 std::string humanWeldsMjcf(const std::string& name, const std::vector<std::string>& parts);
 
-/// Compiles models/workcell.xml with one human and the parts (named as in buildScene) plus the
-/// hand welds; the full MJCF goes to xml_out. Throws std::runtime_error on any error.
-ModelPtr buildHumanScene(const std::string& human, const std::array<double, 3>& start,
-                         const std::vector<PartSpec>& parts, std::string* xml_out = nullptr);
 
 /// One human skill as written in a job: goto, reach, pick, place or work, with its arguments.
 struct HumanSkill {

@@ -1,0 +1,7 @@
+# the person: body, walk planner, skills (the human proxy of the physics workcell)
+find_package(Eigen3 REQUIRED)
+add_library(workcell_human human_proxy.cpp)
+add_library(workcell::human ALIAS workcell_human)
+target_include_directories(workcell_human PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(workcell_human PUBLIC workcell::mujoco Eigen3::Eigen workcell::job)
+workcell_warnings(workcell_human)
