@@ -22,6 +22,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/workcell_warnings.cmake)
+# the one version number, for code: workcell::kVersion
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/workcell/version.hpp @ONLY)
 
 # dependencies: Debian packages only
 find_package(tinyxml2 REQUIRED)

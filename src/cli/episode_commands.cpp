@@ -2,27 +2,21 @@
 
 #include <unistd.h>
 
-#include <cmath>
-
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
+#include "guard.hpp"
 #include "workcell/alloc/availability_policy.hpp"
-#include "workcell/bt/errors.hpp"
-#include "workcell/episode/episode.hpp"
+#include "workcell/bt/xml_writer.hpp"
 #include "workcell/episode/nodes.hpp"
-#include "workcell/episode/nominal_executor.hpp"
-#include "workcell/episode/text_channel.hpp"
+#include "workcell/episode/run.hpp"
 #include "workcell/job/job.hpp"
-#include "workcell/report/gantt.hpp"
-#ifdef WORKCELL_HAS_SIM
-#include "workcell/render/frame_recorder.hpp"
-#include "workcell/render/renderer.hpp"
-#include "workcell/sim/physics_executor.hpp"
-#endif
+#include "workcell/report/output_folder.hpp"
+#include "workcell/report/run_report.hpp"
 
 namespace workcell::cli {
 
@@ -35,8 +29,9 @@ struct RunArgs {
   std::string executor = "auto";
   std::string policy = "remaining";
   std::string solver = "auto";
-  std::uint64_t seed = 0;
+  std::string seed = "0";
   std::string out;
+  bool force = false;
   std::string policies = "none,binary,remaining";
   std::string human_in;   // text channel: reports from this file ("-" = stdin)
   std::string human_out;  // text channel: task messages to this file ("-" = stdout)
@@ -45,46 +40,43 @@ struct RunArgs {
   std::string size = "640x480";
   std::string camera = "overview";
   std::string video;
+  double time_limit = 0;
 };
 
-std::string fmt(double v, int decimals = 1) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-// a bad job, tree or argument: one line on stderr and exit code 2, nothing written
-template <typename F>
-void guarded(F&& f) {
-  int code = 0;
-  try {
-    code = f();
-  } catch (const job::JobError& e) {
-    std::cerr << e.what() << "\n";
-    code = 2;
-  } catch (const bt::RuntimeError& e) {
-    std::cerr << e.what() << "\n";
-    code = 2;
+// a seed is a whole number from 0 to 2^64 - 1, written in decimal; anything else is an error
+std::uint64_t parseSeed(const std::string& text) {
+  const std::string expected = "--seed: expected a whole number from 0 to 18446744073709551615, found '" + text + "'";
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos) {
+    throw std::invalid_argument(expected);
   }
-  throw CLI::RuntimeError(code);
-}
-
-// auto: the physics workcell when the job has one (robots with mounts), else the nominal executor
-std::string executorFor(const RunArgs& a, const job::Job& job) {
-  if (a.executor != "auto") return a.executor;
-  for (const auto& w : job.workers) {
-    if (w.mount) return "physics";
+  std::uint64_t v = 0;
+  for (char c : text) {
+    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
+    if (v > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) throw std::invalid_argument(expected);
+    v = v * 10 + digit;
   }
-  return "nominal";
+  return v;
 }
 
-episode::EpisodeOptions optionsOf(const RunArgs& a, const job::Job& job, const std::string& policy) {
-  episode::EpisodeOptions o;
-  o.policy = policy;
-  o.solver = *alloc::parseSolverChoice(a.solver);
-  o.seed = a.seed;
-  o.executor = executorFor(a, job);
-  return o;
+// the job folder's own name: outputs are named after it, never after a name written inside the job
+std::string folderName(const job::Job& job) {
+  std::error_code ec;
+  fs::path dir = fs::weakly_canonical(fs::absolute(job.dir), ec);
+  if (ec) dir = fs::absolute(job.dir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();
+  const std::string name = dir.filename().string();
+  return name.empty() ? "job" : name;
+}
+
+report::OutputRequest outputRequest(const job::Job& job, const std::string& option, const std::string& given,
+                                    const fs::path& fallback, bool force) {
+  report::OutputRequest r;
+  r.dir = given.empty() ? fallback : fs::path(given);
+  r.option = option;
+  r.force = force;
+  r.command = commandLine();
+  r.protected_paths = {job.dir, job.file};
+  return r;
 }
 
 // shows simulated time and the real-time factor on a terminal, a few times a second; silent otherwise
@@ -92,7 +84,7 @@ class Progress {
  public:
   explicit Progress(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
   ~Progress() {
-    if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+    if (shown_) std::fprintf(stderr, "\r%70s\r", "");
   }
   void operator()(double sim_time) {
     if (!tty_) return;
@@ -113,209 +105,171 @@ class Progress {
   std::chrono::steady_clock::time_point last_ = start_;
 };
 
-// runs one episode with the executor the options name, showing progress on a terminal
-episode::EpisodeResult runOne(const job::Job& job, const bt::TreeDocument& tree, episode::EpisodeOptions o,
-                              const RunArgs* text = nullptr) {
-  if (text != nullptr && !text->human_in.empty()) {
-    // a person (or a program) plays the human workers over text; robots run nominally
-    if (o.executor != "nominal") throw job::JobError("--human-in: the text channel works with --executor nominal");
-    std::ifstream in_file;
-    std::ofstream out_file;
-    if (text->human_in != "-") {
-      in_file.open(text->human_in);
-      if (!in_file) throw job::JobError(text->human_in + ":0: --human-in: cannot open the file");
-    }
-    if (!text->human_out.empty() && text->human_out != "-") {
-      out_file.open(text->human_out);
-      if (!out_file) throw job::JobError(text->human_out + ":0: --human-out: cannot open the file");
-    }
-    std::istream& in = text->human_in == "-" ? std::cin : in_file;
-    std::ostream& out = text->human_out.empty() || text->human_out == "-" ? std::cout : out_file;
-    auto channel = std::make_unique<episode::TextChannelExecutor>(
-        job, std::make_unique<episode::NominalExecutor>(job, o.seed), in, out);
-    return episode::runEpisode(job, tree, o, std::move(channel));
-  }
-  if (o.executor == "nominal") {
-    if (text != nullptr && (!text->render_dir.empty() || !text->video.empty())) {
-      throw job::JobError("--render/--video: rendering needs the physics executor (a job with a physics workcell)");
-    }
-    return episode::runEpisode(job, tree, o);
-  }
-  auto progress = std::make_shared<Progress>(job.name + " (" + o.policy + ")");
-  o.on_advance = [progress](double t) { (*progress)(t); };
-#ifdef WORKCELL_HAS_SIM
-  std::unique_ptr<sim::PhysicsExecutor> physics;
-  try {
-    sim::PhysicsOptions po;
-    po.seed = o.seed;
-    physics = std::make_unique<sim::PhysicsExecutor>(job, po);
-  } catch (const std::runtime_error& e) {
-    throw job::JobError(std::string(e.what()));
-  }
-  const bool rendering = text != nullptr && (!text->render_dir.empty() || !text->video.empty());
-  if (!rendering) return episode::runEpisode(job, tree, o, std::move(physics));
+episode::RunSpec specOf(const RunArgs& a, const job::Job& job, const std::string& policy) {
+  episode::RunSpec spec;
+  spec.job = &job;
+  spec.policy = policy;
+  spec.solver = *alloc::parseSolverChoice(a.solver);
+  spec.executor = a.executor;
+  spec.seed = parseSeed(a.seed);
+  spec.time_limit = a.time_limit;
+  spec.cancel = &cancelFlag();
+  return spec;
+}
 
-  // rendering: every check (camera, size, ffmpeg) happens here, before any simulation
-  render::RecorderOptions ro;
-  const auto size = render::parseSize(text->size);
-  if (!size) throw job::JobError("--size: expected WIDTHxHEIGHT between 16 and 4096, found '" + text->size + "'");
-  ro.width = size->first;
-  ro.height = size->second;
-  ro.fps = text->fps;
-  if (text->camera.rfind("free:", 0) == 0) {
-    // free:x,y,z:tx,ty,tz -- a camera at a position looking at a target
-    double v[6];
-    if (std::sscanf(text->camera.c_str(), "free:%lf,%lf,%lf:%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]) != 6) {
-      throw job::JobError("--camera: expected a scene camera or free:x,y,z:tx,ty,tz, found '" + text->camera + "'");
-    }
-    ro.camera.free = true;
-    ro.camera.position = {v[0], v[1], v[2]};
-    ro.camera.target = {v[3], v[4], v[5]};
-  } else {
-    ro.camera.name = text->camera;
+// a file the text channel writes: a new file, a pipe or a device, never an existing file's content
+void checkChannelOutput(const std::string& path, bool force) {
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (fs::is_regular_file(st) && fs::file_size(path, ec) > 0 && !force) {
+    throw report::OutputRefused("--human-out '" + path + "': the file exists and is not empty; pass --force to "
+                                "replace it, or name a new file");
   }
-  ro.video = text->video;
-  ro.dir = text->render_dir.empty() ? (fs::path("out") / (job.name + "-frames")).string() : text->render_dir;
-  std::unique_ptr<render::FrameRecorder> recorder;
-  try {
-    recorder = std::make_unique<render::FrameRecorder>(physics->model(), ro);
-  } catch (const std::exception& e) {
-    throw job::JobError(e.what());
-  }
-  sim::PhysicsExecutor* ex = physics.get();
-  auto overlay = [ex](double t) {
-    char head[48];
-    std::snprintf(head, sizeof head, "t = %.2f s\n", t);
-    return head + ex->activity();
-  };
-  // frames are taken on a fixed grid of simulation time; the recorder renders them on its own thread
-  ex->setStepObserver([recorder = recorder.get(), overlay](const mjData* d, double t) {
-    if (recorder->due(t)) recorder->offer(d, t, overlay(t));
-  });
-  recorder->offer(ex->data(), 0, overlay(0));
-  episode::Episode ep(job, tree, o, std::move(physics));
-  ep.run();
-  recorder->finish(ex->data(), ex->clock().now(), overlay(ex->clock().now()));
-  std::cerr << "rendered " << recorder->framesWritten() << " frames into " << ro.dir
-            << (ro.video.empty() ? "" : " and " + ro.video) << "\n";
-  return ep.finish();
-#else
-  throw job::JobError("--executor physics: this build of workcell has no MuJoCo (WORKCELL_WITH_SIM=OFF)");
-#endif
+  if (fs::is_directory(st)) throw report::OutputRefused("--human-out '" + path + "': is a folder; expected a file");
 }
 
 int run(const RunArgs& a) {
   const job::Job job = job::loadJob(a.job);
-  const bt::TreeDocument tree = episode::loadJobTree(job);
-  const episode::EpisodeOptions options = optionsOf(a, job, a.policy);
-  const episode::EpisodeResult r = runOne(job, tree, options, &a);
-  const fs::path out = a.out.empty() ? fs::path("out") / job.name : fs::path(a.out);
-  episode::writeEpisodeOutputs(r, out);
+  episode::RunSpec spec = specOf(a, job, a.policy);
+  const std::string name = folderName(job);
+  // every destination is checked, and its staging folder made, before the episode starts
+  report::OutputFolder out(outputRequest(job, "--out", a.out, fs::path("out") / name, a.force));
+  std::optional<report::OutputFolder> frames;
+  if (!a.render_dir.empty() || !a.video.empty()) {
+    frames.emplace(outputRequest(job, "--render", a.render_dir, fs::path("out") / (name + "-frames"), a.force));
+    episode::RecorderSpec rec;
+    rec.dir = frames->path();
+    rec.fps = a.fps;
+    const auto x = a.size.find('x');
+    if (x == std::string::npos || a.size.find_first_not_of("0123456789x") != std::string::npos) {
+      throw std::invalid_argument("--size: expected WIDTHxHEIGHT between 16 and 4096, found '" + a.size + "'");
+    }
+    try {
+      rec.width = std::stoi(a.size.substr(0, x));
+      rec.height = std::stoi(a.size.substr(x + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--size: expected WIDTHxHEIGHT between 16 and 4096, found '" + a.size + "'");
+    }
+    rec.camera = a.camera;
+    if (!a.video.empty()) {
+      std::error_code ec;
+      if (fs::exists(fs::symlink_status(a.video, ec)) && !a.force) {
+        throw report::OutputRefused("--video '" + a.video + "': the file exists; pass --force to replace it");
+      }
+      rec.video = a.video;
+    }
+    spec.recorder = rec;
+  }
+  std::ifstream in_file;
+  std::ofstream out_file;
+  if (!a.human_in.empty()) {
+    episode::HumanChannel channel;
+    if (a.human_in == "-") {
+      channel.in = &std::cin;
+      channel.interactive = isatty(STDIN_FILENO) != 0;
+    } else {
+      in_file.open(a.human_in);
+      if (!in_file) throw std::invalid_argument("--human-in '" + a.human_in + "': cannot open the file");
+      channel.in = &in_file;
+    }
+    channel.in_name = a.human_in == "-" ? "<stdin>" : a.human_in;
+    if (!a.human_out.empty() && a.human_out != "-") {
+      checkChannelOutput(a.human_out, a.force);
+      out_file.open(a.human_out);
+      if (!out_file) throw std::invalid_argument("--human-out '" + a.human_out + "': cannot open the file");
+      channel.out = &out_file;
+    } else {
+      channel.out = &std::cout;
+    }
+    spec.human = channel;
+  } else if (!a.human_out.empty()) {
+    throw std::invalid_argument("--human-out: goes with --human-in (the text channel)");
+  }
 
-  std::cout << job.name << ": " << (r.success ? "success" : "FAILURE") << ", makespan " << fmt(r.makespan)
-            << " s (policy " << a.policy << ", solver " << a.solver << ", " << options.executor << " executor, seed "
-            << a.seed << ")\n";
-  if (!r.success) std::cout << "  failure: " << r.failure << "\n";
-  std::cout << "  task           worker     start      end\n";
-  for (const auto& t : r.summary["tasks"]) {
-    char line[128];
-    std::snprintf(line, sizeof line, "  %-14s %-8s %7.1f  %7.1f%s\n", t["task"].get<std::string>().c_str(),
-                  t["worker"].get<std::string>().c_str(), t["start"].get<double>(), t["end"].get<double>(),
-                  t.contains("failed") ? "  (failed)" : "");
-    std::cout << line;
-  }
-  std::cout << "  " << r.summary["solves"].get<int>() << " allocation solves in "
-            << fmt(r.summary["solve_time_ms"].get<double>(), 3) << " ms\n";
-  if (r.summary.contains("parts_expected")) {
-    std::cout << "  parts placed " << r.summary["parts_placed"].get<int>() << " of "
-              << r.summary["parts_expected"].get<int>() << ", lost " << r.summary["parts_lost"].get<int>() << "\n";
-  }
-  std::cout << "wrote " << (out / "events.jsonl").string() << ", summary.json, gantt.svg\n";
+  Progress progress(job.name + " (" + a.policy + ")");
+  spec.on_advance = [&progress](double t) { progress(t); };
+  const episode::RunResult r = episode::run(spec);
+  if (cancelFlag().load()) throw episode::Interrupted();
+  report::writeRunOutputs(r, out);
+  out.commit();
+  if (frames) frames->commit();
+  std::ostream& text = spec.human && spec.human->out == &std::cout ? std::cerr : std::cout;
+  report::printRun(text, r);
+  text << "wrote " << (out.destination() / "events.jsonl").string() << ", summary.json, gantt.svg";
+  if (frames) text << "; frames in " << frames->destination().string();
+  text << "\n";
   return r.success ? 0 : 1;
 }
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (!item.empty()) out.push_back(item);
-  }
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
   return out;
 }
 
 int compare(const RunArgs& a) {
   const std::vector<std::string> policies = splitList(a.policies);
-  for (const auto& p : policies) {
+  const std::string known = "none, binary, remaining";
+  if (policies.empty()) throw std::invalid_argument("--policies: expected a comma-separated list of " + known);
+  for (std::size_t k = 0; k < policies.size(); ++k) {
+    const auto& p = policies[k];
     if (!alloc::makeAvailabilityPolicy(p)) {
-      std::cerr << "--policies: unknown policy '" << p << "'; expected a comma-separated list of none, binary, remaining\n";
-      return 2;
+      throw std::invalid_argument("--policies: unknown policy '" + p + "'; expected a comma-separated list of " + known);
     }
-  }
-  if (policies.empty()) {
-    std::cerr << "--policies: expected a comma-separated list of none, binary, remaining\n";
-    return 2;
+    for (std::size_t j = 0; j < k; ++j) {
+      if (policies[j] == p) throw std::invalid_argument("--policies: '" + p + "' is listed twice");
+    }
   }
   const job::Job job = job::loadJob(a.job);
-  const bt::TreeDocument tree = episode::loadJobTree(job);
-  std::vector<episode::EpisodeResult> results;
-  for (const auto& p : policies) results.push_back(runOne(job, tree, optionsOf(a, job, p)));
-
-  // the table: makespan, idle time per worker, solves
-  std::ostringstream csv;
-  csv << "policy,status,makespan,solves";
-  for (const auto& w : job.workers) csv << ",idle_" << w.name;
-  csv << "\n";
-  std::cout << job.name << ": " << policies.size() << " policies, " << executorFor(a, job) << " executor, solver " << a.solver
-            << ", seed " << a.seed << "\n";
-  std::cout << "  policy      status   makespan  solves";
-  for (const auto& w : job.workers) std::cout << "  idle " << w.name;
-  std::cout << "\n";
-  for (std::size_t k = 0; k < policies.size(); ++k) {
-    const auto& r = results[k];
-    char line[96];
-    std::snprintf(line, sizeof line, "  %-10s  %-7s  %8.1f  %6d", policies[k].c_str(), r.success ? "success" : "FAILURE",
-                  r.makespan, r.summary["solves"].get<int>());
-    std::cout << line;
-    csv << policies[k] << "," << (r.success ? "success" : "failure") << "," << r.makespan << ","
-        << r.summary["solves"].get<int>();
-    for (const auto& w : r.summary["workers"]) {
-      std::snprintf(line, sizeof line, "  %7.1f", w["idle"].get<double>());
-      std::cout << line;
-      csv << "," << w["idle"].get<double>();
-    }
-    std::cout << "\n";
-    csv << "\n";
+  report::OutputFolder out(outputRequest(job, "--out", a.out, fs::path("out") / (folderName(job) + "-compare"), a.force));
+  std::vector<episode::RunResult> results;
+  for (const auto& p : policies) {
+    episode::RunSpec spec = specOf(a, job, p);
+    Progress progress(job.name + " (" + p + ")");
+    spec.on_advance = [&progress](double t) { progress(t); };
+    results.push_back(episode::run(spec));
   }
-  std::vector<report::GanttPanel> panels;
-  for (std::size_t k = 0; k < policies.size(); ++k) {
-    report::GanttPanel p = results[k].gantt;
-    p.title = "policy: " + policies[k];
-    panels.push_back(std::move(p));
-  }
-  const fs::path out = a.out.empty() ? fs::path("out") / (job.name + "-compare") : fs::path(a.out);
-  episode::writeFolderAtomically(out, [&](const fs::path& tmp) {
-    std::ofstream(tmp / "compare.csv") << csv.str();
-    std::ofstream(tmp / "gantt.svg") << report::ganttSvg(panels);
-    for (std::size_t k = 0; k < policies.size(); ++k) {
-      std::ofstream(tmp / ("summary-" + policies[k] + ".json")) << results[k].summary.dump(2) << "\n";
-    }
-  });
-  std::cout << "wrote " << (out / "compare.csv").string() << ", gantt.svg\n";
+  if (cancelFlag().load()) throw episode::Interrupted();
+  report::writeCompareOutputs(results, out);
+  out.commit();
+  report::printCompare(std::cout, results);
+  std::cout << "wrote " << (out.destination() / "compare.csv").string() << ", gantt.svg\n";
   return 0;
 }
 
-int buildTree(const std::string& job_path, bool to_stdout) {
+int buildTree(const std::string& job_path, bool to_stdout, bool force) {
   const job::Job job = job::loadJob(job_path);
-  const std::string xml = episode::standardTreeXml(job);
-  episode::checkJobTree(job, bt::parseTreeText(xml, (job.dir / "tree.xml").string()));
+  bt::TreeDocument tree = episode::standardTree(job);
+  episode::checkTreeCoversJob(job, tree);
+  // the PAH definition travels with the file, so Groot2 opens it as it is
+  tree.trees.push_back(bt::parseTreeText(episode::kPahTreeXml, "<workcell PAH>").trees.front());
+  bt::Factory factory;
+  episode::registerWorkcellNodes(factory, nullptr, &job);
+  (void)factory.createTree(tree);
+  const std::string xml = bt::writeDocumentXml(tree, factory);
   if (to_stdout) {
     std::cout << xml;
     return 0;
   }
+  // tree.xml is the job's own file: replaced only when asked
   const fs::path file = job.dir / "tree.xml";
-  const fs::path tmp = job.dir / ".tree.xml.tmp";
-  std::ofstream(tmp) << xml;
-  fs::rename(tmp, file);
+  std::error_code ec;
+  if (fs::exists(file, ec) && !force) {
+    throw report::OutputRefused("tree build: " + file.string() + " exists; pass --force to replace it, or --stdout");
+  }
+  const fs::path tmp = job.dir / (".tree.xml.workcell-" + std::to_string(::getpid()));
+  try {
+    report::writeFileChecked(tmp, xml);
+  } catch (...) {
+    fs::remove(tmp, ec);
+    throw;
+  }
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw report::WriteError("cannot write " + file.string() + ": " + ec.message());
+  }
   std::cout << "wrote " << file.string() << "\n";
   return 0;
 }
@@ -329,7 +283,11 @@ void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--solver", a.solver, "allocation solver (auto: the exact assignment fast path unless budgets)")
       ->check(CLI::IsMember({"auto", "glpk", "lsap"}))
       ->capture_default_str();
-  cmd.add_option("--seed", a.seed, "seed of the episode's random generator")->capture_default_str();
+  cmd.add_option("--seed", a.seed, "seed of the episode's random generator (0 to 2^64-1)")->capture_default_str();
+  cmd.add_option("--time-limit", a.time_limit,
+                 "simulated seconds after which an episode fails (default: 10 x the job's nominal length + 60)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd.add_flag("--force", a.force, "replace an earlier workcell output of the same name");
 }
 
 }  // namespace
@@ -342,7 +300,7 @@ void addEpisodeCommands(CLI::App& app) {
   run_cmd->add_option("--policy", args->policy, "availability policy")
       ->check(CLI::IsMember({"none", "binary", "remaining"}))
       ->capture_default_str();
-  run_cmd->add_option("--out", args->out, "output folder (default out/NAME)");
+  run_cmd->add_option("--out", args->out, "output folder (default out/FOLDER, FOLDER being the job folder's name)");
   run_cmd->add_option("--human-in", args->human_in,
                       "play the human workers over text: read their reports from FILE (- for stdin); nominal executor");
   run_cmd->add_option("--human-out", args->human_out, "where the human workers' task messages go (default stdout)");
@@ -352,13 +310,13 @@ void addEpisodeCommands(CLI::App& app) {
   run_cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
   run_cmd->add_option("--camera", args->camera, "a camera of the scene (overview, cam_left, cam_right, cam_human), or free:x,y,z:tx,ty,tz")
       ->capture_default_str();
-  run_cmd->add_option("--video", args->video, "also encode FILE.mp4 with ffmpeg (frames go to --render or out/NAME-frames)");
+  run_cmd->add_option("--video", args->video, "also encode FILE.mp4 with ffmpeg (frames go to --render or out/FOLDER-frames)");
   run_cmd->callback([args] { guarded([&] { return run(*args); }); });
 
   auto* cmp = app.add_subcommand("compare", "Run a job under several availability policies and compare them");
   addRunOptions(*cmp, *args);
   cmp->add_option("--policies", args->policies, "comma-separated policies")->capture_default_str();
-  cmp->add_option("--out", args->out, "output folder (default out/NAME-compare)");
+  cmp->add_option("--out", args->out, "output folder (default out/FOLDER-compare)");
   cmp->callback([args] { guarded([&] { return compare(*args); }); });
 
   // tree build sits with the other tree commands
@@ -366,9 +324,11 @@ void addEpisodeCommands(CLI::App& app) {
   auto* build = tree->add_subcommand("build", "Generate JOB/tree.xml from JOB/job.yaml (the standard RoleAllocator + PAH shape)");
   auto job_path = std::make_shared<std::string>();
   auto to_stdout = std::make_shared<bool>(false);
+  auto force = std::make_shared<bool>(false);
   build->add_option("JOB", *job_path, "job folder")->required()->check(CLI::ExistingPath);
   build->add_flag("--stdout", *to_stdout, "print the tree instead of writing JOB/tree.xml");
-  build->callback([job_path, to_stdout] { guarded([&] { return buildTree(*job_path, *to_stdout); }); });
+  build->add_flag("--force", *force, "replace an existing JOB/tree.xml");
+  build->callback([job_path, to_stdout, force] { guarded([&] { return buildTree(*job_path, *to_stdout, *force); }); });
 }
 
 }  // namespace workcell::cli

@@ -5,15 +5,24 @@
 
 #include "bench_commands.hpp"
 #include "episode_commands.hpp"
+#include "guard.hpp"
 #include "tree_commands.hpp"
+#include "physics_commands.hpp"
+#include "workcell/version.hpp"
 
 int main(int argc, char** argv) {
+  workcell::cli::installSignalHandlers();
+  workcell::cli::setCommandLine(argc, argv);
   CLI::App app{"workcell: Behavior Trees that allocate tasks to human and robot workers", "workcell"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "workcell 0.1.0");
+  app.set_version_flag("--version", std::string("workcell ") + workcell::kVersion);
   workcell::cli::addTreeCommands(app);
   workcell::cli::addEpisodeCommands(app);
   workcell::cli::addBenchCommands(app);
+#ifdef WORKCELL_HAS_SIM
+  // the physics executor, the frame recorder, and the benchmarks that need them
+  workcell::cli::addPhysics(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

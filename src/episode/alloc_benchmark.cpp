@@ -37,7 +37,12 @@ job::Job makeAllocBenchJob(const std::string& experiment, int n, unsigned seed) 
   job.name = experiment;
   job.name += '-';
   job.name += std::to_string(n);
-  for (int i = 0; i < workers; ++i) job.workers.push_back({numbered('w', i + 1), job::WorkerKind::kRobot, std::nullopt});
+  for (int i = 0; i < workers; ++i) {
+    job::Worker w;
+    w.name = numbered('w', i + 1);
+    w.kind = job::WorkerKind::kRobot;
+    job.workers.push_back(w);
+  }
   int next = 1;
   for (int size : groups) {
     std::vector<std::string> group;

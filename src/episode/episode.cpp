@@ -1,6 +1,7 @@
 #include "workcell/episode/episode.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <random>
 
@@ -9,6 +10,7 @@
 #include "workcell/bt/factory.hpp"
 #include "workcell/episode/nodes.hpp"
 #include "workcell/episode/nominal_executor.hpp"
+#include "workcell/episode/run.hpp"
 
 namespace workcell::episode {
 
@@ -68,7 +70,7 @@ struct Episode::State {
         ctx(j, executor, *checked(policy, o), o.solver),
         tree(buildTree(j, doc, &ctx)) {
     tree.setClock(&executor.clock());
-    ctx.attach(tree.rootBlackboard());
+    ctx.board().attach(tree.rootBlackboard());
   }
   static std::unique_ptr<Executor> makeNominal(const job::Job& j, const EpisodeOptions& o, std::mt19937_64& rng) {
     if (o.executor != "nominal") throw std::invalid_argument("executor '" + o.executor + "' must be passed in");
@@ -120,7 +122,7 @@ void Episode::run() {
     try {
       status = tree.tickOnce();
     } catch (const bt::RuntimeError& e) {
-      ctx.failure = std::string("the tree failed: ") + e.what();
+      ctx.addFailure("tree", std::string("the tree failed: ") + e.what());
       status = bt::NodeStatus::kFailure;
     }
     if (status != bt::NodeStatus::kRunning) break;
@@ -128,7 +130,22 @@ void Episode::run() {
     ticks_at_this_time = 0;
     const double next = std::min(executor.nextEventTime(), tree.nextWakeUp());
     if (next == bt::kNever) {
-      ctx.failure = "the episode stalled: nothing is running and no waiting task can start";
+      ctx.addFailure("stall", "the episode stalled: nothing is running and no waiting task can start");
+      tree.haltTree();
+      status = bt::NodeStatus::kFailure;
+      break;
+    }
+    if (options.cancel != nullptr && options.cancel->load()) {
+      tree.haltTree();
+      throw Interrupted();
+    }
+    if (options.time_limit > 0 && next > options.time_limit) {
+      // the last stretch up to the limit is simulated, so the log shows what happened until then
+      executor.advanceTo(options.time_limit);
+      executor.takeEvents(ctx.events());
+      char text[96];
+      std::snprintf(text, sizeof text, "the time limit of %.1f s of simulated time was reached", options.time_limit);
+      ctx.addFailure("time_limit", text);
       tree.haltTree();
       status = bt::NodeStatus::kFailure;
       break;
@@ -151,8 +168,8 @@ EpisodeResult Episode::finish() {
 
   EpisodeResult result;
   result.success = status == bt::NodeStatus::kSuccess;
-  if (!result.success && ctx.failure.empty()) ctx.failure = "the tree returned FAILURE";
-  result.failure = result.success ? "" : ctx.failure;
+  if (!result.success && ctx.failures().empty()) ctx.addFailure("tree", "the tree returned FAILURE");
+  result.failure = result.success ? "" : ctx.firstFailure();
   for (const auto& r : ctx.records()) result.makespan = std::max(result.makespan, r.end);
   result.makespan = std::max(result.makespan, result.success ? 0.0 : ctx.now());
   {
@@ -221,39 +238,55 @@ EpisodeResult Episode::finish() {
   return result;
 }
 
+Executor& Episode::executor() { return state_->executor; }
+
+RunResult Episode::result() {
+  const job::Job& job = state_->job;
+  const EpisodeOptions& options = state_->options;
+  Executor& executor = state_->executor;
+  EpisodeContext& ctx = state_->ctx;
+  bt::Tree& tree = state_->tree;
+  if (tree.rootNode()->status() == bt::NodeStatus::kRunning) tree.haltTree();
+
+  RunResult r;
+  r.job = job.name;
+  r.policy = options.policy;
+  r.executor = std::string(executor.name());
+  r.solver = solverName(options.solver);
+  r.seed = options.seed;
+  r.success = state_->status == bt::NodeStatus::kSuccess;
+  if (!r.success && ctx.failures().empty()) ctx.addFailure("tree", "the tree returned FAILURE");
+  for (const auto& t : ctx.records()) r.makespan = std::max(r.makespan, t.end);
+  r.makespan = std::max(r.makespan, r.success ? 0.0 : ctx.now());
+  {
+    auto e = ctx.events().add(ctx.now(), "episode_end");
+    e["status"] = r.success ? "success" : "failure";
+    e["makespan"] = r.makespan;
+    if (!r.success) e["reason"] = ctx.firstFailure();
+  }
+  r.failures = ctx.failures();
+  r.tasks = ctx.records();
+  for (const auto& w : job.workers) {
+    double busy = 0;
+    for (const auto& t : r.tasks) busy += t.worker == w.name ? t.end - t.start : 0.0;
+    r.workers.push_back({w.name, w.kind, busy, std::max(0.0, r.makespan - busy)});
+  }
+  r.groups = ctx.groups();
+  for (auto& g : r.groups) {
+    if (g.end < 0) g.end = ctx.now();
+  }
+  r.solves = ctx.solves;
+  r.solve_time_ms = ctx.solve_time_ms;
+  r.figures = executor.figures();
+  r.events = std::move(ctx.events());
+  return r;
+}
+
 EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options,
                          std::unique_ptr<Executor> executor) {
   Episode episode(job, doc, options, std::move(executor));
   episode.run();
   return episode.finish();
-}
-
-void writeFolderAtomically(const fs::path& dir, const std::function<void(const fs::path&)>& write) {
-  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const fs::path tmp = parent / ("." + dir.filename().string() + ".tmp");
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
-  try {
-    write(tmp);
-  } catch (...) {
-    fs::remove_all(tmp);
-    throw;
-  }
-  fs::remove_all(dir);
-  fs::rename(tmp, dir);
-}
-
-void writeEpisodeOutputs(const EpisodeResult& result, const fs::path& dir) {
-  writeFolderAtomically(dir, [&](const fs::path& tmp) {
-    std::ofstream events(tmp / "events.jsonl");
-    result.events.write(events);
-    std::ofstream summary(tmp / "summary.json");
-    summary << result.summary.dump(2) << '\n';
-    std::ofstream gantt(tmp / "gantt.svg");
-    gantt << report::ganttSvg({result.gantt});
-    if (!events || !summary || !gantt) throw std::runtime_error("cannot write into " + tmp.string());
-  });
 }
 
 }  // namespace workcell::episode

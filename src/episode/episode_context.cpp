@@ -4,17 +4,8 @@ namespace workcell::episode {
 
 EpisodeContext::EpisodeContext(const job::Job& job, Executor& executor, const alloc::AvailabilityPolicy& policy,
                                alloc::SolverChoice solver)
-    : job_(job), executor_(executor), policy_(policy), solver_(solver) {
-  for (std::size_t i = 0; i < job.workers.size(); ++i) {
-    busy_keys_.push_back(busyKey(job.workers[i].name));
-    worker_index_[job.workers[i].name] = static_cast<int>(i);
-  }
+    : job_(job), executor_(executor), policy_(policy), solver_(solver), board_(job) {
   for (const auto& t : job.tasks) task_index_[t.name] = &t;
-}
-
-int EpisodeContext::workerIndex(const std::string& worker) const {
-  auto it = worker_index_.find(worker);
-  return it == worker_index_.end() ? -1 : it->second;
 }
 
 const job::Task* EpisodeContext::findTask(const std::string& task) const {
@@ -22,33 +13,13 @@ const job::Task* EpisodeContext::findTask(const std::string& task) const {
   return it == task_index_.end() ? nullptr : it->second;
 }
 
-bool EpisodeContext::isBusy(std::size_t i) const {
-  if (!root_) return !currentTask(job_.workers[i].name).empty();
-  return root_->get<bool>(busy_keys_[i]).value_or(false);
-}
-
-void EpisodeContext::attach(bt::Blackboard::Ptr root) {
-  root_ = std::move(root);
-  for (const auto& key : busy_keys_) root_->set<bool>(key, false);
-}
-
-bool EpisodeContext::isBusy(const std::string& worker) const {
-  const int i = workerIndex(worker);
-  return i >= 0 && isBusy(static_cast<std::size_t>(i));
-}
-
-const std::string& EpisodeContext::currentTask(const std::string& worker) const {
-  static const std::string kNone;
-  auto it = current_task_.find(worker);
-  return it == current_task_.end() ? kNone : it->second;
-}
-
 std::optional<std::string> EpisodeContext::startTask(const std::string& task, const std::string& worker,
                                                      const std::string& node) {
   if (isBusy(worker)) return "worker '" + worker + "' is busy with '" + currentTask(worker) + "'";
+  const int index = workerIndex(worker);
+  if (index < 0) return "unknown worker '" + worker + "'";
   if (auto error = executor_.start(task, worker)) return error;
-  current_task_[worker] = task;
-  if (root_) root_->set<bool>(busy_keys_[static_cast<std::size_t>(workerIndex(worker))], true);
+  board_.occupy(static_cast<std::size_t>(index), task);
   ++changes_;
   const double estimated = executor_.estimate(task, worker);
   for (const auto& b : job_.budgets) {
@@ -80,8 +51,7 @@ void EpisodeContext::endTask(const std::string& task, const TaskProgress& progre
   r.measured = progress.state == TaskState::kSucceeded ? progress.measured : now() - r.start;
   r.failed = progress.state != TaskState::kSucceeded;
   r.reason = progress.reason;
-  current_task_.erase(r.worker);
-  if (root_) root_->set<bool>(busy_keys_[static_cast<std::size_t>(workerIndex(r.worker))], false);
+  board_.release(static_cast<std::size_t>(workerIndex(r.worker)));
   ++changes_;
   auto e = events_.add(now(), r.failed ? "fail" : "finish");
   e["task"] = task;
@@ -89,8 +59,12 @@ void EpisodeContext::endTask(const std::string& task, const TaskProgress& progre
   e["measured"] = r.measured;
   if (r.failed) {
     e["reason"] = progress.reason;
-    if (failure.empty()) failure = "task '" + task + "' on '" + r.worker + "' failed: " + progress.reason;
+    addFailure("task", "task '" + task + "' on '" + r.worker + "' failed: " + progress.reason, task, r.worker);
   }
+}
+
+void EpisodeContext::addFailure(std::string kind, std::string message, std::string task, std::string worker) {
+  failures_.push_back({now(), std::move(kind), std::move(message), std::move(task), std::move(worker)});
 }
 
 double EpisodeContext::consumed(const std::string& budget) const {

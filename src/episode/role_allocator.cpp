@@ -67,7 +67,6 @@ void RoleAllocator::resolveTasks() {
 }
 
 NodeStatus RoleAllocator::fail(const std::string& reason) {
-  if (ctx_->failure.empty()) ctx_->failure = reason;
   auto e = ctx_->events().add(ctx_->now(), "allocator_fail");
   e["allocator"] = name();
   e["reason"] = reason;
@@ -128,7 +127,7 @@ bool RoleAllocator::allocate() {
   try {
     solution = alloc::solveWith(ctx_->solver(), problem);
   } catch (const std::exception& e) {
-    ctx_->failure = std::string("allocation failed: ") + e.what();
+    ctx_->addFailure("allocation", std::string("allocation failed: ") + e.what());
     return false;
   }
   ctx_->solve_time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -143,13 +142,13 @@ bool RoleAllocator::allocate() {
     }
     e["status"] = "infeasible";
     e["reason"] = "no worker present can do task " + names;
-    ctx_->failure = "allocation infeasible: no worker present in the workcell can do task " + names;
+    ctx_->addFailure("allocation", "allocation infeasible: no worker present in the workcell can do task " + names);
     return false;
   }
   if (solution.status == alloc::SolveStatus::kInfeasible) {
     e["status"] = "infeasible";
     e["reason"] = solution.message;
-    ctx_->failure = "allocation infeasible: " + solution.message;
+    ctx_->addFailure("allocation", "allocation infeasible: " + solution.message);
     return false;
   }
 
@@ -244,7 +243,7 @@ NodeStatus RoleAllocator::tick() {
   // 1. allocate the tasks not yet started
   bool pending = false;
   for (char s : started_) pending = pending || s == kNotStarted;
-  if (pending && !allocate()) return fail(ctx_->failure);
+  if (pending && !allocate()) return fail(ctx_->failures().back().message);
 
   // 2. start children whose worker is free, poll the running ones
   std::size_t done = 0;
@@ -269,7 +268,7 @@ NodeStatus RoleAllocator::tick() {
         break;
       case NodeStatus::kFailure:
         // 3. one failed child fails the allocator
-        return fail("task '" + tasks_[k] + "' failed" + (ctx_->failure.empty() ? "" : ": " + ctx_->failure));
+        return fail("task '" + tasks_[k] + "' failed" + (ctx_->failures().empty() ? "" : ": " + ctx_->firstFailure()));
       case NodeStatus::kIdle:
         throw bt::LogicError("[" + name() + "]: a child returned IDLE");
     }

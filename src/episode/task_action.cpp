@@ -30,7 +30,7 @@ NodeStatus TaskAction::onStart() {
     e["task"] = task_;
     e["worker"] = worker_;
     e["reason"] = reason;
-    if (ctx_->failure.empty()) ctx_->failure = "task '" + task_ + "': " + reason;
+    ctx_->addFailure("start", "task '" + task_ + "': " + reason, task_, worker_);
     return NodeStatus::kFailure;
   };
   if (worker == nullptr) return refuse("the task is not allocated to any worker");

@@ -1,6 +1,7 @@
 #include "workcell/episode/text_channel.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "workcell/episode/event_log.hpp"
 
@@ -40,7 +41,10 @@ std::optional<std::string> TextChannelExecutor::start(const std::string& task, c
   msg.key("nominal");
   msg.value(h.nominal);
   msg.endObject();
-  out_ << msg.str() << std::endl;
+  if (!say(msg.str())) {
+    humans_.erase(task);
+    return std::string("the text channel's output is closed, so the worker cannot be told the task");
+  }
   return std::nullopt;
 }
 
@@ -71,30 +75,84 @@ void TextChannelExecutor::halt(const std::string& task) {
   it->second.reason = "halted";
 }
 
+bool TextChannelExecutor::say(const std::string& json) const {
+  if (out_closed_) return false;
+  out_ << json << '\n';
+  out_.flush();
+  if (!out_) out_closed_ = true;
+  return !out_closed_;
+}
+
+void TextChannelExecutor::badLine(const std::string& what) const {
+  const std::string where = in_name_ + ":" + std::to_string(line_) + ": --human-in: ";
+  if (!interactive_) throw TextChannelError(where + what);
+  JsonWriter msg;
+  msg.beginObject();
+  msg.key("type");
+  msg.value("error");
+  msg.key("what");
+  msg.value(what);
+  msg.endObject();
+  say(msg.str());
+}
+
 bool TextChannelExecutor::readReport() const {
+  static const char* const kShape =
+      R"(; expected one JSON object per line, e.g. {"task": "a1", "status": "done", "duration": 12.5} or )"
+      R"({"task": "a1", "status": "failed", "reason": "..."})";
   std::string line;
   while (std::getline(in_, line)) {
+    ++line_;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    nlohmann::json report;
-    try {
-      report = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception&) {
-      out_ << R"({"type":"error","what":"a report is one JSON object per line, e.g. {\"task\":\"a1\",\"status\":\"done\"}"})"
-           << std::endl;
+    const nlohmann::json report = nlohmann::json::parse(line, nullptr, false);
+    if (report.is_discarded() || !report.is_object()) {
+      badLine(std::string(report.is_discarded() ? "not JSON" : "not a JSON object") + kShape);
       continue;
     }
-    const std::string task = report.value("task", "");
+    for (const auto& [key, value] : report.items()) {
+      if (key != "task" && key != "status" && key != "duration" && key != "reason") {
+        badLine("unknown key '" + key + "'" + kShape);
+      }
+    }
+    const auto task_it = report.find("task");
+    if (task_it == report.end() || !task_it->is_string()) {
+      badLine("\"task\" must be the name of a task, as a string" + std::string(kShape));
+      continue;
+    }
+    const std::string task = task_it->get<std::string>();
     auto it = humans_.find(task);
     if (it == humans_.end() || it->second.end) {
-      out_ << R"({"type":"error","what":"no human task is waiting for a report named )" << task << "\"}" << std::endl;
+      badLine("no human task named '" + task + "' is waiting for a report");
       continue;
     }
     HumanTask& h = it->second;
-    const std::string status = report.value("status", "done");
-    const double duration = report.value("duration", h.nominal);
-    h.end = h.start + std::max(0.0, duration);
+    std::string status = "done";
+    if (const auto s = report.find("status"); s != report.end()) {
+      if (!s->is_string() || (*s != "done" && *s != "failed")) {
+        badLine(R"("status" must be "done" or "failed")");
+        continue;
+      }
+      status = s->get<std::string>();
+    }
+    double duration = h.nominal;
+    if (const auto d = report.find("duration"); d != report.end()) {
+      if (!d->is_number() || !std::isfinite(d->get<double>()) || d->get<double>() < 0 || d->get<double>() > 1e7) {
+        badLine(R"("duration" must be a number of simulated seconds from 0 to 1e7)");
+        continue;
+      }
+      duration = d->get<double>();
+    }
+    std::string reason = "the worker reported failure";
+    if (const auto r = report.find("reason"); r != report.end()) {
+      if (!r->is_string()) {
+        badLine(R"("reason" must be a string)");
+        continue;
+      }
+      reason = r->get<std::string>();
+    }
+    h.end = h.start + duration;
     h.failed = status != "done";
-    if (h.failed) h.reason = report.value("reason", "the worker reported failure");
+    if (h.failed) h.reason = reason;
     return true;
   }
   return false;

@@ -25,10 +25,11 @@ groups: [[weld, inspect], [pack]]
   return job;
 }
 
-EpisodeResult runWith(const std::string& input, std::ostringstream& out) {
+EpisodeResult runWith(const std::string& input, std::ostringstream& out, bool interactive = false) {
   std::istringstream in(input);
   const job::Job& job = mixedJob();
   auto ex = std::make_unique<TextChannelExecutor>(job, std::make_unique<NominalExecutor>(job, 0), in, out);
+  ex->setInputName("reports.jsonl", interactive);
   return runEpisode(job, bt::parseTreeText(standardTreeXml(job), "tree.xml"), EpisodeOptions{}, std::move(ex));
 }
 
@@ -68,13 +69,58 @@ TEST(TextChannelTest, FailureAndClosedChannel) {
   EXPECT_THAT(closed.failure, HasSubstr("closed"));
 }
 
-// Tests that lines that are not reports are answered with an error line and skipped.
+// Tests that, for a person at a terminal, lines that are not reports are answered with an error line and
+// skipped.
 TEST(TextChannelTest, BadLinesAreAnswered) {
   std::ostringstream out;
-  const auto r = runWith("hello\n{\"task\":\"ghost\"}\n{\"task\":\"inspect\"}\n", out);
+  const auto r = runWith("hello\n{\"task\":\"ghost\"}\n{\"task\":\"inspect\"}\n", out, true);
   EXPECT_TRUE(r.success) << r.failure;
   EXPECT_THAT(out.str(), HasSubstr("\"type\":\"error\""));
   EXPECT_THAT(out.str(), HasSubstr("ghost"));
+}
+
+// the message of the TextChannelError a file of reports raises
+std::string channelError(const std::string& input) {
+  std::ostringstream out;
+  try {
+    (void)runWith(input, out);
+  } catch (const TextChannelError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Tests that, from a file, a line of the wrong shape is an error naming the file, the line and the shape.
+TEST(TextChannelTest, BadLinesInAFileAreErrors) {
+  EXPECT_THAT(channelError("\n[1,2]\n"), HasSubstr("reports.jsonl:2: --human-in: not a JSON object"));
+  EXPECT_THAT(channelError("42\n"), HasSubstr("reports.jsonl:1: --human-in: not a JSON object"));
+  EXPECT_THAT(channelError("{\"task\":1}\n"), HasSubstr("\"task\" must be the name of a task"));
+  EXPECT_THAT(channelError(R"({"task":"inspect","duration":"five"})"), HasSubstr("\"duration\" must be a number"));
+  EXPECT_THAT(channelError(R"({"task":"inspect","duration":-1})"), HasSubstr("\"duration\" must be a number"));
+  EXPECT_THAT(channelError(R"({"task":"inspect","status":"maybe"})"), HasSubstr("\"status\" must be \"done\""));
+  EXPECT_THAT(channelError(R"({"task":"inspect","colour":"red"})"), HasSubstr("unknown key 'colour'"));
+  EXPECT_THAT(channelError("{\"task\":\"gh\\\"ost\"}\n"), HasSubstr("no human task named 'gh\"ost'"));
+}
+
+// Tests that answers to a person stay valid JSON whatever a task name holds.
+TEST(TextChannelTest, AnswersAreValidJson) {
+  std::ostringstream out;
+  (void)runWith("{\"task\":\"a\\\"b\"}\n{\"task\":\"inspect\"}\n", out, true);
+  std::istringstream lines(out.str());
+  int n = 0;
+  for (std::string line; std::getline(lines, line); ++n) {
+    EXPECT_FALSE(nlohmann::json::parse(line, nullptr, false).is_discarded()) << line;
+  }
+  EXPECT_GE(n, 2);
+}
+
+// Tests that a closed output fails the person's task with a reason, instead of killing the process.
+TEST(TextChannelTest, ClosedOutputIsAReportedFailure) {
+  std::ostringstream out;
+  out.setstate(std::ios::badbit);
+  const auto r = runWith("{\"task\":\"inspect\"}\n", out);
+  EXPECT_FALSE(r.success);
+  EXPECT_THAT(r.failure, HasSubstr("output is closed"));
 }
 
 }  // namespace

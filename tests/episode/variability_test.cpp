@@ -13,7 +13,12 @@ namespace {
 job::Job humanJob(int n, double spread, double fatigue = 0, double learning = 0) {
   job::Job job;
   job.name = "h";
-  job::Worker h{"h", job::WorkerKind::kHuman, std::nullopt, spread, fatigue, learning};
+  job::Worker h;
+  h.name = "h";
+  h.kind = job::WorkerKind::kHuman;
+  h.spread = spread;
+  h.fatigue = fatigue;
+  h.learning = learning;
   job.workers.push_back(h);
   for (int k = 0; k < n; ++k) {
     job::Task t;

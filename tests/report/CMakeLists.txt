@@ -1,8 +1,9 @@
 add_executable(workcell_report_tests
   gantt_test.cpp
   plot_test.cpp
+  output_folder_test.cpp
 )
 # tinyxml2 parses the generated SVG back; the library itself does not need it
-target_link_libraries(workcell_report_tests PRIVATE workcell::report tinyxml2::tinyxml2 GTest::gtest_main)
+target_link_libraries(workcell_report_tests PRIVATE workcell::report tinyxml2::tinyxml2 GTest::gtest_main GTest::gmock)
 workcell_warnings(workcell_report_tests)
 gtest_discover_tests(workcell_report_tests)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -27,7 +28,13 @@ struct EpisodeOptions {
   std::string executor = "nominal";
   /// Called with the simulation time each time it advances (progress display; it must not change anything).
   std::function<void(double)> on_advance;
+  /// Simulated seconds after which the episode fails (0: no limit).
+  double time_limit = 0;
+  /// When it becomes true, run() stops and throws Interrupted.
+  const std::atomic<bool>* cancel = nullptr;
 };
+
+struct RunResult;
 
 /// What an episode produced.
 struct EpisodeResult {
@@ -60,6 +67,10 @@ class Episode {
   void run();
   /// The events, summary and Gantt panel; call once, after run().
   EpisodeResult finish();
+  /// The typed result; call once, after run() (instead of finish()).
+  RunResult result();
+  /// The executor the episode runs on.
+  Executor& executor();
 
  private:
   struct State;
@@ -72,11 +83,5 @@ EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& tree, cons
 
 /// The solver's name as the CLI writes it.
 std::string solverName(alloc::SolverChoice choice);
-
-/// Writes events.jsonl, summary.json and gantt.svg into dir, all or nothing (a temporary folder renamed).
-void writeEpisodeOutputs(const EpisodeResult& result, const std::filesystem::path& dir);
-
-/// Writes files into dir all or nothing: write(tmp) fills a temporary sibling folder, then it replaces dir.
-void writeFolderAtomically(const std::filesystem::path& dir, const std::function<void(const std::filesystem::path&)>& write);
 
 }  // namespace workcell::episode

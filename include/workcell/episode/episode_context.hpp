@@ -10,6 +10,7 @@
 #include "workcell/bt/blackboard.hpp"
 #include "workcell/episode/event_log.hpp"
 #include "workcell/episode/executor.hpp"
+#include "workcell/episode/worker_board.hpp"
 #include "workcell/job/job.hpp"
 
 namespace workcell::episode {
@@ -25,6 +26,18 @@ struct TaskRecord {
   double measured = 0;
   bool failed = false;
   std::string reason;
+};
+
+/// Something that went wrong in an episode, in the order it happened. kind is one of: task (a task
+/// failed), start (a task could not start), allocation (no feasible assignment), tree (the tree raised
+/// an error), stall (nothing can progress), time_limit, executor (the executor's own fault, such as a
+/// physics instability).
+struct Failure {
+  double t = 0;
+  std::string kind;
+  std::string message;  // a sentence
+  std::string task;
+  std::string worker;
 };
 
 /// One RoleAllocator's span.
@@ -49,15 +62,14 @@ class EpisodeContext {
   const EventLog& events() const { return events_; }
   double now() const { return executor_.clock().now(); }
 
-  /// The blackboard holding the per-worker entries "busy_<worker>" (the tree's root blackboard).
-  void attach(bt::Blackboard::Ptr root);
-  /// The blackboard key of a worker's busy flag.
-  static std::string busyKey(const std::string& worker) { return "busy_" + worker; }
-  bool isBusy(const std::string& worker) const;
+  /// Who is busy with what; it shows each worker's state as the root blackboard entry busy_<worker>.
+  WorkerBoard& board() { return board_; }
+  const WorkerBoard& board() const { return board_; }
+  bool isBusy(const std::string& worker) const { return board_.isBusy(worker); }
   /// The busy flag of worker i (job order).
-  bool isBusy(std::size_t i) const;
+  bool isBusy(std::size_t i) const { return board_.isBusy(i); }
   /// The index of a worker in job order, or -1.
-  int workerIndex(const std::string& worker) const;
+  int workerIndex(const std::string& worker) const { return board_.indexOf(worker); }
   /// The task of that name, or nullptr (constant time).
   const job::Task* findTask(const std::string& task) const;
   /// Starts a task through the executor and marks the worker busy; an error message when it cannot.
@@ -65,7 +77,7 @@ class EpisodeContext {
   /// Records the end of a task and frees its worker.
   void endTask(const std::string& task, const TaskProgress& progress);
   /// The task a busy worker is doing ("" when free).
-  const std::string& currentTask(const std::string& worker) const;
+  const std::string& currentTask(const std::string& worker) const { return board_.currentTask(worker); }
 
   /// Counts starts and ends, so the episode loop knows a tick changed something.
   std::uint64_t changes() const { return changes_; }
@@ -80,8 +92,12 @@ class EpisodeContext {
   /// Allocation statistics: MILPs solved and their total wall time (reporting only, never in the log).
   int solves = 0;
   double solve_time_ms = 0;
-  /// The first failure of the episode, as a sentence.
-  std::string failure;
+  /// Records a failure at the current time.
+  void addFailure(std::string kind, std::string message, std::string task = {}, std::string worker = {});
+  /// Every failure so far, in order.
+  const std::vector<Failure>& failures() const { return failures_; }
+  /// The first failure's sentence ("" when none).
+  std::string firstFailure() const { return failures_.empty() ? std::string() : failures_.front().message; }
   /// The group each task belongs to (the RoleAllocator that runs it).
   std::map<std::string, std::string> group_of_task;
 
@@ -91,11 +107,9 @@ class EpisodeContext {
   const alloc::AvailabilityPolicy& policy_;
   alloc::SolverChoice solver_;
   EventLog events_;
-  bt::Blackboard::Ptr root_;
-  std::vector<std::string> busy_keys_;
-  std::unordered_map<std::string, int> worker_index_;
+  WorkerBoard board_;
   std::unordered_map<std::string, const job::Task*> task_index_;
-  std::unordered_map<std::string, std::string> current_task_;
+  std::vector<Failure> failures_;
   std::unordered_map<std::string, std::size_t> record_of_task_;
   std::map<std::string, double> consumed_;
   std::vector<TaskRecord> records_;

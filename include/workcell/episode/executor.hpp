@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <vector>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -21,6 +23,24 @@ struct TaskProgress {
   double expected = 0;  // T_ij: the nominal (estimated) duration
   double measured = 0;  // the duration it took, once ended
   std::string reason;   // why it failed
+};
+
+/// Where a part of the physics workcell ended.
+struct PartOutcome {
+  std::string part;
+  std::string slot;  // the slot it was meant for ("" for none)
+  bool placed = false;
+  std::array<double, 3> position{};
+};
+
+/// What an executor measured beyond the task times; the physics executor fills it in.
+struct ExecutorFigures {
+  std::optional<int> parts_placed;
+  std::optional<int> parts_expected;
+  std::optional<int> parts_lost;  // fell off the table, or ended outside every slot
+  std::vector<PartOutcome> parts;
+  std::optional<long> physics_steps;
+  std::string instability;        // what MuJoCo reported, when it did
 };
 
 /// Runs tasks on workers in simulated time; the BT's action nodes talk to it. Implementations: the
@@ -49,6 +69,8 @@ class Executor {
   virtual void takeEvents(EventLog& log) { (void)log; }
   /// Adds what this executor knows of the episode to summary.json (parts placed, say).
   virtual void annotate(nlohmann::ordered_json& summary) const { (void)summary; }
+  /// What this executor measured of the episode (parts placed, physics steps).
+  virtual ExecutorFigures figures() const { return {}; }
 };
 
 }  // namespace workcell::episode

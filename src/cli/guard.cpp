@@ -1,0 +1,90 @@
+#include "guard.hpp"
+
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <stdexcept>
+
+#include "workcell/bt/errors.hpp"
+#include "workcell/episode/run.hpp"
+#include "workcell/episode/text_channel.hpp"
+#include "workcell/job/job.hpp"
+#include "workcell/report/output_folder.hpp"
+
+namespace workcell::cli {
+
+namespace {
+
+std::atomic<bool> g_cancel{false};
+volatile std::sig_atomic_t g_signal = 0;
+std::string g_command;
+
+extern "C" void onSignal(int sig) {
+  g_signal = sig;
+  g_cancel.store(true);
+}
+
+int interruptedExit() {
+  const int sig = g_signal == 0 ? SIGINT : static_cast<int>(g_signal);
+  std::cerr << "workcell: stopped by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT")
+            << "; the unfinished output was removed and earlier outputs are as they were\n";
+  return 128 + sig;
+}
+
+}  // namespace
+
+void installSignalHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  // no SA_RESTART: a blocking read (the text channel) returns, so the run can stop
+  sa.sa_flags = 0;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
+}
+
+const std::atomic<bool>& cancelFlag() { return g_cancel; }
+
+void setCommandLine(int argc, char** argv) {
+  g_command.clear();
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0) g_command += ' ';
+    g_command += argv[i];
+  }
+}
+
+const std::string& commandLine() { return g_command; }
+
+void guarded(const std::function<int()>& command) {
+  int code = 0;
+  try {
+    code = command();
+    if (g_cancel.load()) code = interruptedExit();
+  } catch (const episode::Interrupted&) {
+    code = interruptedExit();
+  } catch (const report::WriteError& e) {
+    std::cerr << e.what() << "\n";
+    code = 1;
+  } catch (const job::JobError& e) {
+    std::cerr << e.what() << "\n";
+    code = 2;
+  } catch (const bt::RuntimeError& e) {
+    std::cerr << e.what() << "\n";
+    code = 2;
+  } catch (const report::OutputRefused& e) {
+    std::cerr << e.what() << "\n";
+    code = 2;
+  } catch (const episode::TextChannelError& e) {
+    std::cerr << e.what() << "\n";
+    code = 2;
+  } catch (const std::invalid_argument& e) {
+    // a bad argument or setting found by a library (an unknown camera, say)
+    std::cerr << e.what() << "\n";
+    code = 2;
+  }
+  throw CLI::RuntimeError(code);
+}
+
+}  // namespace workcell::cli

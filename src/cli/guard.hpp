@@ -1,0 +1,27 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+namespace workcell::cli {
+
+/// Installs the handlers of SIGINT and SIGTERM (they ask the running episode to stop, so its unfinished
+/// output is removed), and ignores SIGPIPE and SIGXFSZ (a closed pipe or a file-size limit then shows
+/// as a failed write, reported like any other).
+void installSignalHandlers();
+/// True once SIGINT or SIGTERM arrived.
+const std::atomic<bool>& cancelFlag();
+
+/// Remembers the command line, for the manifest of every output folder.
+void setCommandLine(int argc, char** argv);
+const std::string& commandLine();
+
+/// Runs a command and turns its outcome into the process's exit code (thrown as CLI::RuntimeError):
+/// its own code; 2 with one message for bad input (job, tree, arguments, output destination); 1 for a
+/// failed write; 130 or 143 after SIGINT or SIGTERM.
+void guarded(const std::function<int()>& command);
+
+}  // namespace workcell::cli

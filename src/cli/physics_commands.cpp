@@ -1,0 +1,227 @@
+#include "physics_commands.hpp"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "guard.hpp"
+#include "workcell/episode/run.hpp"
+#include "workcell/job/job.hpp"
+#include "workcell/render/frame_recorder.hpp"
+#include "workcell/render/renderer.hpp"
+#include "workcell/sim/physics_executor.hpp"
+
+namespace workcell::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// the frame recorder as an episode observer: frames on a fixed grid of simulation time, rendered on
+// the recorder's own thread, with simulation time and each worker's task overlaid
+class RecorderObserver final : public episode::EpisodeObserver {
+ public:
+  RecorderObserver(sim::PhysicsExecutor& executor, const episode::RecorderSpec& spec) : executor_(executor) {
+    render::RecorderOptions ro;
+    ro.width = spec.width;
+    ro.height = spec.height;
+    ro.fps = spec.fps;
+    ro.dir = spec.dir.string();
+    ro.video = spec.video;
+    if (spec.camera.rfind("free:", 0) == 0) {
+      double v[6];
+      char tail = 0;
+      if (std::sscanf(spec.camera.c_str(), "free:%lf,%lf,%lf:%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+                      &tail) != 6) {
+        throw std::invalid_argument("--camera: expected a scene camera or free:x,y,z:tx,ty,tz, found '" + spec.camera +
+                                    "'");
+      }
+      ro.camera.free = true;
+      ro.camera.position = {v[0], v[1], v[2]};
+      ro.camera.target = {v[3], v[4], v[5]};
+    } else {
+      ro.camera.name = spec.camera;
+    }
+    try {
+      recorder_ = std::make_unique<render::FrameRecorder>(executor.model(), ro);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(e.what());
+    }
+    executor_.setStepObserver([this](const mjData* d, double t) {
+      if (recorder_->due(t)) recorder_->offer(d, t, overlay(t));
+    });
+  }
+  void onStart(episode::Executor&) override { recorder_->offer(executor_.data(), 0, overlay(0)); }
+  std::vector<std::string> onEnd(episode::Executor&) override {
+    const double t = executor_.clock().now();
+    recorder_->finish(executor_.data(), t, overlay(t));
+    return {"  rendered " + std::to_string(recorder_->framesWritten()) + " frames"};
+  }
+
+ private:
+  std::string overlay(double t) const {
+    char head[48];
+    std::snprintf(head, sizeof head, "t = %.2f s\n", t);
+    return head + executor_.activity();
+  }
+  sim::PhysicsExecutor& executor_;
+  std::unique_ptr<render::FrameRecorder> recorder_;
+};
+
+void registerPhysics(episode::ExecutorRegistry& registry) {
+  registry.add(
+      "physics",
+      [](const episode::ExecutorRequest& r) {
+        sim::PhysicsOptions po;
+        po.seed = r.seed;
+        return std::make_unique<sim::PhysicsExecutor>(r.job, po);
+      },
+      // a job with a physics workcell: robots with mounts
+      [](const job::Job& job) {
+        for (const auto& w : job.workers) {
+          if (w.mount) return true;
+        }
+        return false;
+      });
+  registry.setRecorder([](episode::Executor& executor, const episode::RecorderSpec& spec) {
+    auto* physics = dynamic_cast<sim::PhysicsExecutor*>(&executor);
+    if (physics == nullptr) throw std::invalid_argument("--render: rendering needs the physics executor");
+    return std::make_unique<RecorderObserver>(*physics, spec);
+  });
+}
+
+// reads what the physics executor measured at the end of an episode
+class PhysicsProbe final : public episode::EpisodeObserver {
+ public:
+  std::vector<std::string> onEnd(episode::Executor& executor) override {
+    if (auto* p = dynamic_cast<sim::PhysicsExecutor*>(&executor)) {
+      steps = p->steps();
+      timestep = p->model()->opt.timestep;
+      physics_seconds = p->physicsSeconds();
+    }
+    return {};
+  }
+  long steps = 0;
+  double timestep = 0;
+  double physics_seconds = 0;
+};
+
+episode::RunSpec physicsSpec(const job::Job& job) {
+  episode::RunSpec spec;
+  spec.job = &job;
+  spec.executor = "physics";
+  spec.cancel = &cancelFlag();
+  return spec;
+}
+
+// the physics episode against a bare loop of mj_step on the same compiled model for as many steps
+int benchPhysics(const std::string& job_path) {
+  const job::Job job = job::loadJob(job_path);
+  PhysicsProbe probe;
+  episode::RunSpec spec = physicsSpec(job);
+  spec.observers.push_back(&probe);
+  const auto t0 = Clock::now();
+  const episode::RunResult result = episode::run(spec);
+  const double episode_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const long steps = probe.steps;
+  const double sim_s = steps * probe.timestep;
+
+  sim::PhysicsExecutor bare(job);
+  const auto t1 = Clock::now();
+  for (long k = 0; k < steps; ++k) mj_step(bare.model(), bare.data());
+  const double bare_s = std::chrono::duration<double>(Clock::now() - t1).count();
+
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("job %s: %s, %ld physics steps, %.2f s simulated\n", job.name.c_str(),
+              result.success ? "success" : "FAILURE", steps, sim_s);
+  std::printf("  physics episode (tree, allocation, control, IK, physics): %.3f s wall\n", episode_s);
+  std::printf("  bare mj_step loop, same model, same steps:               %.3f s wall\n", bare_s);
+  std::printf("  ratio episode / bare: %.2f (target < 1.3)\n", episode_s / bare_s);
+  std::printf("  inside the episode: mj_step %.3f s, everything else %.3f s (%.0f%% of the physics)\n",
+              probe.physics_seconds, episode_s - probe.physics_seconds,
+              100 * (episode_s - probe.physics_seconds) / probe.physics_seconds);
+  std::printf("  real-time factor of the episode: %.1f\n", sim_s / episode_s);
+  std::printf("  peak memory: %.1f MB (target < 200 MB)\n", usage.ru_maxrss / 1024.0);
+  return result.success ? 0 : 1;
+}
+
+// the default episode without rendering, with rendering, and rendering alone, in one run
+int benchRender(const std::string& job_path, double fps, const std::string& size_text) {
+  const auto size = render::parseSize(size_text);
+  if (!size) throw std::invalid_argument("--size: expected WIDTHxHEIGHT between 16 and 4096, found '" + size_text + "'");
+  const job::Job job = job::loadJob(job_path);
+  const auto frames_dir =
+      std::filesystem::temp_directory_path() / ("workcell_bench_render_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(frames_dir);
+  episode::RecorderSpec rec;
+  rec.dir = frames_dir;
+  rec.fps = fps;
+  rec.width = size->first;
+  rec.height = size->second;
+
+  auto timeEpisode = [&](bool rendering) {
+    episode::RunSpec spec = physicsSpec(job);
+    if (rendering) spec.recorder = rec;
+    const auto t0 = Clock::now();
+    (void)episode::run(spec);
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const double sim_alone = timeEpisode(false);
+  const double both = timeEpisode(true);
+  int frames = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(frames_dir)) ++frames;
+
+  // rendering alone: the same number of frames of one state, rendered and written the same way
+  sim::PhysicsExecutor still(job);
+  render::RecorderOptions ro;
+  ro.dir = frames_dir.string();
+  ro.width = size->first;
+  ro.height = size->second;
+  ro.fps = fps;
+  double render_alone = 0;
+  {
+    const auto t0 = Clock::now();
+    render::FrameRecorder recorder(still.model(), ro);
+    for (int k = 0; k < frames; ++k) recorder.offer(still.data(), k / fps, "bench");
+    recorder.finish(still.data(), (frames - 1) / fps, "bench");
+    render_alone = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  std::filesystem::remove_all(frames_dir);
+  const double larger = std::max(sim_alone, render_alone);
+  std::printf("job %s, %d frames of %dx%d at %.1f fps of simulation time\n", job.name.c_str(), frames, size->first,
+              size->second, fps);
+  std::printf("  episode without rendering: %.3f s\n", sim_alone);
+  std::printf("  rendering alone:           %.3f s (%.1f frames/s, PNGs written)\n", render_alone, frames / render_alone);
+  std::printf("  episode with rendering:    %.3f s = %.2f x the larger of the two (target <= 1.2)\n", both,
+              both / larger);
+  return 0;
+}
+
+}  // namespace
+
+void addPhysics(CLI::App& app) {
+  registerPhysics(episode::ExecutorRegistry::global());
+  auto* bench = app.get_subcommand("bench");
+  auto job_path = std::make_shared<std::string>("jobs/kitting");
+  auto* physics_cmd = bench->add_subcommand("physics", "Wall time of a physics episode against a bare mj_step loop");
+  physics_cmd->add_option("JOB", *job_path, "job folder with a physics workcell")->capture_default_str();
+  physics_cmd->callback([job_path] { guarded([&] { return benchPhysics(*job_path); }); });
+  auto render_job = std::make_shared<std::string>("jobs/kitting");
+  auto render_fps = std::make_shared<double>(10);
+  auto render_size = std::make_shared<std::string>("640x480");
+  auto* render_cmd = bench->add_subcommand("render", "The default episode without rendering, with it, and rendering alone");
+  render_cmd->add_option("JOB", *render_job, "job folder with a physics workcell")->capture_default_str();
+  render_cmd->add_option("--fps", *render_fps, "frames per second of simulation time")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  render_cmd->add_option("--size", *render_size, "frame size")->capture_default_str();
+  render_cmd->callback([render_job, render_fps, render_size] {
+    guarded([&] { return benchRender(*render_job, *render_fps, *render_size); });
+  });
+}
+
+}  // namespace workcell::cli

@@ -1,0 +1,290 @@
+#include "workcell/episode/run.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include "workcell/alloc/availability_policy.hpp"
+#include "workcell/bt/errors.hpp"
+#include "workcell/episode/episode.hpp"
+#include "workcell/episode/nodes.hpp"
+#include "workcell/episode/nominal_executor.hpp"
+#include "workcell/episode/text_channel.hpp"
+
+namespace workcell::episode {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------------------------------------------
+// the registry
+
+ExecutorRegistry& ExecutorRegistry::global() {
+  static ExecutorRegistry registry;
+  return registry;
+}
+
+ExecutorRegistry::ExecutorRegistry() {
+  add("nominal", [](const ExecutorRequest& r) { return std::make_unique<NominalExecutor>(r.job, &r.rng); });
+}
+
+void ExecutorRegistry::add(const std::string& name, Factory factory, Suits suits) {
+  for (auto& e : entries_) {
+    if (e.name == name) {
+      e = {name, std::move(factory), std::move(suits)};
+      return;
+    }
+  }
+  entries_.push_back({name, std::move(factory), std::move(suits)});
+}
+
+bool ExecutorRegistry::has(const std::string& name) const {
+  return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.name == name; });
+}
+
+std::vector<std::string> ExecutorRegistry::names() const {
+  std::vector<std::string> out;
+  for (const auto& e : entries_) out.push_back(e.name);
+  return out;
+}
+
+std::string ExecutorRegistry::resolve(const std::string& name, const job::Job& job) const {
+  if (name != "auto") return name;
+  for (const auto& e : entries_) {
+    if (e.suits && e.suits(job)) return e.name;
+  }
+  return "nominal";
+}
+
+std::unique_ptr<Executor> ExecutorRegistry::make(const std::string& name, const ExecutorRequest& request) const {
+  for (const auto& e : entries_) {
+    if (e.name == name) return e.factory(request);
+  }
+  std::string known;
+  for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.name;
+  throw std::invalid_argument("--executor: '" + name + "' is not available in this build; expected one of: " + known);
+}
+
+std::unique_ptr<EpisodeObserver> ExecutorRegistry::makeRecorder(Executor& executor, const RecorderSpec& spec) const {
+  if (!recorder_) throw std::invalid_argument("--render: this build of workcell has no renderer");
+  return recorder_(executor, spec);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// trees
+
+namespace {
+
+bt::XmlElement element(std::string tag, std::string id, const std::string& file, int line) {
+  bt::XmlElement e;
+  e.tag = std::move(tag);
+  e.id = std::move(id);
+  e.file = file;
+  e.line = line;
+  return e;
+}
+
+// the literal value of an attribute ("" when absent or a blackboard pointer)
+std::string literal(const bt::XmlElement& e, std::string_view name) {
+  const std::string* v = e.attribute(name);
+  if (v == nullptr || bt::isBlackboardPointer(*v)) return "";
+  return *v;
+}
+
+bool hasPointer(const bt::XmlElement& e, std::string_view name) {
+  const std::string* v = e.attribute(name);
+  return v != nullptr && bt::isBlackboardPointer(*v);
+}
+
+}  // namespace
+
+bt::TreeDocument standardTree(const job::Job& job) {
+  const std::string file = job.file.string();
+  bt::TreeDocument doc;
+  doc.main_tree = "Job";
+  doc.files.push_back(file);
+  bt::TreeDefinition def;
+  def.id = "Job";
+  def.file = file;
+  def.root = element("Sequence", "Sequence", file, 0);
+  def.root.attributes.push_back({"name", job.name});
+  for (std::size_t g = 0; g < job.groups.size(); ++g) {
+    // each element cites the job file where the task it runs is written
+    const job::Task* first = job.findTask(job.groups[g].front());
+    bt::XmlElement ra = element("RoleAllocator", "RoleAllocator", file, first ? first->source.line : 0);
+    std::string tasks;
+    for (const auto& t : job.groups[g]) tasks += (tasks.empty() ? "" : ";") + t;
+    ra.attributes.push_back({"name", "group" + std::to_string(g + 1)});
+    ra.attributes.push_back({"tasks", tasks});
+    for (const auto& t : job.groups[g]) {
+      const job::Task* task = job.findTask(t);
+      bt::XmlElement pah = element("SubTree", "PAH", file, task ? task->source.line : 0);
+      pah.attributes.push_back({"name", t});
+      pah.attributes.push_back({"task", t});
+      ra.children.push_back(std::move(pah));
+    }
+    def.root.children.push_back(std::move(ra));
+  }
+  doc.trees.push_back(std::move(def));
+  return doc;
+}
+
+bt::TreeDocument jobTree(const job::Job& job) {
+  const fs::path file = job.dir / "tree.xml";
+  std::error_code ec;
+  if (fs::exists(file, ec)) return bt::parseTreeFile(file);
+  return standardTree(job);
+}
+
+void checkTreeCoversJob(const job::Job& job, const bt::TreeDocument& doc) {
+  const bt::TreeDefinition* main = doc.findTree(doc.main_tree);
+  if (main == nullptr) return;  // building the tree reports a missing main tree
+  // where each task runs: the first RoleAllocator that lists it
+  std::map<std::string, const bt::XmlElement*> runs;
+  bool unknowable = false;  // a task given through the blackboard cannot be checked before the run
+  // depth-first over the main tree with SubTrees expanded, on an explicit stack (a file cannot overflow
+  // the call stack); the number of visits is bounded, so SubTrees that fan out cannot make it explode
+  constexpr std::size_t kMaxVisits = 1'000'000;
+  std::size_t visits = 0;
+  std::vector<const bt::XmlElement*> stack{&main->root};
+  while (!stack.empty()) {
+    const bt::XmlElement* e = stack.back();
+    stack.pop_back();
+    if (++visits > kMaxVisits) {
+      throw bt::ParseError(e->file, e->line, "the tree expands to more than 1000000 nodes");
+    }
+    if (e->id == "RoleAllocator") {
+      std::vector<std::string> tasks;
+      if (hasPointer(*e, "tasks")) {
+        unknowable = true;
+      } else if (const std::string listed = literal(*e, "tasks"); !listed.empty()) {
+        for (auto t : bt::splitString(listed, ';')) tasks.emplace_back(t);
+        if (tasks.size() != e->children.size()) {
+          throw bt::ParseError(e->file, e->line,
+                               "RoleAllocator lists " + std::to_string(tasks.size()) + " tasks in its tasks port for " +
+                                   std::to_string(e->children.size()) + " children; expected one task per child");
+        }
+      }
+      for (std::size_t k = 0; k < e->children.size(); ++k) {
+        const bt::XmlElement& child = e->children[k];
+        const std::string own = literal(child, "task");
+        if (tasks.size() == e->children.size()) {
+          if (!own.empty() && own != tasks[k]) {
+            throw bt::ParseError(child.file, child.line,
+                                 "this child runs task '" + own + "', but its RoleAllocator lists '" + tasks[k] +
+                                     "' in that place");
+          }
+          continue;
+        }
+        if (own.empty()) {
+          if (hasPointer(child, "task")) {
+            unknowable = true;
+            continue;
+          }
+          throw bt::ParseError(child.file, child.line,
+                               "a child of a RoleAllocator names no task; give it a task port or the RoleAllocator a "
+                               "tasks port");
+        }
+        tasks.push_back(own);
+      }
+      for (const auto& t : tasks) {
+        if (job.findTask(t) == nullptr) {
+          throw bt::ParseError(e->file, e->line, "unknown task '" + t + "': the job " + job.name + " has no such task");
+        }
+        auto [it, fresh] = runs.emplace(t, e);
+        if (!fresh) {
+          throw bt::ParseError(e->file, e->line,
+                               "task '" + t + "' runs twice: it is also under the RoleAllocator at line " +
+                                   std::to_string(it->second->line) + "; each task runs under exactly one");
+        }
+      }
+    }
+    if (e->isSubTree()) {
+      if (const bt::TreeDefinition* sub = doc.findTree(e->id)) stack.push_back(&sub->root);
+    }
+    for (auto it = e->children.rbegin(); it != e->children.rend(); ++it) stack.push_back(&*it);
+  }
+  if (unknowable) return;
+  for (const auto& t : job.tasks) {
+    if (runs.count(t.name) == 0) {
+      throw bt::ParseError(main->file, main->line,
+                           "the tree never runs task '" + t.name + "' of the job (no RoleAllocator lists it); each task "
+                           "runs under exactly one RoleAllocator");
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// one episode
+
+namespace {
+
+// ten times the longest way through the job at nominal durations, plus a minute
+double defaultTimeLimit(const job::Job& job) {
+  double total = 0;
+  for (const auto& t : job.tasks) {
+    double longest = 0;
+    for (const auto& [w, d] : t.duration) longest = std::max(longest, d);
+    total += longest;
+  }
+  return 10 * total + 60;
+}
+
+}  // namespace
+
+RunResult run(const RunSpec& spec, const ExecutorRegistry& registry) {
+  if (spec.job == nullptr) throw std::invalid_argument("run: the spec names no job");
+  const job::Job& job = *spec.job;
+  if (!alloc::makeAvailabilityPolicy(spec.policy)) {
+    throw std::invalid_argument("--policy: unknown availability policy '" + spec.policy + "'");
+  }
+  const std::string executor_name = registry.resolve(spec.executor, job);
+  if (!registry.has(executor_name)) {
+    std::string known;
+    for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("--executor: '" + executor_name + "' is not available in this build; expected one of: " +
+                                known);
+  }
+  if (spec.human && executor_name != "nominal") {
+    throw std::invalid_argument("--human-in: the text channel works with the nominal executor only");
+  }
+  if (spec.recorder && executor_name == "nominal") {
+    throw std::invalid_argument("--render: rendering needs the physics executor (a job with a physics workcell)");
+  }
+
+  // every input is checked before the first step: the tree, the executor's scene, the recorder
+  bt::TreeDocument tree = spec.tree ? *spec.tree : jobTree(job);
+  checkTreeCoversJob(job, tree);
+  std::mt19937_64 rng(spec.seed);
+  std::unique_ptr<Executor> executor = registry.make(executor_name, {job, spec.seed, rng});
+  if (spec.human) {
+    auto channel = std::make_unique<TextChannelExecutor>(job, std::move(executor), *spec.human->in, *spec.human->out);
+    channel->setInputName(spec.human->in_name, spec.human->interactive);
+    executor = std::move(channel);
+  }
+  Executor& ex = *executor;
+  std::vector<std::unique_ptr<EpisodeObserver>> observers;
+  if (spec.recorder) observers.push_back(registry.makeRecorder(ex, *spec.recorder));
+
+  EpisodeOptions options;
+  options.policy = spec.policy;
+  options.solver = spec.solver;
+  options.seed = spec.seed;
+  options.executor = executor_name;
+  options.on_advance = spec.on_advance;
+  options.time_limit = spec.time_limit > 0 ? spec.time_limit : defaultTimeLimit(job);
+  options.cancel = spec.cancel;
+  Episode episode(job, tree, options, std::move(executor));
+  std::vector<EpisodeObserver*> all = spec.observers;
+  for (auto& o : observers) all.push_back(o.get());
+  for (auto* o : all) o->onStart(ex);
+  episode.run();
+  std::vector<std::string> notes;
+  for (auto* o : all) {
+    for (auto& line : o->onEnd(ex)) notes.push_back(std::move(line));
+  }
+  RunResult result = episode.result();
+  result.notes = std::move(notes);
+  return result;
+}
+
+}  // namespace workcell::episode
