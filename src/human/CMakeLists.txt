@@ -1,6 +1,6 @@
-# the person: body, walk planner, skills (the human proxy of the physics workcell)
+# the person: body and proxy (MJCF, mocap), walk planner, skill runner (the human proxy of the physics workcell)
 find_package(Eigen3 REQUIRED)
-add_library(workcell_human human_proxy.cpp)
+add_library(workcell_human body.cpp walk_planner.cpp skill_runner.cpp)
 add_library(workcell::human ALIAS workcell_human)
 target_include_directories(workcell_human PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(workcell_human PUBLIC workcell::mujoco Eigen3::Eigen workcell::job)

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "yaml_reader.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -36,61 +38,42 @@ int Job::groupOf(std::string_view task) const {
 
 namespace {
 
+using detail::YamlReader;
+
+// the job's name becomes an output folder: it must be one plain path component
+void checkJobName(const YamlReader& r, const YAML::Node& n, const std::string& name) {
+  const std::string allowed =
+      "expected a name usable as a folder name: not empty, not '.' or '..', without '/', '\\' or control characters";
+  if (name.empty() || name == "." || name == "..") r.fail(n, "job", "bad job name '" + name + "'; " + allowed);
+  for (const char c : name) {
+    if (c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      r.fail(n, "job", "bad job name '" + name + "'; " + allowed);
+    }
+  }
+}
+
+// a part's name becomes MuJoCo body, geom, site and weld names
+void checkPartName(const YamlReader& r, const YAML::Node& n, const std::string& path, const std::string& name) {
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    if (!ok) r.fail(n, path, "bad part name '" + name + "'; expected letters, digits, '_' or '-'");
+  }
+}
+
 // reads one job file, keeping the file name for every message
-class Reader {
+class Reader : public YamlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& path, const std::string& what) const {
-    const int line = at.IsDefined() && at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
-    throw JobError(file_ + ":" + std::to_string(line) + ": " + path + ": " + what);
-  }
-
-  std::string text(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar()) fail(n, path, "expected a text value");
-    return n.Scalar();
-  }
-
-  double number(const YAML::Node& n, const std::string& path, bool positive) const {
-    const double v = signedNumber(n, path);
-    if (v < 0 || (positive && v == 0)) {
-      fail(n, path, std::string("expected a ") + (positive ? "positive" : "non-negative") + " number, found " + n.Scalar());
-    }
-    return v;
-  }
-
-  double signedNumber(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar()) fail(n, path, "expected a number");
-    const std::string& s = n.Scalar();
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(s, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != s.size() || s.empty() || !std::isfinite(v)) fail(n, path, "expected a number, found '" + s + "'");
-    return v;
-  }
-
-  // checks that a map has only known keys
-  void onlyKeys(const YAML::Node& n, const std::string& path, const std::set<std::string>& keys) const {
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      if (keys.count(k) == 0) {
-        std::string list;
-        for (const auto& key : keys) list += (list.empty() ? "" : ", ") + key;
-        fail(kv.first, path.empty() ? k : path + "." + k, "unknown key; expected one of: " + list);
-      }
-    }
-  }
+  using YamlReader::YamlReader;
 
   Job read(const YAML::Node& root) {
     Job job;
     if (!root.IsMap()) fail(root, "(top)", "expected a map with keys job, workers, tasks, groups");
+    checkStructure(root, "");
     onlyKeys(root, "", {"job", "description", "workers", "tasks", "groups", "budgets", "parts", "costs", "separation"});
+    job.source = source(root, "");
     if (!root["job"]) fail(root, "job", "missing; expected the job's name");
     job.name = text(root["job"], "job");
+    checkJobName(*this, root["job"], job.name);
     if (root["description"]) job.description = text(root["description"], "description");
 
     // workers
@@ -98,37 +81,7 @@ class Reader {
     if (!workers || !workers.IsSequence() || workers.size() == 0) {
       fail(workers ? workers : root, "workers", "expected a list of workers, each {name, kind}");
     }
-    for (std::size_t i = 0; i < workers.size(); ++i) {
-      const YAML::Node w = workers[i];
-      const std::string path = "workers[" + std::to_string(i) + "]";
-      if (!w.IsMap()) fail(w, path, "expected a map {name, kind}");
-      onlyKeys(w, path, {"name", "kind", "mount", "variability", "walk_speed"});
-      if (!w["name"]) fail(w, path + ".name", "missing");
-      Worker worker;
-      worker.name = text(w["name"], path + ".name");
-      if (job.findWorker(worker.name) != nullptr) fail(w["name"], path + ".name", "worker '" + worker.name + "' is listed twice");
-      if (!w["kind"]) fail(w, path + ".kind", "missing; expected robot or human");
-      const std::string kind = text(w["kind"], path + ".kind");
-      if (kind == "robot") worker.kind = WorkerKind::kRobot;
-      else if (kind == "human") worker.kind = WorkerKind::kHuman;
-      else fail(w["kind"], path + ".kind", "expected robot or human, found '" + kind + "'");
-      if (worker.kind == WorkerKind::kHuman) worker.spread = 0.2;
-      if (const YAML::Node v = w["variability"]) {
-        if (!v.IsMap()) fail(v, path + ".variability", "expected a map {spread, fatigue, learning}");
-        onlyKeys(v, path + ".variability", {"spread", "fatigue", "learning"});
-        if (v["spread"]) worker.spread = number(v["spread"], path + ".variability.spread", false);
-        if (v["fatigue"]) worker.fatigue = number(v["fatigue"], path + ".variability.fatigue", false);
-        if (v["learning"]) worker.learning = number(v["learning"], path + ".variability.learning", false);
-      }
-      if (w["walk_speed"]) worker.walk_speed = number(w["walk_speed"], path + ".walk_speed", true);
-      if (const YAML::Node mount = w["mount"]) {
-        if (!mount.IsSequence() || mount.size() != 4) fail(mount, path + ".mount", "expected [x, y, z, yaw_degrees]");
-        std::array<double, 4> m{};
-        for (std::size_t k = 0; k < 4; ++k) m[k] = signedNumber(mount[k], path + ".mount[" + std::to_string(k) + "]");
-        worker.mount = m;
-      }
-      job.workers.push_back(worker);
-    }
+    for (std::size_t i = 0; i < workers.size(); ++i) job.workers.push_back(readWorker(workers[i], i, job));
 
     // tasks
     const YAML::Node tasks = root["tasks"];
@@ -142,6 +95,8 @@ class Reader {
     if (!groups || !groups.IsSequence() || groups.size() == 0) {
       fail(groups ? groups : root, "groups", "expected a list of groups, each a list of task names");
     }
+    std::vector<std::string> task_names;
+    for (const auto& t : job.tasks) task_names.push_back(t.name);
     std::set<std::string> grouped;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const std::string path = "groups[" + std::to_string(g) + "]";
@@ -151,7 +106,9 @@ class Reader {
       for (std::size_t k = 0; k < group.size(); ++k) {
         const std::string p = path + "[" + std::to_string(k) + "]";
         const std::string t = text(group[k], p);
-        if (job.findTask(t) == nullptr) fail(group[k], p, "unknown task '" + t + "'; it is not in tasks");
+        if (job.findTask(t) == nullptr) {
+          fail(group[k], p, unknownName("task", t, task_names, "a task listed in tasks"));
+        }
         if (!grouped.insert(t).second) fail(group[k], p, "task '" + t + "' is in more than one group");
         names.push_back(t);
       }
@@ -162,10 +119,10 @@ class Reader {
     }
 
     if (const YAML::Node sep = root["separation"]) {
-      if (!sep.IsMap()) fail(sep, "separation", "expected a map {protective, minimum} in metres");
+      expectMap(sep, "separation", "a map {protective, minimum} in metres");
       onlyKeys(sep, "separation", {"protective", "minimum"});
-      if (sep["protective"]) job.separation_protective = number(sep["protective"], "separation.protective", true);
-      if (sep["minimum"]) job.separation_minimum = number(sep["minimum"], "separation.minimum", false);
+      if (sep["protective"]) job.separation_protective = inRange(sep["protective"], "separation.protective", 0.01, 10, "metres");
+      if (sep["minimum"]) job.separation_minimum = inRange(sep["minimum"], "separation.minimum", 0, 10, "metres");
       if (job.separation_minimum >= job.separation_protective) {
         fail(sep, "separation", "expected minimum below protective");
       }
@@ -178,22 +135,7 @@ class Reader {
     }
     if (const YAML::Node parts = root["parts"]) {
       if (!parts.IsSequence()) fail(parts, "parts", "expected a list of {name, kind, at: [x, y, z], slot}");
-      for (std::size_t k = 0; k < parts.size(); ++k) {
-        const std::string path = "parts[" + std::to_string(k) + "]";
-        const YAML::Node p = parts[k];
-        if (!p.IsMap()) fail(p, path, "expected a map {name, kind, at, slot}");
-        onlyKeys(p, path, {"name", "kind", "at", "slot"});
-        for (const char* key : {"name", "kind", "at"}) {
-          if (!p[key]) fail(p, path + "." + key, "missing");
-        }
-        Part part;
-        part.name = text(p["name"], path + ".name");
-        part.kind = text(p["kind"], path + ".kind");
-        if (!p["at"].IsSequence() || p["at"].size() != 3) fail(p["at"], path + ".at", "expected [x, y, z]");
-        for (std::size_t c = 0; c < 3; ++c) part.at[c] = signedNumber(p["at"][c], path + ".at[" + std::to_string(c) + "]");
-        if (p["slot"]) part.slot = text(p["slot"], path + ".slot");
-        job.parts.push_back(std::move(part));
-      }
+      for (std::size_t k = 0; k < parts.size(); ++k) job.parts.push_back(readPart(parts[k], k, job));
     }
     if (const YAML::Node budgets = root["budgets"]) {
       if (!budgets.IsSequence()) fail(budgets, "budgets", "expected a list of {name, limit, usage}");
@@ -203,32 +145,104 @@ class Reader {
   }
 
  private:
+  std::vector<std::string> workerNames(const Job& job) const {
+    std::vector<std::string> names;
+    for (const auto& w : job.workers) names.push_back(w.name);
+    return names;
+  }
+
+  Worker readWorker(const YAML::Node& w, std::size_t i, const Job& job) {
+    const std::string path = "workers[" + std::to_string(i) + "]";
+    expectMap(w, path, "a map {name, kind}");
+    onlyKeys(w, path, {"name", "kind", "mount", "variability", "walk_speed"});
+    if (!w["name"]) fail(w, path + ".name", "missing");
+    Worker worker;
+    worker.source = source(w, path);
+    worker.name = name(w["name"], path + ".name");
+    if (job.findWorker(worker.name) != nullptr) fail(w["name"], path + ".name", "worker '" + worker.name + "' is listed twice");
+    if (!w["kind"]) fail(w, path + ".kind", "missing; expected robot or human");
+    const std::string kind = text(w["kind"], path + ".kind");
+    if (kind == "robot") worker.kind = WorkerKind::kRobot;
+    else if (kind == "human") worker.kind = WorkerKind::kHuman;
+    else fail(w["kind"], path + ".kind", "expected robot or human, found '" + kind + "'");
+    if (worker.kind == WorkerKind::kHuman) worker.spread = 0.2;
+    if (const YAML::Node v = w["variability"]) {
+      expectMap(v, path + ".variability", "a map {spread, fatigue, learning}");
+      onlyKeys(v, path + ".variability", {"spread", "fatigue", "learning"});
+      if (v["spread"]) worker.spread = inRange(v["spread"], path + ".variability.spread", 0, 3, "");
+      if (v["fatigue"]) worker.fatigue = inRange(v["fatigue"], path + ".variability.fatigue", 0, 10, "per hour");
+      if (v["learning"]) worker.learning = inRange(v["learning"], path + ".variability.learning", 0, 1, "");
+    }
+    if (w["walk_speed"]) {
+      if (worker.kind != WorkerKind::kHuman) fail(w["walk_speed"], path + ".walk_speed", "only a human walks; expected no walk_speed on a robot");
+      worker.walk_speed = inRange(w["walk_speed"], path + ".walk_speed", kMinWalkSpeed, kMaxWalkSpeed, "m/s");
+    }
+    if (const YAML::Node mount = w["mount"]) {
+      if (!mount.IsSequence() || mount.size() != 4) fail(mount, path + ".mount", "expected [x, y, z, yaw_degrees]");
+      std::array<double, 4> m{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        m[k] = inRange(mount[k], path + ".mount[" + std::to_string(k) + "]", -10, 10, "metres");
+      }
+      m[3] = inRange(mount[3], path + ".mount[3]", -360, 360, "degrees");
+      worker.mount = m;
+    }
+    return worker;
+  }
+
+  Part readPart(const YAML::Node& p, std::size_t k, const Job& job) {
+    const std::string path = "parts[" + std::to_string(k) + "]";
+    expectMap(p, path, "a map {name, kind, at, slot}");
+    onlyKeys(p, path, {"name", "kind", "at", "slot"});
+    for (const char* key : {"name", "kind", "at"}) {
+      if (!p[key]) fail(p, path + "." + key, "missing");
+    }
+    Part part;
+    part.source = source(p, path);
+    part.name = name(p["name"], path + ".name");
+    checkPartName(*this, p["name"], path + ".name", part.name);
+    for (const auto& other : job.parts) {
+      if (other.name == part.name) {
+        fail(p["name"], path + ".name", "part '" + part.name + "' is listed twice (first at line " +
+                                            std::to_string(other.source.line) + "); expected unique part names");
+      }
+    }
+    if (job.findWorker(part.name) != nullptr) {
+      fail(p["name"], path + ".name", "part '" + part.name + "' has the name of a worker; expected a name of its own");
+    }
+    part.kind = name(p["kind"], path + ".kind");
+    part.at = vector(p["at"], path + ".at", false);
+    if (p["slot"]) part.slot = name(p["slot"], path + ".slot");
+    return part;
+  }
+
   Task readTask(const YAML::Node& n, std::size_t i, const Job& job) {
     const std::string path = "tasks[" + std::to_string(i) + "]";
-    if (!n.IsMap()) fail(n, path, "expected a map {name, duration, ...}");
+    expectMap(n, path, "a map {name, duration, ...}");
     onlyKeys(n, path, {"name", "description", "duration", "cost", "primitives", "skills", "spread"});
     Task task;
     if (!n["name"]) fail(n, path + ".name", "missing");
-    task.name = text(n["name"], path + ".name");
+    task.name = name(n["name"], path + ".name");
     if (job.findTask(task.name) != nullptr) fail(n["name"], path + ".name", "task '" + task.name + "' is listed twice");
     const std::string tpath = "tasks." + task.name;
+    task.source = source(n, tpath);
     if (n["description"]) task.description = text(n["description"], tpath + ".description");
-    if (n["spread"]) task.spread = number(n["spread"], tpath + ".spread", false);
+    if (n["spread"]) task.spread = inRange(n["spread"], tpath + ".spread", 0, 3, "");
     const YAML::Node duration = n["duration"];
     if (!duration || !duration.IsMap() || duration.size() == 0) {
       fail(duration ? duration : n, tpath + ".duration",
            "expected a map {worker: seconds} naming at least one worker able to do the task");
     }
+    const std::vector<std::string> workers = workerNames(job);
     for (const auto& kv : duration) {
-      const std::string w = kv.first.as<std::string>();
-      if (job.findWorker(w) == nullptr) fail(kv.first, tpath + ".duration." + w, "unknown worker '" + w + "'");
+      const std::string w = kv.first.Scalar();
+      if (job.findWorker(w) == nullptr) fail(kv.first, tpath + ".duration." + w, unknownName("worker", w, workers));
       task.duration[w] = number(kv.second, tpath + ".duration." + w, true);
     }
     if (const YAML::Node cost = n["cost"]) {
-      if (!cost.IsMap()) fail(cost, tpath + ".cost", "expected a map {worker: cost}");
+      expectMap(cost, tpath + ".cost", "a map {worker: cost}");
       for (const auto& kv : cost) {
-        const std::string w = kv.first.as<std::string>();
-        if (job.findWorker(w) == nullptr) fail(kv.first, tpath + ".cost." + w, "unknown worker '" + w + "'");
+        const std::string w = kv.first.Scalar();
+        if (job.findWorker(w) == nullptr) fail(kv.first, tpath + ".cost." + w, unknownName("worker", w, workers));
         if (task.duration.count(w) == 0) {
           fail(kv.first, tpath + ".cost." + w, "worker '" + w + "' has no duration for this task, so it cannot do it");
         }
@@ -236,54 +250,28 @@ class Reader {
       }
     }
     for (const auto& [w, d] : task.duration) task.cost.emplace(w, d);
-    task.primitives = readSteps(n["primitives"], tpath + ".primitives");
-    task.skills = readSteps(n["skills"], tpath + ".skills");
+    task.primitives = detail::readPrimitives(*this, n["primitives"], tpath + ".primitives");
+    task.skills = detail::readSkills(*this, n["skills"], tpath + ".skills");
     return task;
-  }
-
-  // a list of {type, ...}: a robot's primitives or a human's skills, arguments kept as text
-  std::vector<Primitive> readSteps(const YAML::Node& list, const std::string& path) {
-    std::vector<Primitive> out;
-    if (!list) return out;
-    if (!list.IsSequence()) fail(list, path, "expected a list of {type, ...}");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string p = path + "[" + std::to_string(k) + "]";
-      if (!list[k].IsMap() || !list[k]["type"]) fail(list[k], p, "expected a map with a type");
-      Primitive prim;
-      prim.type = text(list[k]["type"], p + ".type");
-      for (const auto& kv : list[k]) {
-        const std::string key = kv.first.as<std::string>();
-        if (key == "type") continue;
-        if (kv.second.IsScalar()) {
-          prim.arguments[key] = kv.second.Scalar();
-        } else {
-          YAML::Emitter e;
-          e << YAML::Flow << kv.second;
-          prim.arguments[key] = e.c_str();
-        }
-      }
-      out.push_back(std::move(prim));
-    }
-    return out;
   }
 
   Budget readBudget(const YAML::Node& n, std::size_t b, const Job& job) {
     const std::string path = "budgets[" + std::to_string(b) + "]";
-    if (!n.IsMap()) fail(n, path, "expected a map {name, limit, usage}");
+    expectMap(n, path, "a map {name, limit, usage}");
     onlyKeys(n, path, {"name", "limit", "usage"});
     Budget budget;
-    budget.name = n["name"] ? text(n["name"], path + ".name") : "budget" + std::to_string(b + 1);
+    budget.name = n["name"] ? name(n["name"], path + ".name") : "budget" + std::to_string(b + 1);
     if (!n["limit"]) fail(n, path + ".limit", "missing; expected a non-negative number");
     budget.limit = number(n["limit"], path + ".limit", false);
     const YAML::Node usage = n["usage"];
     if (!usage || !usage.IsMap()) fail(usage ? usage : n, path + ".usage", "expected a map {worker: {task: amount}}");
     for (const auto& wk : usage) {
-      const std::string w = wk.first.as<std::string>();
+      const std::string w = wk.first.Scalar();
       const std::string wp = path + ".usage." + w;
       if (job.findWorker(w) == nullptr) fail(wk.first, wp, "budget on unknown worker '" + w + "'");
-      if (!wk.second.IsMap()) fail(wk.second, wp, "expected a map {task: amount}");
+      expectMap(wk.second, wp, "a map {task: amount}");
       for (const auto& tk : wk.second) {
-        const std::string t = tk.first.as<std::string>();
+        const std::string t = tk.first.Scalar();
         const Task* task = job.findTask(t);
         if (task == nullptr) fail(tk.first, wp + "." + t, "budget on unknown task '" + t + "'");
         if (!task->capable(w)) fail(tk.first, wp + "." + t, "worker '" + w + "' cannot do task '" + t + "'");
@@ -292,8 +280,6 @@ class Reader {
     }
     return budget;
   }
-
-  std::string file_;
 };
 
 }  // namespace
@@ -305,7 +291,13 @@ Job parseJob(const std::string& yaml, const std::string& file) {
   } catch (const YAML::Exception& e) {
     throw JobError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
-  Job job = Reader(file).read(root);
+  Job job;
+  try {
+    job = Reader(file).read(root);
+  } catch (const YAML::Exception& e) {
+    // whatever yaml-cpp still objects to is a job error at its line, never an abort
+    throw JobError(file + ":" + std::to_string(e.mark.line + 1) + ": (yaml): " + e.msg + "; expected a valid job file");
+  }
   job.file = file;
   return job;
 }

@@ -1,6 +1,7 @@
 #include "workcell/sim/physics_executor.hpp"
 
 #include "workcell/episode/nominal_executor.hpp"
+#include "workcell/sim/scene_check.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -13,31 +14,26 @@ namespace {
 
 constexpr double kSlotTolerance = 0.025;  // a part within this horizontal distance of its slot is in it
 
-std::vector<PrimitiveSpec> primitivesOf(const job::Task& task) {
-  std::vector<PrimitiveSpec> out;
-  for (const auto& p : task.primitives) out.push_back({p.type, p.arguments});
-  return out;
-}
-
 }  // namespace
 
 PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     : job_(job), options_(std::move(options)), rng_(options_.seed) {
+  // every problem of the job is a job error at its line, found before any scene is built
+  checkJobBeforeScene(job, options_.models_dir);
   SceneSpec spec;
   spec.models_dir = options_.models_dir;
   for (const auto& w : job.workers) {
     if (w.kind == job::WorkerKind::kHuman) {
       // a person stands on the floor: the mount's z is ignored
-      if (!w.mount) throw std::runtime_error(job.file.string() + ": human worker '" + w.name + "' needs a mount [x, y, z, yaw] for the physics executor");
       spec.humans.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], 0.0}, (*w.mount)[3] * M_PI / 180});
       continue;
     }
-    if (!w.mount) throw std::runtime_error(job.file.string() + ": worker '" + w.name + "' needs a mount [x, y, z, yaw] for the physics executor");
     spec.arms.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], (*w.mount)[2]}, (*w.mount)[3] * M_PI / 180});
   }
   for (const auto& p : job.parts) spec.parts.push_back({p.kind, p.name, p.at});
   scene_ = buildScene(spec);
   const mjModel* m = scene_.model.get();
+  checkJobAgainstScene(job, m);
   data_.reset(mj_makeData(m));
   scratch_.reset(mj_makeData(m));
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
@@ -45,7 +41,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     arms_[name] = std::make_unique<Arm>(m, name + "_", scene_.arms[k].velocity_limits);
   }
   for (const auto& h : spec.humans) {
-    humans_[h.name] = std::make_unique<HumanProxy>(m, h.name, job.findWorker(h.name)->walk_speed);
+    humans_[h.name] = std::make_unique<human::HumanProxy>(m, h.name, job.findWorker(h.name)->walk_speed);
   }
   monitor_.protective = job.separation_protective;
   monitor_.minimum = job.separation_minimum;
@@ -71,7 +67,10 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     ready.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
     mj_copyData(scratch_.get(), m, data_.get());
     const IkResult ik = arm->inverseKinematics(scratch_.get(), ready, arm->jointPositions(data_.get()), true);
-    if (!ik.ok) throw std::runtime_error("arm '" + name + "' cannot reach its ready pose: " + ik.reason);
+    if (!ik.ok) {
+      job.fail(w->source.at("mount"), "robot '" + name + "' cannot reach its ready pose from this mount (" + ik.reason +
+                                          "); expected a mount from which the tool reaches 0.4 m in front of the base");
+    }
     for (int j = 0; j < 6; ++j) {
       const int id = mj_name2id(m, mjOBJ_JOINT, (name + "_joint" + std::to_string(j + 1)).c_str());
       data_->qpos[m->jnt_qposadr[id]] = ik.q[j];
@@ -96,7 +95,7 @@ double PhysicsExecutor::estimate(const std::string& task, const std::string& wor
   auto arm = arms_.find(worker);
   if (t != nullptr && arm != arms_.end()) {
     // planned from the arm's ready pose with the scene as it is now
-    PrimitiveRunner runner(*arm->second, primitivesOf(*t));
+    PrimitiveRunner runner(*arm->second, t->primitives);
     if (auto e = runner.estimate(world(), home_.at(worker))) value = *e;
   } else if (t != nullptr && t->capable(worker)) {
     // a person: the allocator is told the nominal time
@@ -115,15 +114,14 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
     if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
     const job::Worker& w = *job_.findWorker(worker);
     const double pace = episode::humanPace(w, *t, rng_, worked_[worker], ++repetitions_[{worker, task}]);
-    std::vector<HumanSkill> skills;
-    for (const auto& s : t->skills) skills.push_back({s.type, s.arguments});
+    std::vector<job::Skill> skills = t->skills;
     // a task with no skills is manual work in place, for its nominal time
-    if (skills.empty()) skills.push_back({"work", {{"duration", std::to_string(t->duration.at(worker))}}});
+    if (skills.empty()) skills.push_back(job::WorkSkill{t->duration.at(worker), t->source});
     Running r;
     r.worker = worker;
     r.start = clock_.now();
     r.expected = t->duration.at(worker);
-    r.human = std::make_unique<HumanSkillRunner>(*human->second, std::move(skills), pace);
+    r.human = std::make_unique<human::HumanSkillRunner>(*human->second, std::move(skills), pace);
     tasks_[task] = std::move(r);
     busy_[worker] = task;
     return std::nullopt;
@@ -134,7 +132,7 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
   r.worker = worker;
   r.start = clock_.now();
   r.expected = estimate(task, worker);
-  r.runner = std::make_unique<PrimitiveRunner>(*arm->second, primitivesOf(*t));
+  r.runner = std::make_unique<PrimitiveRunner>(*arm->second, t->primitives);
   tasks_[task] = std::move(r);
   busy_[worker] = task;
   return std::nullopt;

@@ -1,7 +1,7 @@
 #include "workcell/sim/primitives.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <variant>
 
 namespace workcell::sim {
 
@@ -18,10 +18,9 @@ Eigen::Quaterniond toolDown(double yaw) {
          Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
 }
 
-double number(const PrimitiveSpec& p, const std::string& key, double fallback) {
-  auto it = p.arguments.find(key);
-  return it == p.arguments.end() ? fallback : std::stod(it->second);
-}
+Eigen::Vector3d toEigen(const job::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+constexpr double kDegrees = M_PI / 180;
 
 struct Step {
   enum Kind { kPath, kClose, kOpen, kWait, kPress } kind = kWait;
@@ -48,7 +47,7 @@ int PrimitiveWorld::partBody(const std::string& name) const { return mj_name2id(
 
 struct PrimitiveRunner::Impl {
   const Arm& arm;
-  std::vector<PrimitiveSpec> specs;
+  std::vector<job::Primitive> specs;
   std::vector<Step> steps;
   std::size_t current = 0;
   double step_start = -1;
@@ -64,7 +63,7 @@ struct PrimitiveRunner::Impl {
   double open_from = -1;
   double path_time = 0;  // time along the current path, advanced by dt x speed
 
-  explicit Impl(const Arm& a, std::vector<PrimitiveSpec> s) : arm(a), specs(std::move(s)) {}
+  explicit Impl(const Arm& a, std::vector<job::Primitive> s) : arm(a), specs(std::move(s)) {}
 
   // expands the primitives into steps from q0; nullopt with a reason when one cannot be planned
   std::optional<std::vector<Step>> plan(const PrimitiveWorld& w, Eigen::VectorXd q, std::string* reason) const {
@@ -112,86 +111,78 @@ struct PrimitiveRunner::Impl {
       s.what = what;
       out.push_back(std::move(s));
     };
-    auto located = [&](const PrimitiveSpec& p, const std::string& key) -> std::optional<Eigen::Vector3d> {
-      auto it = p.arguments.find(key);
-      if (it == p.arguments.end()) return std::nullopt;
-      return w.positionOf(it->second);
-    };
     std::string held_part = held;
-    for (const PrimitiveSpec& p : specs) {
-      const double yaw = number(p, "yaw", 0) * M_PI / 180;
-      if (p.type == "move") {
+    for (const job::Primitive& step : specs) {
+      if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
         Pose target;
-        target.orientation = toolDown(yaw);
-        if (auto at = located(p, "to")) {
-          target.position = *at + Eigen::Vector3d(0, 0, number(p, "height", kApproachHeight));
+        target.orientation = toolDown(mv->yaw_deg * kDegrees);
+        if (!mv->to.empty()) {
+          const auto at = w.positionOf(mv->to);
+          if (!at) return fail("move: unknown body or site '" + mv->to + "'");
+          target.position = *at + Eigen::Vector3d(0, 0, mv->height);
+        } else if (mv->position) {
+          target.position = toEigen(*mv->position);
         } else {
-          std::istringstream xyz(p.arguments.count("position") != 0 ? p.arguments.at("position") : "");
-          double x, y, z;
-          if (!(xyz >> x >> y >> z)) return fail("move: expected 'to: NAME' or 'position: \"x y z\"'");
-          target.position = {x, y, z};
+          return fail("move: expected 'to: NAME' or 'position: \"x y z\"'");
         }
         if (!jointMoveTo(target, "move")) return std::nullopt;
-      } else if (p.type == "pick") {
-        auto part = p.arguments.find("part");
-        const auto at = located(p, "part");
-        if (part == p.arguments.end() || !at) return fail("pick: unknown part");
+      } else if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) {
+        const double yaw = pk->yaw_deg * kDegrees;
+        const auto at = w.positionOf(pk->part);
+        if (!at) return fail("pick: unknown part '" + pk->part + "'");
         Pose above{*at + Eigen::Vector3d(0, 0, kApproachHeight), toolDown(yaw)};
         // the fingertips a little below the part's centre, so its centre of mass sits between the pads
-        Pose grasp{*at + Eigen::Vector3d(0, 0, number(p, "grasp_height", -0.012)), toolDown(yaw)};
+        Pose grasp{*at + Eigen::Vector3d(0, 0, pk->grasp_height), toolDown(yaw)};
         gripper(Step::kOpen, "", "open");
-        if (!jointMoveTo(above, "pick: approach " + part->second)) return std::nullopt;
-        if (!lineTo(grasp, "pick: descend to " + part->second)) return std::nullopt;
-        gripper(Step::kClose, part->second, "grasp " + part->second);
-        if (!lineTo(above, "pick: lift " + part->second)) return std::nullopt;
-        held_part = part->second;
-      } else if (p.type == "place") {
-        auto at = located(p, "slot");
-        if (!at && p.arguments.count("position") != 0) {
-          std::istringstream xyz(p.arguments.at("position"));
-          double x, y, z;
-          if (xyz >> x >> y >> z) at = Eigen::Vector3d(x, y, z);
+        if (!jointMoveTo(above, "pick: approach " + pk->part)) return std::nullopt;
+        if (!lineTo(grasp, "pick: descend to " + pk->part)) return std::nullopt;
+        gripper(Step::kClose, pk->part, "grasp " + pk->part);
+        if (!lineTo(above, "pick: lift " + pk->part)) return std::nullopt;
+        held_part = pk->part;
+      } else if (const auto* pl = std::get_if<job::PlacePrimitive>(&step)) {
+        const double yaw = pl->yaw_deg * kDegrees;
+        std::optional<Eigen::Vector3d> at;
+        if (!pl->slot.empty()) {
+          at = w.positionOf(pl->slot);
+          if (!at) return fail("place: unknown slot '" + pl->slot + "'");
+        } else if (pl->position) {
+          at = toEigen(*pl->position);
         }
         if (!at) return fail("place: expected 'slot: NAME' or 'position: \"x y z\"'");
-        const double height = number(p, "height", 0.03);
-        Pose above{*at + Eigen::Vector3d(0, 0, kApproachHeight + height), toolDown(yaw)};
-        Pose down{*at + Eigen::Vector3d(0, 0, height), toolDown(yaw)};
+        Pose above{*at + Eigen::Vector3d(0, 0, kApproachHeight + pl->height), toolDown(yaw)};
+        Pose down{*at + Eigen::Vector3d(0, 0, pl->height), toolDown(yaw)};
         if (!jointMoveTo(above, "place: approach slot")) return std::nullopt;
         if (!lineTo(down, "place: descend into slot")) return std::nullopt;
         gripper(Step::kOpen, "", "release");
         if (!lineTo(above, "place: retreat")) return std::nullopt;
         held_part.clear();
-      } else if (p.type == "grasp") {
-        auto part = p.arguments.find("part");
-        if (part == p.arguments.end()) return fail("grasp: expected part");
-        gripper(Step::kClose, part->second, "grasp " + part->second);
-        held_part = part->second;
-      } else if (p.type == "release") {
+      } else if (const auto* gr = std::get_if<job::GraspPrimitive>(&step)) {
+        gripper(Step::kClose, gr->part, "grasp " + gr->part);
+        held_part = gr->part;
+      } else if (std::holds_alternative<job::ReleasePrimitive>(step)) {
         gripper(Step::kOpen, "", "release");
         held_part.clear();
-      } else if (p.type == "hold") {
+      } else if (const auto* hd = std::get_if<job::HoldPrimitive>(&step)) {
         Step s;
         s.kind = Step::kWait;
-        s.duration = number(p, "duration", 1.0);
+        s.duration = hd->duration;
         s.what = "hold";
         out.push_back(std::move(s));
-      } else if (p.type == "press") {
+      } else if (const auto* pr = std::get_if<job::PressPrimitive>(&step)) {
         // keep the pose and push straight down with a force, for a time
         Step s;
         s.kind = Step::kPress;
-        s.duration = number(p, "duration", 1.0);
-        s.force = number(p, "force", 10.0);
+        s.duration = pr->duration;
+        s.force = pr->force;
         s.what = "press";
         out.push_back(std::move(s));
-      } else {
-        return fail("unknown primitive '" + p.type + "'; expected move, pick, place, grasp, release, hold or press");
       }
     }
     return out;
   }
 };
 
-PrimitiveRunner::PrimitiveRunner(const Arm& arm, std::vector<PrimitiveSpec> primitives)
+PrimitiveRunner::PrimitiveRunner(const Arm& arm, std::vector<job::Primitive> primitives)
     : impl_(std::make_unique<Impl>(arm, std::move(primitives))) {}
 PrimitiveRunner::~PrimitiveRunner() = default;
 PrimitiveRunner::PrimitiveRunner(PrimitiveRunner&&) noexcept = default;

@@ -89,7 +89,7 @@ TEST_F(ArmTest, UnreachableTargetIsAResult) {
   const IkResult ik = arm_->inverseKinematics(scratch_.get(), far, arm_->jointPositions(data_.get()));
   EXPECT_FALSE(ik.ok);
   EXPECT_THAT(ik.reason, ::testing::HasSubstr("no IK solution"));
-  PrimitiveRunner runner(*arm_, {{"move", {{"position", "3 3 3"}}}});
+  PrimitiveRunner runner(*arm_, {job::MovePrimitive{.position = job::Vec3{3, 3, 3}}});
   std::string why;
   EXPECT_FALSE(runner.estimate(world(), arm_->jointPositions(data_.get()), &why).has_value());
   EXPECT_THAT(why, ::testing::HasSubstr("no IK solution"));
@@ -121,7 +121,7 @@ TEST_F(ArmTest, TrajectoriesRespectVelocityLimits) {
 
 // Tests that a move ends within 5 mm of its target in closed loop, in about the estimated time.
 TEST_F(ArmTest, MoveEndsAtTargetInEstimatedTime) {
-  PrimitiveRunner runner(*arm_, {{"move", {{"position", "-0.3 0.0 0.95"}}}});
+  PrimitiveRunner runner(*arm_, {job::MovePrimitive{.position = job::Vec3{-0.3, 0.0, 0.95}}});
   const auto estimate = runner.estimate(world(), arm_->jointPositions(data_.get()));
   ASSERT_TRUE(estimate.has_value());
   auto [outcome, took] = run(runner);
@@ -154,7 +154,7 @@ class GraspTest : public ArmTest, public ::testing::WithParamInterface<int> {
 TEST_P(GraspTest, PickCarryPlace) {
   const std::string kind = partKinds()[static_cast<std::size_t>(GetParam())];
   const std::string part = "part_" + kind;
-  PrimitiveRunner pick(*arm_, {{"pick", {{"part", part}}}});
+  PrimitiveRunner pick(*arm_, {job::PickPrimitive{.part = part}});
   auto [picked, t1] = run(pick);
   ASSERT_TRUE(picked.ok) << picked.reason;
   const Eigen::Vector3d grasp = partInTool(part);
@@ -166,9 +166,7 @@ TEST_P(GraspTest, PickCarryPlace) {
   Eigen::Vector3d last = start;
   const mjModel* m = scene_.model.get();
   for (const Eigen::Vector3d& to : {Eigen::Vector3d(start + Eigen::Vector3d(0.25, 0, 0)), start}) {
-    std::ostringstream where;
-    where << to.x() << " " << to.y() << " " << to.z();
-    PrimitiveRunner carry(*arm_, {{"move", {{"position", where.str()}, {"height", "0"}}}});
+    PrimitiveRunner carry(*arm_, {job::MovePrimitive{.position = job::Vec3{to.x(), to.y(), to.z()}}});
     std::optional<PrimitiveOutcome> out;
     for (int n = 0; n < 20000 && !out; ++n) {
       out = carry.step(world(), data_->time, m->opt.timestep);
@@ -184,7 +182,7 @@ TEST_P(GraspTest, PickCarryPlace) {
   EXPECT_LT(worst, 0.01) << kind;
 
   const std::string slot = "slot_" + std::to_string(GetParam() % 2 + 1);  // the slots on this arm's side
-  PrimitiveRunner place(*arm_, {{"place", {{"slot", slot}, {"height", std::to_string(partKind(kind).half_height - 0.006)}}}});
+  PrimitiveRunner place(*arm_, {job::PlacePrimitive{.slot = slot, .height = partKind(kind).half_height - 0.006}});
   auto [placed, t2] = run(place);
   ASSERT_TRUE(placed.ok) << placed.reason;
   for (int n = 0; n < 250; ++n) mj_step(m, data_.get());  // let it settle
@@ -201,7 +199,7 @@ INSTANTIATE_TEST_SUITE_P(EachKind, GraspTest, ::testing::Range(0, 4));
 
 // Tests that closing on nothing fails the grasp as a result value.
 TEST_F(ArmTest, GraspOnNothingFails) {
-  PrimitiveRunner runner(*arm_, {{"release", {}}, {"grasp", {{"part", "part_cube"}}}});
+  PrimitiveRunner runner(*arm_, {job::ReleasePrimitive{}, job::GraspPrimitive{.part = "part_cube"}});
   auto [outcome, t] = run(runner);
   EXPECT_FALSE(outcome.ok);
   EXPECT_THAT(outcome.reason, ::testing::HasSubstr("closed on nothing"));
@@ -215,7 +213,7 @@ namespace {
 
 // Tests that a part taken out of the closed gripper while carried fails the task as "lost".
 TEST_F(ArmTest, PartLostWhileCarryingFails) {
-  PrimitiveRunner runner(*arm_, {{"pick", {{"part", "part_cube"}}}, {"move", {{"position", "-0.1 0.0 1.0"}}}});
+  PrimitiveRunner runner(*arm_, {job::PickPrimitive{.part = "part_cube"}, job::MovePrimitive{.position = job::Vec3{-0.1, 0.0, 1.0}}});
   const mjModel* m = scene_.model.get();
   const int body = mj_name2id(m, mjOBJ_BODY, "part_cube");
   const int qadr = m->jnt_qposadr[m->body_jntadr[body]];
@@ -239,7 +237,7 @@ TEST_F(ArmTest, PartLostWhileCarryingFails) {
 
 // Tests that press keeps the tool in place while pushing, then succeeds after its duration.
 TEST_F(ArmTest, HoldAndPressLastTheirDuration) {
-  PrimitiveRunner runner(*arm_, {{"hold", {{"duration", "0.5"}}}, {"press", {{"force", "15"}, {"duration", "0.5"}}}});
+  PrimitiveRunner runner(*arm_, {job::HoldPrimitive{.duration = 0.5}, job::PressPrimitive{.force = 15, .duration = 0.5}});
   const auto estimate = runner.estimate(world(), arm_->jointPositions(data_.get()));
   ASSERT_TRUE(estimate.has_value());
   EXPECT_DOUBLE_EQ(*estimate, 1.0);

@@ -13,6 +13,8 @@
 #include "workcell/sim/scene.hpp"
 
 namespace ws = workcell::sim;
+namespace wh = workcell::human;
+namespace job = workcell::job;
 using ::testing::HasSubstr;
 
 namespace {
@@ -45,7 +47,7 @@ class HumanTest : public workcell::testing::MujocoTest {
   }
 
   // steps the runner with physics until it ends; each() sees the state before every mj_step
-  ws::SkillOutcome run(ws::HumanSkillRunner& runner, double max_time = 30.0,
+  wh::SkillOutcome run(wh::HumanSkillRunner& runner, double max_time = 30.0,
                        const std::function<void()>& each = {}) {
     mjModel* m = model_.get();
     mjData* d = data_.get();
@@ -92,15 +94,15 @@ TEST_F(HumanTest, MjcfHasMocapBodiesAndInactiveWelds) {
     EXPECT_EQ(m->geom_contype[g], 16);
     EXPECT_EQ(m->geom_conaffinity[g], 2);
   }
-  ws::HumanProxy proxy(m, kHuman);
+  wh::HumanProxy proxy(m, kHuman);
   EXPECT_EQ(proxy.weldFor("part_cube_1"), w);
-  EXPECT_THROW(ws::HumanProxy(m, "nobody"), std::runtime_error);
+  EXPECT_THROW(wh::HumanProxy(m, "nobody"), std::runtime_error);
 }
 
 TEST_F(HumanTest, WalksAroundTheTableAtWalkingSpeed) {
   build();
-  ws::HumanProxy proxy(model_.get(), kHuman);
-  ws::HumanSkillRunner runner(proxy, {{"goto", {{"position", "0.5 -1.2"}}}});
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  wh::HumanSkillRunner runner(proxy, {job::GotoSkill{.position = job::Vec3{0.5, -1.2, 0}}});
   std::vector<Eigen::Vector3d> samples;
   int n = 0;
   const auto out = run(runner, 20.0, [&] {
@@ -122,7 +124,7 @@ TEST_F(HumanTest, WalksAroundTheTableAtWalkingSpeed) {
   EXPECT_NEAR(max_speed, 1.2, 0.02);
   EXPECT_GT(at_speed, 50);  // at least half a second of straight walking at speed
   EXPECT_GT(max_x, 1.0);    // the shorter way round is by +x
-  const ws::HumanPose end = proxy.pose(data_.get());
+  const wh::HumanPose end = proxy.pose(data_.get());
   EXPECT_NEAR(end.root.x(), 0.5, 1e-6);
   EXPECT_NEAR(end.root.y(), -1.2, 1e-6);
   EXPECT_NEAR(end.yaw, std::numbers::pi / 2, 1e-6);  // faces the table
@@ -131,8 +133,8 @@ TEST_F(HumanTest, WalksAroundTheTableAtWalkingSpeed) {
 
 TEST_F(HumanTest, ReachEndsOnTarget) {
   build();
-  ws::HumanProxy proxy(model_.get(), kHuman);
-  ws::HumanSkillRunner runner(proxy, {{"reach", {{"position", "0.2 0.9 1.1"}}}});
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  wh::HumanSkillRunner runner(proxy, {job::ReachSkill{.position = {0.2, 0.9, 1.1}}});
   const auto est = runner.estimate(data_.get());
   ASSERT_TRUE(est);
   const auto out = run(runner);
@@ -146,12 +148,12 @@ TEST_F(HumanTest, PicksCarriesAndPlacesAPart) {
   build();
   mjModel* m = model_.get();
   mjData* d = data_.get();
-  ws::HumanProxy proxy(m, kHuman);
+  wh::HumanProxy proxy(m, kHuman);
   const int w = proxy.weldFor("cube");
   const int cube = mj_name2id(m, mjOBJ_BODY, "cube");
   const int slot = mj_name2id(m, mjOBJ_SITE, "slot_2");
   ASSERT_GE(w, 0);
-  ws::HumanSkillRunner runner(proxy, {{"pick", {{"part", "cube"}}}, {"place", {{"part", "cube"}, {"slot", "slot_2"}}}});
+  wh::HumanSkillRunner runner(proxy, {job::PickSkill{.part = "cube"}, job::PlaceSkill{.part = "cube", .slot = "slot_2"}});
   ASSERT_TRUE(runner.estimate(d));
   double worst = 0, worst_residual = 0, attach_residual = -1;
   int carried = 0;
@@ -168,7 +170,7 @@ TEST_F(HumanTest, PicksCarriesAndPlacesAPart) {
       }
     }
     const Eigen::Vector3d hp = bodyPos(d, proxy.handBody());
-    const ws::HumanPose pose = proxy.pose(d);
+    const wh::HumanPose pose = proxy.pose(d);
     const Eigen::Vector3d rel = bodyPos(d, cube) - hp;
     const double c = std::cos(-pose.yaw), s = std::sin(-pose.yaw);
     const Eigen::Vector3d local(c * rel.x() - s * rel.y(), s * rel.x() + c * rel.y(), rel.z());
@@ -196,8 +198,8 @@ TEST_F(HumanTest, PicksCarriesAndPlacesAPart) {
 
 TEST_F(HumanTest, WorkTakesItsDurationAndMovesTheHand) {
   build();
-  ws::HumanProxy proxy(model_.get(), kHuman);
-  ws::HumanSkillRunner runner(proxy, {{"work", {{"duration", "2.0"}}}});
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  wh::HumanSkillRunner runner(proxy, {job::WorkSkill{.duration = 2.0}});
   const Eigen::Vector3d h0 = proxy.pose(data_.get()).hand;
   double max_move = 0;
   const auto out = run(runner, 10.0, [&] { max_move = std::max(max_move, (proxy.pose(data_.get()).hand - h0).norm()); });
@@ -206,14 +208,14 @@ TEST_F(HumanTest, WorkTakesItsDurationAndMovesTheHand) {
   EXPECT_GT(max_move, 0.05);
 }
 
-std::vector<ws::HumanSkill> sequence() {
-  return {{"goto", {{"to", "bin_right"}}}, {"reach", {{"position", "0.7 0.3 0.95"}}}, {"work", {{"duration", "1"}}}};
+std::vector<job::Skill> sequence() {
+  return {job::GotoSkill{.to = "bin_right"}, job::ReachSkill{.position = {0.7, 0.3, 0.95}}, job::WorkSkill{.duration = 1}};
 }
 
 TEST_F(HumanTest, PaceStretchesTheSequence) {
   build();
-  ws::HumanProxy proxy(model_.get(), kHuman);
-  ws::HumanSkillRunner nominal(proxy, sequence());
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  wh::HumanSkillRunner nominal(proxy, sequence());
   const auto est = nominal.estimate(data_.get());
   ASSERT_TRUE(est);
   ASSERT_TRUE(run(nominal).ok);
@@ -221,8 +223,8 @@ TEST_F(HumanTest, PaceStretchesTheSequence) {
   EXPECT_NEAR(t1, *est, kDt + 1e-9);
 
   build();
-  ws::HumanProxy slow_proxy(model_.get(), kHuman);
-  ws::HumanSkillRunner slow(slow_proxy, sequence(), 1.5);
+  wh::HumanProxy slow_proxy(model_.get(), kHuman);
+  wh::HumanSkillRunner slow(slow_proxy, sequence(), 1.5);
   ASSERT_TRUE(run(slow).ok);
   EXPECT_NEAR(end_time_, 1.5 * t1, 2 * kDt);
 }
@@ -230,10 +232,10 @@ TEST_F(HumanTest, PaceStretchesTheSequence) {
 TEST_F(HumanTest, IsDeterministic) {
   auto once = [&] {
     build();
-    ws::HumanProxy proxy(model_.get(), kHuman);
-    std::vector<ws::HumanSkill> skills = sequence();
-    skills.insert(skills.begin(), {{"pick", {{"part", "cube"}}}, {"place", {{"part", "cube"}, {"position", "0.1 0.2"}}}});
-    ws::HumanSkillRunner runner(proxy, skills);
+    wh::HumanProxy proxy(model_.get(), kHuman);
+    std::vector<job::Skill> skills = sequence();
+    skills.insert(skills.begin(), {job::PickSkill{.part = "cube"}, job::PlaceSkill{.part = "cube", .position = job::Vec3{0.1, 0.2, 0}, .on_table = true}});
+    wh::HumanSkillRunner runner(proxy, skills);
     std::vector<double> trace;
     EXPECT_TRUE(run(runner, 40.0, [&] {
       const mjData* d = data_.get();
@@ -250,9 +252,9 @@ TEST_F(HumanTest, IsDeterministic) {
 
 TEST_F(HumanTest, FailsOnUnknownNamesAndUnreachableTargets) {
   build();
-  ws::HumanProxy proxy(model_.get(), kHuman);
+  wh::HumanProxy proxy(model_.get(), kHuman);
   {
-    ws::HumanSkillRunner runner(proxy, {{"goto", {{"to", "nowhere"}}}});
+    wh::HumanSkillRunner runner(proxy, {job::GotoSkill{.to = "nowhere"}});
     std::string reason;
     EXPECT_FALSE(runner.estimate(data_.get(), &reason));
     EXPECT_THAT(reason, HasSubstr("nowhere"));
@@ -261,11 +263,11 @@ TEST_F(HumanTest, FailsOnUnknownNamesAndUnreachableTargets) {
     EXPECT_THAT(out.reason, HasSubstr("nowhere"));
   }
   {
-    ws::HumanSkillRunner runner(proxy, {{"pick", {{"part", "ghost"}}}});
+    wh::HumanSkillRunner runner(proxy, {job::PickSkill{.part = "ghost"}});
     EXPECT_FALSE(run(runner).ok);
   }
   {
-    ws::HumanSkillRunner runner(proxy, {{"reach", {{"position", "0 0 0.2"}}}});
+    wh::HumanSkillRunner runner(proxy, {job::ReachSkill{.position = {0, 0, 0.2}}});
     const auto out = run(runner);
     EXPECT_FALSE(out.ok);
     EXPECT_THAT(out.reason, HasSubstr("too far"));
@@ -274,7 +276,7 @@ TEST_F(HumanTest, FailsOnUnknownNamesAndUnreachableTargets) {
 
 TEST_F(HumanTest, BodyPointsFollowTheRoot) {
   build();
-  ws::HumanProxy proxy(model_.get(), kHuman);
+  wh::HumanProxy proxy(model_.get(), kHuman);
   const auto pts = proxy.bodyPoints(data_.get());
   ASSERT_GE(pts.size(), 8u);
   EXPECT_TRUE(pts.front().isApprox(proxy.rootPosition(data_.get())));

@@ -76,7 +76,7 @@ TEST(PhysicsEpisodeTest, InstabilityFailsTheRunningTask) {
 // gives it that robot.
 TEST(PhysicsEpisodeTest, UnreachableTaskIsNotEstimated) {
   job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
-  job.tasks[0].primitives = {{"move", {{"position", "2.5 2.5 2.5"}}}};
+  job.tasks[0].primitives = {job::MovePrimitive{.position = job::Vec3{2.5, 2.5, 2.5}}};
   PhysicsExecutor executor(job);
   EXPECT_TRUE(std::isnan(executor.estimate(job.tasks[0].name, "left")));
   EXPECT_TRUE(std::isfinite(executor.estimate(job.tasks[1].name, "right")));
@@ -175,7 +175,8 @@ TEST(SeparationTest, ProxyApproachingSlowsTheArm) {
   job::Task visit;
   visit.name = "visit";
   visit.duration["ana"] = 5;
-  visit.skills = {{"goto", {{"position", "-1.15 -0.25"}}}, {"work", {{"duration", "1.5"}}}, {"goto", {{"position", "0 1.4"}}}};
+  visit.skills = {job::GotoSkill{.position = job::Vec3{-1.15, -0.25, 0}}, job::WorkSkill{.duration = 1.5},
+                  job::GotoSkill{.position = job::Vec3{0, 1.4, 0}}};
   job.tasks.push_back(visit);
   PhysicsExecutor alone(job);
   const double free_run = runTask(alone, "stage_box", "left");

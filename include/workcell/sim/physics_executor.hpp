@@ -30,7 +30,8 @@ struct PhysicsOptions {
 /// instead of going on from the state MuJoCo silently reset.
 class PhysicsExecutor final : public episode::Executor {
  public:
-  /// Builds the workcell of the job (its robots at their mounts, its parts); throws std::runtime_error.
+  /// Checks the job against the workcell first (job::JobError at the job.yaml line: mounts, part kinds,
+  /// names, slots, targets), then builds it (its robots at their mounts, its parts, its people).
   PhysicsExecutor(const job::Job& job, PhysicsOptions options = {});
   ~PhysicsExecutor() override;
   std::string_view name() const override { return "physics"; }
@@ -73,7 +74,7 @@ class PhysicsExecutor final : public episode::Executor {
     double start = 0;
     double expected = 0;
     std::unique_ptr<PrimitiveRunner> runner;
-    std::unique_ptr<HumanSkillRunner> human;
+    std::unique_ptr<human::HumanSkillRunner> human;
     episode::TaskState state = episode::TaskState::kRunning;
     double end = 0;
     std::string reason;
@@ -87,7 +88,7 @@ class PhysicsExecutor final : public episode::Executor {
   DataPtr data_;
   DataPtr scratch_;
   std::map<std::string, std::unique_ptr<Arm>> arms_;    // by worker name
-  std::map<std::string, std::unique_ptr<HumanProxy>> humans_;  // by worker name
+  std::map<std::string, std::unique_ptr<human::HumanProxy>> humans_;  // by worker name
   std::mt19937_64 rng_;
   std::map<std::string, double> worked_;                       // seconds each person has worked
   std::map<std::pair<std::string, std::string>, int> repetitions_;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "workcell/job/job.hpp"
 #include "workcell/sim/arm.hpp"
 
 namespace workcell::sim {
@@ -22,24 +23,18 @@ struct PrimitiveWorld {
   int partBody(const std::string& name) const;
 };
 
-/// One motion primitive as written in a job: a type and its arguments (docs/method.md section 2).
-struct PrimitiveSpec {
-  std::string type;  // move, pick, place, grasp, release, hold, press
-  std::map<std::string, std::string> arguments;
-};
-
 /// The outcome of a primitive that ended.
 struct PrimitiveOutcome {
   bool ok = true;
   std::string reason;
 };
 
-/// Runs the primitives of one task on one arm: plans each from the arm's state when it starts, estimates
+/// Runs the typed primitives of one task on one arm (docs/method.md section 2): plans each from the arm's state when it starts, estimates
 /// the whole sequence before running, steps the controller every physics step, and fails (as a value) on
 /// no IK solution, a grasp that closed on nothing, a part lost while carrying, or a timeout.
 class PrimitiveRunner {
  public:
-  PrimitiveRunner(const Arm& arm, std::vector<PrimitiveSpec> primitives);
+  PrimitiveRunner(const Arm& arm, std::vector<job::Primitive> primitives);
   ~PrimitiveRunner();
   PrimitiveRunner(PrimitiveRunner&&) noexcept;
   PrimitiveRunner& operator=(PrimitiveRunner&&) noexcept;

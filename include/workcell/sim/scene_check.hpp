@@ -1,0 +1,24 @@
+#pragma once
+
+// Checks of a physics job against the workcell it runs in, made before any simulation, so that a wrong
+// job fails with "job.yaml:LINE: key path: what is wrong; what was expected" (job::JobError).
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "workcell/job/job.hpp"
+
+namespace workcell::sim {
+
+/// Checks what a physics job asks before its scene is built: every worker has a mount and stands
+/// sensibly (on the table top or the floor, not inside a fixture or another worker), worker and part
+/// names are usable and do not clash with the scene's own, part kinds are known, parts start on the
+/// table and not inside each other or a fixture, and every part named by a step is a part of the job.
+/// models_dir holds the scene template; throws job::JobError at the job.yaml line.
+void checkJobBeforeScene(const job::Job& job, const std::string& models_dir = WORKCELL_MODELS_DIR);
+
+/// Checks a job against its compiled scene: every part's slot is a slot site, and every slot, `to` or
+/// target named by a move, place or goto step is a site or body of the scene; throws job::JobError.
+void checkJobAgainstScene(const job::Job& job, const mjModel* model);
+
+}  // namespace workcell::sim

@@ -1,0 +1,1 @@
+# the malformed-input corpus (helper E)
