@@ -18,8 +18,9 @@
 <mujoco model="workcell">
   <compiler angle="radian" inertiafromgeom="auto"/>
   <option timestep="0.002" integrator="implicit" cone="elliptic" impratio="10"/>
-  <!-- njmax sizes the per-data stack in MuJoCo 2.2 (3000 made each mjData 360 MB); a few dozen
-       contacts happen at most, so keep it small and the stack explicit -->
+  <!-- these sizes serve the template compiled alone: buildScene() replaces them with sizes computed
+       from the scene it built (sim::sceneBufferSizes). Each mjData of MuJoCo 2.2 holds njmax x njmax
+       matrices (njmax 3000 made each mjData 360 MB), so njmax stays tight and the stack explicit -->
   <size njmax="400" nconmax="100" nstack="600000"/>
 
   <visual>

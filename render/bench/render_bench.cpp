@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "workcell/mujoco/handles.hpp"
 #include "workcell/render/renderer.hpp"
 #include "workcell/sim/scene.hpp"
 
@@ -20,14 +21,14 @@ constexpr int kH = 480;
 /// The two-arm workcell, stepped a little so the arms are not at their exact initial pose.
 struct BenchScene {
   workcell::sim::Scene scene;
-  workcell::sim::DataPtr data;
+  workcell::mujoco::DataPtr data;
   BenchScene() {
     workcell::sim::SceneSpec spec;
     spec.arms.push_back({"left", {-0.45, -0.3, 0.75}, std::numbers::pi / 2});
     spec.arms.push_back({"right", {0.45, -0.3, 0.75}, std::numbers::pi / 2});
     spec.parts.push_back({"cube", "cube1", {0.0, 0.0, 0.785}});
     scene = workcell::sim::buildScene(spec);
-    data = workcell::sim::makeData(scene.model.get());
+    data = workcell::mujoco::makeData(scene.model.get());
     for (int i = 0; i < 10; ++i) mj_step(scene.model.get(), data.get());
   }
 };
@@ -39,7 +40,7 @@ BenchScene& benchScene() {
 
 void bareLoop(benchmark::State& state) {
   BenchScene& s = benchScene();
-  workcell::sim::ModelPtr m(mj_copyModel(nullptr, s.scene.model.get()));
+  workcell::mujoco::ModelPtr m(mj_copyModel(nullptr, s.scene.model.get()));
   m->vis.global.offwidth = std::max(m->vis.global.offwidth, kW);
   m->vis.global.offheight = std::max(m->vis.global.offheight, kH);
   m->vis.quality.offsamples = 0;

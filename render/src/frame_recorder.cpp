@@ -20,7 +20,7 @@
 #include <thread>
 #include <vector>
 
-#include "workcell/sim/mujoco_handles.hpp"
+#include "workcell/mujoco/handles.hpp"
 
 namespace workcell::render {
 
@@ -150,12 +150,11 @@ struct FrameRecorder::Impl {
     pthread_sigmask(SIG_BLOCK, &pipeSet, nullptr);
 
     std::unique_ptr<OffscreenRenderer> renderer;
-    sim::DataPtr data;
+    mujoco::DataPtr data;
     try {
       renderer = std::make_unique<OffscreenRenderer>(model, opt.width, opt.height);
       renderer->setCamera(opt.camera);
-      data = sim::makeData(model);
-      if (!data) throw std::runtime_error("recorder: mj_makeData failed");
+      data = mujoco::makeData(model);  // throws mujoco::Error with MuJoCo's reason
     } catch (...) {
       started.set_exception(std::current_exception());
       return;

@@ -10,7 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "workcell/sim/mujoco_handles.hpp"
+#include "workcell/mujoco/handles.hpp"
 
 namespace workcell::render {
 
@@ -102,9 +102,9 @@ void checkSize(int width, int height) {
                              " outside " + std::to_string(kMinSize) + ".." + std::to_string(kMaxSize));
 }
 
-sim::ModelPtr renderModel(const mjModel* model, int width, int height) {
+mujoco::ModelPtr renderModel(const mjModel* model, int width, int height) {
   if (model == nullptr) throw std::runtime_error("renderer: null model");
-  sim::ModelPtr copy(mj_copyModel(nullptr, model));
+  mujoco::ModelPtr copy(mj_copyModel(nullptr, model));
   if (!copy) throw std::runtime_error("renderer: mj_copyModel failed");
   // the offscreen framebuffer must hold the image; multisampling is expensive in software GL
   copy->vis.global.offwidth = std::max(copy->vis.global.offwidth, width);
@@ -117,7 +117,7 @@ sim::ModelPtr renderModel(const mjModel* model, int width, int height) {
 
 struct OffscreenRenderer::Impl {
   int width, height;
-  sim::ModelPtr model;
+  mujoco::ModelPtr model;
   OsMesaContext gl;
   SceneHandle scene;
   std::optional<RenderContextHandle> con;

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "workcell/mujoco/handles.hpp"
 #include "workcell/render/frame_recorder.hpp"
 #include "workcell/render/renderer.hpp"
 #include "workcell/sim/scene.hpp"
@@ -30,12 +31,12 @@ constexpr std::array<double, 3> kCubePos{0.0, 0.0, 0.785};
 /// A scene without arms and one cube at the table centre, with forward kinematics done.
 struct Fixture {
   workcell::sim::Scene scene;
-  workcell::sim::DataPtr data;
+  workcell::mujoco::DataPtr data;
   Fixture() {
     workcell::sim::SceneSpec spec;
     spec.parts.push_back({"cube", "cube1", kCubePos});
     scene = workcell::sim::buildScene(spec);
-    data = workcell::sim::makeData(scene.model.get());
+    data = workcell::mujoco::makeData(scene.model.get());
     mj_forward(scene.model.get(), data.get());
   }
   const mjModel* m() const { return scene.model.get(); }

@@ -12,6 +12,7 @@
 #include "guard.hpp"
 #include "workcell/alloc/availability_policy.hpp"
 #include "workcell/bt/xml_writer.hpp"
+#include "workcell/episode/episode.hpp"
 #include "workcell/episode/nodes.hpp"
 #include "workcell/episode/run.hpp"
 #include "workcell/job/job.hpp"
@@ -240,14 +241,10 @@ int compare(const RunArgs& a) {
 
 int buildTree(const std::string& job_path, bool to_stdout, bool force) {
   const job::Job job = job::loadJob(job_path);
-  bt::TreeDocument tree = episode::standardTree(job);
+  const bt::TreeDocument tree = episode::standardTree(job);
   episode::checkTreeCoversJob(job, tree);
-  // the PAH definition travels with the file, so Groot2 opens it as it is
-  tree.trees.push_back(bt::parseTreeText(episode::kPahTreeXml, "<workcell PAH>").trees.front());
-  bt::Factory factory;
-  episode::registerWorkcellNodes(factory, nullptr, &job);
-  (void)factory.createTree(tree);
-  const std::string xml = bt::writeDocumentXml(tree, factory);
+  episode::checkJobTree(job, tree);
+  const std::string xml = episode::standardTreeXml(job);
   if (to_stdout) {
     std::cout << xml;
     return 0;

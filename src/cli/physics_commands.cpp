@@ -12,7 +12,9 @@
 #include "workcell/job/job.hpp"
 #include "workcell/render/frame_recorder.hpp"
 #include "workcell/render/renderer.hpp"
+#include "workcell/mujoco/scene_source.hpp"
 #include "workcell/sim/physics_executor.hpp"
+#include "workcell/sim/registration.hpp"
 
 namespace workcell::cli {
 
@@ -24,7 +26,7 @@ using Clock = std::chrono::steady_clock;
 // the recorder's own thread, with simulation time and each worker's task overlaid
 class RecorderObserver final : public episode::EpisodeObserver {
  public:
-  RecorderObserver(sim::PhysicsExecutor& executor, const episode::RecorderSpec& spec) : executor_(executor) {
+  RecorderObserver(mujoco::SceneSource& scene, const episode::RecorderSpec& spec) : scene_(scene) {
     render::RecorderOptions ro;
     ro.width = spec.width;
     ro.height = spec.height;
@@ -46,18 +48,18 @@ class RecorderObserver final : public episode::EpisodeObserver {
       ro.camera.name = spec.camera;
     }
     try {
-      recorder_ = std::make_unique<render::FrameRecorder>(executor.model(), ro);
+      recorder_ = std::make_unique<render::FrameRecorder>(scene.sceneModel(), ro);
     } catch (const std::exception& e) {
       throw std::invalid_argument(e.what());
     }
-    executor_.setStepObserver([this](const mjData* d, double t) {
+    scene_.addStepObserver([this](const mjData* d, double t) {
       if (recorder_->due(t)) recorder_->offer(d, t, overlay(t));
     });
   }
-  void onStart(episode::Executor&) override { recorder_->offer(executor_.data(), 0, overlay(0)); }
+  void onStart(episode::Executor&) override { recorder_->offer(scene_.sceneData(), 0, overlay(0)); }
   std::vector<std::string> onEnd(episode::Executor&) override {
-    const double t = executor_.clock().now();
-    recorder_->finish(executor_.data(), t, overlay(t));
+    const double t = scene_.sceneTime();
+    recorder_->finish(scene_.sceneData(), t, overlay(t));
     return {"  rendered " + std::to_string(recorder_->framesWritten()) + " frames"};
   }
 
@@ -65,31 +67,18 @@ class RecorderObserver final : public episode::EpisodeObserver {
   std::string overlay(double t) const {
     char head[48];
     std::snprintf(head, sizeof head, "t = %.2f s\n", t);
-    return head + executor_.activity();
+    return head + scene_.activity();
   }
-  sim::PhysicsExecutor& executor_;
+  mujoco::SceneSource& scene_;
   std::unique_ptr<render::FrameRecorder> recorder_;
 };
 
 void registerPhysics(episode::ExecutorRegistry& registry) {
-  registry.add(
-      "physics",
-      [](const episode::ExecutorRequest& r) {
-        sim::PhysicsOptions po;
-        po.seed = r.seed;
-        return std::make_unique<sim::PhysicsExecutor>(r.job, po);
-      },
-      // a job with a physics workcell: robots with mounts
-      [](const job::Job& job) {
-        for (const auto& w : job.workers) {
-          if (w.mount) return true;
-        }
-        return false;
-      });
+  sim::registerPhysicsExecutor(registry);
   registry.setRecorder([](episode::Executor& executor, const episode::RecorderSpec& spec) {
-    auto* physics = dynamic_cast<sim::PhysicsExecutor*>(&executor);
-    if (physics == nullptr) throw std::invalid_argument("--render: rendering needs the physics executor");
-    return std::make_unique<RecorderObserver>(*physics, spec);
+    auto* scene = dynamic_cast<mujoco::SceneSource*>(&executor);
+    if (scene == nullptr) throw std::invalid_argument("--render: rendering needs the physics executor");
+    return std::make_unique<RecorderObserver>(*scene, spec);
   });
 }
 

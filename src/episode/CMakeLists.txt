@@ -3,7 +3,8 @@ add_library(workcell_episode
   role_allocator.cpp agent_handler.cpp task_action.cpp nodes.cpp episode.cpp alloc_benchmark.cpp
   text_channel.cpp worker_board.cpp run.cpp)
 add_library(workcell::episode ALIAS workcell_episode)
-target_include_directories(workcell_episode PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_include_directories(workcell_episode PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_episode
   PUBLIC workcell::bt workcell::alloc workcell::job nlohmann_json::nlohmann_json
   PRIVATE tinyxml2::tinyxml2)

@@ -1,4 +1,5 @@
 #include "workcell/episode/alloc_benchmark.hpp"
+#include "workcell/episode/run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -72,7 +73,7 @@ std::vector<AllocBenchPoint> runAllocBenchmark(const std::vector<std::string>& e
       for (int n : sizes) {
         const job::Job job = makeAllocBenchJob(experiment, n, 1000u + static_cast<unsigned>(n));
         // the XML is parsed once; building the tree from it is part of what is timed
-        const bt::TreeDocument doc = bt::parseTreeText(standardTreeXml(job), job.name + ".xml");
+        const bt::TreeDocument doc = standardTree(job);
         EpisodeOptions options;
         options.policy = "remaining";
         options.solver = solver;
@@ -98,14 +99,14 @@ std::vector<AllocBenchPoint> runAllocBenchmark(const std::vector<std::string>& e
           const auto t1 = Clock::now();
           episode.run();
           const auto t2 = Clock::now();
-          const EpisodeResult result = episode.finish();
-          if (!result.success) throw std::runtime_error(job.name + ": the benchmark episode failed: " + result.failure);
+          const RunResult result = episode.result();
+          if (!result.success) throw std::runtime_error(job.name + ": the benchmark episode failed: " + result.failure());
           const double ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
           build_sum += std::chrono::duration<double, std::milli>(t1 - t0).count();
           sum += ms;
           p.min_ms = std::min(p.min_ms, ms);
           p.max_ms = std::max(p.max_ms, ms);
-          p.solves = result.summary["solves"].get<int>();
+          p.solves = result.solves;
         }
         p.mean_ms = sum / reps;
         p.build_ms = build_sum / reps;

@@ -25,12 +25,6 @@ std::string solverName(alloc::SolverChoice choice) {
   return "auto";
 }
 
-bt::TreeDocument loadJobTree(const job::Job& job) {
-  const fs::path file = job.dir / "tree.xml";
-  if (fs::exists(file)) return bt::parseTreeFile(file);
-  return bt::parseTreeText(standardTreeXml(job), (job.dir / "tree.xml (generated from job.yaml)").string());
-}
-
 namespace {
 
 // builds the tree with the workcell nodes bound to ctx, then checks the tasks the PAH subtrees name
@@ -145,6 +139,7 @@ void Episode::run() {
       executor.takeEvents(ctx.events());
       char text[96];
       std::snprintf(text, sizeof text, "the time limit of %.1f s of simulated time was reached", options.time_limit);
+      // recorded before the halt, so it comes before the halted tasks it causes
       ctx.addFailure("time_limit", text);
       tree.haltTree();
       status = bt::NodeStatus::kFailure;
@@ -153,89 +148,15 @@ void Episode::run() {
     executor.advanceTo(next);
     executor.takeEvents(ctx.events());
     if (options.on_advance) options.on_advance(executor.clock().now());
+    if (const std::string fault = executor.fault(); !fault.empty()) {
+      // the executor cannot go on (its physics is no longer physics): the episode fails with its reason
+      ctx.addFailure("executor", fault);
+      tree.haltTree();
+      status = bt::NodeStatus::kFailure;
+      break;
+    }
   }
   state_->status = status;
-}
-
-EpisodeResult Episode::finish() {
-  const job::Job& job = state_->job;
-  const EpisodeOptions& options = state_->options;
-  Executor& executor = state_->executor;
-  EpisodeContext& ctx = state_->ctx;
-  bt::Tree& tree = state_->tree;
-  const bt::NodeStatus status = state_->status;
-  if (tree.rootNode()->status() == bt::NodeStatus::kRunning) tree.haltTree();
-
-  EpisodeResult result;
-  result.success = status == bt::NodeStatus::kSuccess;
-  if (!result.success && ctx.failures().empty()) ctx.addFailure("tree", "the tree returned FAILURE");
-  result.failure = result.success ? "" : ctx.firstFailure();
-  for (const auto& r : ctx.records()) result.makespan = std::max(result.makespan, r.end);
-  result.makespan = std::max(result.makespan, result.success ? 0.0 : ctx.now());
-  {
-    auto e = ctx.events().add(ctx.now(), "episode_end");
-    e["status"] = result.success ? "success" : "failure";
-    e["makespan"] = result.makespan;
-    if (!result.success) e["reason"] = result.failure;
-  }
-
-  // summary.json
-  auto& s = result.summary;
-  s["job"] = job.name;
-  s["policy"] = options.policy;
-  s["executor"] = std::string(executor.name());
-  s["solver"] = solverName(options.solver);
-  s["seed"] = options.seed;
-  s["status"] = result.success ? "success" : "failure";
-  if (!result.success) s["failure"] = result.failure;
-  s["makespan"] = result.makespan;
-  auto tasks = nlohmann::ordered_json::array();
-  for (const auto& r : ctx.records()) {
-    nlohmann::ordered_json t;
-    t["task"] = r.task;
-    t["worker"] = r.worker;
-    t["group"] = r.group;
-    t["start"] = r.start;
-    t["end"] = r.end;
-    t["estimated_duration"] = r.estimated;
-    t["measured_duration"] = r.measured;
-    if (r.failed) t["failed"] = r.reason;
-    tasks.push_back(t);
-  }
-  s["tasks"] = tasks;
-  auto workers = nlohmann::ordered_json::array();
-  for (const auto& w : job.workers) {
-    double busy = 0;
-    for (const auto& r : ctx.records()) busy += r.worker == w.name ? r.end - r.start : 0.0;
-    nlohmann::ordered_json o;
-    o["worker"] = w.name;
-    o["kind"] = std::string(job::toString(w.kind));
-    o["busy"] = busy;
-    o["idle"] = std::max(0.0, result.makespan - busy);
-    workers.push_back(o);
-  }
-  s["workers"] = workers;
-  auto groups = nlohmann::ordered_json::array();
-  for (const auto& g : ctx.groups()) {
-    nlohmann::ordered_json o;
-    o["group"] = g.name;
-    o["start"] = g.start;
-    o["end"] = g.end < 0 ? ctx.now() : g.end;
-    groups.push_back(o);
-  }
-  s["groups"] = groups;
-  s["solves"] = ctx.solves;
-  s["solve_time_ms"] = ctx.solve_time_ms;
-  executor.annotate(s);
-
-  // the Gantt panel: the summary's tasks, one row per worker in job order
-  result.gantt.title = "job " + job.name + ", policy " + options.policy;
-  result.gantt.makespan = result.makespan;
-  for (const auto& w : job.workers) result.gantt.workers.push_back(w.name);
-  for (const auto& r : ctx.records()) result.gantt.bars.push_back({r.worker, r.task, r.start, r.end, r.failed});
-  for (const auto& g : ctx.groups()) result.gantt.group_starts.push_back(g.start);
-  result.events = std::move(ctx.events());
-  return result;
 }
 
 Executor& Episode::executor() { return state_->executor; }
@@ -280,13 +201,6 @@ RunResult Episode::result() {
   r.figures = executor.figures();
   r.events = std::move(ctx.events());
   return r;
-}
-
-EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options,
-                         std::unique_ptr<Executor> executor) {
-  Episode episode(job, doc, options, std::move(executor));
-  episode.run();
-  return episode.finish();
 }
 
 }  // namespace workcell::episode

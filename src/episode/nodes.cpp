@@ -6,6 +6,7 @@
 #include "workcell/bt/xml_writer.hpp"
 #include "workcell/episode/agent_handler.hpp"
 #include "workcell/episode/role_allocator.hpp"
+#include "workcell/episode/run.hpp"
 #include "workcell/episode/task_action.hpp"
 
 namespace workcell::episode {
@@ -99,42 +100,13 @@ void registerWorkcellNodes(bt::Factory& factory, EpisodeContext* context, const 
 }
 
 std::string standardTreeXml(const job::Job& job) {
-  tinyxml2::XMLDocument doc;
-  auto* root = doc.NewElement("root");
-  root->SetAttribute("BTCPP_format", "4");
-  root->SetAttribute("main_tree_to_execute", "Job");
-  doc.InsertEndChild(root);
-  auto* bt = doc.NewElement("BehaviorTree");
-  bt->SetAttribute("ID", "Job");
-  root->InsertEndChild(bt);
-  auto* seq = doc.NewElement("Sequence");
-  seq->SetAttribute("name", job.name.c_str());
-  bt->InsertEndChild(seq);
-  for (std::size_t g = 0; g < job.groups.size(); ++g) {
-    auto* ra = doc.NewElement("RoleAllocator");
-    ra->SetAttribute("name", ("group" + std::to_string(g + 1)).c_str());
-    std::string tasks;
-    for (const auto& t : job.groups[g]) tasks += (tasks.empty() ? "" : ";") + t;
-    ra->SetAttribute("tasks", tasks.c_str());
-    for (const auto& t : job.groups[g]) {
-      auto* pah = doc.NewElement("SubTree");
-      pah->SetAttribute("ID", "PAH");
-      pah->SetAttribute("name", t.c_str());
-      pah->SetAttribute("task", t.c_str());
-      ra->InsertEndChild(pah);
-    }
-    seq->InsertEndChild(ra);
-  }
-  // the PAH definition travels with the tree, and the writer adds the model of every node type it uses,
+  bt::TreeDocument doc = standardTree(job);
+  // the PAH definition travels with the file, and the writer adds the model of every node type it uses,
   // so Groot2 opens the file as it is
-  tinyxml2::XMLDocument pah;
-  pah.Parse(kPahTreeXml);
-  root->InsertEndChild(pah.RootElement()->FirstChildElement("BehaviorTree")->DeepClone(&doc));
-  tinyxml2::XMLPrinter printer;
-  doc.Print(&printer);
+  doc.trees.push_back(bt::parseTreeText(kPahTreeXml, "<workcell PAH>").trees.front());
   bt::Factory factory;
   registerWorkcellNodes(factory, nullptr);
-  return bt::writeDocumentXml(bt::parseTreeText(printer.CStr(), job.name + "/tree.xml"), factory);
+  return bt::writeDocumentXml(doc, factory);
 }
 
 }  // namespace workcell::episode

@@ -97,7 +97,7 @@ std::string summaryJson(const episode::RunResult& r) {
     s["parts"] = parts;
   }
   if (f.physics_steps) s["physics_steps"] = *f.physics_steps;
-  if (!f.instability.empty()) s["instability"] = f.instability;
+  if (!f.fault.empty()) s["fault"] = f.fault;
   return s.dump(2) + "\n";
 }
 

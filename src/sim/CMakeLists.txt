@@ -2,9 +2,10 @@ find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 add_library(workcell_sim urdf_to_mjcf.cpp scene.cpp arm_controller.cpp primitives.cpp physics_executor.cpp
-  separation.cpp scene_check.cpp)
+  separation.cpp scene_check.cpp registration.cpp)
 add_library(workcell::sim ALIAS workcell_sim)
-target_include_directories(workcell_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_include_directories(workcell_sim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_sim PUBLIC workcell::mujoco workcell::human Eigen3::Eigen workcell::episode workcell::job
   PRIVATE PkgConfig::URDFDOM tinyxml2::tinyxml2)
 target_compile_definitions(workcell_sim PUBLIC WORKCELL_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

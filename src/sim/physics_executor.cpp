@@ -109,7 +109,7 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
   const job::Task* t = job_.findTask(task);
   if (t == nullptr) return "unknown task '" + task + "'";
   if (busy_.count(worker) != 0) return "worker '" + worker + "' is busy";
-  if (!instability_.empty()) return instability_;
+  if (!fault_.empty()) return fault_;
   if (auto human = humans_.find(worker); human != humans_.end()) {
     if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
     const job::Worker& w = *job_.findWorker(worker);
@@ -212,24 +212,31 @@ void PhysicsExecutor::stepOnce() {
       busy_.erase(busy);
     }
   }
-  const int bad_before = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
-                         d->warning[mjWARN_BADQPOS].number;
-  const auto t0 = std::chrono::steady_clock::now();
-  mj_step(m, d);
-  physics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // MuJoCo's messages of this step go to the episode (never to MUJOCO_LOG.TXT), and a full buffer or an
+  // unstable state ends the episode instead of going on from what MuJoCo silently dropped or reset
+  std::optional<mujoco::SimFault> fault;
+  {
+    mujoco::MessageScope messages;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      mj_step(m, d);
+    } catch (const mujoco::Error& e) {
+      fault = mujoco::faultFromError(m, d, e);
+      if (!fault) fault = mujoco::SimFault{mujoco::FaultKind::instability, d->time, e.what()};
+    }
+    physics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const auto& text : messages.warnings()) warnings_.emplace_back(d->time, text);
+  }
   ++steps_;
   clock_.set(static_cast<double>(steps_) * m->opt.timestep);
-  if (observer_) observer_(d, clock_.now());
-  const int bad_after = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
-                        d->warning[mjWARN_BADQPOS].number;
-  if (bad_after > bad_before && instability_.empty()) {
-    // MuJoCo has reset the state silently: nothing after this is physics
-    instability_ = "the simulation became unstable at t=" + std::to_string(clock_.now()) +
-                   " s (MuJoCo reported bad accelerations, velocities or positions and reset the state)";
+  for (const auto& observer : observers_) observer(d, clock_.now());
+  if (!fault) fault = mujoco::checkData(m, d, seen_);
+  if (fault && fault_.empty()) {
+    fault_ = fault->message;
     for (auto& [task, r] : tasks_) {
       if (r.state != episode::TaskState::kRunning) continue;
       r.state = episode::TaskState::kFailed;
-      r.reason = instability_;
+      r.reason = fault_;
       r.end = clock_.now();
     }
     busy_.clear();
@@ -240,7 +247,7 @@ void PhysicsExecutor::advanceTo(double t) {
   const double dt = scene_.model->opt.timestep;
   // the episode clock counts steps, so its times are exact multiples of the timestep
   while (static_cast<double>(steps_) * dt < t - 0.5 * dt) {
-    if (!instability_.empty()) {
+    if (!fault_.empty()) {
       clock_.set(t);  // nothing to simulate any more
       return;
     }
@@ -250,6 +257,11 @@ void PhysicsExecutor::advanceTo(double t) {
 }
 
 void PhysicsExecutor::takeEvents(episode::EventLog& log) {
+  for (const auto& [t, text] : warnings_) {
+    auto e = log.add(t, "mujoco_warning");
+    e["text"] = text;
+  }
+  warnings_.clear();
   for (const auto& p : pending_) {
     auto e = log.add(p.t, p.scale >= 1 ? "resume" : (p.scale <= 0 ? "stop" : "slowdown"));
     e["worker"] = p.worker;
@@ -270,10 +282,10 @@ std::string PhysicsExecutor::activity() const {
   return out;
 }
 
-void PhysicsExecutor::annotate(nlohmann::ordered_json& summary) const {
+episode::ExecutorFigures PhysicsExecutor::figures() const {
+  episode::ExecutorFigures f;
   const mjModel* m = scene_.model.get();
   int placed = 0, expected = 0, lost = 0;
-  auto parts = nlohmann::ordered_json::array();
   for (const auto& p : job_.parts) {
     const int body = mj_name2id(m, mjOBJ_BODY, p.name.c_str());
     const Eigen::Vector3d at(data_->xpos[3 * body], data_->xpos[3 * body + 1], data_->xpos[3 * body + 2]);
@@ -292,19 +304,16 @@ void PhysicsExecutor::annotate(nlohmann::ordered_json& summary) const {
     // a part that fell below the table, or a part meant for a slot that ended outside every slot
     const bool fell = at.z() < 0.7;
     if (fell || (!p.slot.empty() && !in_any)) ++lost;
-    nlohmann::ordered_json o;
-    o["part"] = p.name;
-    o["slot"] = p.slot;
-    o["placed"] = in_slot;
-    o["position"] = {at.x(), at.y(), at.z()};
-    parts.push_back(o);
+    f.parts.push_back({p.name, p.slot, in_slot, {at.x(), at.y(), at.z()}});
   }
-  summary["parts_placed"] = placed;
-  summary["parts_expected"] = expected;
-  summary["parts_lost"] = lost;
-  summary["parts"] = parts;
-  summary["physics_steps"] = steps_;
-  if (!instability_.empty()) summary["instability"] = instability_;
+  if (!job_.parts.empty()) {
+    f.parts_placed = placed;
+    f.parts_expected = expected;
+    f.parts_lost = lost;
+  }
+  f.physics_steps = steps_;
+  f.fault = fault_;
+  return f;
 }
 
 }  // namespace workcell::sim

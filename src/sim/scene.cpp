@@ -1,10 +1,11 @@
-#include "workcell/mujoco/mjcf_text.hpp"
 #include "workcell/sim/scene.hpp"
 
 #include "workcell/human/human_proxy.hpp"
+#include "workcell/mujoco/compile.hpp"
+#include "workcell/mujoco/mjcf_text.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -17,7 +18,6 @@ namespace {
 
 constexpr const char* kTemplateFile = "workcell.xml";
 constexpr const char* kArmFile = "arm6.urdf";
-constexpr const char* kVfsName = "workcell_scene.xml";
 
 using mjcf::num;
 
@@ -40,24 +40,29 @@ void replaceMarker(std::string& xml, const std::string& marker, const std::strin
   xml.replace(at, marker.size(), content);
 }
 
-// compiles from memory so no temp files are needed
-ModelPtr compileXml(const std::string& xml, const std::string& template_path) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), kVfsName, static_cast<int>(xml.size())) != 0) {
-    mj_deleteVFS(vfs.get());
-    throw std::runtime_error("buildScene: could not allocate the MuJoCo VFS file");
+// constraint rows of one equality when it is active
+int equalityRows(int type) {
+  switch (type) {
+    case mjEQ_CONNECT: return 3;
+    case mjEQ_WELD: return 6;
+    default: return 1;
   }
-  const int idx = mj_findFileVFS(vfs.get(), kVfsName);
-  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
-  char err[2048] = "";
-  mjModel* m = mj_loadXML(kVfsName, vfs.get(), err, sizeof(err));
-  mj_deleteVFS(vfs.get());
-  if (m == nullptr) {
-    throw std::runtime_error("buildScene: MuJoCo failed to compile the scene built from '" +
-                             template_path + "': " + err);
+}
+
+// replaces the <size .../> element (the template's defaults) so that the text compiles as the model
+void writeSizes(std::string& xml, const BufferSizes& sizes) {
+  const std::string element = "<size njmax=\"" + std::to_string(sizes.njmax) + "\" nconmax=\"" +
+                              std::to_string(sizes.nconmax) + "\" nstack=\"" + std::to_string(sizes.nstack) +
+                              "\"/>";
+  const auto at = xml.find("<size ");
+  const auto end = at == std::string::npos ? at : xml.find("/>", at);
+  if (end != std::string::npos) {
+    xml.replace(at, end + 2 - at, element);
+    return;
   }
-  return ModelPtr(m);
+  const auto root = xml.find("<mujoco");
+  const auto open_end = root == std::string::npos ? root : xml.find('>', root);
+  if (open_end != std::string::npos) xml.insert(open_end + 1, "\n  " + element);
 }
 
 }  // namespace
@@ -120,6 +125,53 @@ std::string partToMjcf(const PartKind& kind, const std::string& name,
   return os.str();
 }
 
+BufferSizes sceneBufferSizes(const mjModel* m) {
+  // contacts: only geoms with a conaffinity accept them (here the parts and the people); one such
+  // geom rests on a few points (a box on the table on 4, each foot sphere of a cylinder on 1),
+  // so 2 per geom plus a fixed reserve covers piles, grasps and pushes with margin
+  int receivers = 0;
+  int rich_pads = 0;  // extra rows of geoms whose condim exceeds 3 (the finger pads)
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_conaffinity[g] != 0 && m->geom_bodyid[g] != 0) ++receivers;
+    if (m->geom_condim[g] > 3 && (m->geom_contype[g] | m->geom_conaffinity[g]) != 0) {
+      rich_pads += 4 * (m->geom_condim[g] - 3);
+    }
+  }
+  const int contacts = 2 * receivers + 32;
+
+  // rows: condim 3 contacts take 3 (elliptic cone) or 4 (pyramidal), one per limit and friction
+  // loss, an active equality all of its rows; inactive welds that share body1 (a hand) carry one
+  // part at a time, so only the largest of them counts
+  const int per_contact = m->opt.cone == mjCONE_ELLIPTIC ? 3 : 4;
+  int rows = per_contact * contacts + rich_pads;
+  for (int j = 0; j < m->njnt; ++j) rows += m->jnt_limited[j] != 0 ? 1 : 0;
+  for (int t = 0; t < m->ntendon; ++t) rows += (m->tendon_limited[t] != 0 ? 1 : 0) + (m->tendon_frictionloss[t] > 0 ? 1 : 0);
+  for (int v = 0; v < m->nv; ++v) rows += m->dof_frictionloss[v] > 0 ? 1 : 0;
+  std::map<int, int> inactive_by_body;
+  for (int e = 0; e < m->neq; ++e) {
+    const int r = equalityRows(m->eq_type[e]);
+    if (m->eq_active[e] != 0) {
+      rows += r;
+    } else {
+      int& largest = inactive_by_body[m->eq_obj1id[e]];
+      largest = std::max(largest, r);
+    }
+  }
+  for (const auto& [body, r] : inactive_by_body) rows += r;
+
+  // the stack: in MuJoCo 2.2.2 the implicit integrator's dense nv x nv matrices dominate; measured
+  // peaks are 43056 (nv = 46) and 311360 (nv = 140), independent of the contacts, which the
+  // 14 nv^2 + 310 nv fit reproduces; half again more, and room for the solver's per-row vectors
+  const long nv = m->nv;
+  const long stack = (3 * (14 * nv * nv + 310 * nv)) / 2 + 16L * rows + 10000;
+
+  BufferSizes sizes;
+  sizes.nconmax = 2 * contacts;  // about 0.5 kB each, so be generous
+  sizes.njmax = rows;
+  sizes.nstack = static_cast<int>(std::min<long>(stack, 1L << 30));
+  return sizes;
+}
+
 Scene buildScene(const SceneSpec& spec) {
   std::string dir = spec.models_dir;
 #ifdef WORKCELL_MODELS_DIR
@@ -180,7 +232,18 @@ Scene buildScene(const SceneSpec& spec) {
   replaceMarker(xml, "<!-- ACTUATORS -->", actuators, template_path);
   replaceMarker(xml, "<!-- SENSORS -->", sensors, template_path);
 
-  scene.model = compileXml(xml, template_path);
+  try {
+    scene.model = mujoco::compileModel(xml, template_path);
+  } catch (const mujoco::CompileError& e) {
+    throw std::runtime_error("buildScene: MuJoCo failed to compile the scene built from '" + template_path +
+                             "': " + e.reason());
+  }
+  // the template's <size> fits no particular scene: size the buffers from what was built
+  const BufferSizes sizes = sceneBufferSizes(scene.model.get());
+  scene.model->nconmax = sizes.nconmax;
+  scene.model->njmax = sizes.njmax;
+  scene.model->nstack = sizes.nstack;
+  writeSizes(xml, sizes);
   scene.xml = std::move(xml);
   return scene;
 }

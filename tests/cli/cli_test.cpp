@@ -167,14 +167,15 @@ TEST_F(CliTest, BadArguments) {
 // Tests that the shipped jobs pass tree check and run with every policy.
 TEST(ShippedJobsTest, PaperJobRunsUnderEveryPolicy) {
   const fs::path out = fs::temp_directory_path() / "workcell_cli_paper";
+  fs::remove_all(out);
   for (const char* p : {"none", "binary", "remaining"}) {
-    auto r = workcell(std::string("run ") + WORKCELL_JOBS_DIR "/paper-table2 --policy " + p + " --out " + out.string());
+    auto r = workcell(std::string("run ") + WORKCELL_JOBS_DIR "/paper-table2 --policy " + p + " --force --out " + out.string());
     EXPECT_EQ(r.code, 0) << r.out;
   }
   EXPECT_EQ(workcell(std::string("tree check ") + WORKCELL_JOBS_DIR "/paper-table2/tree.xml").code, 0);
   EXPECT_EQ(workcell(std::string("tree check ") + WORKCELL_JOBS_DIR "/kitting/tree.xml").code, 0);
   // the reference's job has no physics workcell: asking for one is a clear error before anything runs
-  auto physics = workcell(std::string("run ") + WORKCELL_JOBS_DIR "/paper-table2 --executor physics --out " + out.string());
+  auto physics = workcell(std::string("run ") + WORKCELL_JOBS_DIR "/paper-table2 --executor physics --force --out " + out.string());
   EXPECT_EQ(physics.code, 2);
   EXPECT_THAT(physics.out, HasSubstr("needs a mount"));
   fs::remove_all(out);

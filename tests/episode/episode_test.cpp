@@ -5,30 +5,34 @@
 
 #include "workcell/episode/episode.hpp"
 #include "workcell/episode/nodes.hpp"
+#include "workcell/episode/run.hpp"
 
 namespace workcell::episode {
 namespace {
 
 using ::testing::HasSubstr;
 
-EpisodeResult runJob(const job::Job& job, const std::string& policy,
-                     alloc::SolverChoice solver = alloc::SolverChoice::kAuto) {
-  EpisodeOptions o;
-  o.policy = policy;
-  o.solver = solver;
-  return runEpisode(job, bt::parseTreeText(standardTreeXml(job), "tree.xml"), o);
+RunResult runJob(const job::Job& job, const std::string& policy,
+                 alloc::SolverChoice solver = alloc::SolverChoice::kAuto) {
+  RunSpec spec;
+  spec.job = &job;
+  spec.tree = standardTree(job);
+  spec.executor = "nominal";
+  spec.policy = policy;
+  spec.solver = solver;
+  return run(spec);
 }
 
-const nlohmann::ordered_json& taskOf(const EpisodeResult& r, const std::string& task) {
-  for (const auto& t : r.summary["tasks"]) {
-    if (t["task"] == task) return t;
+const TaskRecord& taskOf(const RunResult& r, const std::string& task) {
+  for (const auto& t : r.tasks) {
+    if (t.task == task) return t;
   }
-  static const nlohmann::ordered_json kNone;
+  static const TaskRecord kNone;
   ADD_FAILURE() << "no task " << task;
   return kNone;
 }
 
-std::string eventsText(const EpisodeResult& r) {
+std::string eventsText(const RunResult& r) {
   std::ostringstream out;
   r.events.write(out);
   return out.str();
@@ -46,13 +50,13 @@ TEST_F(PaperJobTest, PoliciesPlaceTheWaitingTaskDifferently) {
   const auto none = runJob(job_, "none");
   const auto binary = runJob(job_, "binary");
   const auto remaining = runJob(job_, "remaining");
-  for (const auto* r : {&none, &binary, &remaining}) ASSERT_TRUE(r->success) << r->failure;
-  EXPECT_EQ(taskOf(none, "a12")["worker"], "w3");
-  EXPECT_DOUBLE_EQ(taskOf(none, "a12")["start"].get<double>(), 73);
-  EXPECT_EQ(taskOf(binary, "a12")["worker"], "w2");
-  EXPECT_DOUBLE_EQ(taskOf(binary, "a12")["start"].get<double>(), 61);
-  EXPECT_EQ(taskOf(remaining, "a12")["worker"], "w1");
-  EXPECT_DOUBLE_EQ(taskOf(remaining, "a12")["start"].get<double>(), 64);
+  for (const auto* r : {&none, &binary, &remaining}) ASSERT_TRUE(r->success) << r->failure();
+  EXPECT_EQ(taskOf(none, "a12").worker, "w3");
+  EXPECT_DOUBLE_EQ(taskOf(none, "a12").start, 73);
+  EXPECT_EQ(taskOf(binary, "a12").worker, "w2");
+  EXPECT_DOUBLE_EQ(taskOf(binary, "a12").start, 61);
+  EXPECT_EQ(taskOf(remaining, "a12").worker, "w1");
+  EXPECT_DOUBLE_EQ(taskOf(remaining, "a12").start, 64);
   EXPECT_DOUBLE_EQ(none.makespan, 125);
   EXPECT_DOUBLE_EQ(binary.makespan, 122);
   EXPECT_DOUBLE_EQ(remaining.makespan, 119);
@@ -61,14 +65,10 @@ TEST_F(PaperJobTest, PoliciesPlaceTheWaitingTaskDifferently) {
 // Tests that a group starts only once the group before it has completed.
 TEST_F(PaperJobTest, GroupsRunInSequence) {
   const auto r = runJob(job_, "remaining");
-  const auto& groups = r.summary["groups"];
+  const auto& groups = r.groups;
   ASSERT_EQ(groups.size(), 4u);
-  for (std::size_t g = 1; g < groups.size(); ++g) {
-    EXPECT_DOUBLE_EQ(groups[g]["start"].get<double>(), groups[g - 1]["end"].get<double>());
-  }
-  for (const auto& t : r.summary["tasks"]) {
-    EXPECT_DOUBLE_EQ(t["measured_duration"].get<double>(), t["estimated_duration"].get<double>());
-  }
+  for (std::size_t g = 1; g < groups.size(); ++g) EXPECT_DOUBLE_EQ(groups[g].start, groups[g - 1].end);
+  for (const auto& t : r.tasks) EXPECT_DOUBLE_EQ(t.measured, t.estimated);
 }
 
 // Tests that under "remaining" a12 is allocated to the busy w1 at 61 s (so it waits), with the availability
@@ -113,13 +113,13 @@ tasks:
 groups: [[x, y]]
 )", "one.yaml");
   const auto r = runJob(job, "binary");
-  ASSERT_TRUE(r.success) << r.failure;
-  EXPECT_DOUBLE_EQ(taskOf(r, "x")["start"].get<double>(), 0);
-  EXPECT_DOUBLE_EQ(taskOf(r, "y")["start"].get<double>(), 4);
+  ASSERT_TRUE(r.success) << r.failure();
+  EXPECT_DOUBLE_EQ(taskOf(r, "x").start, 0);
+  EXPECT_DOUBLE_EQ(taskOf(r, "y").start, 4);
   EXPECT_DOUBLE_EQ(r.makespan, 10);
-  const auto& workers = r.summary["workers"];
-  EXPECT_DOUBLE_EQ(workers[0]["busy"].get<double>(), 10);
-  EXPECT_DOUBLE_EQ(workers[0]["idle"].get<double>(), 0);
+  ASSERT_EQ(r.workers.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.workers[0].busy, 10);
+  EXPECT_DOUBLE_EQ(r.workers[0].idle, 0);
 }
 
 // Tests that a human worker is reached through HumanCommunication (a message event) and a robot through
@@ -133,7 +133,7 @@ tasks:
 groups: [[weld, inspect]]
 )", "mixed.yaml");
   const auto r = runJob(job, "remaining");
-  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_TRUE(r.success) << r.failure();
   int messages = 0;
   for (const auto& e : r.events.parsed()) {
     if (e["type"] == "message") {
@@ -160,8 +160,9 @@ budgets:
 )", "tight.yaml");
   const auto r = runJob(job, "none");
   EXPECT_FALSE(r.success);
-  EXPECT_THAT(r.failure, HasSubstr("infeasible"));
-  EXPECT_EQ(r.summary["status"], "failure");
+  EXPECT_THAT(r.failure(), HasSubstr("infeasible"));
+  ASSERT_FALSE(r.failures.empty());
+  EXPECT_EQ(r.failures.front().kind, "allocation");
   EXPECT_EQ(r.events.parsed().back()["type"], "episode_end");
 }
 
@@ -176,9 +177,9 @@ budgets:
   - {name: energy, limit: 3, usage: {fast: {x: 5}, slow: {x: 1}}}
 )", "steer.yaml");
   const auto r = runJob(job, "none");
-  ASSERT_TRUE(r.success) << r.failure;
-  EXPECT_EQ(taskOf(r, "x")["worker"], "slow");
-  EXPECT_EQ(r.summary["solver"], "auto");
+  ASSERT_TRUE(r.success) << r.failure();
+  EXPECT_EQ(taskOf(r, "x").worker, "slow");
+  EXPECT_EQ(r.solver, "auto");
 }
 
 // Tests that a hand-written tree naming a task the job lacks is rejected at its line.
@@ -198,6 +199,113 @@ groups: [[x]]
     EXPECT_EQ(e.line(), 2);
     EXPECT_THAT(e.message(), HasSubstr("unknown task 'ghost'"));
   }
+}
+
+const job::Job& twoTaskJob() {
+  static const job::Job job = job::parseJob(R"(job: two
+workers: [{name: r, kind: robot}]
+tasks:
+  - {name: x, duration: {r: 4}}
+  - {name: y, duration: {r: 2}}
+groups: [[x, y]]
+)", "two.yaml");
+  return job;
+}
+
+// the message of the ParseError checkTreeCoversJob raises for a tree
+std::string coverage(const std::string& tree) {
+  try {
+    checkTreeCoversJob(twoTaskJob(), bt::parseTreeText(tree, "tree.xml"));
+  } catch (const bt::ParseError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+// Tests that a tree must run every task of the job exactly once, under RoleAllocators whose tasks match
+// their children, or the load fails at the tree's line.
+TEST(EpisodeTest, TreeMustCoverTheJob) {
+  EXPECT_EQ(coverage(R"(<root BTCPP_format="4"><BehaviorTree ID="Job">
+<RoleAllocator tasks="x;y"><SubTree ID="PAH" task="x"/><SubTree ID="PAH" task="y"/></RoleAllocator>
+</BehaviorTree></root>)"),
+            "(accepted)");
+  EXPECT_THAT(coverage(R"(<root BTCPP_format="4"><BehaviorTree ID="Job">
+<RoleAllocator tasks="x"><SubTree ID="PAH" task="x"/></RoleAllocator></BehaviorTree></root>)"),
+              HasSubstr("tree.xml:1: the tree never runs task 'y'"));
+  EXPECT_THAT(coverage(R"(<root BTCPP_format="4"><BehaviorTree ID="Job"><Sequence>
+<RoleAllocator tasks="x;y"><SubTree ID="PAH" task="x"/><SubTree ID="PAH" task="y"/></RoleAllocator>
+<RoleAllocator><SubTree ID="PAH" task="y"/></RoleAllocator></Sequence></BehaviorTree></root>)"),
+              HasSubstr("tree.xml:3: task 'y' runs twice"));
+  EXPECT_THAT(coverage(R"(<root BTCPP_format="4"><BehaviorTree ID="Job">
+<RoleAllocator tasks="x;y"><SubTree ID="PAH" task="x"/></RoleAllocator></BehaviorTree></root>)"),
+              HasSubstr("tree.xml:2: RoleAllocator lists 2 tasks in its tasks port for 1 children"));
+}
+
+// Tests that the standard tree built in memory runs the job and cites job.yaml's lines.
+TEST(EpisodeTest, StandardTreeCitesTheJobFile) {
+  const bt::TreeDocument doc = standardTree(twoTaskJob());
+  ASSERT_EQ(doc.trees.size(), 1u);
+  const auto& ra = doc.trees[0].root.children.at(0);
+  EXPECT_EQ(ra.id, "RoleAllocator");
+  EXPECT_EQ(ra.file, "two.yaml");
+  EXPECT_EQ(ra.children.at(1).line, 5);  // task y is written on line 5
+  EXPECT_NO_THROW(checkTreeCoversJob(twoTaskJob(), doc));
+}
+
+// Tests that an episode that would run forever ends at its time limit as a reported failure.
+TEST(EpisodeTest, TimeLimitEndsTheEpisode) {
+  RunSpec spec;
+  spec.job = &twoTaskJob();
+  spec.executor = "nominal";
+  spec.time_limit = 5;
+  const RunResult r = run(spec);
+  EXPECT_FALSE(r.success);
+  ASSERT_FALSE(r.failures.empty());
+  EXPECT_EQ(r.failures.front().kind, "time_limit");
+  EXPECT_THAT(r.failure(), HasSubstr("time limit of 5.0 s"));
+  EXPECT_DOUBLE_EQ(r.makespan, 5);
+}
+
+// Tests that a raised cancel flag stops the episode with Interrupted before it ends.
+TEST(EpisodeTest, CancelStopsTheEpisode) {
+  std::atomic<bool> cancel{true};
+  RunSpec spec;
+  spec.job = &twoTaskJob();
+  spec.executor = "nominal";
+  spec.cancel = &cancel;
+  EXPECT_THROW((void)run(spec), Interrupted);
+}
+
+// Tests that an unknown executor or policy is an error before anything runs, naming what is available.
+TEST(EpisodeTest, UnknownExecutorOrPolicyIsRejected) {
+  RunSpec spec;
+  spec.job = &twoTaskJob();
+  spec.executor = "quantum";
+  try {
+    (void)run(spec);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'quantum' is not available in this build; expected one of: nominal"));
+  }
+  spec.executor = "nominal";
+  spec.policy = "often";
+  EXPECT_THROW((void)run(spec), std::invalid_argument);
+}
+
+// Tests that the worker board alone keeps busy state and mirrors it into busy_<worker>.
+TEST(EpisodeTest, WorkerBoardMirrorsBusyState) {
+  const job::Job& job = twoTaskJob();
+  WorkerBoard board(job);
+  auto bb = bt::Blackboard::create();
+  board.attach(bb);
+  EXPECT_EQ(bb->get<bool>("busy_r").value_or(true), false);
+  board.occupy(0, "x");
+  EXPECT_TRUE(board.isBusy("r"));
+  EXPECT_EQ(board.currentTask("r"), "x");
+  EXPECT_EQ(bb->get<bool>("busy_r").value_or(false), true);
+  board.release(0);
+  EXPECT_FALSE(board.isBusy(0));
+  EXPECT_EQ(bb->get<bool>("busy_r").value_or(true), false);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "workcell/episode/episode.hpp"
 #include "workcell/episode/nodes.hpp"
 #include "workcell/episode/nominal_executor.hpp"
+#include "workcell/episode/run.hpp"
 #include "workcell/episode/text_channel.hpp"
 
 namespace workcell::episode {
@@ -25,12 +26,18 @@ groups: [[weld, inspect], [pack]]
   return job;
 }
 
-EpisodeResult runWith(const std::string& input, std::ostringstream& out, bool interactive = false) {
+RunResult runWith(const std::string& input, std::ostringstream& out, bool interactive = false) {
   std::istringstream in(input);
-  const job::Job& job = mixedJob();
-  auto ex = std::make_unique<TextChannelExecutor>(job, std::make_unique<NominalExecutor>(job, 0), in, out);
-  ex->setInputName("reports.jsonl", interactive);
-  return runEpisode(job, bt::parseTreeText(standardTreeXml(job), "tree.xml"), EpisodeOptions{}, std::move(ex));
+  RunSpec spec;
+  spec.job = &mixedJob();
+  spec.executor = "nominal";
+  HumanChannel channel;
+  channel.in = &in;
+  channel.out = &out;
+  channel.in_name = "reports.jsonl";
+  channel.interactive = interactive;
+  spec.human = channel;
+  return run(spec);
 }
 
 // Tests the text channel round trip: the human's task goes out as a JSON line, the report comes back in,
@@ -40,19 +47,15 @@ TEST(TextChannelTest, MessageOutCompletionIn) {
   const auto r = runWith(R"({"task":"inspect","status":"done","duration":7})"
                          "\n",
                          out);
-  ASSERT_TRUE(r.success) << r.failure;
+  ASSERT_TRUE(r.success) << r.failure();
   const auto msg = nlohmann::json::parse(out.str().substr(0, out.str().find('\n')));
   EXPECT_EQ(msg["type"], "task");
   EXPECT_EQ(msg["worker"], "h");
   EXPECT_EQ(msg["task"], "inspect");
   EXPECT_EQ(msg["what"], "check the seam");
-  for (const auto& t : r.summary["tasks"]) {
-    if (t["task"] == "inspect") {
-      EXPECT_DOUBLE_EQ(t["measured_duration"].get<double>(), 7);
-    }
-    if (t["task"] == "pack") {
-      EXPECT_DOUBLE_EQ(t["start"].get<double>(), 7);  // the group waited for the person
-    }
+  for (const auto& t : r.tasks) {
+    if (t.task == "inspect") EXPECT_DOUBLE_EQ(t.measured, 7);
+    if (t.task == "pack") EXPECT_DOUBLE_EQ(t.start, 7);  // the group waited for the person
   }
 }
 
@@ -63,10 +66,10 @@ TEST(TextChannelTest, FailureAndClosedChannel) {
                               "\n",
                               out1);
   EXPECT_FALSE(failed.success);
-  EXPECT_THAT(failed.failure, HasSubstr("seam cracked"));
+  EXPECT_THAT(failed.failure(), HasSubstr("seam cracked"));
   const auto closed = runWith("", out2);
   EXPECT_FALSE(closed.success);
-  EXPECT_THAT(closed.failure, HasSubstr("closed"));
+  EXPECT_THAT(closed.failure(), HasSubstr("closed"));
 }
 
 // Tests that, for a person at a terminal, lines that are not reports are answered with an error line and
@@ -74,7 +77,7 @@ TEST(TextChannelTest, FailureAndClosedChannel) {
 TEST(TextChannelTest, BadLinesAreAnswered) {
   std::ostringstream out;
   const auto r = runWith("hello\n{\"task\":\"ghost\"}\n{\"task\":\"inspect\"}\n", out, true);
-  EXPECT_TRUE(r.success) << r.failure;
+  EXPECT_TRUE(r.success) << r.failure();
   EXPECT_THAT(out.str(), HasSubstr("\"type\":\"error\""));
   EXPECT_THAT(out.str(), HasSubstr("ghost"));
 }
@@ -120,7 +123,7 @@ TEST(TextChannelTest, ClosedOutputIsAReportedFailure) {
   out.setstate(std::ios::badbit);
   const auto r = runWith("{\"task\":\"inspect\"}\n", out);
   EXPECT_FALSE(r.success);
-  EXPECT_THAT(r.failure, HasSubstr("output is closed"));
+  EXPECT_THAT(r.failure(), HasSubstr("output is closed"));
 }
 
 }  // namespace

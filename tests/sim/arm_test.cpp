@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 
+#include "../support/mujoco_test.hpp"
 #include "workcell/sim/arm.hpp"
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"
@@ -13,12 +14,10 @@ namespace workcell::sim {
 namespace {
 
 // fails the current test on any MuJoCo warning, as MuJoCo's own tests do
-void failOnWarning(const char* msg) { ADD_FAILURE() << "MuJoCo warning: " << msg; }
-
-class ArmTest : public ::testing::Test {
+class ArmTest : public workcell::testing::MujocoTest {
  protected:
   void SetUp() override {
-    mju_user_warning = failOnWarning;
+    MujocoTest::SetUp();
     SceneSpec spec;
     spec.arms.push_back({"left", {-0.45, -0.3, 0.75}, M_PI / 2});
     for (const auto& kind : partKinds()) spec.parts.push_back({kind, "part_" + kind, {0, 0, 0}});
@@ -44,7 +43,6 @@ class ArmTest : public ::testing::Test {
     }
     mj_forward(scene_.model.get(), data_.get());
   }
-  void TearDown() override { mju_user_warning = nullptr; }
 
   PrimitiveWorld world() { return {scene_.model.get(), data_.get(), scratch_.get()}; }
 

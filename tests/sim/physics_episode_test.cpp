@@ -7,20 +7,38 @@
 #include <set>
 #include <sstream>
 
-#include "workcell/episode/episode.hpp"
+#include "workcell/episode/run.hpp"
 #include "workcell/sim/physics_executor.hpp"
+#include "workcell/sim/registration.hpp"
 
 namespace workcell::sim {
 namespace {
 
-episode::EpisodeResult runKitting() {
-  static const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
-  episode::EpisodeOptions options;
-  options.executor = "physics";
-  return episode::runEpisode(job, episode::loadJobTree(job), options, std::make_unique<PhysicsExecutor>(job));
+// the episode library with the physics executor registered, as the CLI has it
+const episode::ExecutorRegistry& registry() {
+  static const episode::ExecutorRegistry r = [] {
+    episode::ExecutorRegistry out;
+    registerPhysicsExecutor(out);
+    return out;
+  }();
+  return r;
 }
 
-std::string eventsOf(const episode::EpisodeResult& r) {
+episode::RunResult runJob(const job::Job& job, const std::string& policy, std::uint64_t seed) {
+  episode::RunSpec spec;
+  spec.job = &job;
+  spec.executor = "auto";
+  spec.policy = policy;
+  spec.seed = seed;
+  return episode::run(spec, registry());
+}
+
+episode::RunResult runKitting() {
+  static const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
+  return runJob(job, "remaining", 0);
+}
+
+std::string eventsOf(const episode::RunResult& r) {
   std::ostringstream out;
   r.events.write(out);
   return out.str();
@@ -30,26 +48,26 @@ std::string eventsOf(const episode::EpisodeResult& r) {
 // 20 percent of the planned estimates, and that the same seed gives the same event log byte for byte.
 TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
   const auto first = runKitting();
-  ASSERT_TRUE(first.success) << first.failure;
-  EXPECT_EQ(first.summary["parts_expected"], 4);
-  EXPECT_EQ(first.summary["parts_placed"], 4);
-  EXPECT_EQ(first.summary["parts_lost"], 0);
-  EXPECT_EQ(first.summary["executor"], "physics");
+  ASSERT_TRUE(first.success) << first.failure();
+  EXPECT_EQ(first.figures.parts_expected, 4);
+  EXPECT_EQ(first.figures.parts_placed, 4);
+  EXPECT_EQ(first.figures.parts_lost, 0);
+  EXPECT_EQ(first.executor, "physics");
+  EXPECT_TRUE(first.figures.fault.empty()) << first.figures.fault;
   std::set<std::string> workers;
-  for (const auto& t : first.summary["tasks"]) {
-    workers.insert(t["worker"].get<std::string>());
+  for (const auto& t : first.tasks) {
+    workers.insert(t.worker);
     // a robot's estimate is its planned duration; a person's time varies by design
-    if (t["worker"] == "ana") continue;
-    const double est = t["estimated_duration"].get<double>(), got = t["measured_duration"].get<double>();
-    EXPECT_NEAR(got, est, 0.2 * est) << t["task"];
+    if (t.worker == "ana") continue;
+    EXPECT_NEAR(t.measured, t.estimated, 0.2 * t.estimated) << t.task;
   }
   // both arms work, the allocation following who is closer, and the person does the human tasks
   EXPECT_EQ(workers, (std::set<std::string>{"left", "right", "ana"}));
   // the person walked round, picked the cap and set it down by the tray
-  for (const auto& p : first.summary["parts"]) {
-    if (p["part"] != "cap") continue;
-    EXPECT_NEAR(p["position"][0].get<double>(), 0.0, 0.03);
-    EXPECT_NEAR(p["position"][1].get<double>(), 0.12, 0.03);
+  for (const auto& p : first.figures.parts) {
+    if (p.part != "cap") continue;
+    EXPECT_NEAR(p.position[0], 0.0, 0.03);
+    EXPECT_NEAR(p.position[1], 0.12, 0.03);
   }
   const auto second = runKitting();
   EXPECT_EQ(eventsOf(first), eventsOf(second));
@@ -67,9 +85,8 @@ TEST(PhysicsEpisodeTest, InstabilityFailsTheRunningTask) {
   const auto p = executor.progress("stage_box");
   EXPECT_EQ(p.state, episode::TaskState::kFailed);
   EXPECT_THAT(p.reason, ::testing::HasSubstr("unstable"));
-  nlohmann::ordered_json summary;
-  executor.annotate(summary);
-  EXPECT_TRUE(summary.contains("instability"));
+  EXPECT_THAT(executor.fault(), ::testing::HasSubstr("unstable"));
+  EXPECT_EQ(executor.figures().fault, executor.fault());
 }
 
 // Tests that a task a robot cannot reach is estimated as impossible for it (NaN), so the allocator never
@@ -145,18 +162,12 @@ TEST(PhysicsEpisodeTest, EveryPolicyPlacesAllPartsAndSeedsVaryThePerson) {
   std::set<double> cap_times;
   std::uint64_t seed = 1;
   for (const char* policy : {"none", "binary", "remaining"}) {
-    episode::EpisodeOptions options;
-    options.executor = "physics";
-    options.policy = policy;
-    options.seed = seed;
-    PhysicsOptions physics;
-    physics.seed = seed++;
-    const auto r = episode::runEpisode(job, episode::loadJobTree(job), options, std::make_unique<PhysicsExecutor>(job, physics));
-    ASSERT_TRUE(r.success) << policy << ": " << r.failure;
-    EXPECT_EQ(r.summary["parts_placed"], 4) << policy;
-    EXPECT_EQ(r.summary["parts_lost"], 0) << policy;
-    for (const auto& t : r.summary["tasks"]) {
-      if (t["task"] == "place_cap") cap_times.insert(t["measured_duration"].get<double>());
+    const auto r = runJob(job, policy, seed++);
+    ASSERT_TRUE(r.success) << policy << ": " << r.failure();
+    EXPECT_EQ(r.figures.parts_placed, 4) << policy;
+    EXPECT_EQ(r.figures.parts_lost, 0) << policy;
+    for (const auto& t : r.tasks) {
+      if (t.task == "place_cap") cap_times.insert(t.measured);
     }
   }
   EXPECT_EQ(cap_times.size(), 3u);

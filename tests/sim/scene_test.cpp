@@ -5,10 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "../support/mujoco_test.hpp"
+#include "workcell/mujoco/compile.hpp"
+#include "workcell/mujoco/faults.hpp"
 #include "workcell/sim/scene.hpp"
 
 namespace ws = workcell::sim;
@@ -35,10 +38,75 @@ double partZ(const mjModel* m, const mjData* d, const std::string& name) {
   return d->xpos[3 * id(m, mjOBJ_BODY, name) + 2];
 }
 
+// the shipped kitting job's scene: two arms, five parts, one person
+ws::SceneSpec kittingSpec() {
+  ws::SceneSpec spec = twoArmSpec();
+  spec.parts = {{"small_box", "box", {-0.6, 0.10, 0.79}},     {"cube", "cube", {0.6, 0.10, 0.785}},
+                {"slim_cylinder", "pin", {-0.6, 0.20, 0.80}}, {"heavy_cylinder", "weight", {0.6, 0.20, 0.79}},
+                {"cube", "cap", {0.0, 0.30, 0.775}}};
+  spec.humans = {{"ana", {0.0, 1.4, 0.0}, -kYaw90}};
+  return spec;
+}
+
+// four arms (two on each long edge), 18 parts of all kinds (4 in each bin, 10 in a row on the
+// table) and one person
+ws::SceneSpec fourArmSpec() {
+  ws::SceneSpec spec = twoArmSpec();
+  spec.arms.push_back({"far_left", {-0.2, 0.35, kTableTop}, -kYaw90});
+  spec.arms.push_back({"far_right", {0.2, 0.35, kTableTop}, -kYaw90});
+  const auto kinds = ws::partKinds();
+  std::size_t n = 0;
+  for (const double bin_x : {-0.6, 0.6}) {
+    for (const double dx : {-0.05, 0.05}) {
+      for (const double dy : {-0.05, 0.05}) {
+        const std::string& kind = kinds[n++ % kinds.size()];
+        spec.parts.push_back({kind, "", {bin_x + dx, 0.15 + dy, kTableTop + 0.01 + ws::partKind(kind).half_height + 0.001}});
+      }
+    }
+  }
+  for (int i = 0; i < 10; ++i) {
+    const std::string& kind = kinds[n++ % kinds.size()];
+    spec.parts.push_back({kind, "", {-0.45 + 0.1 * i, -0.12, kTableTop + ws::partKind(kind).half_height + 0.001}});
+  }
+  spec.humans = {{"ana", {0.0, 1.4, 0.0}, -kYaw90}};
+  return spec;
+}
+
+// steps the scene with every arm held in a pose leaning over the table by gravity compensation, or
+// limp; returns the first fault checkData() reports, if any
+std::optional<workcell::mujoco::SimFault> stepScene(const ws::Scene& scene, mjData* d, int steps, bool held) {
+  const mjModel* m = scene.model.get();
+  const std::vector<double> pose = {0.3, 0.7, 1.0, 0.2, 0.8, 0.0};
+  std::vector<int> dadr;
+  std::vector<int> act;
+  for (const auto& arm : scene.arms) {
+    for (std::size_t i = 0; i < arm.arm_joints.size(); ++i) {
+      const int j = id(m, mjOBJ_JOINT, arm.arm_joints[i]);
+      d->qpos[m->jnt_qposadr[j]] = pose[i];
+      dadr.push_back(m->jnt_dofadr[j]);
+      act.push_back(id(m, mjOBJ_ACTUATOR, arm.arm_actuators[i]));
+    }
+  }
+  workcell::mujoco::WarningCounts seen = workcell::mujoco::snapshot(d);
+  for (int step = 0; step < steps; ++step) {
+    if (held) {
+      mj_forward(m, d);
+      for (std::size_t k = 0; k < act.size(); ++k) d->ctrl[act[k]] = d->qfrc_bias[dadr[k]];
+    }
+    mj_step(m, d);
+    if (auto fault = workcell::mujoco::checkData(m, d, seen)) return fault;
+  }
+  return std::nullopt;
+}
+
+// bytes of one mjData of the model: its buffer and its stack
+double dataMegabytes(const mjData* d) { return (d->nbuffer + 8.0 * d->nstack) / 1e6; }
+
 }  // namespace
 
 using SceneTest = MujocoTest;
 
+// Tests that the template alone compiles with its sites, cameras and timestep.
 TEST_F(SceneTest, TemplateCompilesWithoutArms) {
   ws::SceneSpec spec;
   spec.models_dir = WORKCELL_MODELS_DIR;
@@ -53,6 +121,7 @@ TEST_F(SceneTest, TemplateCompilesWithoutArms) {
   EXPECT_DOUBLE_EQ(scene.model->opt.timestep, 0.002);
 }
 
+// Tests that a two-arm scene has every joint, actuator, sensor, site and body of each arm.
 TEST_F(SceneTest, TwoArmSceneHasAllNames) {
   const ws::Scene scene = ws::buildScene(twoArmSpec());
   const mjModel* m = scene.model.get();
@@ -80,6 +149,7 @@ TEST_F(SceneTest, TwoArmSceneHasAllNames) {
   EXPECT_EQ(scene.arms[1].arm_joints.front(), "right_joint1");
 }
 
+// Tests that each arm has six limited hinges, two finger slides and the URDF limits.
 TEST_F(SceneTest, ArmHasSixHingesAndTwoSlides) {
   const ws::Scene scene = ws::buildScene(twoArmSpec());
   const mjModel* m = scene.model.get();
@@ -106,6 +176,7 @@ TEST_F(SceneTest, ArmHasSixHingesAndTwoSlides) {
   }
 }
 
+// Tests that gravity compensation holds a bent pose for 2 s without warnings.
 TEST_F(SceneTest, GravityCompensationHoldsPose) {
   ws::SceneSpec spec = twoArmSpec();
   spec.parts = {{"cube", "", {0.0, 0.25, kTableTop + 0.025}}};
@@ -144,6 +215,7 @@ TEST_F(SceneTest, GravityCompensationHoldsPose) {
   expectNoSimWarnings(d.get());
 }
 
+// Tests that parts of every kind settle on the table and in a bin at their half height.
 TEST_F(SceneTest, PartsRestOnTableAndInBins) {
   ws::SceneSpec spec;
   spec.models_dir = WORKCELL_MODELS_DIR;
@@ -173,6 +245,7 @@ TEST_F(SceneTest, PartsRestOnTableAndInBins) {
   expectNoSimWarnings(d.get());
 }
 
+// Tests that closed fingers hold a heavy cylinder against gravity by friction.
 TEST_F(SceneTest, FingersHoldPartByFriction) {
   // arm straight up, a part between the open pads; closing must hold it against gravity
   ws::SceneSpec spec;
@@ -212,6 +285,7 @@ TEST_F(SceneTest, FingersHoldPartByFriction) {
   expectNoSimWarnings(d.get());
 }
 
+// Tests that a missing models folder gives an error naming the template path.
 TEST_F(SceneTest, MissingModelsDirGivesClearError) {
   ws::SceneSpec spec = twoArmSpec();
   spec.models_dir = "/nonexistent/models";
@@ -224,6 +298,7 @@ TEST_F(SceneTest, MissingModelsDirGivesClearError) {
   }
 }
 
+// Tests that a missing or malformed arm URDF gives an error naming the file.
 TEST_F(SceneTest, BadUrdfGivesClearError) {
   const auto dir = std::filesystem::temp_directory_path() / "workcell_scene_test_bad_urdf";
   std::filesystem::create_directories(dir);
@@ -252,9 +327,85 @@ TEST_F(SceneTest, BadUrdfGivesClearError) {
   std::filesystem::remove_all(dir);
 }
 
+// Tests that an unknown part kind is refused with a message listing the known kinds.
 TEST_F(SceneTest, UnknownPartKindThrows) {
   ws::SceneSpec spec;
   spec.models_dir = WORKCELL_MODELS_DIR;
   spec.parts = {{"anvil", "", {0, 0, 1}}};
-  EXPECT_THROW(ws::buildScene(spec), std::runtime_error);
+  try {
+    ws::buildScene(spec);
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "unknown part kind 'anvil' (known: small_box, cube, slim_cylinder, heavy_cylinder)");
+  }
+}
+
+// Tests that the buffers follow the scene: a bigger scene gets bigger ones, and the generated
+// text's <size> element says what the model holds, so that it compiles to the same sizes.
+TEST_F(SceneTest, BufferSizesFollowTheScene) {
+  const ws::Scene small = ws::buildScene(kittingSpec());
+  const ws::Scene big = ws::buildScene(fourArmSpec());
+  const ws::BufferSizes s = ws::sceneBufferSizes(small.model.get());
+  const ws::BufferSizes b = ws::sceneBufferSizes(big.model.get());
+  EXPECT_EQ(small.model->nconmax, s.nconmax);
+  EXPECT_EQ(small.model->njmax, s.njmax);
+  EXPECT_EQ(small.model->nstack, s.nstack);
+  EXPECT_GT(b.nconmax, s.nconmax);
+  EXPECT_GT(b.njmax, s.njmax);
+  EXPECT_GT(b.nstack, s.nstack);
+  const std::string size = "<size njmax=\"" + std::to_string(b.njmax) + "\" nconmax=\"" + std::to_string(b.nconmax) +
+                           "\" nstack=\"" + std::to_string(b.nstack) + "\"/>";
+  EXPECT_NE(big.xml.find(size), std::string::npos) << size;
+  const auto again = workcell::mujoco::compileModel(big.xml, "four_arms.xml");
+  EXPECT_EQ(again->nconmax, b.nconmax);
+  EXPECT_EQ(again->njmax, b.njmax);
+  EXPECT_EQ(again->nstack, b.nstack);
+}
+
+// Tests that the shipped kitting scene steps held and limp without a buffer fault, using well
+// under its buffers, in a few MB per mjData.
+TEST_F(SceneTest, KittingSceneNeverOverflows) {
+  const ws::Scene scene = ws::buildScene(kittingSpec());
+  for (const bool held : {true, false}) {
+    ws::DataPtr d = ws::makeData(scene.model.get());
+    const auto fault = stepScene(scene, d.get(), 500, held);
+    EXPECT_FALSE(fault.has_value()) << fault->message;
+    EXPECT_LT(2 * d->maxuse_con, scene.model->nconmax) << "held " << held;
+    EXPECT_LT(2 * d->maxuse_efc, scene.model->njmax) << "held " << held;
+    EXPECT_LT(d->maxuse_stack + d->maxuse_stack / 2, scene.model->nstack) << "held " << held;
+    EXPECT_LT(dataMegabytes(d.get()), 4.0);
+    expectNoSimWarnings(d.get());
+  }
+}
+
+// Tests that four arms and 18 parts step held and limp without a buffer fault, with margin, in
+// modest memory (the fixed template sizes overflowed the contact buffer on the first step).
+TEST_F(SceneTest, FourArmEighteenPartSceneNeverOverflows) {
+  const ws::Scene scene = ws::buildScene(fourArmSpec());
+  ASSERT_EQ(scene.parts.size(), 18u);
+  for (const bool held : {true, false}) {
+    ws::DataPtr d = ws::makeData(scene.model.get());
+    const auto fault = stepScene(scene, d.get(), 500, held);
+    EXPECT_FALSE(fault.has_value()) << fault->message;
+    EXPECT_GT(d->maxuse_con, 100) << "the scene no longer needs more than the old fixed nconmax";
+    EXPECT_LT(2 * d->maxuse_con, scene.model->nconmax) << "held " << held;
+    EXPECT_LT(d->maxuse_efc + d->maxuse_efc / 2, scene.model->njmax) << "held " << held;
+    EXPECT_LT(d->maxuse_stack + d->maxuse_stack / 2, scene.model->nstack) << "held " << held;
+    EXPECT_LT(dataMegabytes(d.get()), 16.0);
+    expectNoSimWarnings(d.get());
+  }
+}
+
+// Tests that the old fixed buffer (nconmax = 100) overflows in the four-arm scene and that the
+// fault names the buffer, so that such a failure is no longer blamed on a grasp.
+TEST_F(SceneTest, FixedContactBufferOverflowsInTheFourArmScene) {
+  expectWarning("Pre-allocated contact buffer is full. Increase nconmax above 100.");
+  ws::Scene scene = ws::buildScene(fourArmSpec());
+  scene.model->nconmax = 100;
+  ws::DataPtr d = ws::makeData(scene.model.get());
+  const auto fault = stepScene(scene, d.get(), 50, true);
+  ASSERT_TRUE(fault.has_value());
+  EXPECT_EQ(fault->kind, workcell::mujoco::FaultKind::contact_buffer);
+  EXPECT_NE(fault->message.find("the contact buffer overflowed at t = "), std::string::npos) << fault->message;
+  EXPECT_NE(fault->message.find("(nconmax = 100 contacts; the scene needs more)"), std::string::npos) << fault->message;
 }

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
 #include "workcell/alloc/solver.hpp"
 #include "workcell/bt/tree_document.hpp"
@@ -16,7 +15,6 @@
 #include "workcell/episode/event_log.hpp"
 #include "workcell/episode/executor.hpp"
 #include "workcell/job/job.hpp"
-#include "workcell/report/gantt.hpp"
 
 namespace workcell::episode {
 
@@ -36,25 +34,12 @@ struct EpisodeOptions {
 
 struct RunResult;
 
-/// What an episode produced.
-struct EpisodeResult {
-  bool success = false;
-  std::string failure;  // why it failed, as a sentence
-  double makespan = 0;
-  EventLog events;
-  nlohmann::ordered_json summary;  // summary.json
-  report::GanttPanel gantt;
-};
-
-/// The job's tree: its tree.xml, or the standard tree when the folder has none. Throws bt::ParseError.
-bt::TreeDocument loadJobTree(const job::Job& job);
-
 /// Checks a tree against a job without running it: every node type known, every task it names in the job.
 /// Throws bt::ParseError with the file and line.
 void checkJobTree(const job::Job& job, const bt::TreeDocument& tree);
 
 /// One episode in three steps: the constructor builds the tree (throws bt::ParseError on a bad tree),
-/// run() ticks it to its end in simulated time, finish() assembles the results.
+/// run() ticks it to its end in simulated time, result() assembles the results.
 class Episode {
  public:
   /// With no executor, the one options.executor names is made (the episode library knows "nominal").
@@ -65,9 +50,7 @@ class Episode {
   Episode& operator=(const Episode&) = delete;
   /// Ticks the tree until it succeeds or fails (a failure is recorded, never thrown).
   void run();
-  /// The events, summary and Gantt panel; call once, after run().
-  EpisodeResult finish();
-  /// The typed result; call once, after run() (instead of finish()).
+  /// The typed result; call once, after run().
   RunResult result();
   /// The executor the episode runs on.
   Executor& executor();
@@ -76,10 +59,6 @@ class Episode {
   struct State;
   std::unique_ptr<State> state_;
 };
-
-/// Runs one episode of the job's tree to its end (success, or a reported failure).
-EpisodeResult runEpisode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options,
-                         std::unique_ptr<Executor> executor = nullptr);
 
 /// The solver's name as the CLI writes it.
 std::string solverName(alloc::SolverChoice choice);

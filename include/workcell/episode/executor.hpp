@@ -40,7 +40,7 @@ struct ExecutorFigures {
   std::optional<int> parts_lost;  // fell off the table, or ended outside every slot
   std::vector<PartOutcome> parts;
   std::optional<long> physics_steps;
-  std::string instability;        // what MuJoCo reported, when it did
+  std::string fault;              // the simulation fault that ended the episode, when one did
 };
 
 /// Runs tasks on workers in simulated time; the BT's action nodes talk to it. Implementations: the
@@ -67,10 +67,11 @@ class Executor {
   /// Moves what happened inside the executor since the last call (robots slowing for a person, say) into
   /// the episode's log; called after each advanceTo, so the log stays in time order.
   virtual void takeEvents(EventLog& log) { (void)log; }
-  /// Adds what this executor knows of the episode to summary.json (parts placed, say).
-  virtual void annotate(nlohmann::ordered_json& summary) const { (void)summary; }
   /// What this executor measured of the episode (parts placed, physics steps).
   virtual ExecutorFigures figures() const { return {}; }
+  /// A fault of the executor itself that ends the episode (an overflowing contact buffer, an
+  /// unstable simulation), as a sentence; "" while there is none.
+  virtual std::string fault() const { return {}; }
 };
 
 }  // namespace workcell::episode

@@ -43,8 +43,8 @@ class TextChannelExecutor final : public Executor {
   /// Waits for reports (reading in) when a human task has no end yet.
   double nextEventTime() const override;
   void advanceTo(double t) override;
-  void annotate(nlohmann::ordered_json& summary) const override { robots_->annotate(summary); }
   ExecutorFigures figures() const override { return robots_->figures(); }
+  std::string fault() const override { return robots_->fault(); }
 
  private:
   struct HumanTask {

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "workcell/episode/executor.hpp"
+#include "workcell/mujoco/faults.hpp"
+#include "workcell/mujoco/scene_source.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/sim/arm.hpp"
 #include "workcell/human/human_proxy.hpp"
@@ -28,7 +30,7 @@ struct PhysicsOptions {
 /// arm's primitives in parallel, and lets the tree tick at a fixed rate in simulation time. Durations are
 /// what the physics took. Any MuJoCo instability warning fails the running tasks with a clear message,
 /// instead of going on from the state MuJoCo silently reset.
-class PhysicsExecutor final : public episode::Executor {
+class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSource {
  public:
   /// Checks the job against the workcell first (job::JobError at the job.yaml line: mounts, part kinds,
   /// names, slots, targets), then builds it (its robots at their mounts, its parts, its people).
@@ -44,13 +46,19 @@ class PhysicsExecutor final : public episode::Executor {
   void halt(const std::string& task) override;
   double nextEventTime() const override;
   void advanceTo(double t) override;
-  /// parts_placed, parts_expected, parts_lost and the physics steps taken.
-  void annotate(nlohmann::ordered_json& summary) const override;
+  /// Parts placed, expected and lost, where each part ended, and the physics steps taken.
+  episode::ExecutorFigures figures() const override;
+  /// The first fault of the simulation (a buffer overflow, an instability, a MuJoCo error), as a sentence.
+  std::string fault() const override { return fault_; }
 
   /// Called with the live data and the time after every physics step (and once at the start): what a
   /// recorder needs to take frames; it must only read.
   using StepObserver = std::function<void(const mjData*, double)>;
-  void setStepObserver(StepObserver observer) { observer_ = std::move(observer); }
+  void setStepObserver(StepObserver observer) { observers_.assign(1, std::move(observer)); }
+  void addStepObserver(StepObserver observer) override { observers_.push_back(std::move(observer)); }
+  const mjModel* sceneModel() const override { return model(); }
+  const mjData* sceneData() const override { return data(); }
+  double sceneTime() const override { return clock_.now(); }
   /// Where the people in the workcell are: world points of their bodies, for speed and separation
   /// monitoring (the human proxy provides them).
   using HumanPoints = std::function<std::vector<Eigen::Vector3d>(const mjData*)>;
@@ -58,8 +66,8 @@ class PhysicsExecutor final : public episode::Executor {
   /// The distances of speed and separation monitoring.
   void setSeparation(SeparationMonitor monitor) { monitor_ = monitor; }
   void takeEvents(episode::EventLog& log) override;
-  /// What each robot is doing now, one line per robot ("left: kit_box"), for overlays.
-  std::string activity() const;
+  /// What each worker is doing now, one line per worker ("left: kit_box"), for overlays.
+  std::string activity() const override;
 
   const mjModel* model() const { return scene_.model.get(); }
   mjData* data() const { return data_.get(); }
@@ -99,7 +107,7 @@ class PhysicsExecutor final : public episode::Executor {
   bt::ManualClock clock_;
   long steps_ = 0;
   double physics_seconds_ = 0;
-  StepObserver observer_;
+  std::vector<StepObserver> observers_;
   HumanPoints human_points_;
   SeparationMonitor monitor_;
   // per arm: the speed scale last reported (1 full, 0 stopped), and what is waiting to be logged
@@ -110,7 +118,10 @@ class PhysicsExecutor final : public episode::Executor {
     double scale, distance;
   };
   std::vector<PendingEvent> pending_;
-  std::string instability_;
+  // MuJoCo's warnings since the last takeEvents, and the first fault (the episode ends on it)
+  std::vector<std::pair<double, std::string>> warnings_;
+  mujoco::WarningCounts seen_{};
+  std::string fault_;
 };
 
 }  // namespace workcell::sim

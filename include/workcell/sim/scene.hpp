@@ -69,6 +69,17 @@ const PartKind& partKind(const std::string& kind);
 std::string partToMjcf(const PartKind& kind, const std::string& name,
                        const std::array<double, 3>& pos);
 
+/// MuJoCo 2.2.2's preallocated per-mjData buffers (mjModel::nconmax, njmax, nstack).
+struct BufferSizes {
+  int nconmax = 0;  ///< contacts
+  int njmax = 0;    ///< constraint rows; each mjData holds njmax x njmax matrices, so keep it tight
+  int nstack = 0;   ///< mjtNums of scratch stack
+};
+
+/// The buffers a compiled scene needs, from its geoms that accept contacts, its joints, limits,
+/// equalities and degrees of freedom; buildScene() sets them in the model and its <size> element.
+BufferSizes sceneBufferSizes(const mjModel* m);
+
 /// Builds and compiles the scene; throws std::runtime_error naming the file on any error.
 Scene buildScene(const SceneSpec& spec);
 

@@ -1,0 +1,66 @@
+#include "workcell/mujoco/compile.hpp"
+
+#include <cstring>
+#include <memory>
+#include <mutex>
+
+#include "workcell/mujoco/messages.hpp"
+
+namespace workcell::mujoco {
+namespace {
+
+// MuJoCo's VFS keeps file names without their folder
+std::string baseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// frees the VFS's file buffers whichever way the compile ends
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const noexcept {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+void addFile(mjVFS* vfs, const std::string& name, const std::string& content, const std::string& file) {
+  const int rc = mj_makeEmptyFileVFS(vfs, name.c_str(), static_cast<int>(content.size()));
+  if (rc == 2) throw CompileError(file, "two in-memory files are named '" + name + "'");
+  if (rc != 0) throw CompileError(file, "the MuJoCo VFS has no room for '" + name + "'");
+  const int idx = mj_findFileVFS(vfs, name.c_str());
+  if (idx < 0) throw CompileError(file, "the MuJoCo VFS lost '" + name + "'");
+  if (!content.empty()) std::memcpy(vfs->filedata[idx], content.data(), content.size());
+}
+
+}  // namespace
+
+CompileError::CompileError(const std::string& file, const std::string& reason)
+    : std::runtime_error("MuJoCo could not compile '" + file + "': " + reason), file_(file), reason_(reason) {}
+
+ModelPtr compileModel(const std::string& xml, const std::string& file, const std::vector<VirtualFile>& extra) {
+  installMessageHandlers();
+  std::string main = baseName(file);
+  if (main.empty()) main = "model.xml";
+  if (main.size() >= mjMAXVFSNAME) throw CompileError(file, "the file name is too long for the MuJoCo VFS");
+
+  // mjVFS is about 2 MB of fixed arrays: keep it off the stack
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  addFile(vfs.get(), main, xml, file);
+  for (const auto& f : extra) addFile(vfs.get(), baseName(f.name), f.content, file);
+
+  char err[2048] = "";
+  mjModel* m = nullptr;
+  {
+    // the parser keeps its last model in a global (for mj_saveLastXML); one compile at a time
+    static std::mutex compile_mutex;
+    const std::lock_guard lock(compile_mutex);
+    m = mj_loadXML(main.c_str(), vfs.get(), err, sizeof(err));
+  }
+  if (m == nullptr) throw CompileError(file, err[0] != '\0' ? err : "no reason given");
+  // on success MuJoCo leaves a compiler warning, if any, in the error text
+  if (err[0] != '\0') reportWarning("compiling '" + file + "': " + err);
+  return ModelPtr(m);
+}
+
+}  // namespace workcell::mujoco
