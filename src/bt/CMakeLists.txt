@@ -1,6 +1,6 @@
 add_library(workcell_bt
   status.cpp convert.cpp ports.cpp blackboard.cpp tree_node.cpp tree.cpp
-  tree_document.cpp factory.cpp xml_writer.cpp loggers.cpp
+  tree_document.cpp factory.cpp xml_writer.cpp loggers.cpp names.cpp
   controls/sequence_node.cpp controls/sequence_with_memory_node.cpp controls/reactive_sequence_node.cpp
   controls/fallback_node.cpp controls/reactive_fallback_node.cpp controls/parallel_node.cpp
   controls/if_then_else_node.cpp

@@ -23,6 +23,7 @@
 #include "workcell/bt/decorators/subtree_node.hpp"
 #include "workcell/bt/decorators/timeout_node.hpp"
 #include "workcell/bt/errors.hpp"
+#include "workcell/bt/names.hpp"
 
 namespace workcell::bt {
 
@@ -153,6 +154,15 @@ Factory::Factory() {
 
 void Factory::registerBuilder(NodeManifest manifest, NodeBuilder builder) {
   if (manifest.id.empty()) throw LogicError("registerBuilder: empty node ID");
+  // a type that could not be written back as XML must not be registered
+  if (std::string problem = nameProblem(manifest.id); !problem.empty()) {
+    throw LogicError("registerBuilder: node ID '" + manifest.id + "' " + problem + "; " + std::string(kNameRule));
+  }
+  for (const auto& [port, info] : manifest.ports) {
+    if (std::string problem = portNameProblem(port); !problem.empty()) {
+      throw LogicError("registerBuilder: port '" + port + "' of '" + manifest.id + "' " + problem);
+    }
+  }
   if (registry_.count(manifest.id) != 0) throw LogicError("node type '" + manifest.id + "' is already registered");
   if (manifest.type == NodeType::kControl && manifest.min_children == 0 && manifest.max_children == 0) {
     manifest.min_children = 1;
@@ -220,20 +230,14 @@ class Builder {
  public:
   Builder(const Factory& factory, const TreeDocument& doc, const TreeOptions& options, Tree& tree,
           std::map<std::string, NodeManifest, std::less<>>& manifests, TreeContext& context,
-          std::vector<std::unique_ptr<Subtree>>& subtrees)
+          std::vector<std::unique_ptr<Subtree>>& subtrees, std::size_t* budget)
       : factory_(factory), doc_(doc), options_(options), tree_(tree), manifests_(manifests), context_(context),
-        subtrees_(subtrees) {}
+        subtrees_(subtrees), budget_(budget) {}
 
+  // builds tree_id as the main tree
   TreeNode* buildSubtree(const std::string& tree_id, Blackboard::Ptr bb, const std::string& instance_name) {
-    const TreeDefinition* def = findDefinition(tree_id);
-    auto subtree = std::make_unique<Subtree>();
-    subtree->tree_id = tree_id;
-    subtree->instance_name = instance_name;
-    subtree->blackboard = bb;
-    Subtree* raw = subtree.get();
-    subtrees_.push_back(std::move(subtree));
-    stack_.push_back(tree_id);
-    TreeNode* root = build(def->root, *raw, instance_name);
+    Subtree& subtree = openSubtree(tree_id, std::move(bb), instance_name);
+    TreeNode* root = build(findDefinition(tree_id)->root, subtree, subtree.instance_name);
     stack_.pop_back();
     return root;
   }
@@ -244,6 +248,20 @@ class Builder {
   }
 
  private:
+  // creates the instance of tree_id and enters it (on stack_); the caller builds its root and leaves it
+  Subtree& openSubtree(const std::string& tree_id, Blackboard::Ptr bb, const std::string& instance_name) {
+    const TreeDefinition* def = findDefinition(tree_id);
+    auto subtree = std::make_unique<Subtree>();
+    subtree->tree_id = tree_id;
+    subtree->instance_name = instance_name;
+    subtree->blackboard = std::move(bb);
+    Subtree* raw = subtree.get();
+    subtrees_.push_back(std::move(subtree));
+    stack_.push_back(tree_id);
+    charge(def->root, instance_name.size() + tree_id.size());
+    return *raw;
+  }
+
   std::string definedTrees() const {
     std::string out;
     for (const auto* d : {&doc_, &factory_.registeredTrees()}) {
@@ -286,19 +304,72 @@ class Builder {
     }
   }
 
+  // counts what building copies, so that a SubTree instantiated many times over cannot exhaust memory
+  void charge(const XmlElement& e, std::size_t bytes) {
+    bytes_ += bytes;
+    if (bytes_ > kMaxBuildBytes) {
+      throw ParseError(e.file, e.line, "building the tree copies more than " + std::to_string(kMaxBuildBytes >> 20) +
+                                           " MiB of names, paths and port values (the limit); expected a smaller tree");
+    }
+  }
+
+  // keeps the depth of build(), and of every recursion over the built tree, within the limit
+  struct DepthGuard {
+    DepthGuard(int& depth, const XmlElement& e) : depth_(depth) {
+      if (++depth_ > kMaxNodeDepth) {
+        throw ParseError(e.file, e.line, "the tree is more than " + std::to_string(kMaxNodeDepth) +
+                                             " nodes deep, counted through SubTrees (the limit); expected a shallower tree");
+      }
+    }
+    ~DepthGuard() { --depth_; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+    int& depth_;
+  };
+
+  // the only recursion of tree creation, through children and SubTrees: its frame is kept small (the work is
+  // in makeNode), so that kMaxNodeDepth levels fit in the stack even under AddressSanitizer
   TreeNode* build(const XmlElement& e, Subtree& subtree, const std::string& path_prefix) {
+    const DepthGuard guard(depth_, e);
+    Subtree* inner = nullptr;
+    TreeNode* raw = makeNode(e, subtree, path_prefix, inner);
+    if (inner != nullptr) {
+      // a SubTree node: its definition is built into the instance made for it
+      static_cast<SubTreeNode*>(raw)->setChild(build(findDefinition(inner->tree_id)->root, *inner, inner->instance_name));
+      stack_.pop_back();
+      return raw;
+    }
+    for (const XmlElement& c : e.children) attachChild(raw, build(c, subtree, path_prefix), e);
+    return raw;
+  }
+
+  [[gnu::noinline]] static void attachChild(TreeNode* parent, TreeNode* child, const XmlElement& e) {
+    if (auto* control = dynamic_cast<ControlNode*>(parent)) control->addChild(child);
+    else if (auto* decorator = dynamic_cast<DecoratorNode*>(parent)) decorator->setChild(child);
+    else throw ParseError(e.file, e.line, "'" + e.id + "' cannot have children");
+  }
+
+  // builds the node of one element, without its children; a SubTree also gets its instance, in inner
+  [[gnu::noinline]] TreeNode* makeNode(const XmlElement& e, Subtree& subtree, const std::string& path_prefix,
+                                       Subtree*& inner) {
     NodeConfig config;
     config.blackboard = subtree.blackboard;
     config.context = &context_;
     if (next_uid_ == 0xFFFF) throw ParseError(e.file, e.line, "the tree has more than 65534 nodes");
+    if (budget_ != nullptr && (*budget_)-- == 0) {
+      throw ParseError(e.file, e.line, "checking every tree of the file builds more than " +
+                                           std::to_string(kMaxCheckNodes) +
+                                           " nodes in all (the limit); expected fewer or smaller trees");
+    }
     config.uid = next_uid_++;
     config.file = e.file;
     config.line = e.line;
     const std::string* name_attr = e.attribute("name");
     const std::string name = name_attr != nullptr ? *name_attr : e.id;
     config.path = (path_prefix.empty() ? "" : path_prefix + "/") + name + "::" + std::to_string(config.uid);
+    charge(e, sizeof(TreeNode) + name.size() + config.path.size());
 
-    if (e.isSubTree()) return buildSubTreeNode(e, subtree, std::move(config), name);
+    if (e.isSubTree()) return buildSubTreeNode(e, subtree, std::move(config), name, inner);
 
     const NodeManifest& m = manifestFor(e);
     // ports: every attribute must be a declared port; literals must convert
@@ -317,6 +388,7 @@ class Builder {
       addPort(e, subtree, config, a.name, a.value, port->second);
     }
     for (const auto& [port_name, info] : m.ports) {
+      charge(e, sizeof(PortRemap));
       if (e.attribute(port_name) != nullptr) continue;
       if (info.hasDefault()) {
         addPort(e, subtree, config, port_name, info.defaultValue(), info);
@@ -337,20 +409,15 @@ class Builder {
                                            ", found " + std::to_string(n));
     }
 
-    std::unique_ptr<TreeNode> node = makeNode(m, e, name, std::move(config));
+    std::unique_ptr<TreeNode> node = instantiate(m, e, name, std::move(config));
     TreeNode* raw = node.get();
     subtree.nodes.push_back(std::move(node));
-    for (const XmlElement& c : e.children) {
-      TreeNode* child = build(c, subtree, path_prefix);
-      if (auto* control = dynamic_cast<ControlNode*>(raw)) control->addChild(child);
-      else if (auto* decorator = dynamic_cast<DecoratorNode*>(raw)) decorator->setChild(child);
-      else throw ParseError(e.file, e.line, "'" + e.id + "' cannot have children");
-    }
     return raw;
   }
 
   void addPort(const XmlElement& e, Subtree& subtree, NodeConfig& config, const std::string& port,
                const std::string& value, const PortInfo& info) {
+    charge(e, port.size() + value.size());
     const bool pointer = isBlackboardPointer(value);
     if (pointer) {
       declare(e, *subtree.blackboard, port, value, info);
@@ -368,8 +435,8 @@ class Builder {
     if (info.direction() != PortDirection::kInput) config.output_ports.push_back({port, value});
   }
 
-  std::unique_ptr<TreeNode> makeNode(const NodeManifest& m, const XmlElement& e, const std::string& name,
-                                     NodeConfig config) {
+  std::unique_ptr<TreeNode> instantiate(const NodeManifest& m, const XmlElement& e, const std::string& name,
+                                        NodeConfig config) {
     std::unique_ptr<TreeNode> node;
     if (m.model_only) {
       if (m.type == NodeType::kControl) node = std::make_unique<ModelOnlyControl>(name, std::move(config));
@@ -394,7 +461,8 @@ class Builder {
     return node;
   }
 
-  TreeNode* buildSubTreeNode(const XmlElement& e, Subtree& subtree, NodeConfig config, const std::string& name) {
+  TreeNode* buildSubTreeNode(const XmlElement& e, Subtree& subtree, NodeConfig config, const std::string& name,
+                             Subtree*& inner) {
     if (findDefinition(e.id) == nullptr) {
       throw ParseError(e.file, e.line, "SubTree '" + e.id + "' is not defined (defined trees: " + definedTrees() + ")");
     }
@@ -404,6 +472,11 @@ class Builder {
       throw ParseError(e.file, e.line, "SubTree '" + e.id + "' includes itself (" + chain + e.id + ")");
     }
     if (!e.children.empty()) throw ParseError(e.file, e.line, "SubTree '" + e.id + "' takes no children");
+    if (static_cast<int>(stack_.size()) > kMaxSubTreeDepth) {
+      throw ParseError(e.file, e.line, "SubTree '" + e.id + "' nests SubTrees more than " +
+                                           std::to_string(kMaxSubTreeDepth) +
+                                           " levels deep (the limit); expected a shallower tree");
+    }
 
     auto child_bb = Blackboard::create(subtree.blackboard);
     const std::string instance =
@@ -422,6 +495,7 @@ class Builder {
         throw ParseError(e.file, e.line, "attribute '" + a.name + "' is not supported on SubTree");
       }
       std::string_view key;
+      charge(e, a.name.size() + a.value.size());
       if (isBlackboardPointer(a.value, &key)) {
         child_bb->addSubtreeRemapping(a.name, key == "=" ? a.name : std::string(key));
       } else {
@@ -434,7 +508,7 @@ class Builder {
     node->remapping() = e.attributes;
     SubTreeNode* raw = node.get();
     subtree.nodes.push_back(std::move(node));
-    raw->setChild(buildSubtree(e.id, child_bb, instance));
+    inner = &openSubtree(e.id, child_bb, instance);
     return raw;
   }
 
@@ -453,6 +527,9 @@ class Builder {
   std::vector<std::unique_ptr<Subtree>>& subtrees_;
   std::vector<std::string> stack_;
   std::uint16_t next_uid_ = 1;
+  std::size_t* budget_;  // nodes left to checkDocument, or nullptr
+  int depth_ = 0;
+  std::size_t bytes_ = 0;
 };
 
 }  // namespace
@@ -466,6 +543,16 @@ std::unique_ptr<TreeNode> Factory::buildRegistered(const std::string& id, const 
 
 Tree Factory::createTree(const TreeDocument& document, std::string tree_id, Blackboard::Ptr blackboard,
                          const TreeOptions& options) const {
+  return buildTree(document, std::move(tree_id), std::move(blackboard), options, nullptr);
+}
+
+void Factory::checkDocument(const TreeDocument& document, const TreeOptions& options) const {
+  std::size_t budget = kMaxCheckNodes;
+  for (const TreeDefinition& def : document.trees) (void)buildTree(document, def.id, nullptr, options, &budget);
+}
+
+Tree Factory::buildTree(const TreeDocument& document, std::string tree_id, Blackboard::Ptr blackboard,
+                        const TreeOptions& options, std::size_t* budget) const {
   if (tree_id.empty()) tree_id = document.main_tree;
   const std::string file = document.files.empty() ? std::string("<text>") : document.files.front();
   if (tree_id.empty()) {
@@ -474,7 +561,7 @@ Tree Factory::createTree(const TreeDocument& document, std::string tree_id, Blac
                                             : "several BehaviorTrees and no main_tree_to_execute to choose one");
   }
   Tree tree;
-  Builder builder(*this, document, options, tree, *tree.manifests_, *tree.context_, tree.subtrees_);
+  Builder builder(*this, document, options, tree, *tree.manifests_, *tree.context_, tree.subtrees_, budget);
   if (builder.findDefinition(tree_id) == nullptr) {
     throw ParseError(file, 1, "BehaviorTree '" + tree_id + "' is not defined");
   }

@@ -1,3 +1,5 @@
+#include <cctype>
+#include <cstring>
 #include "workcell/bt/tree_document.hpp"
 
 #include <tinyxml2.h>
@@ -8,10 +10,69 @@
 #include <sstream>
 
 #include "workcell/bt/errors.hpp"
+#include "workcell/bt/names.hpp"
 
 namespace workcell::bt {
 
 namespace {
+
+// the first closing tag that does not match the open element (line 0: none found; comments, CDATA,
+// declarations and processing instructions are skipped)
+struct Mismatch {
+  int line = 0;             // the closing tag's
+  std::string closing;      // its name
+  std::string open;         // the element it should close ("" when none is open)
+  int open_line = 0;
+};
+Mismatch mismatchedClose(const std::string& text) {
+  std::vector<std::pair<std::string, int>> open;
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') ++line;
+    if (text[i] != '<' || i + 1 >= text.size()) continue;
+    const char next = text[i + 1];
+    auto skipTo = [&](const char* end) {
+      const std::size_t e = text.find(end, i + 1);
+      const std::size_t stop = e == std::string::npos ? text.size() : e + std::strlen(end);
+      for (std::size_t k = i; k < stop && k < text.size(); ++k) line += text[k] == '\n' ? 1 : 0;
+      if (text[i] == '\n') --line;
+      i = stop - 1;
+    };
+    if (text.compare(i, 4, "<!--") == 0) {
+      skipTo("-->");
+      continue;
+    }
+    if (text.compare(i, 9, "<![CDATA[") == 0) {
+      skipTo("]]>");
+      continue;
+    }
+    if (next == '?' || next == '!') {
+      skipTo(">");
+      continue;
+    }
+    const bool closing = next == '/';
+    std::size_t k = i + (closing ? 2 : 1);
+    std::string name;
+    while (k < text.size() && (std::isalnum(static_cast<unsigned char>(text[k])) != 0 || text[k] == '_' ||
+                               text[k] == '-' || text[k] == '.' || text[k] == ':')) {
+      name += text[k++];
+    }
+    const std::size_t end = text.find('>', k);
+    if (end == std::string::npos) return {};
+    const bool empty = !closing && end > 0 && text[end - 1] == '/';
+    if (closing) {
+      if (open.empty()) return {line, name, "", 0};
+      if (open.back().first != name) return {line, name, open.back().first, open.back().second};
+      open.pop_back();
+    } else if (!empty) {
+      open.emplace_back(name, line);
+    }
+    for (std::size_t m = i; m < end; ++m) line += text[m] == '\n' ? 1 : 0;
+    if (text[i] == '\n') --line;
+    i = end;
+  }
+  return {};
+}
 
 namespace fs = std::filesystem;
 
@@ -26,30 +87,162 @@ std::optional<NodeType> modelType(std::string_view tag) {
   return std::nullopt;
 }
 
+// the IDs an explicit element may not give its node type: written back in compact form they would read as a tag
+bool isReservedId(std::string_view id) { return kExplicitTags.count(id) != 0 || id == "SubTree"; }
+
+std::string mib(std::uintmax_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+std::string tooLarge(const std::string& what, std::uintmax_t size) {
+  return what + " is " + std::to_string(size) + " bytes, more than the limit of " + mib(kMaxTreeFileBytes) +
+         "; expected a tree file of at most " + std::to_string(kMaxTreeFileBytes) + " bytes";
+}
+
+// counts elements and attributes before tinyxml2 sees the text: tinyxml2 checks for duplicate attributes in
+// quadratic time and holds every element in memory, so a hostile file has to be stopped before it
+void scanText(std::string_view text, const std::string& file, std::size_t& elements) {
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  int line = 1;
+  // moves i past the next occurrence of end, counting lines on the way
+  auto skipPast = [&](std::string_view end) {
+    const std::size_t at = text.find(end, i);
+    const std::size_t stop = at == std::string_view::npos ? n : at + end.size();
+    line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(i),
+                                        text.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    i = stop;
+  };
+  while (i < n) {
+    const char c = text[i];
+    if (c != '<') {
+      if (c == '\n') ++line;
+      ++i;
+      continue;
+    }
+    if (text.compare(i, 4, "<!--") == 0) {
+      skipPast("-->");
+      continue;
+    }
+    if (text.compare(i, 9, "<![CDATA[") == 0) {
+      skipPast("]]>");
+      continue;
+    }
+    if (i + 1 < n && (text[i + 1] == '?' || text[i + 1] == '!' || text[i + 1] == '/')) {
+      skipPast(">");
+      continue;
+    }
+    // the start tag of an element
+    const int start_line = line;
+    if (++elements > kMaxTreeElements) {
+      throw ParseError(file, line, "more than " + std::to_string(kMaxTreeElements) +
+                                       " elements in the file and its includes (the limit); expected a smaller tree");
+    }
+    std::size_t attributes = 0;
+    ++i;
+    while (i < n && text[i] != '>') {
+      const char t = text[i];
+      if (t == '"' || t == '\'') {
+        ++i;
+        skipPast(t == '"' ? "\"" : "'");
+        continue;
+      }
+      if (t == '\n') ++line;
+      if (t == '=' && ++attributes > kMaxElementAttributes) {
+        throw ParseError(file, start_line, "an element with more than " + std::to_string(kMaxElementAttributes) +
+                                               " attributes (the limit); expected fewer ports");
+      }
+      ++i;
+    }
+  }
+}
+
 class Reader {
  public:
   explicit Reader(TreeDocument& doc) : doc_(doc) {}
 
-  void readFile(const fs::path& path) {
+  // reads a file given by the caller, or through the <include> at from_file:from_line
+  void readFile(const fs::path& path, const std::string& from_file = {}, int from_line = 0) {
     const std::string file = path.string();
+    // a file that cannot be read is reported where it is included, else at line 0 of itself
+    auto fail = [&](const std::string& what) {
+      return from_file.empty() ? ParseError(file, 0, what) : ParseError(from_file, from_line, what);
+    };
+    const std::string named = from_file.empty() ? "the file" : "included file '" + file + "'";
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (ec || !fs::exists(status)) {
+      throw fail(from_file.empty() ? "cannot open the file" : named + " does not exist");
+    }
+    // /dev/zero, a FIFO or a folder would be read forever or not at all
+    if (!fs::is_regular_file(status)) {
+      throw fail(named + " is not a regular file; expected a tree file (only regular files can be read)");
+    }
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxTreeFileBytes) throw fail(tooLarge(named, size));
+
+    fs::path canonical = fs::canonical(path, ec);
+    if (ec) canonical = fs::absolute(path, ec);
+    const std::string key = canonical.string();
+    if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) {
+      std::string chain;
+      for (const auto& f : names_) chain += f + " -> ";
+      throw fail(named + " includes itself (" + chain + file + "); expected no include cycles");
+    }
+    // a file included twice (a shared TreeNodesModel, say) is read once
+    if (std::find(read_.begin(), read_.end(), key) != read_.end()) return;
+    if (static_cast<int>(stack_.size()) >= kMaxIncludeDepth) {
+      throw fail("includes are nested more than " + std::to_string(kMaxIncludeDepth) +
+                 " files deep (the limit); expected a shallower chain of includes");
+    }
+
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw ParseError(file, 0, "cannot open the file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    readText(ss.str(), file, path.parent_path());
+    if (!in) throw fail(from_file.empty() ? "cannot open the file" : "cannot open " + named);
+    // the size on disk can lie (files in /proc say 0), so the reading stops at the limit too
+    std::string text;
+    std::string buffer(std::size_t{1} << 16, '\0');
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+      text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+      if (text.size() > kMaxTreeFileBytes) throw fail(tooLarge(named, text.size()) + " (at least)");
+    }
+    readText(text, file, path.parent_path(), key);
   }
 
-  void readText(const std::string& text, const std::string& file, const fs::path& base_dir) {
-    if (std::find(stack_.begin(), stack_.end(), file) != stack_.end()) {
-      throw ParseError(file, 0, "the file includes itself");
-    }
-    stack_.push_back(file);
+  void readText(const std::string& text, const std::string& file, const fs::path& base_dir, std::string key = {}) {
+    if (key.empty()) key = file;
+    if (text.size() > kMaxTreeFileBytes) throw ParseError(file, 0, tooLarge("the text", text.size()));
+    stack_.push_back(key);
+    names_.push_back(file);
+    read_.push_back(key);
     doc_.files.push_back(file);
+    scanText(text, file, elements_);
 
     tinyxml2::XMLDocument xml;
     if (xml.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+      if (xml.ErrorID() == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
+        throw ParseError(file, xml.ErrorLineNum(),
+                         "elements are nested more than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
+                             " levels deep (the XML reader's limit); expected a shallower tree (use SubTrees)");
+      }
       std::string what = xml.ErrorStr() != nullptr ? xml.ErrorStr() : "malformed XML";
-      throw ParseError(file, xml.ErrorLineNum(), "malformed XML: " + what);
+      int line = std::max(1, xml.ErrorLineNum());
+      // tinyxml2 names the line of the element whose closing tag is wrong; the reader wants the tag's own
+      if (xml.ErrorID() == tinyxml2::XML_ERROR_MISMATCHED_ELEMENT) {
+        if (const Mismatch m = mismatchedClose(text); m.line > 0) {
+          line = m.line;
+          what = "</" + m.closing + "> does not close " +
+                 (m.open.empty() ? std::string("any open element")
+                                 : "<" + m.open + ">, which is open since line " + std::to_string(m.open_line));
+        }
+      }
+      if (text.find_first_not_of(" \t\r\n") == std::string::npos) what = "the file is empty; expected a <root> element";
+      throw ParseError(file, line, "malformed XML: " + what);
+    }
+    // tinyxml2 keeps a DTD as an unknown node and never expands its entities; refuse it rather than
+    // let "&lol9;" through as literal text the author did not mean
+    for (const tinyxml2::XMLNode* n = xml.FirstChild(); n != nullptr; n = n->NextSibling()) {
+      if (n->ToUnknown() != nullptr) {
+        throw ParseError(file, n->GetLineNum(),
+                         "a DTD (<!DOCTYPE ...> or <!ENTITY ...>) is not supported in tree files; expected none");
+      }
     }
     const tinyxml2::XMLElement* root = xml.RootElement();
     if (root == nullptr || std::string_view(root->Name()) != "root") {
@@ -68,11 +261,8 @@ class Reader {
       if (tag == "include") {
         const char* p = child->Attribute("path");
         if (p == nullptr) throw ParseError(file, child->GetLineNum(), "<include> needs a path attribute");
-        fs::path included = fs::path(p).is_absolute() ? fs::path(p) : base_dir / p;
-        if (!fs::exists(included)) {
-          throw ParseError(file, child->GetLineNum(), "included file '" + included.string() + "' does not exist");
-        }
-        readFile(included);
+        const fs::path included = fs::path(p).is_absolute() ? fs::path(p) : base_dir / p;
+        readFile(included, file, child->GetLineNum());
       } else if (tag == "BehaviorTree") {
         readTree(*child, file);
       } else if (tag == "TreeNodesModel") {
@@ -84,12 +274,24 @@ class Reader {
       }
     }
     stack_.pop_back();
+    names_.pop_back();
   }
 
  private:
+  static void checkName(std::string_view what, std::string_view id, const std::string& file, int line,
+                        bool node_type) {
+    std::string problem = nameProblem(id);
+    if (problem.empty() && node_type && isReservedId(id)) problem = "is reserved";
+    if (!problem.empty()) {
+      throw ParseError(file, line, std::string(what) + " '" + std::string(id) + "' " + problem + "; " +
+                                       std::string(kNameRule));
+    }
+  }
+
   void readTree(const tinyxml2::XMLElement& e, const std::string& file) {
     const char* id = e.Attribute("ID");
     if (id == nullptr || *id == '\0') throw ParseError(file, e.GetLineNum(), "<BehaviorTree> needs an ID attribute");
+    checkName("BehaviorTree ID", id, file, e.GetLineNum(), false);
     if (doc_.findTree(id) != nullptr) {
       throw ParseError(file, e.GetLineNum(), std::string("BehaviorTree '") + id + "' is defined twice");
     }
@@ -109,24 +311,29 @@ class Reader {
     doc_.trees.push_back(std::move(def));
   }
 
+  // recursive, but tinyxml2 has already refused elements nested more than TINYXML2_MAX_ELEMENT_DEPTH deep
   XmlElement readElement(const tinyxml2::XMLElement& e, const std::string& file) {
     XmlElement out;
     out.tag = e.Name();
     out.file = file;
     out.line = e.GetLineNum();
     const char* id = e.Attribute("ID");
-    if (kExplicitTags.count(out.tag) != 0 || out.tag == "SubTree") {
+    const bool explicit_form = kExplicitTags.count(out.tag) != 0;
+    if (explicit_form || out.tag == "SubTree") {
       if (id == nullptr || *id == '\0') {
         throw ParseError(file, out.line, "<" + out.tag + "> needs an ID attribute");
       }
       out.id = id;
+      if (explicit_form) checkName("node type ID", out.id, file, out.line, true);
+      else checkName("SubTree ID", out.id, file, out.line, false);
     } else {
       out.id = out.tag;
+      checkName("node type ID", out.id, file, out.line, true);
     }
     for (const auto* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
       const std::string_view name = a->Name();
       // ID is consumed above except in the compact form, where it is a port like any other
-      if (name == "ID" && (kExplicitTags.count(out.tag) != 0 || out.tag == "SubTree")) continue;
+      if (name == "ID" && (explicit_form || out.tag == "SubTree")) continue;
       out.attributes.push_back({std::string(name), a->Value()});
     }
     for (const auto* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
@@ -147,6 +354,8 @@ class Reader {
       if (id == nullptr || *id == '\0') {
         throw ParseError(file, m->GetLineNum(), std::string("<") + m->Name() + "> in TreeNodesModel needs an ID");
       }
+      checkName(*type == NodeType::kSubTree ? "SubTree ID" : "node type ID", id, file, m->GetLineNum(),
+                *type != NodeType::kSubTree);
       NodeModel model;
       model.type = *type;
       model.id = id;
@@ -165,6 +374,12 @@ class Reader {
         }
         const char* name = p->Attribute("name");
         if (name == nullptr || *name == '\0') throw ParseError(file, p->GetLineNum(), "a port needs a name");
+        // the port is written back as an attribute name, so it has to be one
+        if (std::string problem = portNameProblem(name); !problem.empty()) {
+          throw ParseError(file, p->GetLineNum(),
+                           std::string("port name '") + name + "' " + problem +
+                               "; expected a letter, then letters, digits, '_' or '-' (not ID or name)");
+        }
         port.name = name;
         if (const char* t = p->Attribute("type")) port.type = t;
         if (const char* d = p->Attribute("default")) {
@@ -180,7 +395,10 @@ class Reader {
   }
 
   TreeDocument& doc_;
-  std::vector<std::string> stack_;
+  std::vector<std::string> stack_;  // canonical paths of the files being read, outermost first
+  std::vector<std::string> names_;  // the same files as named in the includes, for messages
+  std::vector<std::string> read_;   // canonical paths of every file read so far
+  std::size_t elements_ = 0;
 };
 
 }  // namespace
@@ -230,8 +448,15 @@ TreeDocument parseTreeText(const std::string& text, const std::string& file, con
 }
 
 std::size_t countElements(const XmlElement& element) {
-  std::size_t n = 1;
-  for (const auto& c : element.children) n += countElements(c);
+  // iterative, so that no document built in code can overflow the stack here
+  std::size_t n = 0;
+  std::vector<const XmlElement*> pending{&element};
+  while (!pending.empty()) {
+    const XmlElement* e = pending.back();
+    pending.pop_back();
+    ++n;
+    for (const auto& c : e->children) pending.push_back(&c);
+  }
   return n;
 }
 

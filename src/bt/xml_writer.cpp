@@ -5,6 +5,7 @@
 #include <set>
 
 #include "workcell/bt/decorators/subtree_node.hpp"
+#include "workcell/bt/names.hpp"
 
 namespace workcell::bt {
 
@@ -27,17 +28,48 @@ void writeModel(XMLDocument& doc, XMLElement& models, const NodeManifest& m) {
   models.InsertEndChild(e);
 }
 
-void collectIds(const XmlElement& e, std::set<std::string>& ids) {
-  if (!e.isSubTree()) ids.insert(e.id);
-  for (const auto& c : e.children) collectIds(c, ids);
+std::optional<NodeType> modelTagType(std::string_view tag) {
+  if (tag == "Condition") return NodeType::kCondition;
+  if (tag == "Control") return NodeType::kControl;
+  if (tag == "Decorator") return NodeType::kDecorator;
+  if (tag == "Action") return NodeType::kAction;
+  return std::nullopt;
 }
 
-XMLElement* writeElement(XMLDocument& doc, const XmlElement& e) {
-  // the compact form for every node but SubTree, as BehaviorTree.CPP writes it
-  XMLElement* out = doc.NewElement(e.isSubTree() ? "SubTree" : e.id.c_str());
-  if (e.isSubTree()) out->SetAttribute("ID", e.id.c_str());
+void collectIds(const XmlElement& root, std::set<std::string>& ids) {
+  std::vector<const XmlElement*> pending{&root};
+  while (!pending.empty()) {
+    const XmlElement* e = pending.back();
+    pending.pop_back();
+    if (!e->isSubTree()) ids.insert(e->id);
+    for (const auto& c : e->children) pending.push_back(&c);
+  }
+}
+
+// the compact form <ID/> reads back only when the ID is an XML name that is not one of the explicit tags
+bool compactForm(const std::string& id) {
+  return isXmlName(id) && id != "Action" && id != "Condition" && id != "Control" && id != "Decorator" &&
+         id != "SubTree";
+}
+
+// the tag of the explicit form <Action ID="..."/> for a node of that type
+const char* explicitTag(NodeType type) {
+  switch (type) {
+    case NodeType::kCondition: return "Condition";
+    case NodeType::kControl: return "Control";
+    case NodeType::kDecorator: return "Decorator";
+    default: return "Action";
+  }
+}
+
+XMLElement* writeElement(XMLDocument& doc, const XmlElement& e, const auto& type_of) {
+  // the compact form for every node but SubTree, as BehaviorTree.CPP writes it, unless the ID cannot be a tag
+  const bool compact = !e.isSubTree() && compactForm(e.id);
+  const char* tag = e.isSubTree() ? "SubTree" : compact ? e.id.c_str() : explicitTag(type_of(e));
+  XMLElement* out = doc.NewElement(tag);
+  if (!compact) out->SetAttribute("ID", e.id.c_str());
   for (const auto& a : e.attributes) out->SetAttribute(a.name.c_str(), a.value.c_str());
-  for (const auto& c : e.children) out->InsertEndChild(writeElement(doc, c));
+  for (const auto& c : e.children) out->InsertEndChild(writeElement(doc, c, type_of));
   return out;
 }
 
@@ -63,11 +95,17 @@ std::string writeDocumentXml(const TreeDocument& document, const Factory& factor
   root->SetAttribute("BTCPP_format", "4");
   if (!document.main_tree.empty()) root->SetAttribute("main_tree_to_execute", document.main_tree.c_str());
   doc.InsertEndChild(root);
+  // the kind of a node, for the explicit form: the tag it was read with, else what its manifest says
+  auto type_of = [&](const XmlElement& e) {
+    if (auto t = modelTagType(e.tag)) return *t;
+    auto m = factory.resolveManifest(e.id, document);
+    return m ? m->type : NodeType::kAction;
+  };
   std::set<std::string> ids;
   for (const auto& t : document.trees) {
     XMLElement* bt = doc.NewElement("BehaviorTree");
     bt->SetAttribute("ID", t.id.c_str());
-    bt->InsertEndChild(writeElement(doc, t.root));
+    bt->InsertEndChild(writeElement(doc, t.root, type_of));
     root->InsertEndChild(bt);
     collectIds(t.root, ids);
   }
@@ -91,8 +129,12 @@ std::string writeTreeXml(const Tree& tree, bool add_metadata, bool include_built
 
   std::function<void(const TreeNode&, XMLElement&)> add = [&](const TreeNode& n, XMLElement& parent) {
     const auto* sub = dynamic_cast<const SubTreeNode*>(&n);
-    XMLElement* e = doc.NewElement(sub != nullptr ? "SubTree" : n.registrationName().c_str());
+    const bool compact = sub == nullptr && compactForm(n.registrationName());
+    XMLElement* e = doc.NewElement(sub != nullptr ? "SubTree"
+                                   : compact      ? n.registrationName().c_str()
+                                                  : explicitTag(n.type()));
     if (sub != nullptr) e->SetAttribute("ID", sub->subtreeId().c_str());
+    else if (!compact) e->SetAttribute("ID", n.registrationName().c_str());
     e->SetAttribute("name", n.name().c_str());
     if (add_metadata) {
       e->SetAttribute("_uid", n.uid());

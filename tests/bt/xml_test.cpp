@@ -140,9 +140,10 @@ TEST_F(XmlTest, SubTreeIncludesItself) {
 <SubTree ID="Loop"/></Sequence></BehaviorTree></root>)",
               4, "includes itself");
 }
+// Tests that a closing tag that does not match is reported at its own line, naming the open element.
 TEST_F(XmlTest, MalformedXml) {
-  expectError("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n<Sequence>\n</BehaviorTree></root>", 3,
-              "malformed XML");
+  expectError("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n<Sequence>\n</BehaviorTree></root>", 4,
+              "malformed XML: </BehaviorTree> does not close <Sequence>, which is open since line 3");
 }
 TEST_F(XmlTest, WrongFormatVersion) {
   expectError("<root BTCPP_format=\"3\"><BehaviorTree ID=\"M\"><A name=\"a\"/></BehaviorTree></root>", 1,

@@ -14,6 +14,12 @@
 
 namespace workcell::bt {
 
+/// Limits of tree creation, so that no file can exhaust the stack or memory; each is named in its message.
+inline constexpr int kMaxSubTreeDepth = 256;  // SubTrees inside SubTrees
+inline constexpr int kMaxNodeDepth = 1024;    // nodes from the root to a leaf, counted through SubTrees
+inline constexpr std::size_t kMaxBuildBytes = std::size_t{64} << 20;  // names, paths and ports of all nodes
+inline constexpr std::size_t kMaxCheckNodes = 1000000;  // nodes built by checkDocument, all trees together
+
 /// Options of tree creation.
 struct TreeOptions {
   /// Build node types known only from TreeNodesModel as placeholders (for checking); ticking one throws.
@@ -75,6 +81,9 @@ class Factory {
   /// Builds tree_id (the main tree when empty) of a document; throws ParseError naming file and line.
   Tree createTree(const TreeDocument& document, std::string tree_id = {}, Blackboard::Ptr blackboard = nullptr,
                   const TreeOptions& options = TreeOptions()) const;
+  /// Builds every tree of a document once, as `tree check` does, within kMaxCheckNodes nodes in all (a file of
+  /// thousands of trees, each a SubTree of one large tree, would otherwise take hours); throws ParseError.
+  void checkDocument(const TreeDocument& document, const TreeOptions& options = TreeOptions()) const;
   /// Parses a file and builds its main tree.
   Tree createTreeFromFile(const std::filesystem::path& file, Blackboard::Ptr blackboard = nullptr) const;
   /// Parses XML text and builds its main tree.
@@ -89,6 +98,9 @@ class Factory {
   std::unique_ptr<TreeNode> buildRegistered(const std::string& id, const std::string& name, NodeConfig config) const;
 
  private:
+  // createTree, drawing on a budget of nodes shared by several trees when budget is not null
+  Tree buildTree(const TreeDocument& document, std::string tree_id, Blackboard::Ptr blackboard,
+                 const TreeOptions& options, std::size_t* budget) const;
   struct Registration {
     NodeManifest manifest;
     NodeBuilder builder;

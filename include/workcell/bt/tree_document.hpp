@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -9,6 +11,12 @@
 #include "workcell/bt/tree_node.hpp"
 
 namespace workcell::bt {
+
+/// Limits that keep a hostile tree file from exhausting memory, time or the stack; each is named in its message.
+inline constexpr std::uintmax_t kMaxTreeFileBytes = 16u << 20;  // one file, or one text
+inline constexpr int kMaxIncludeDepth = 32;                      // files open at once through <include>
+inline constexpr std::size_t kMaxTreeElements = 100000;          // elements of a file and its includes
+inline constexpr std::size_t kMaxElementAttributes = 128;        // attributes of one element
 
 /// One element of a tree definition as written in XML, before any node is built.
 struct XmlElement {

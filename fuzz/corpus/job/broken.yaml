@@ -1,0 +1,2 @@
+job: [unterminated
+workers: {name: 

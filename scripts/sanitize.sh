@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Builds the fast test suite (no MuJoCo) with AddressSanitizer and UndefinedBehaviorSanitizer into
+# ./build-asan and runs it with ctest; any finding fails the test that hit it, and so the script.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+build=build-asan
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+
+mkdir -p "$build"
+echo "sanitize: building into ./$build (log: $build/build.log)"
+start=$SECONDS
+if ! CXXFLAGS="$flags" CFLAGS="$flags" LDFLAGS="-fsanitize=address,undefined" \
+    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWORKCELL_WITH_SIM=OFF -DWORKCELL_BUILD_BENCH=OFF \
+    >"$build/build.log" 2>&1 ||
+   ! cmake --build "$build" -j"$(nproc)" >>"$build/build.log" 2>&1; then
+  grep -E 'error|Error' -A5 "$build/build.log" | head -60 >&2
+  echo "sanitize: the build failed; see $build/build.log" >&2
+  exit 1
+fi
+echo "sanitize: built in $((SECONDS - start)) s"
+
+start=$SECONDS
+export ASAN_OPTIONS=detect_leaks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+status=0
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" || status=$?
+echo "sanitize: tests ran in $((SECONDS - start)) s"
+exit "$status"
