@@ -1,0 +1,5 @@
+job: small
+workers:
+  - {name: r1, kind: robot}
+tasks: []
+groups: []

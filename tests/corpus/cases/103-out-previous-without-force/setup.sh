@@ -1,0 +1,2 @@
+"$WORKCELL_BIN" run job --executor nominal --out prev > /dev/null
+test -f prev/summary.json
