@@ -6,7 +6,8 @@ add_library(workcell_alloc
   canonical.cpp
   availability_policy.cpp)
 add_library(workcell::alloc ALIAS workcell_alloc)
-target_include_directories(workcell_alloc PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(workcell_alloc PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_alloc PRIVATE GLPK::GLPK)
 target_compile_features(workcell_alloc PUBLIC cxx_std_20)
 workcell_warnings(workcell_alloc)

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -32,6 +33,7 @@ struct RunArgs {
   std::string solver = "auto";
   std::string seed = "0";
   std::string out;
+  bool out_given = false;  // --out was on the command line (an empty value is then an error)
   bool force = false;
   std::string policies = "none,binary,remaining";
   std::string human_in;   // text channel: reports from this file ("-" = stdin)
@@ -129,7 +131,49 @@ void checkChannelOutput(const std::string& path, bool force) {
   if (fs::is_directory(st)) throw report::OutputRefused("--human-out '" + path + "': is a folder; expected a file");
 }
 
+// WIDTHxHEIGHT, each from 16 to 4096
+std::pair<int, int> parseFrameSize(const std::string& text) {
+  const std::string expected = "--size: expected WIDTHxHEIGHT, each from 16 to 4096, found '" + text + "'";
+  const auto x = text.find('x');
+  if (x == std::string::npos || x == 0 || x + 1 >= text.size() || x > 4 || text.size() - x - 1 > 4 ||
+      text.find_first_not_of("0123456789x") != std::string::npos || text.find('x', x + 1) != std::string::npos) {
+    throw std::invalid_argument(expected);
+  }
+  const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
+  if (w < 16 || w > 4096 || h < 16 || h > 4096) throw std::invalid_argument(expected);
+  return {w, h};
+}
+
+// a file the text channel reads: an existing file, a pipe or a device, not a folder
+void checkChannelInput(const std::string& path) {
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (!fs::exists(st)) throw std::invalid_argument("--human-in '" + path + "': no such file");
+  if (fs::is_directory(st)) throw std::invalid_argument("--human-in '" + path + "': is a folder; expected a file of reports");
+}
+
+// removes a file this run created unless the run gets to keep it
+class CreatedFile {
+ public:
+  void track(const fs::path& p) {
+    std::error_code ec;
+    if (!fs::exists(p, ec)) path_ = p;
+  }
+  void keep() { path_.clear(); }
+  ~CreatedFile() {
+    std::error_code ec;
+    if (!path_.empty() && fs::is_regular_file(path_, ec)) fs::remove(path_, ec);
+  }
+
+ private:
+  fs::path path_;
+};
+
 int run(const RunArgs& a) {
+  if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
+  if (!a.video.empty() && a.render_dir.empty() && a.executor == "nominal") {
+    throw std::invalid_argument("--video: rendering needs the physics executor (a job with a physics workcell)");
+  }
   const job::Job job = job::loadJob(a.job);
   episode::RunSpec spec = specOf(a, job, a.policy);
   const std::string name = folderName(job);
@@ -137,20 +181,13 @@ int run(const RunArgs& a) {
   report::OutputFolder out(outputRequest(job, "--out", a.out, fs::path("out") / name, a.force));
   std::optional<report::OutputFolder> frames;
   if (!a.render_dir.empty() || !a.video.empty()) {
+    const auto [width, height] = parseFrameSize(a.size);
     frames.emplace(outputRequest(job, "--render", a.render_dir, fs::path("out") / (name + "-frames"), a.force));
     episode::RecorderSpec rec;
     rec.dir = frames->path();
     rec.fps = a.fps;
-    const auto x = a.size.find('x');
-    if (x == std::string::npos || a.size.find_first_not_of("0123456789x") != std::string::npos) {
-      throw std::invalid_argument("--size: expected WIDTHxHEIGHT between 16 and 4096, found '" + a.size + "'");
-    }
-    try {
-      rec.width = std::stoi(a.size.substr(0, x));
-      rec.height = std::stoi(a.size.substr(x + 1));
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--size: expected WIDTHxHEIGHT between 16 and 4096, found '" + a.size + "'");
-    }
+    rec.width = width;
+    rec.height = height;
     rec.camera = a.camera;
     if (!a.video.empty()) {
       std::error_code ec;
@@ -163,12 +200,14 @@ int run(const RunArgs& a) {
   }
   std::ifstream in_file;
   std::ofstream out_file;
+  CreatedFile created;
   if (!a.human_in.empty()) {
     episode::HumanChannel channel;
     if (a.human_in == "-") {
       channel.in = &std::cin;
       channel.interactive = isatty(STDIN_FILENO) != 0;
     } else {
+      checkChannelInput(a.human_in);
       in_file.open(a.human_in);
       if (!in_file) throw std::invalid_argument("--human-in '" + a.human_in + "': cannot open the file");
       channel.in = &in_file;
@@ -176,6 +215,7 @@ int run(const RunArgs& a) {
     channel.in_name = a.human_in == "-" ? "<stdin>" : a.human_in;
     if (!a.human_out.empty() && a.human_out != "-") {
       checkChannelOutput(a.human_out, a.force);
+      created.track(a.human_out);
       out_file.open(a.human_out);
       if (!out_file) throw std::invalid_argument("--human-out '" + a.human_out + "': cannot open the file");
       channel.out = &out_file;
@@ -194,6 +234,7 @@ int run(const RunArgs& a) {
   report::writeRunOutputs(r, out);
   out.commit();
   if (frames) frames->commit();
+  created.keep();
   std::ostream& text = spec.human && spec.human->out == &std::cout ? std::cerr : std::cout;
   report::printRun(text, r);
   text << "wrote " << (out.destination() / "events.jsonl").string() << ", summary.json, gantt.svg";
@@ -210,6 +251,7 @@ std::vector<std::string> splitList(const std::string& text) {
 }
 
 int compare(const RunArgs& a) {
+  if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
   const std::vector<std::string> policies = splitList(a.policies);
   const std::string known = "none, binary, remaining";
   if (policies.empty()) throw std::invalid_argument("--policies: expected a comma-separated list of " + known);
@@ -271,6 +313,19 @@ int buildTree(const std::string& job_path, bool to_stdout, bool force) {
   return 0;
 }
 
+// a number that is finite (CLI11's ranges let NaN through)
+const CLI::Validator kFinite(
+    [](std::string& text) {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v)) return std::string();
+      } catch (const std::exception&) {
+      }
+      return "expected a finite number, found '" + text + "'";
+    },
+    "FINITE");
+
 void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("JOB", a.job, "job folder (holding job.yaml and tree.xml)")->required()->check(CLI::ExistingPath);
   cmd.add_option("--executor", a.executor,
@@ -283,7 +338,7 @@ void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--seed", a.seed, "seed of the episode's random generator (0 to 2^64-1)")->capture_default_str();
   cmd.add_option("--time-limit", a.time_limit,
                  "simulated seconds after which an episode fails (default: 10 x the job's nominal length + 60)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(kFinite & CLI::Range(0.0, 1e9));
   cmd.add_flag("--force", a.force, "replace an earlier workcell output of the same name");
 }
 
@@ -297,12 +352,14 @@ void addEpisodeCommands(CLI::App& app) {
   run_cmd->add_option("--policy", args->policy, "availability policy")
       ->check(CLI::IsMember({"none", "binary", "remaining"}))
       ->capture_default_str();
-  run_cmd->add_option("--out", args->out, "output folder (default out/FOLDER, FOLDER being the job folder's name)");
+  run_cmd->add_option("--out", args->out, "output folder (default out/FOLDER, FOLDER being the job folder's name)")
+      ->each([args](const std::string&) { args->out_given = true; });
   run_cmd->add_option("--human-in", args->human_in,
                       "play the human workers over text: read their reports from FILE (- for stdin); nominal executor");
   run_cmd->add_option("--human-out", args->human_out, "where the human workers' task messages go (default stdout)");
   run_cmd->add_option("--render", args->render_dir, "render the physics episode to DIR/frame_000000.png, ...");
-  run_cmd->add_option("--fps", args->fps, "frames per second of simulation time")->check(CLI::Range(0.1, 1000.0))
+  run_cmd->add_option("--fps", args->fps, "frames per second of simulation time")
+      ->check(kFinite & CLI::Range(0.1, 1000.0))
       ->capture_default_str();
   run_cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
   run_cmd->add_option("--camera", args->camera, "a camera of the scene (overview, cam_left, cam_right, cam_human), or free:x,y,z:tx,ty,tz")
@@ -313,7 +370,8 @@ void addEpisodeCommands(CLI::App& app) {
   auto* cmp = app.add_subcommand("compare", "Run a job under several availability policies and compare them");
   addRunOptions(*cmp, *args);
   cmp->add_option("--policies", args->policies, "comma-separated policies")->capture_default_str();
-  cmp->add_option("--out", args->out, "output folder (default out/FOLDER-compare)");
+  cmp->add_option("--out", args->out, "output folder (default out/FOLDER-compare)")
+      ->each([args](const std::string&) { args->out_given = true; });
   cmp->callback([args] { guarded([&] { return compare(*args); }); });
 
   // tree build sits with the other tree commands

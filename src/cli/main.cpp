@@ -10,6 +10,31 @@
 #include "physics_commands.hpp"
 #include "workcell/version.hpp"
 
+namespace {
+
+// names a mistyped command, which CLI11 only reports as "A subcommand is required"
+bool unknownCommand(CLI::App& app, int argc, char** argv) {
+  CLI::App* level = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-' || level->get_subcommands({}).empty()) return false;
+    CLI::App* next = nullptr;
+    std::string names;
+    for (CLI::App* sub : level->get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      if (sub->get_name() == word) next = sub;
+    }
+    if (next == nullptr) {
+      std::cerr << "workcell: unknown command '" << word << "'; expected one of: " << names << "\n";
+      return true;
+    }
+    level = next;
+  }
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   workcell::cli::installSignalHandlers();
   workcell::cli::setCommandLine(argc, argv);
@@ -23,6 +48,7 @@ int main(int argc, char** argv) {
   // the physics executor, the frame recorder, and the benchmarks that need them
   workcell::cli::addPhysics(app);
 #endif
+  if (unknownCommand(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -40,6 +41,12 @@ class RecorderObserver final : public episode::EpisodeObserver {
                       &tail) != 6) {
         throw std::invalid_argument("--camera: expected a scene camera or free:x,y,z:tx,ty,tz, found '" + spec.camera +
                                     "'");
+      }
+      for (double c : v) {
+        if (!std::isfinite(c)) {
+          throw std::invalid_argument("--camera: the numbers of free:x,y,z:tx,ty,tz must be finite, found '" +
+                                      spec.camera + "'");
+        }
       }
       ro.camera.free = true;
       ro.camera.position = {v[0], v[1], v[2]};

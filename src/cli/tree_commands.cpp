@@ -6,6 +6,7 @@
 #include "workcell/bt/errors.hpp"
 #include "workcell/bt/factory.hpp"
 #include "workcell/bt/xml_writer.hpp"
+#include "workcell/episode/run.hpp"
 
 namespace workcell::cli {
 
@@ -17,7 +18,9 @@ int checkTree(const std::string& file) {
   bt::TreeDocument doc = bt::parseTreeFile(file);
   bt::TreeOptions options;
   options.allow_model_only = true;
-  for (const auto& def : doc.trees) (void)factory.createTree(doc, def.id, nullptr, options);
+  // every tree is built, within a bound on the nodes of all of them together
+  factory.checkDocument(doc, options);
+  episode::checkRoleAllocators(doc);
   std::cout << file << ": ok (BTCPP_format 4";
   if (!doc.main_tree.empty()) std::cout << ", main tree '" << doc.main_tree << "'";
   std::cout << ", " << doc.trees.size() << (doc.trees.size() == 1 ? " tree" : " trees") << ")\n";
@@ -41,7 +44,8 @@ int exportTree(const std::string& file, bool builtin) {
   bt::TreeDocument doc = bt::parseTreeFile(file);
   bt::TreeOptions options;
   options.allow_model_only = true;
-  for (const auto& def : doc.trees) (void)factory.createTree(doc, def.id, nullptr, options);
+  // every tree is built, within a bound on the nodes of all of them together
+  factory.checkDocument(doc, options);
   std::cout << bt::writeDocumentXml(doc, factory, builtin) << std::flush;
   return 0;
 }

@@ -135,7 +135,10 @@ bt::TreeDocument jobTree(const job::Job& job) {
   return standardTree(job);
 }
 
-void checkTreeCoversJob(const job::Job& job, const bt::TreeDocument& doc) {
+namespace {
+
+// the checks of checkTreeCoversJob; without a job, only those the tree alone can fail
+void checkAllocators(const job::Job* job_ptr, const bt::TreeDocument& doc) {
   const bt::TreeDefinition* main = doc.findTree(doc.main_tree);
   if (main == nullptr) return;  // building the tree reports a missing main tree
   // where each task runs: the first RoleAllocator that lists it
@@ -186,6 +189,8 @@ void checkTreeCoversJob(const job::Job& job, const bt::TreeDocument& doc) {
         }
         tasks.push_back(own);
       }
+      if (job_ptr == nullptr) continue;
+      const job::Job& job = *job_ptr;
       for (const auto& t : tasks) {
         if (job.findTask(t) == nullptr) {
           throw bt::ParseError(e->file, e->line, "unknown task '" + t + "': the job " + job.name + " has no such task");
@@ -203,8 +208,8 @@ void checkTreeCoversJob(const job::Job& job, const bt::TreeDocument& doc) {
     }
     for (auto it = e->children.rbegin(); it != e->children.rend(); ++it) stack.push_back(&*it);
   }
-  if (unknowable) return;
-  for (const auto& t : job.tasks) {
+  if (unknowable || job_ptr == nullptr) return;
+  for (const auto& t : job_ptr->tasks) {
     if (runs.count(t.name) == 0) {
       throw bt::ParseError(main->file, main->line,
                            "the tree never runs task '" + t.name + "' of the job (no RoleAllocator lists it); each task "
@@ -212,6 +217,12 @@ void checkTreeCoversJob(const job::Job& job, const bt::TreeDocument& doc) {
     }
   }
 }
+
+}  // namespace
+
+void checkTreeCoversJob(const job::Job& job, const bt::TreeDocument& doc) { checkAllocators(&job, doc); }
+
+void checkRoleAllocators(const bt::TreeDocument& doc) { checkAllocators(nullptr, doc); }
 
 // ---------------------------------------------------------------------------------------------------
 // one episode

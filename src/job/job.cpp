@@ -284,12 +284,47 @@ class Reader : public YamlReader {
 
 }  // namespace
 
+namespace {
+
+// the line of a '{' or '[' still open at line `until` (1-based), or 0: a flow collection left open is
+// reported by the parser where it gives up, often lines later
+int unclosedFlowLine(const std::string& yaml, int until) {
+  std::vector<int> open;
+  int line = 1;
+  char quote = 0;
+  bool comment = false;
+  for (char c : yaml) {
+    if (c == '\n') {
+      if (++line > until) break;
+      comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') quote = c;
+    else if (c == '#') comment = true;
+    else if (c == '{' || c == '[') open.push_back(line);
+    else if ((c == '}' || c == ']') && !open.empty()) open.pop_back();
+  }
+  return open.empty() ? 0 : open.back();
+}
+
+}  // namespace
+
 Job parseJob(const std::string& yaml, const std::string& file) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw JobError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+    const int line = e.mark.line + 1;
+    if (const int opened = unclosedFlowLine(yaml, line); opened > 0 && opened < line) {
+      throw JobError(file + ":" + std::to_string(opened) + ": malformed YAML: a '{' or '[' opened here is not closed (the " +
+                     "parser stopped at line " + std::to_string(line) + ": " + e.msg + ")");
+    }
+    throw JobError(file + ":" + std::to_string(std::max(line, 1)) + ": malformed YAML: " + e.msg);
   }
   Job job;
   try {

@@ -1,3 +1,4 @@
+#include <cstdint>
 #include "yaml_reader.hpp"
 
 #include <algorithm>
@@ -7,6 +8,45 @@
 #include <sstream>
 
 namespace workcell::job {
+
+namespace {
+
+// true when s is well-formed UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF)
+bool validUtf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      n = 1;
+      cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2;
+      cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3;
+      cp = c & 0x07;
+    } else {
+      return false;
+    }
+    for (int k = 1; k <= n; ++k) {
+      if (i + static_cast<std::size_t>(k) >= s.size()) return false;
+      const auto d = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    static constexpr std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += static_cast<std::size_t>(n) + 1;
+  }
+  return true;
+}
+
+}  // namespace
 
 Source Source::at(const std::string& key) const {
   Source s;
@@ -80,7 +120,8 @@ void Job::fail(const Source& at, const std::string& what) const { failAt(file, a
 namespace detail {
 
 int YamlReader::lineOf(const YAML::Node& n) {
-  return n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+  // an empty document has no mark: its problems are on the first line
+  return n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 1;
 }
 
 void YamlReader::fail(const YAML::Node& at, const std::string& path, const std::string& what) const {
@@ -98,8 +139,27 @@ Source YamlReader::source(const YAML::Node& map, const std::string& path) const 
 }
 
 void YamlReader::checkStructure(const YAML::Node& n, const std::string& path) const {
+  std::size_t visited = 0;
+  checkStructure(n, path, 0, visited);
+}
+
+void YamlReader::checkStructure(const YAML::Node& n, const std::string& path, int depth, std::size_t& visited) const {
+  if (++visited > kMaxNodes) {
+    fail(n, path.empty() ? "(top)" : path,
+         "the file expands to more than " + std::to_string(kMaxNodes) +
+             " YAML nodes (aliases repeat what they name); expected a job written out plainly");
+  }
+  if (depth > kMaxDepth) {
+    fail(n, path.empty() ? "(top)" : path, "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+  }
+  if (n.IsScalar()) {
+    if (!validUtf8(n.Scalar())) fail(n, path.empty() ? "(top)" : path, "the text is not valid UTF-8");
+    return;
+  }
   if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) checkStructure(n[i], path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      checkStructure(n[i], path + "[" + std::to_string(i) + "]", depth + 1, visited);
+    }
     return;
   }
   if (!n.IsMap()) return;
@@ -110,13 +170,14 @@ void YamlReader::checkStructure(const YAML::Node& n, const std::string& path) co
       fail(kv.first, path.empty() ? "(key)" : path, "a key must be a plain name, found a list or a map");
     }
     const std::string key = kv.first.Scalar();
+    if (!validUtf8(key)) fail(kv.first, path.empty() ? "(key)" : path, "the key is not valid UTF-8");
     const std::string sub = path.empty() ? key : path + "." + key;
     const int line = lineOf(kv.first);
     if (auto [it, fresh] = seen.emplace(key, line); !fresh) {
       fail(kv.first, sub, "duplicate key; it is already set at line " + std::to_string(it->second) +
                               ", expected each key once");
     }
-    checkStructure(kv.second, sub);
+    checkStructure(kv.second, sub, depth + 1, visited);
   }
 }
 
@@ -143,6 +204,10 @@ std::string YamlReader::text(const YAML::Node& n, const std::string& path) const
 std::string YamlReader::name(const YAML::Node& n, const std::string& path) const {
   const std::string s = text(n, path);
   if (s.empty()) fail(n, path, "empty name; expected a non-empty name");
+  if (s.size() > kMaxNameLength) {
+    fail(n, path, "the name is too long (" + std::to_string(s.size()) + " bytes); expected at most " +
+                      std::to_string(kMaxNameLength));
+  }
   for (const char c : s) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) fail(n, path, "the name holds a control character; expected printable text");
   }

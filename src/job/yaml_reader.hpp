@@ -31,6 +31,12 @@ class YamlReader {
 
   /// Fails on a map key that is not a scalar, or written twice, anywhere under n.
   void checkStructure(const YAML::Node& n, const std::string& path) const;
+  /// The most YAML nodes a job may expand to (aliases count every time they are used), and the deepest
+  /// nesting: a small file cannot make the reader work for ever.
+  static constexpr std::size_t kMaxNodes = 200000;
+  static constexpr int kMaxDepth = 64;
+  /// The longest name a job may give (bytes).
+  static constexpr std::size_t kMaxNameLength = 200;
   /// Fails on a key outside keys, suggesting the nearest one.
   void onlyKeys(const YAML::Node& n, const std::string& path, const std::set<std::string>& keys) const;
   /// Fails when n is not a map.
@@ -53,6 +59,7 @@ class YamlReader {
   Vec3 vector(const YAML::Node& n, const std::string& path, bool two_ok, bool* had_z = nullptr) const;
 
  private:
+  void checkStructure(const YAML::Node& n, const std::string& path, int depth, std::size_t& visited) const;
   std::string file_;
 };
 

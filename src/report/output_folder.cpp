@@ -136,11 +136,20 @@ OutputFolder::OutputFolder(OutputRequest request) : request_(std::move(request))
   }
 
   // the staging folder beside the destination, so the final rename stays on one file system
+  // the folders made for it are remembered, so an output that is not committed leaves none behind
+  for (fs::path p = parent; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_.push_back(p);
+    if (p == p.parent_path()) break;
+  }
   fs::create_directories(parent, ec);
-  if (ec) refuse("cannot create the folder " + quoted(parent) + ": " + ec.message());
+  if (ec) {
+    created_.clear();
+    refuse("cannot create the folder " + quoted(parent) + ": " + ec.message());
+  }
   staging_ = parent / ("." + dir_.filename().string() + ".workcell-" + std::to_string(::getpid()) + "-" +
                        std::to_string(nextSerial()));
   if (!fs::create_directory(staging_, ec) || ec) {
+    removeCreatedFolders();
     refuse("cannot write into " + quoted(parent) + ": " + (ec ? ec.message() : std::string("it exists")));
   }
 }
@@ -150,6 +159,17 @@ OutputFolder::~OutputFolder() {
   // the staging folder holds only what this object wrote
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  removeCreatedFolders();
+}
+
+void OutputFolder::removeCreatedFolders() noexcept {
+  // deepest first, and only while empty: something another program put there since stays
+  std::error_code ec;
+  for (const auto& p : created_) {
+    if (!fs::is_empty(p, ec) || ec) break;
+    fs::remove(p, ec);
+  }
+  created_.clear();
 }
 
 void OutputFolder::write(std::string_view name, std::string_view content) const {

@@ -8,5 +8,9 @@ target_include_directories(workcell_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(workcell_sim PUBLIC workcell::mujoco workcell::human Eigen3::Eigen workcell::episode workcell::job
   PRIVATE PkgConfig::URDFDOM tinyxml2::tinyxml2)
-target_compile_definitions(workcell_sim PUBLIC WORKCELL_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+# models are found at run time (sim::modelsDir): these are only the last places it looks
+include(GNUInstallDirs)
+target_compile_definitions(workcell_sim PRIVATE
+  WORKCELL_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  WORKCELL_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/workcell/models")
 workcell_warnings(workcell_sim)

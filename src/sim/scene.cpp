@@ -1,3 +1,5 @@
+#include <cstdlib>
+#include <filesystem>
 #include "workcell/sim/scene.hpp"
 
 #include "workcell/human/human_proxy.hpp"
@@ -172,12 +174,35 @@ BufferSizes sceneBufferSizes(const mjModel* m) {
   return sizes;
 }
 
+std::string modelsDir() {
+  std::vector<std::string> tried;
+  auto holds = [&](const std::filesystem::path& dir) {
+    tried.push_back(dir.string());
+    std::error_code ec;
+    return std::filesystem::is_regular_file(dir / kTemplateFile, ec);
+  };
+  // the user's choice first, then next to an installed binary, the install prefix, the source tree
+  if (const char* env = std::getenv("WORKCELL_MODELS_DIR"); env != nullptr && *env != '\0') {
+    if (holds(env)) return env;
+    throw std::runtime_error(std::string("WORKCELL_MODELS_DIR='") + env + "' holds no " + kTemplateFile);
+  }
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto beside = exe.parent_path().parent_path() / "share" / "workcell" / "models";
+    if (holds(beside)) return beside.string();
+  }
+  for (const char* dir : {WORKCELL_INSTALL_MODELS_DIR, WORKCELL_SOURCE_MODELS_DIR}) {
+    if (holds(dir)) return dir;
+  }
+  std::string list;
+  for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t;
+  throw std::runtime_error(std::string("cannot find the workcell models (") + kTemplateFile + "); looked in " + list +
+                           "; set WORKCELL_MODELS_DIR");
+}
+
 Scene buildScene(const SceneSpec& spec) {
-  std::string dir = spec.models_dir;
-#ifdef WORKCELL_MODELS_DIR
-  if (dir.empty()) dir = WORKCELL_MODELS_DIR;
-#endif
-  if (dir.empty()) throw std::runtime_error("buildScene: SceneSpec::models_dir is empty");
+  const std::string dir = spec.models_dir.empty() ? modelsDir() : spec.models_dir;
   const std::string template_path = dir + "/" + kTemplateFile;
   const std::string urdf_path = dir + "/" + kArmFile;
 

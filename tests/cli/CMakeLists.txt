@@ -6,3 +6,6 @@ target_compile_definitions(workcell_cli_tests PRIVATE
 add_dependencies(workcell_cli_tests workcell)
 workcell_warnings(workcell_cli_tests)
 gtest_discover_tests(workcell_cli_tests DISCOVERY_TIMEOUT 60)
+if(WORKCELL_WITH_SIM)
+  target_compile_definitions(workcell_cli_tests PRIVATE WORKCELL_HAS_SIM)
+endif()

@@ -177,7 +177,11 @@ TEST(ShippedJobsTest, PaperJobRunsUnderEveryPolicy) {
   // the reference's job has no physics workcell: asking for one is a clear error before anything runs
   auto physics = workcell(std::string("run ") + WORKCELL_JOBS_DIR "/paper-table2 --executor physics --force --out " + out.string());
   EXPECT_EQ(physics.code, 2);
+#ifdef WORKCELL_HAS_SIM
   EXPECT_THAT(physics.out, HasSubstr("needs a mount"));
+#else
+  EXPECT_THAT(physics.out, HasSubstr("'physics' is not available in this build"));
+#endif
   fs::remove_all(out);
 }
 

@@ -54,8 +54,12 @@ TEST(TextChannelTest, MessageOutCompletionIn) {
   EXPECT_EQ(msg["task"], "inspect");
   EXPECT_EQ(msg["what"], "check the seam");
   for (const auto& t : r.tasks) {
-    if (t.task == "inspect") EXPECT_DOUBLE_EQ(t.measured, 7);
-    if (t.task == "pack") EXPECT_DOUBLE_EQ(t.start, 7);  // the group waited for the person
+    if (t.task == "inspect") {
+      EXPECT_DOUBLE_EQ(t.measured, 7);
+    }
+    if (t.task == "pack") {
+      EXPECT_DOUBLE_EQ(t.start, 7);  // the group waited for the person
+    }
   }
 }
 

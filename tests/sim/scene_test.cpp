@@ -25,7 +25,7 @@ constexpr double kTableTop = 0.75;
 
 ws::SceneSpec twoArmSpec() {
   ws::SceneSpec spec;
-  spec.models_dir = WORKCELL_MODELS_DIR;
+  spec.models_dir = ws::modelsDir();
   spec.arms = {{"left", {-0.45, -0.3, kTableTop}, kYaw90}, {"right", {0.45, -0.3, kTableTop}, kYaw90}};
   return spec;
 }
@@ -109,7 +109,7 @@ using SceneTest = MujocoTest;
 // Tests that the template alone compiles with its sites, cameras and timestep.
 TEST_F(SceneTest, TemplateCompilesWithoutArms) {
   ws::SceneSpec spec;
-  spec.models_dir = WORKCELL_MODELS_DIR;
+  spec.models_dir = ws::modelsDir();
   const ws::Scene scene = ws::buildScene(spec);
   ASSERT_NE(scene.model, nullptr);
   for (const char* s : {"slot_1", "slot_2", "slot_3", "slot_4", "station_human", "bin_left", "bin_right"}) {
@@ -218,7 +218,7 @@ TEST_F(SceneTest, GravityCompensationHoldsPose) {
 // Tests that parts of every kind settle on the table and in a bin at their half height.
 TEST_F(SceneTest, PartsRestOnTableAndInBins) {
   ws::SceneSpec spec;
-  spec.models_dir = WORKCELL_MODELS_DIR;
+  spec.models_dir = ws::modelsDir();
   double x = -0.3;
   for (const auto& kind : ws::partKinds()) {
     const double hh = ws::partKind(kind).half_height;
@@ -249,7 +249,7 @@ TEST_F(SceneTest, PartsRestOnTableAndInBins) {
 TEST_F(SceneTest, FingersHoldPartByFriction) {
   // arm straight up, a part between the open pads; closing must hold it against gravity
   ws::SceneSpec spec;
-  spec.models_dir = WORKCELL_MODELS_DIR;
+  spec.models_dir = ws::modelsDir();
   spec.arms = {{"left", {-0.45, -0.3, kTableTop}, kYaw90}};
   ws::Scene probe = ws::buildScene(spec);
   ws::DataPtr pd = ws::makeData(probe.model.get());
@@ -302,7 +302,7 @@ TEST_F(SceneTest, MissingModelsDirGivesClearError) {
 TEST_F(SceneTest, BadUrdfGivesClearError) {
   const auto dir = std::filesystem::temp_directory_path() / "workcell_scene_test_bad_urdf";
   std::filesystem::create_directories(dir);
-  std::filesystem::copy_file(std::string(WORKCELL_MODELS_DIR) + "/workcell.xml", dir / "workcell.xml",
+  std::filesystem::copy_file(ws::modelsDir() + "/workcell.xml", dir / "workcell.xml",
                              std::filesystem::copy_options::overwrite_existing);
   ws::SceneSpec spec = twoArmSpec();
   spec.models_dir = dir.string();
@@ -330,7 +330,7 @@ TEST_F(SceneTest, BadUrdfGivesClearError) {
 // Tests that an unknown part kind is refused with a message listing the known kinds.
 TEST_F(SceneTest, UnknownPartKindThrows) {
   ws::SceneSpec spec;
-  spec.models_dir = WORKCELL_MODELS_DIR;
+  spec.models_dir = ws::modelsDir();
   spec.parts = {{"anvil", "", {0, 0, 1}}};
   try {
     ws::buildScene(spec);

@@ -173,4 +173,7 @@ bt::TreeDocument jobTree(const job::Job& job);
 /// and each RoleAllocator's tasks match its children. Throws bt::ParseError at the tree's line.
 void checkTreeCoversJob(const job::Job& job, const bt::TreeDocument& tree);
 
+/// The checks of checkTreeCoversJob that need no job: each RoleAllocator's tasks match its children.
+void checkRoleAllocators(const bt::TreeDocument& tree);
+
 }  // namespace workcell::episode

@@ -73,7 +73,9 @@ class OutputFolder {
   void commit();
 
  private:
+  void removeCreatedFolders() noexcept;
   OutputRequest request_;
+  std::vector<std::filesystem::path> created_;  // folders made for the output, deepest first
   std::filesystem::path dir_;
   std::filesystem::path staging_;
   bool committed_ = false;

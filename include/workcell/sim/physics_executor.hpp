@@ -23,7 +23,7 @@ namespace workcell::sim {
 struct PhysicsOptions {
   double tick_rate = 50;  // Hz of tree ticks, in simulation time
   std::uint64_t seed = 0; // the episode's seed: human paces are drawn from it
-  std::string models_dir = WORKCELL_MODELS_DIR;
+  std::string models_dir;  // empty: modelsDir()
 };
 
 /// Runs robot tasks as motion primitives in MuJoCo: steps the physics at the model's timestep, drives every

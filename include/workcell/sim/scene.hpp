@@ -35,7 +35,7 @@ struct SceneSpec {
   std::vector<ArmMount> arms;  ///< arms, in this order in Scene::arms
   std::vector<PartSpec> parts; ///< free parts
   std::vector<HumanMount> humans;  ///< human proxies, each with a weld per part for carrying
-  std::string models_dir;      ///< directory of workcell.xml and arm6.urdf; empty -> WORKCELL_MODELS_DIR
+  std::string models_dir;      ///< directory of workcell.xml and arm6.urdf; empty -> modelsDir()
 };
 
 /// A compiled scene with the metadata of each generated arm.
@@ -79,6 +79,11 @@ struct BufferSizes {
 /// The buffers a compiled scene needs, from its geoms that accept contacts, its joints, limits,
 /// equalities and degrees of freedom; buildScene() sets them in the model and its <size> element.
 BufferSizes sceneBufferSizes(const mjModel* m);
+
+/// The folder of the shipped models (workcell.xml, arm6.urdf): $WORKCELL_MODELS_DIR when set, else
+/// share/workcell/models beside the installed binary, the install prefix's, or the source tree's;
+/// throws std::runtime_error naming every folder it tried.
+std::string modelsDir();
 
 /// Builds and compiles the scene; throws std::runtime_error naming the file on any error.
 Scene buildScene(const SceneSpec& spec);

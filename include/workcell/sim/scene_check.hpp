@@ -15,7 +15,7 @@ namespace workcell::sim {
 /// names are usable and do not clash with the scene's own, part kinds are known, parts start on the
 /// table and not inside each other or a fixture, and every part named by a step is a part of the job.
 /// models_dir holds the scene template; throws job::JobError at the job.yaml line.
-void checkJobBeforeScene(const job::Job& job, const std::string& models_dir = WORKCELL_MODELS_DIR);
+void checkJobBeforeScene(const job::Job& job, const std::string& models_dir = {});
 
 /// Checks a job against its compiled scene: every part's slot is a slot site, and every slot, `to` or
 /// target named by a move, place or goto step is a site or body of the scene; throws job::JobError.
