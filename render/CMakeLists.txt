@@ -15,11 +15,11 @@ endif()
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(workcell_render src/renderer.cpp src/frame_recorder.cpp)
+add_library(workcell_render src/renderer.cpp src/frame_recorder.cpp src/recorder_observer.cpp)
 add_library(workcell::render ALIAS workcell_render)
 target_include_directories(workcell_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(workcell_render PUBLIC workcell::mujoco PRIVATE workcell_osmesa PNG::PNG Threads::Threads)
+target_link_libraries(workcell_render PUBLIC workcell::mujoco workcell::episode PRIVATE workcell_osmesa PNG::PNG Threads::Threads)
 workcell_warnings(workcell_render)
 
 if(WORKCELL_BUILD_TESTS)

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# All of workcell's tests on a fresh Debian 12 machine, each part timed:
+#   1. setup.sh (installs the Debian packages that are missing, builds ./build) and the test suite,
+#      the malformed-input corpus among them;
+#   2. the MuJoCo-free tests again under AddressSanitizer and UndefinedBehaviorSanitizer (./build-asan);
+#   3. the libFuzzer targets of the tree and job loaders, FUZZ_SECONDS each (./build-fuzz);
+#   4. an install into a temporary prefix and a program built against it with find_package(workcell).
+# Set WORKCELL_QUICK=1 to run part 1 only. Exits non-zero when any part fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+part() {
+  local name=$1
+  shift
+  local start=$SECONDS
+  echo "== $name"
+  if "$@"; then
+    echo "== $name: passed in $((SECONDS - start)) s"
+  else
+    echo "== $name: FAILED after $((SECONDS - start)) s" >&2
+    exit 1
+  fi
+}
+
+part "build and test suite" bash -c 'bash scripts/setup.sh && ctest --test-dir build --output-on-failure -j2'
+[ "${WORKCELL_QUICK:-0}" = 1 ] && exit 0
+part "sanitizers (ASan + UBSan)" bash scripts/sanitize.sh
+part "fuzzers" env FUZZ_SECONDS="${FUZZ_SECONDS:-60}" bash scripts/fuzz.sh
+part "install and find_package" bash scripts/consumer.sh
