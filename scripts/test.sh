@@ -23,6 +23,12 @@ part() {
 }
 
 part "build and test suite" bash -c 'bash scripts/setup.sh && ctest --test-dir build --output-on-failure -j2'
+# MuJoCo's messages go to the episode: no test may leave its log file behind
+logs=$(find . -name MUJOCO_LOG.TXT -not -path "./.git/*" | head -5)
+if [ -n "$logs" ]; then
+  echo "== MuJoCo wrote its log file, which workcell must never let happen: $logs" >&2
+  exit 1
+fi
 [ "${WORKCELL_QUICK:-0}" = 1 ] && exit 0
 part "sanitizers (ASan + UBSan)" bash scripts/sanitize.sh
 part "fuzzers" env FUZZ_SECONDS="${FUZZ_SECONDS:-60}" bash scripts/fuzz.sh

@@ -1,8 +1,13 @@
 #include "episode_commands.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <ext/stdio_filebuf.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -198,7 +203,9 @@ int run(const RunArgs& a) {
     }
     spec.recorder = rec;
   }
-  std::ifstream in_file;
+  // the reports are read through a file descriptor the signal handler can end (see guard.hpp)
+  std::unique_ptr<__gnu_cxx::stdio_filebuf<char>> in_buf;
+  std::unique_ptr<std::istream> in_file;
   std::ofstream out_file;
   CreatedFile created;
   if (!a.human_in.empty()) {
@@ -206,11 +213,17 @@ int run(const RunArgs& a) {
     if (a.human_in == "-") {
       channel.in = &std::cin;
       channel.interactive = isatty(STDIN_FILENO) != 0;
+      setInterruptibleInput(STDIN_FILENO);
     } else {
       checkChannelInput(a.human_in);
-      in_file.open(a.human_in);
-      if (!in_file) throw std::invalid_argument("--human-in '" + a.human_in + "': cannot open the file");
-      channel.in = &in_file;
+      const int fd = ::open(a.human_in.c_str(), O_RDONLY | O_CLOEXEC);
+      if (fd < 0) {
+        throw std::invalid_argument("--human-in '" + a.human_in + "': cannot open the file: " + std::strerror(errno));
+      }
+      in_buf = std::make_unique<__gnu_cxx::stdio_filebuf<char>>(fd, std::ios::in);
+      in_file = std::make_unique<std::istream>(in_buf.get());
+      channel.in = in_file.get();
+      setInterruptibleInput(fd);
     }
     channel.in_name = a.human_in == "-" ? "<stdin>" : a.human_in;
     if (!a.human_out.empty() && a.human_out != "-") {

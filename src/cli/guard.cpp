@@ -1,5 +1,8 @@
 #include "guard.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstring>
 #include <iostream>
@@ -18,10 +21,20 @@ namespace {
 std::atomic<bool> g_cancel{false};
 volatile std::sig_atomic_t g_signal = 0;
 std::string g_command;
+std::atomic<int> g_input_fd{-1};
 
 extern "C" void onSignal(int sig) {
   g_signal = sig;
   g_cancel.store(true);
+  // only async-signal-safe calls here: the blocked reader then sees the end of its input
+  const int fd = g_input_fd.load();
+  if (fd >= 0) {
+    const int null = open("/dev/null", O_RDONLY);
+    if (null >= 0) {
+      dup2(null, fd);
+      close(null);
+    }
+  }
 }
 
 int interruptedExit() {
@@ -46,6 +59,8 @@ void installSignalHandlers() {
 }
 
 const std::atomic<bool>& cancelFlag() { return g_cancel; }
+
+void setInterruptibleInput(int fd) { g_input_fd.store(fd); }
 
 void setCommandLine(int argc, char** argv) {
   g_command.clear();

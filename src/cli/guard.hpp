@@ -12,6 +12,9 @@ namespace workcell::cli {
 /// output is removed), and ignores SIGPIPE and SIGXFSZ (a closed pipe or a file-size limit then shows
 /// as a failed write, reported like any other).
 void installSignalHandlers();
+/// A file descriptor the run blocks reading (the text channel's reports): on SIGINT or SIGTERM it is
+/// switched to /dev/null, so the blocked read ends (the C++ streams retry a read a signal interrupts).
+void setInterruptibleInput(int fd);
 /// True once SIGINT or SIGTERM arrived.
 const std::atomic<bool>& cancelFlag();
 

@@ -96,7 +96,12 @@ double PhysicsExecutor::estimate(const std::string& task, const std::string& wor
   if (t != nullptr && arm != arms_.end()) {
     // planned from the arm's ready pose with the scene as it is now
     PrimitiveRunner runner(*arm->second, t->primitives);
-    if (auto e = runner.estimate(world(), home_.at(worker))) value = *e;
+    try {
+      if (auto e = runner.estimate(world(), home_.at(worker))) value = *e;
+    } catch (const mujoco::Error& e) {
+      // planning hit a MuJoCo error: the arm cannot be given the task, and the episode ends on it
+      const_cast<PhysicsExecutor*>(this)->fail(e.what());
+    }
   } else if (t != nullptr && t->capable(worker)) {
     // a person: the allocator is told the nominal time
     value = t->duration.at(worker);
@@ -231,16 +236,7 @@ void PhysicsExecutor::stepOnce() {
   clock_.set(static_cast<double>(steps_) * m->opt.timestep);
   for (const auto& observer : observers_) observer(d, clock_.now());
   if (!fault) fault = mujoco::checkData(m, d, seen_);
-  if (fault && fault_.empty()) {
-    fault_ = fault->message;
-    for (auto& [task, r] : tasks_) {
-      if (r.state != episode::TaskState::kRunning) continue;
-      r.state = episode::TaskState::kFailed;
-      r.reason = fault_;
-      r.end = clock_.now();
-    }
-    busy_.clear();
-  }
+  if (fault) fail(fault->message);
 }
 
 void PhysicsExecutor::advanceTo(double t) {
@@ -251,9 +247,26 @@ void PhysicsExecutor::advanceTo(double t) {
       clock_.set(t);  // nothing to simulate any more
       return;
     }
-    stepOnce();
+    try {
+      stepOnce();
+    } catch (const mujoco::Error& e) {
+      // an error of MuJoCo outside mj_step (in planning or control): the episode ends on it
+      fail(e.what());
+    }
   }
   clock_.set(static_cast<double>(steps_) * dt);
+}
+
+void PhysicsExecutor::fail(const std::string& why) {
+  if (!fault_.empty()) return;
+  fault_ = why;
+  for (auto& [task, r] : tasks_) {
+    if (r.state != episode::TaskState::kRunning) continue;
+    r.state = episode::TaskState::kFailed;
+    r.reason = fault_;
+    r.end = clock_.now();
+  }
+  busy_.clear();
 }
 
 void PhysicsExecutor::takeEvents(episode::EventLog& log) {

@@ -1,4 +1,4 @@
-add_executable(workcell_cli_tests cli_test.cpp)
+add_executable(workcell_cli_tests cli_test.cpp robustness_test.cpp)
 target_link_libraries(workcell_cli_tests PRIVATE nlohmann_json::nlohmann_json tinyxml2::tinyxml2
   GTest::gtest_main GTest::gmock)
 target_compile_definitions(workcell_cli_tests PRIVATE

@@ -353,6 +353,9 @@ TEST_P(Corpus, Case) {
   const fs::path dir = kCorpus / GetParam();
   const fs::path work = root_ / "work";
   const fs::path job = work / "job";
+#ifndef WORKCELL_HAS_SIM
+  if (fs::exists(dir / "needs-sim")) GTEST_SKIP() << "needs the physics workcell; this build has no MuJoCo";
+#endif
 
   // the working folder: a copy of the named shipped job, the case's job/ over it, then the case's work/
   if (fs::exists(dir / "base")) {

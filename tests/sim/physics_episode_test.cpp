@@ -89,6 +89,26 @@ TEST(PhysicsEpisodeTest, InstabilityFailsTheRunningTask) {
   EXPECT_EQ(executor.figures().fault, executor.fault());
 }
 
+// Tests that an overflowing contact buffer fails the running task and the episode, naming the buffer,
+// instead of letting parts fall through the floor unnoticed.
+TEST(PhysicsEpisodeTest, ContactBufferOverflowIsAReportedFailure) {
+  const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
+  PhysicsExecutor executor(job);
+  ASSERT_FALSE(executor.start("stage_box", "left").has_value());
+  executor.advanceTo(0.1);
+  EXPECT_EQ(executor.fault(), "");
+  // what MuJoCo 2.2 does when the buffer is full: it counts the warning and drops the contacts (a real
+  // overflow of a scene is tested in scene_test.cpp; here, what the executor makes of it)
+  executor.data()->warning[mjWARN_CONTACTFULL].number += 1;
+  executor.data()->warning[mjWARN_CONTACTFULL].lastinfo = executor.model()->nconmax;
+  executor.advanceTo(0.2);
+  EXPECT_THAT(executor.fault(), ::testing::HasSubstr("contact buffer"));
+  EXPECT_THAT(executor.fault(), ::testing::HasSubstr("nconmax = " + std::to_string(executor.model()->nconmax)));
+  const auto p = executor.progress("stage_box");
+  EXPECT_EQ(p.state, episode::TaskState::kFailed);
+  EXPECT_THAT(p.reason, ::testing::HasSubstr("contact buffer"));
+}
+
 // Tests that a task a robot cannot reach is estimated as impossible for it (NaN), so the allocator never
 // gives it that robot.
 TEST(PhysicsEpisodeTest, UnreachableTaskIsNotEstimated) {

@@ -89,6 +89,8 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   };
   PrimitiveWorld world() const;
   void stepOnce();
+  // ends the episode: the running tasks fail with why, and nothing more is simulated
+  void fail(const std::string& why);
 
   const job::Job& job_;
   PhysicsOptions options_;
