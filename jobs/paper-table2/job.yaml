@@ -1,4 +1,4 @@
-# The 14-task, 4-worker job of the reference (docs/method.md section 4, availability policies).
+# The 14-task, 4-worker job of the reference (docs/method.md section 6.2, availability policies).
 # c_ij is the time in seconds worker w_i needs for task a_j: cost = duration here.
 job: paper-table2
 description: 14 tasks, 4 workers, 4 RoleAllocators in sequence (a1-a3, a4-a7, a8-a12, a13-a14)

@@ -36,7 +36,7 @@ std::string budgetLabel(const Problem& problem, std::size_t k) {
   return b.name.empty() ? "budget " + std::to_string(k) : "budget '" + b.name + "'";
 }
 
-/// Builds the docs/method.md section 3 MILP with the given budget rows and solves it; true when
+/// Builds the docs/method.md section 4 MILP with the given budget rows and solves it; true when
 /// feasible, with the assignment in workerOfTask.
 bool solveMilp(const Problem& problem, int cardinality, const std::vector<std::size_t>& budgetRows,
                std::vector<int>& workerOfTask) {

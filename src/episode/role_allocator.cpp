@@ -85,7 +85,7 @@ bool RoleAllocator::allocate() {
   const int n = static_cast<int>(job.workers.size());
   const int l = static_cast<int>(pending.size());
 
-  // c_ij and capability over all workers, busy or not (docs/method.md section 3)
+  // c_ij and capability over all workers, busy or not (docs/method.md section 4)
   alloc::Problem problem(n, l);
   for (int j = 0; j < l; ++j) {
     const double* row = &costs_[static_cast<std::size_t>(pending[j]) * static_cast<std::size_t>(n)];

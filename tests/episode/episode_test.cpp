@@ -44,7 +44,7 @@ class PaperJobTest : public ::testing::Test {
 };
 
 // Tests that the reference job's third group places a12, the task that cannot start at once, as each
-// policy's definition implies (docs/method.md section 4): none waits for the cheapest worker (w3, busy until
+// policy's definition implies (docs/method.md section 5): none waits for the cheapest worker (w3, busy until
 // 73 s), binary takes the first free worker (w2 at 61 s), remaining waits for w1, nearly done at 61 s.
 TEST_F(PaperJobTest, PoliciesPlaceTheWaitingTaskDifferently) {
   const auto none = runJob(job_, "none");

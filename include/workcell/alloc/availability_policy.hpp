@@ -16,7 +16,7 @@ struct WorkerAvailability {
   double nominal = 0;     ///< T_ij, nominal duration of its current task (when busy).
 };
 
-/// How the availability cost g_i of docs/method.md section 3 is computed.
+/// How the availability cost g_i of docs/method.md section 5 is computed.
 ///
 /// - "none": g_i = 0; only suitability counts.
 /// - "binary": g_i = 0 if available, else b = 2 * maxCapableCost() (1 when that is 0), so

@@ -13,7 +13,7 @@ struct Budget {
   std::vector<double> usage;  ///< t_ij, N*L row-major (worker-major: usage[i * L + j]); empty means all zero.
 };
 
-/// The allocation problem of one RoleAllocator tick (docs/method.md section 3).
+/// The allocation problem of one RoleAllocator tick (docs/method.md section 4).
 ///
 /// N workers, L tasks, cost c_ij >= 0 per pair, a capability flag per pair, an availability
 /// cost g_i >= 0 per worker and optional joint budgets. Indices out of range throw

@@ -60,7 +60,7 @@ class LsapSolver final : public Solver {
   std::string_view name() const override { return "lsap"; }
 };
 
-/// The docs/method.md section 3 MILP built with the GLPK C API and solved by glp_intopt (presolver on, silent).
+/// The docs/method.md section 4 MILP built with the GLPK C API and solved by glp_intopt (presolver on, silent).
 ///
 /// GLPK keeps global state, so do not solve from several threads at once.
 class GlpkSolver final : public Solver {

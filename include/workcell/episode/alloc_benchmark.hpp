@@ -9,7 +9,7 @@
 
 namespace workcell::episode {
 
-/// The reference's computational-cost experiments (docs/method.md section 4): "series", "parallel", "workers".
+/// The reference's computational-cost experiments (docs/method.md section 6.1): "series", "parallel", "workers".
 inline const std::vector<std::string> kAllocExperiments = {"series", "parallel", "workers"};
 
 /// The x axis of the reference's figure.

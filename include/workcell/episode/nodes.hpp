@@ -8,7 +8,7 @@
 
 namespace workcell::episode {
 
-/// The Planning and Allocation Handler subtree (docs/method.md section 2), ID "PAH", port task; the allocation is read from the root blackboard entry {@allocation}.
+/// The Planning and Allocation Handler subtree (docs/method.md section 3), ID "PAH", port task; the allocation is read from the root blackboard entry {@allocation}.
 /// Shape: Fallback(Inverter(Fallback(AgentHandler, Inverter(HumanCommunication))), Sequence(AgentHandler,
 /// RobotTask)). A robot worker runs RobotTask, a human worker HumanCommunication, and the subtree returns
 /// the status of the branch that ran: RUNNING while it runs, its SUCCESS or FAILURE at the end.

@@ -10,8 +10,8 @@
 
 namespace workcell::episode {
 
-/// The Role Allocator of docs/method.md section 2: a control node over one PAH child per task that may run in
-/// parallel. Each tick it allocates the not-yet-started tasks by solving the MILP of section 3 over all
+/// The Role Allocator of docs/method.md section 3.1: a control node over one PAH child per task that may run in
+/// parallel. Each tick it allocates the not-yet-started tasks by solving the MILP of section 4 over all
 /// workers, writes the allocation to its output port, starts the children whose worker is free, polls the
 /// running ones, and fails as soon as one child fails. A task allocated to a busy worker waits and is
 /// allocated again at the next tick.

@@ -114,7 +114,7 @@ struct PressPrimitive {
   double duration = 1.0;  ///< seconds, > 0
   Source source{};
 };
-/// One step of a robot task (docs/method.md section 2).
+/// One step of a robot task (docs/method.md section 3).
 using Primitive = std::variant<MovePrimitive, PickPrimitive, PlacePrimitive, GraspPrimitive, ReleasePrimitive,
                                HoldPrimitive, PressPrimitive>;
 
@@ -171,7 +171,7 @@ struct Task {
   bool capable(const std::string& worker) const { return duration.count(worker) != 0; }
 };
 
-/// A joint worker-task budget: sum of usage over chosen pairs <= limit (docs/method.md section 3).
+/// A joint worker-task budget: sum of usage over chosen pairs <= limit (docs/method.md section 4).
 struct Budget {
   std::string name;
   double limit = 0;

@@ -29,7 +29,7 @@ struct PrimitiveOutcome {
   std::string reason;
 };
 
-/// Runs the typed primitives of one task on one arm (docs/method.md section 2): plans each from the arm's state when it starts, estimates
+/// Runs the typed primitives of one task on one arm (docs/method.md section 3): plans each from the arm's state when it starts, estimates
 /// the whole sequence before running, steps the controller every physics step, and fails (as a value) on
 /// no IK solution, a grasp that closed on nothing, a part lost while carrying, or a timeout.
 class PrimitiveRunner {
