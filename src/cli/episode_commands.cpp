@@ -185,6 +185,9 @@ int run(const RunArgs& a) {
   // every destination is checked, and its staging folder made, before the episode starts
   report::OutputFolder out(outputRequest(job, "--out", a.out, fs::path("out") / name, a.force));
   std::optional<report::OutputFolder> frames;
+  // the video is encoded beside its destination under a name of this run's, and moved in at the end
+  fs::path video_staged;
+  CreatedFile video_guard;
   if (!a.render_dir.empty() || !a.video.empty()) {
     const auto [width, height] = parseFrameSize(a.size);
     frames.emplace(outputRequest(job, "--render", a.render_dir, fs::path("out") / (name + "-frames"), a.force));
@@ -199,7 +202,13 @@ int run(const RunArgs& a) {
       if (fs::exists(fs::symlink_status(a.video, ec)) && !a.force) {
         throw report::OutputRefused("--video '" + a.video + "': the file exists; pass --force to replace it");
       }
-      rec.video = a.video;
+      if (fs::is_directory(fs::symlink_status(a.video, ec))) {
+        throw report::OutputRefused("--video '" + a.video + "': is a folder; expected a file name ending in .mp4");
+      }
+      const fs::path video = a.video;
+      video_staged = video.parent_path() / (".workcell-" + std::to_string(::getpid()) + "-" + video.filename().string());
+      video_guard.track(video_staged);
+      rec.video = video_staged.string();
     }
     spec.recorder = rec;
   }
@@ -247,6 +256,12 @@ int run(const RunArgs& a) {
   report::writeRunOutputs(r, out);
   out.commit();
   if (frames) frames->commit();
+  if (!video_staged.empty()) {
+    std::error_code ec;
+    fs::rename(video_staged, a.video, ec);
+    if (ec) throw report::WriteError("cannot move the video into " + a.video + ": " + ec.message());
+    video_guard.keep();
+  }
   created.keep();
   std::ostream& text = spec.human && spec.human->out == &std::cout ? std::cerr : std::cout;
   report::printRun(text, r);

@@ -98,6 +98,11 @@ void guarded(const std::function<int()>& command) {
     // a bad argument or setting found by a library (an unknown camera, say)
     std::cerr << e.what() << "\n";
     code = 2;
+  } catch (const std::exception& e) {
+    // anything else (frames that cannot be written, say) is a failed run, reported, never an abort; the
+    // unfinished outputs are gone with the stack
+    std::cerr << "workcell: " << e.what() << "\n";
+    code = 1;
   }
   throw CLI::RuntimeError(code);
 }

@@ -24,7 +24,7 @@ const std::string& commandLine();
 
 /// Runs a command and turns its outcome into the process's exit code (thrown as CLI::RuntimeError):
 /// its own code; 2 with one message for bad input (job, tree, arguments, output destination); 1 for a
-/// failed write; 130 or 143 after SIGINT or SIGTERM.
+/// failed write or any other error of the run; 130 or 143 after SIGINT or SIGTERM.
 void guarded(const std::function<int()>& command);
 
 }  // namespace workcell::cli
