@@ -289,9 +289,10 @@ RunResult run(const RunSpec& spec, const ExecutorRegistry& registry) {
   for (auto& o : observers) all.push_back(o.get());
   for (auto* o : all) o->onStart(ex);
   episode.run();
+  // last started, first ended: an observer of the caller's sees the whole of the recorder's work
   std::vector<std::string> notes;
-  for (auto* o : all) {
-    for (auto& line : o->onEnd(ex)) notes.push_back(std::move(line));
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    for (auto& line : (*it)->onEnd(ex)) notes.push_back(std::move(line));
   }
   RunResult result = episode.result();
   result.notes = std::move(notes);

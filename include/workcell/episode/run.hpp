@@ -61,7 +61,8 @@ struct RunSpec {
   std::function<void(double)> on_advance;
   /// When it becomes true, the episode stops at its next step and run() throws Interrupted.
   const std::atomic<bool>* cancel = nullptr;
-  /// More observers, owned by the caller (a benchmark's probe, say).
+  /// More observers, owned by the caller (a benchmark's probe, say). They start before the recorder and
+  /// end after it, in the reverse order of their start.
   std::vector<class EpisodeObserver*> observers;
 };
 
