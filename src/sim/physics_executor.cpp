@@ -217,11 +217,10 @@ void PhysicsExecutor::stepOnce() {
       busy_.erase(busy);
     }
   }
-  // MuJoCo's messages of this step go to the episode (never to MUJOCO_LOG.TXT), and a full buffer or an
-  // unstable state ends the episode instead of going on from what MuJoCo silently dropped or reset
+  // a full buffer or an unstable state ends the episode instead of going on from what MuJoCo silently
+  // dropped or reset (its messages go to the episode through the scope of advanceTo, never to a file)
   std::optional<mujoco::SimFault> fault;
   {
-    mujoco::MessageScope messages;
     const auto t0 = std::chrono::steady_clock::now();
     try {
       mj_step(m, d);
@@ -230,7 +229,6 @@ void PhysicsExecutor::stepOnce() {
       if (!fault) fault = mujoco::SimFault{mujoco::FaultKind::instability, d->time, e.what()};
     }
     physics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    for (const auto& text : messages.warnings()) warnings_.emplace_back(d->time, text);
   }
   ++steps_;
   clock_.set(static_cast<double>(steps_) * m->opt.timestep);
@@ -242,6 +240,9 @@ void PhysicsExecutor::stepOnce() {
 void PhysicsExecutor::advanceTo(double t) {
   const double dt = scene_.model->opt.timestep;
   // the episode clock counts steps, so its times are exact multiples of the timestep
+  // MuJoCo's warnings of these steps go to the episode's log, with the time they came at (one scope per
+  // advance, not per step: the physics step is the hot path)
+  mujoco::MessageScope messages([this](const std::string& text) { warnings_.emplace_back(data_->time, text); });
   while (static_cast<double>(steps_) * dt < t - 0.5 * dt) {
     if (!fault_.empty()) {
       clock_.set(t);  // nothing to simulate any more

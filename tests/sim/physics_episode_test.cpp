@@ -87,6 +87,13 @@ TEST(PhysicsEpisodeTest, InstabilityFailsTheRunningTask) {
   EXPECT_THAT(p.reason, ::testing::HasSubstr("unstable"));
   EXPECT_THAT(executor.fault(), ::testing::HasSubstr("unstable"));
   EXPECT_EQ(executor.figures().fault, executor.fault());
+  // MuJoCo's own warning reaches the episode's log (and no MUJOCO_LOG.TXT)
+  episode::EventLog log;
+  executor.takeEvents(log);
+  std::ostringstream text;
+  log.write(text);
+  EXPECT_THAT(text.str(), ::testing::HasSubstr("\"type\":\"mujoco_warning\""));
+  EXPECT_THAT(text.str(), ::testing::HasSubstr("QVEL"));
 }
 
 // Tests that an overflowing contact buffer fails the running task and the episode, naming the buffer,
