@@ -30,6 +30,11 @@ find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# optional: with Open MPI (libopenmpi-dev), `mpirun -np N workcell sweep` splits a sweep across ranks
+option(WORKCELL_WITH_MPI "Build workcell sweep for mpirun when Open MPI is installed" ON)
+if(WORKCELL_WITH_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
 include(cmake/FindGLPK.cmake)
 
 add_subdirectory(src/bt)

@@ -9,6 +9,7 @@ packages=(
   libtinyxml2-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libglpk-dev
   libmujoco-dev libeigen3-dev liburdfdom-dev libosmesa6-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
 )
 
 # shellcheck source=scripts/packages.sh

@@ -4,7 +4,8 @@ add_library(workcell_alloc
   lsap_solver.cpp
   glpk_solver.cpp
   canonical.cpp
-  availability_policy.cpp)
+  availability_policy.cpp
+  makespan.cpp)
 add_library(workcell::alloc ALIAS workcell_alloc)
 target_include_directories(workcell_alloc PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

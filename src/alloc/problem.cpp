@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -37,6 +38,16 @@ void Problem::setCost(int i, int j, double c) {
                                 std::to_string(j) + " must be finite and >= 0, got " + std::to_string(c));
   }
   cost_[k] = c;
+}
+
+void Problem::setDuration(int i, int j, double d) {
+  const std::size_t k = index(i, j);
+  if (!std::isfinite(d) || d < 0) {
+    throw std::invalid_argument("alloc::Problem: duration of worker " + std::to_string(i) + " for task " +
+                                std::to_string(j) + " must be finite and >= 0, got " + std::to_string(d));
+  }
+  if (duration_.empty()) duration_.assign(cost_.size(), std::numeric_limits<double>::quiet_NaN());
+  duration_[k] = d;
 }
 
 void Problem::setCapable(int i, int j, bool capable) { capable_[index(i, j)] = capable ? 1 : 0; }

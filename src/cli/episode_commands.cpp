@@ -281,7 +281,8 @@ std::vector<std::string> splitList(const std::string& text) {
 int compare(const RunArgs& a) {
   if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
   const std::vector<std::string> policies = splitList(a.policies);
-  const std::string known = "none, binary, remaining";
+  std::string known;
+  for (const auto& n : alloc::availabilityPolicyNames()) known += (known.empty() ? "" : ", ") + n;
   if (policies.empty()) throw std::invalid_argument("--policies: expected a comma-separated list of " + known);
   for (std::size_t k = 0; k < policies.size(); ++k) {
     const auto& p = policies[k];
@@ -378,7 +379,7 @@ void addEpisodeCommands(CLI::App& app) {
   auto* run_cmd = app.add_subcommand("run", "Run one episode of a job and write events.jsonl, summary.json, gantt.svg");
   addRunOptions(*run_cmd, *args);
   run_cmd->add_option("--policy", args->policy, "availability policy")
-      ->check(CLI::IsMember({"none", "binary", "remaining"}))
+      ->check(CLI::IsMember(alloc::availabilityPolicyNames()))
       ->capture_default_str();
   run_cmd->add_option("--out", args->out, "output folder (default out/FOLDER, FOLDER being the job folder's name)")
       ->each([args](const std::string&) { args->out_given = true; });

@@ -5,6 +5,8 @@
 
 #include "bench_commands.hpp"
 #include "episode_commands.hpp"
+#include "optimum_command.hpp"
+#include "sweep_commands.hpp"
 #include "guard.hpp"
 #include "tree_commands.hpp"
 #include "physics_commands.hpp"
@@ -24,6 +26,9 @@ bool unknownCommand(CLI::App& app, int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
       if (sub->get_name() == word) next = sub;
     }
+    // a command with arguments of its own (sweep JOB... beside sweep merge) takes the word as one
+    const auto positional = level->get_options([](const CLI::Option* o) { return o->get_positional(); });
+    if (next == nullptr && !positional.empty()) return false;
     if (next == nullptr) {
       std::cerr << "workcell: unknown command '" << word << "'; expected one of: " << names << "\n";
       return true;
@@ -43,6 +48,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("workcell ") + workcell::kVersion);
   workcell::cli::addTreeCommands(app);
   workcell::cli::addEpisodeCommands(app);
+  workcell::cli::addOptimumCommand(app);
+  workcell::cli::addSweepCommands(app);
   workcell::cli::addBenchCommands(app);
 #ifdef WORKCELL_HAS_SIM
   // the physics executor, the frame recorder, and the benchmarks that need them

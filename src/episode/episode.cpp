@@ -58,17 +58,16 @@ struct Episode::State {
       : job(j),
         options(o),
         policy(alloc::makeAvailabilityPolicy(o.policy)),
-        rng(o.seed),
-        owned_executor(e ? std::move(e) : makeNominal(j, o, rng)),
+        owned_executor(e ? std::move(e) : makeNominal(j, o)),
         executor(*owned_executor),
         ctx(j, executor, *checked(policy, o), o.solver),
         tree(buildTree(j, doc, &ctx)) {
     tree.setClock(&executor.clock());
     ctx.board().attach(tree.rootBlackboard());
   }
-  static std::unique_ptr<Executor> makeNominal(const job::Job& j, const EpisodeOptions& o, std::mt19937_64& rng) {
+  static std::unique_ptr<Executor> makeNominal(const job::Job& j, const EpisodeOptions& o) {
     if (o.executor != "nominal") throw std::invalid_argument("executor '" + o.executor + "' must be passed in");
-    return std::make_unique<NominalExecutor>(j, &rng);
+    return std::make_unique<NominalExecutor>(j, o.seed);
   }
   static const alloc::AvailabilityPolicy* checked(const std::unique_ptr<alloc::AvailabilityPolicy>& p,
                                                   const EpisodeOptions& o) {
@@ -78,8 +77,6 @@ struct Episode::State {
   const job::Job& job;
   EpisodeOptions options;
   std::unique_ptr<alloc::AvailabilityPolicy> policy;
-  // every random draw of the episode comes from this generator
-  std::mt19937_64 rng;
   std::unique_ptr<Executor> owned_executor;
   Executor& executor;
   EpisodeContext ctx;

@@ -5,22 +5,50 @@
 
 namespace workcell::episode {
 
-double humanPace(const job::Worker& worker, const job::Task& task, std::mt19937_64& rng, double worked_seconds,
+namespace {
+
+// SplitMix64's finaliser: a bijection of 64-bit words that mixes every input bit into every output bit
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// FNV-1a of a name, so that the hash depends on the text, not on where the string lives
+std::uint64_t hashName(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+// a double in (0, 1] from the top 53 bits
+double unit(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 1.0) * 0x1.0p-53; }
+
+}  // namespace
+
+double humanNormal(std::uint64_t seed, std::string_view task, std::string_view worker, int repetition) {
+  std::uint64_t h = mix(seed);
+  h = mix(h ^ hashName(task));
+  h = mix(h ^ hashName(worker));
+  h = mix(h ^ static_cast<std::uint64_t>(static_cast<std::uint32_t>(repetition)));
+  const double u1 = unit(mix(h ^ 1)), u2 = unit(mix(h ^ 2));
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+double humanPace(const job::Worker& worker, const job::Task& task, std::uint64_t seed, double worked_seconds,
                  int repetition) {
   double pace = 1;
   const double spread = task.spread.value_or(worker.spread);
-  if (spread > 0) pace *= std::exp(std::normal_distribution<double>(0.0, spread)(rng));
+  if (spread > 0) pace *= std::exp(spread * humanNormal(seed, task.name, worker.name, repetition));
   pace *= 1 + worker.fatigue * worked_seconds / 3600;
   if (worker.learning > 0) pace *= std::pow(static_cast<double>(repetition), -worker.learning);
   return pace;
 }
 
-NominalExecutor::NominalExecutor(const job::Job& job, std::uint64_t seed) : NominalExecutor(job, nullptr) {
-  own_rng_.seed(seed);
-  rng_ = &own_rng_;
-}
+NominalExecutor::NominalExecutor(const job::Job& job, std::uint64_t seed) : NominalExecutor(job) { seed_ = seed; }
 
-NominalExecutor::NominalExecutor(const job::Job& job, std::mt19937_64* rng) : job_(job), rng_(rng) {
+NominalExecutor::NominalExecutor(const job::Job& job) : job_(job) {
   for (const auto& t : job.tasks) task_index_[t.name] = &t;
 }
 
@@ -44,9 +72,9 @@ std::optional<std::string> NominalExecutor::start(const std::string& task, const
   }
   double duration = t->duration.at(worker);
   const job::Worker* w = job_.findWorker(worker);
-  if (w != nullptr && w->kind == job::WorkerKind::kHuman && rng_ != nullptr) {
+  if (w != nullptr && w->kind == job::WorkerKind::kHuman && seed_) {
     // a person takes what they take
-    duration *= humanPace(*w, *t, *rng_, worked_[worker], ++repetitions_[{worker, task}]);
+    duration *= humanPace(*w, *t, *seed_, worked_[worker], ++repetitions_[{worker, task}]);
   }
   worked_[worker] += duration;
   tasks_[task] = Running{worker, clock_.now(), duration, false};

@@ -1,5 +1,6 @@
 #include "workcell/episode/role_allocator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -60,8 +61,7 @@ void RoleAllocator::resolveTasks() {
     for (const auto& [w, c] : task->cost) {
       const auto i = static_cast<std::size_t>(ctx_->workerIndex(w));
       // with costs: estimate, a robot's c_ij is the executor's planned duration of the task
-      const bool estimated = ctx_->job().costs == "estimate" && workers[i].kind == job::WorkerKind::kRobot;
-      costs_[k * workers.size() + i] = estimated ? ctx_->executor().estimate(tasks_[k], w) : c;
+      costs_[k * workers.size() + i] = estimated(static_cast<int>(i)) ? ctx_->executor().estimate(tasks_[k], w) : c;
     }
   }
 }
@@ -78,31 +78,50 @@ NodeStatus RoleAllocator::fail(const std::string& reason) {
 
 bool RoleAllocator::allocate() {
   const job::Job& job = ctx_->job();
+  // the tasks not started yet, by name: a group is a set, so neither the problem nor its tie rule may
+  // depend on the order the tree lists them in
   std::vector<int> pending;
   for (std::size_t k = 0; k < tasks_.size(); ++k) {
     if (started_[k] == kNotStarted) pending.push_back(static_cast<int>(k));
   }
+  std::sort(pending.begin(), pending.end(), [&](int a, int b) {
+    return tasks_[static_cast<std::size_t>(a)] < tasks_[static_cast<std::size_t>(b)];
+  });
   const int n = static_cast<int>(job.workers.size());
   const int l = static_cast<int>(pending.size());
 
   // c_ij and capability over all workers, busy or not (docs/method.md section 4)
   alloc::Problem problem(n, l);
   for (int j = 0; j < l; ++j) {
-    const double* row = &costs_[static_cast<std::size_t>(pending[j]) * static_cast<std::size_t>(n)];
+    const auto k = static_cast<std::size_t>(pending[j]);
+    const double* row = &costs_[k * static_cast<std::size_t>(n)];
+    const job::Task* task = ctx_->findTask(tasks_[k]);
     for (int i = 0; i < n; ++i) {
-      if (std::isnan(row[i])) problem.setCapable(i, j, false);
-      else problem.setCost(i, j, row[i]);
+      if (std::isnan(row[i])) {
+        problem.setCapable(i, j, false);
+        continue;
+      }
+      problem.setCost(i, j, row[i]);
+      // what a scheduling policy plans with: the executor's estimate when it stands for the cost, else
+      // the job's nominal time
+      auto d = task->duration.find(job.workers[i].name);
+      if (!estimated(i) && d != task->duration.end()) problem.setDuration(i, j, d->second);
     }
   }
   // g_i from each worker's blackboard entry and the executor's observed progress
   std::vector<alloc::WorkerAvailability> availability(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    if (ctx_->isBusy(static_cast<std::size_t>(i))) {
-      const TaskProgress p = ctx_->executor().progress(ctx_->currentTask(job.workers[i].name));
-      availability[i] = {false, p.elapsed, p.expected};
+    if (!ctx_->isBusy(static_cast<std::size_t>(i))) continue;
+    const std::string& w = job.workers[i].name;
+    const std::string current = ctx_->currentTask(w);
+    const TaskProgress p = ctx_->executor().progress(current);
+    alloc::WorkerAvailability& a = availability[static_cast<std::size_t>(i)];
+    a = {false, p.elapsed, p.expected, 1.0};
+    // the cost per second of the task at hand, for a policy that prices the wait ("wait")
+    if (const job::Task* t = ctx_->findTask(current); t != nullptr && !estimated(i) && p.expected > 0) {
+      if (auto c = t->cost.find(w); c != t->cost.end()) a.cost_per_second = c->second / p.expected;
     }
   }
-  ctx_->policy().apply(problem, availability);
   for (const auto& b : job.budgets) {
     alloc::Budget budget;
     budget.name = b.name;
@@ -125,13 +144,20 @@ bool RoleAllocator::allocate() {
   const auto t0 = std::chrono::steady_clock::now();
   alloc::Solution solution;
   try {
-    solution = alloc::solveWith(ctx_->solver(), problem);
+    solution = ctx_->policy().allocate(problem, availability, ctx_->solver());
   } catch (const std::exception& e) {
     ctx_->addFailure("allocation", std::string("allocation failed: ") + e.what());
     return false;
   }
   ctx_->solve_time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  ++ctx_->solves;
+  if (ctx_->policy().solvesMilp()) ++ctx_->solves;
+  // the order in which waiting tasks may start: the policy's queue order, else by name
+  start_order_.clear();
+  for (int j : solution.start_order) start_order_.push_back(static_cast<std::size_t>(pending[j]));
+  for (int j = 0; j < l; ++j) {
+    const auto k = static_cast<std::size_t>(pending[j]);
+    if (std::find(start_order_.begin(), start_order_.end(), k) == start_order_.end()) start_order_.push_back(k);
+  }
 
   auto e = ctx_->events().add(ctx_->now(), "allocate");
   e["allocator"] = name();
@@ -240,39 +266,25 @@ NodeStatus RoleAllocator::tick() {
   }
   setStatus(NodeStatus::kRunning);
 
-  // 1. allocate the tasks not yet started
+  // 1. poll the running children first: a task that ends at this instant frees its worker before the
+  // solve, whatever its place in the group (docs/method.md section 4, availability at an instant)
+  for (std::size_t k = 0; k < children_.size(); ++k) {
+    if (started_[k] != kStarted) continue;
+    if (auto failed = tickChild(k)) return fail(*failed);
+  }
+  // 2. allocate the tasks not yet started
   bool pending = false;
   for (char s : started_) pending = pending || s == kNotStarted;
   if (pending && !allocate()) return fail(ctx_->failures().back().message);
-
-  // 2. start children whose worker is free, poll the running ones
-  std::size_t done = 0;
-  for (std::size_t k = 0; k < children_.size(); ++k) {
-    if (started_[k] == kDone) {
-      ++done;
-      continue;
-    }
-    if (started_[k] == kNotStarted) {
-      auto found = allocation_->find(tasks_[k]);
-      if (found == allocation_->end() || ctx_->isBusy(found->second)) continue;  // waits, and is allocated again next tick
-    }
-    const NodeStatus s = children_[k]->executeTick();
-    switch (s) {
-      case NodeStatus::kRunning:
-        started_[k] = kStarted;
-        break;
-      case NodeStatus::kSuccess:
-      case NodeStatus::kSkipped:
-        started_[k] = kDone;
-        ++done;
-        break;
-      case NodeStatus::kFailure:
-        // 3. one failed child fails the allocator
-        return fail("task '" + tasks_[k] + "' failed" + (ctx_->failures().empty() ? "" : ": " + ctx_->firstFailure()));
-      case NodeStatus::kIdle:
-        throw bt::LogicError("[" + name() + "]: a child returned IDLE");
-    }
+  // 3. start those whose worker is free, in the allocation's order
+  for (std::size_t k : start_order_) {
+    if (started_[k] != kNotStarted) continue;
+    auto found = allocation_->find(tasks_[k]);
+    if (found == allocation_->end() || ctx_->isBusy(found->second)) continue;  // waits, and is allocated again next tick
+    if (auto failed = tickChild(k)) return fail(*failed);
   }
+  std::size_t done = 0;
+  for (char s : started_) done += s == kDone ? 1 : 0;
   if (done < children_.size()) return NodeStatus::kRunning;
   for (auto& g : ctx_->groups()) {
     if (g.name == name() && g.end < 0) g.end = ctx_->now();
@@ -282,6 +294,30 @@ NodeStatus RoleAllocator::tick() {
   resetChildren();
   started_.assign(children_.size(), kNotStarted);
   return NodeStatus::kSuccess;
+}
+
+std::optional<std::string> RoleAllocator::tickChild(std::size_t k) {
+  const NodeStatus s = children_[k]->executeTick();
+  switch (s) {
+    case NodeStatus::kRunning:
+      started_[k] = kStarted;
+      return std::nullopt;
+    case NodeStatus::kSuccess:
+    case NodeStatus::kSkipped:
+      started_[k] = kDone;
+      return std::nullopt;
+    case NodeStatus::kFailure:
+      // 3. one failed child fails the allocator
+      return "task '" + tasks_[k] + "' failed" + (ctx_->failures().empty() ? "" : ": " + ctx_->firstFailure());
+    case NodeStatus::kIdle:
+      break;
+  }
+  throw bt::LogicError("[" + name() + "]: a child returned IDLE");
+}
+
+bool RoleAllocator::estimated(int worker) const {
+  return ctx_->job().costs == "estimate" &&
+         ctx_->job().workers[static_cast<std::size_t>(worker)].kind == job::WorkerKind::kRobot;
 }
 
 void RoleAllocator::halt() {

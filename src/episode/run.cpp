@@ -24,7 +24,7 @@ ExecutorRegistry& ExecutorRegistry::global() {
 }
 
 ExecutorRegistry::ExecutorRegistry() {
-  add("nominal", [](const ExecutorRequest& r) { return std::make_unique<NominalExecutor>(r.job, &r.rng); });
+  add("nominal", [](const ExecutorRequest& r) { return std::make_unique<NominalExecutor>(r.job, r.seed); });
 }
 
 void ExecutorRegistry::add(const std::string& name, Factory factory, Suits suits) {
@@ -265,8 +265,7 @@ RunResult run(const RunSpec& spec, const ExecutorRegistry& registry) {
   // every input is checked before the first step: the tree, the executor's scene, the recorder
   bt::TreeDocument tree = spec.tree ? *spec.tree : jobTree(job);
   checkTreeCoversJob(job, tree);
-  std::mt19937_64 rng(spec.seed);
-  std::unique_ptr<Executor> executor = registry.make(executor_name, {job, spec.seed, rng});
+  std::unique_ptr<Executor> executor = registry.make(executor_name, {job, spec.seed});
   if (spec.human) {
     auto channel = std::make_unique<TextChannelExecutor>(job, std::move(executor), *spec.human->in, *spec.human->out);
     channel->setInputName(spec.human->in_name, spec.human->interactive);

@@ -5,6 +5,9 @@ add_library(workcell_report
   plot.cpp
   output_folder.cpp
   run_report.cpp
+  statistics.cpp
+  sweep_report.cpp
+  sweep_folder.cpp
 )
 add_library(workcell::report ALIAS workcell_report)
 target_include_directories(workcell_report PUBLIC

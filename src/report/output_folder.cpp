@@ -93,47 +93,56 @@ std::optional<Manifest> readManifest(const fs::path& dir) {
   return m;
 }
 
-OutputFolder::OutputFolder(OutputRequest request) : request_(std::move(request)) {
-  const std::string& opt = request_.option;
-  if (request_.dir.empty()) throw OutputRefused(opt + ": expected a folder name, found ''");
-  dir_ = resolved(request_.dir);
-  const fs::path shown = request_.dir;
+fs::path checkOutputDestination(const OutputRequest& request, bool earlier_output_ok) {
+  const std::string& opt = request.option;
+  if (request.dir.empty()) throw OutputRefused(opt + ": expected a folder name, found ''");
+  const fs::path dir = resolved(request.dir);
+  const fs::path shown = request.dir;
   auto refuse = [&](const std::string& why) { throw OutputRefused(opt + " " + quoted(shown) + ": " + why); };
 
   // folders that hold what a user cares about are never an output
-  if (dir_ == dir_.root_path()) refuse("refusing to write over the root folder; choose a new folder");
+  if (dir == dir.root_path()) refuse("refusing to write over the root folder; choose a new folder");
   std::error_code ec;
   const fs::path cwd = resolved(fs::current_path(ec));
-  if (!ec && holds(dir_, cwd)) refuse("refusing to replace the current folder or one above it; choose a new folder");
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0' && holds(dir_, resolved(home))) {
+  if (!ec && holds(dir, cwd)) refuse("refusing to replace the current folder or one above it; choose a new folder");
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0' && holds(dir, resolved(home))) {
     refuse("refusing to replace the home folder or one above it; choose a new folder");
   }
-  for (const auto& p : request_.protected_paths) {
-    if (holds(dir_, resolved(p))) refuse("refusing to write over " + quoted(p) + ", an input of this run");
+  for (const auto& p : request.protected_paths) {
+    if (holds(dir, resolved(p))) refuse("refusing to write over " + quoted(p) + ", an input of this run");
   }
-  const fs::path parent = dir_.parent_path();
-  const fs::file_status st = fs::symlink_status(request_.dir, ec);
+  const fs::file_status st = fs::symlink_status(request.dir, ec);
   if (fs::is_symlink(st)) refuse("is a symbolic link; choose a real folder");
   if (fs::exists(st) && !fs::is_directory(st)) refuse("exists and is not a folder; choose a new folder");
   if (fs::is_directory(st)) {
-    const auto manifest = readManifest(dir_);
-    const bool empty = fs::is_empty(dir_, ec);
+    const auto manifest = readManifest(dir);
+    const bool empty = fs::is_empty(dir, ec);
     if (!manifest && !empty) {
       refuse("is not empty and was not written by workcell (it has no " + std::string(kManifestName) +
              "); choose a new folder");
     }
     if (manifest) {
-      if (!request_.force) refuse("holds an earlier workcell output; pass --force to replace it");
+      if (!request.force && !earlier_output_ok) refuse("holds an earlier workcell output; pass --force to replace it");
       // only an output made of the files its manifest names may be replaced whole
       std::set<std::string> own(manifest->files.begin(), manifest->files.end());
       own.insert(std::string(kManifestName));
-      for (const auto& entry : fs::recursive_directory_iterator(dir_)) {
-        const std::string rel = entry.path().lexically_relative(dir_).string();
+      for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+        const std::string rel = entry.path().lexically_relative(dir).string();
         if (entry.is_directory() && !entry.is_symlink()) continue;
         if (own.count(rel) == 0) refuse("holds '" + rel + "', which workcell did not write; move it away first");
       }
     }
   }
+  return dir;
+}
+
+OutputFolder::OutputFolder(OutputRequest request) : request_(std::move(request)) {
+  dir_ = checkOutputDestination(request_, false);
+  const fs::path parent = dir_.parent_path();
+  const fs::path shown = request_.dir;
+  const std::string& opt = request_.option;
+  auto refuse = [&](const std::string& why) { throw OutputRefused(opt + " " + quoted(shown) + ": " + why); };
+  std::error_code ec;
 
   // the staging folder beside the destination, so the final rename stays on one file system
   // the folders made for it are remembered, so an output that is not committed leaves none behind

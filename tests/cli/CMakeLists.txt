@@ -9,3 +9,11 @@ gtest_discover_tests(workcell_cli_tests DISCOVERY_TIMEOUT 60)
 if(WORKCELL_WITH_SIM)
   target_compile_definitions(workcell_cli_tests PRIVATE WORKCELL_HAS_SIM)
 endif()
+# one sweep, the same files: threads, shards + merge, and two MPI ranks when workcell is built with MPI
+set(_mpiexec "")
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  set(_mpiexec "${MPIEXEC_EXECUTABLE}")
+endif()
+add_test(NAME SweepIdentity.ThreadsShardsAndMpi
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_identity.sh $<TARGET_FILE:workcell>
+          ${PROJECT_SOURCE_DIR}/jobs/paper-table2-stochastic ${_mpiexec})

@@ -174,3 +174,58 @@ TEST_F(RobustnessTest, OutDotKeepsTheFolder) {
 }
 
 }  // namespace
+
+namespace {
+
+std::size_t linesOf(const fs::path& file) {
+  std::ifstream in(file);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+// Tests that an interrupted sweep keeps every finished episode in results.jsonl and writes no final file,
+// that --resume continues it even after a line was cut short, and that the result is the file an
+// uninterrupted sweep writes, byte for byte.
+TEST_F(RobustnessTest, InterruptedSweepResumesLosingNothing) {
+  const fs::path out = dir_ / "sweep";
+  const std::vector<std::string> args{"sweep", (dir_ / "job").string(), "--policies", "none,wait", "--seeds", "1-20000",
+                                      "--threads", "2", "--out", out.string()};
+  pid_t pid = 0;
+  spawn(args, dir_ / "first.log", &pid);
+  // stop it once some episodes are in the journal
+  for (int k = 0; k < 2000 && linesOf(out / "results.jsonl") < 200; ++k) usleep(5000);
+  kill(pid, SIGINT);
+  ASSERT_EQ(wait(pid), 130) << readFile(dir_ / "first.log");
+  EXPECT_THAT(readFile(dir_ / "first.log"), HasSubstr("--resume"));
+  const std::size_t kept = linesOf(out / "results.jsonl");
+  ASSERT_GE(kept, 200u);
+  ASSERT_LT(kept, 40000u) << "the sweep finished before it was interrupted";
+  EXPECT_FALSE(fs::exists(out / "episodes.csv"));
+  EXPECT_THAT(readFile(out / "workcell-manifest.json"), HasSubstr("\"state\": \"running\""));
+  // a line cut short, as a crash in mid-write leaves it
+  {
+    std::ofstream cut(out / "results.jsonl", std::ios::app);
+    cut << "{\"job\":\"small\",\"policy\":\"no";
+  }
+  // another sweep is refused there, and so is a resume with other settings
+  EXPECT_EQ(spawn(args, dir_ / "again.log"), 2);
+  std::vector<std::string> other = args;
+  other[5] = "1-10";
+  other.push_back("--resume");
+  EXPECT_EQ(spawn(other, dir_ / "other.log"), 2);
+  EXPECT_THAT(readFile(dir_ / "other.log"), HasSubstr("--resume continues the same sweep"));
+  std::vector<std::string> resume = args;
+  resume.push_back("--resume");
+  ASSERT_EQ(spawn(resume, dir_ / "resume.log"), 0) << readFile(dir_ / "resume.log");
+  EXPECT_EQ(linesOf(out / "results.jsonl"), 40000u);
+  EXPECT_THAT(readFile(out / "workcell-manifest.json"), HasSubstr("\"state\": \"complete\""));
+  // the same sweep in one go
+  std::vector<std::string> whole = args;
+  whole[9] = (dir_ / "whole").string();
+  ASSERT_EQ(spawn(whole, dir_ / "whole.log"), 0);
+  EXPECT_EQ(readFile(out / "episodes.csv"), readFile(dir_ / "whole" / "episodes.csv"));
+  EXPECT_EQ(readFile(out / "summary.json"), readFile(dir_ / "whole" / "summary.json"));
+}
+
+}  // namespace

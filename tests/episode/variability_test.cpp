@@ -33,8 +33,7 @@ job::Job humanJob(int n, double spread, double fatigue = 0, double learning = 0)
 
 // runs every task in turn and returns the durations the person took
 std::vector<double> durations(const job::Job& job, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  NominalExecutor ex(job, &rng);
+  NominalExecutor ex(job, seed);
   std::vector<double> out;
   for (const auto& t : job.tasks) {
     EXPECT_FALSE(ex.start(t.name, "h").has_value());
@@ -85,8 +84,7 @@ TEST(VariabilityTest, FatigueAndLearning) {
   EXPECT_NEAR(tired[1], 10 * (1 + 0.36 * 10 / 3600), 1e-9);
   // the same task repeated: learning makes the n-th take n^-0.5 of its time
   job::Job job = humanJob(1, 0.0, 0, 0.5);
-  std::mt19937_64 rng(1);
-  NominalExecutor ex(job, &rng);
+  NominalExecutor ex(job, std::uint64_t{1});
   std::vector<double> reps;
   for (int k = 0; k < 4; ++k) {
     ASSERT_FALSE(ex.start("t0", "h").has_value());

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "workcell/alloc/problem.hpp"
+#include "workcell/alloc/solver.hpp"
 
 namespace workcell::alloc {
 
@@ -14,6 +15,8 @@ struct WorkerAvailability {
   bool available = true;  ///< Present in the workcell and not busy with a task.
   double elapsed = 0;     ///< t_ij, time spent so far on its current task (when busy).
   double nominal = 0;     ///< T_ij, nominal duration of its current task (when busy).
+  /// The cost per second of its current task (its c over its nominal time; 1 when cost is time).
+  double cost_per_second = 1;
 };
 
 /// How the availability cost g_i of docs/method.md section 5 is computed.
@@ -23,20 +26,29 @@ struct WorkerAvailability {
 ///   b > max c_ij and any available worker beats any busy one.
 /// - "remaining": g_i = 0 if available, else a * (T - t) / T with a = maxCapableCost() of the
 ///   sub-problem; the ratio is clamped to [0, 1], and T <= 0 or a non-finite ratio counts as 0.
+/// - "wait": g_i = 0 if available, else max(0, T - t) * cost_per_second: the expected wait, priced in
+///   cost units.
+/// - "greedy": no MILP and no availability cost: an earliest-finish-time list scheduler (see allocate).
 class AvailabilityPolicy {
  public:
   virtual ~AvailabilityPolicy() = default;
-  /// "none", "binary" or "remaining".
+  /// "none", "binary", "remaining", "wait" or "greedy".
   virtual std::string_view name() const = 0;
   /// Sets g_i on the problem for every worker (problem costs c_ij already set); throws
   /// std::invalid_argument unless there is one WorkerAvailability per worker.
   virtual void apply(Problem& problem, const std::vector<WorkerAvailability>& workers) const = 0;
+  /// Allocates the problem's tasks. The availability costs: apply(), then the MILP with the chosen
+  /// solver. A policy that schedules otherwise (greedy) overrides it.
+  virtual Solution allocate(Problem& problem, const std::vector<WorkerAvailability>& workers,
+                            SolverChoice solver) const;
+  /// Whether allocate() solves the MILP of docs/method.md section 4 (false for greedy).
+  virtual bool solvesMilp() const { return true; }
 };
 
-/// The policy with this name ("none", "binary", "remaining"); nullptr if unknown.
+/// The policy with this name (see availabilityPolicyNames()); nullptr if unknown.
 std::unique_ptr<AvailabilityPolicy> makeAvailabilityPolicy(std::string_view name);
 
-/// The names makeAvailabilityPolicy accepts, in a stable order.
+/// The names makeAvailabilityPolicy accepts, in a stable order: none, binary, remaining, wait, greedy.
 std::vector<std::string> availabilityPolicyNames();
 
 }  // namespace workcell::alloc

@@ -33,6 +33,15 @@ class Problem {
   /// c_ij.
   double cost(int i, int j) const { return cost_[index(i, j)]; }
 
+  /// Sets the time worker i needs for task j, when it is not c_ij (what a scheduling policy such as
+  /// greedy plans with); throws std::invalid_argument if d is negative or not finite.
+  void setDuration(int i, int j, double d);
+  /// The time worker i needs for task j: the one set, else c_ij (the cost is the time).
+  double duration(int i, int j) const {
+    const std::size_t k = index(i, j);
+    return duration_.empty() || duration_[k] != duration_[k] ? cost_[k] : duration_[k];
+  }
+
   /// Marks whether worker i is able to do task j (x_ij = 0 when not).
   void setCapable(int i, int j, bool capable);
   /// Whether worker i is able to do task j.
@@ -70,6 +79,7 @@ class Problem {
   int workers_ = 0;
   int tasks_ = 0;
   std::vector<double> cost_;           // N*L, worker-major
+  std::vector<double> duration_;        // N*L, worker-major, NaN where none was set; empty until one is
   std::vector<unsigned char> capable_;  // N*L, worker-major
   std::vector<double> availability_;    // N
   std::vector<Budget> budgets_;

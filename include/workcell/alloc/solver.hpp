@@ -38,6 +38,9 @@ struct Solution {
   double objective = 0;                        ///< Sum of (c_ij + g_i) over chosen pairs, summed in task order.
   std::vector<int> uncoverable_tasks;          ///< Tasks with no capable worker at all (whatever the status), ascending.
   std::string message;                         ///< Human-readable reason when not optimal, empty otherwise.
+  /// The order in which tasks should start when several are given to one worker (a scheduling policy
+  /// such as greedy queues them); empty when each worker has at most one task, as with every MILP.
+  std::vector<int> start_order;
 };
 
 /// A method that solves the allocation problem.

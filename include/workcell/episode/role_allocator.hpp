@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ class RoleAllocator : public bt::ControlNode {
   // finds or creates the allocation map behind the output port
   void bindAllocation();
   bt::NodeStatus fail(const std::string& reason);
+  // ticks child k and records its state; the failure's sentence when it failed
+  std::optional<std::string> tickChild(std::size_t k);
+  // whether worker i's cost is the executor's estimate (costs: estimate, a robot)
+  bool estimated(int worker) const;
 
   EpisodeContext* ctx_;
   std::vector<std::string> tasks_;
@@ -42,6 +47,8 @@ class RoleAllocator : public bt::ControlNode {
   std::shared_ptr<Allocation::Map> allocation_;
   // the worker index each child's task is allocated to (-1: none), mirrored into allocation_ on change
   std::vector<int> assigned_;
+  // the children not started, in the order they may start (the last solve's order)
+  std::vector<std::size_t> start_order_;
   // the time and the episode's change count at the last solve: with neither changed, the result cannot
   double last_solve_time_ = -1;
   std::uint64_t last_solve_changes_ = 0;

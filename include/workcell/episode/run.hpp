@@ -119,8 +119,8 @@ class EpisodeObserver {
 /// What an executor factory gets.
 struct ExecutorRequest {
   const job::Job& job;
+  /// The episode's seed: every random draw of the episode is a function of it (see humanNormal).
   std::uint64_t seed;
-  std::mt19937_64& rng;  // the episode's generator
 };
 
 /// Makes executors and recorders by name, so that episode never depends on the physics or the renderer:

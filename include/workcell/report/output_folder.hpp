@@ -48,6 +48,11 @@ struct OutputRequest {
   std::vector<std::filesystem::path> protected_paths;  // inputs (the job folder, its files): never replaced
 };
 
+/// Checks where an output may go and returns it resolved (absolute, links of its existing part followed).
+/// Refuses with OutputRefused what OutputFolder refuses; with earlier_output_ok an earlier workcell output
+/// there is accepted without force (the caller then decides what to do with it).
+std::filesystem::path checkOutputDestination(const OutputRequest& request, bool earlier_output_ok);
+
 /// A folder written all or nothing. The constructor checks the destination and makes a fresh staging
 /// folder beside it (so a destination that cannot be written fails before any work); files go into
 /// path(); commit() writes the manifest and swaps the staging folder in by one atomic rename exchange,
