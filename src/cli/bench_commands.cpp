@@ -11,7 +11,13 @@
 #include <map>
 #include <sstream>
 
+#include <sys/resource.h>
+
+#include <thread>
+
 #include "workcell/episode/alloc_benchmark.hpp"
+#include "workcell/episode/sweep.hpp"
+#include "workcell/job/job.hpp"
 #include "workcell/episode/episode.hpp"
 #include "guard.hpp"
 #include "workcell/report/output_folder.hpp"
@@ -126,6 +132,121 @@ int benchAlloc(const BenchArgs& a) {
   return 0;
 }
 
+struct SweepBenchArgs {
+  std::string job = "jobs/paper-table2";
+  std::string physics_job = "jobs/kitting";
+  int episodes = 4000;
+  int physics_episodes = 4;
+  bool nominal_only = false;
+};
+
+// the peak resident memory of the process so far, in MB
+double peakMegabytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+// CPU seconds the process has used so far (every thread, user and system)
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Throughput {
+  double per_second = 0;    // episodes per wall second
+  double cpu_ms = 0;        // CPU milliseconds per episode, all threads together
+};
+
+// a sweep of `episodes` episodes (seeds 1..episodes, one policy) on `threads`
+Throughput sweepRate(const job::Job& job, const std::string& executor, int episodes, int threads) {
+  episode::SweepSpec spec;
+  spec.jobs = {&job};
+  spec.policies = {"remaining"};
+  spec.seeds = episode::parseSeedList("1-" + std::to_string(episodes));
+  spec.executor = executor;
+  spec.threads = threads;
+  spec.cancel = &cancelFlag();
+  const auto keys = episode::sweepKeys(spec);
+  int failed = 0;
+  const double cpu0 = cpuSeconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  episode::runSweep(spec, keys, [&](const episode::SweepKey&, episode::SweepRow row) { failed += row.status != "success"; });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = cpuSeconds() - cpu0;
+  if (failed > 0) std::printf("  (%d of %d episodes failed)\n", failed, episodes);
+  return {static_cast<double>(episodes) / wall, 1000.0 * cpu / episodes};
+}
+
+// what the machine itself gives two threads: independent arithmetic on 1 and on 2 threads, in one run
+double machineSpeedUp() {
+  auto spin = [](long n) {
+    volatile double x = 0;
+    for (long i = 0; i < n; ++i) x = x + static_cast<double>(i) * 0.5;
+  };
+  constexpr long kWork = 200'000'000;
+  auto t0 = std::chrono::steady_clock::now();
+  spin(kWork);
+  spin(kWork);
+  const double one = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t0 = std::chrono::steady_clock::now();
+  std::thread other(spin, kWork);
+  spin(kWork);
+  other.join();
+  const double two = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return one / two;
+}
+
+void printScaling(const char* what, const Throughput& one, const Throughput& two, double machine, const char* target) {
+  std::printf("  %s, 1 thread : %9.2f episodes/s  (%.3f ms per episode, %.3f CPU ms)\n", what, one.per_second,
+              1000.0 / one.per_second, one.cpu_ms);
+  std::printf("  %s, 2 threads: %9.2f episodes/s  speed-up %.2fx (target %s); CPU ms per episode %.3f (%.2fx of 1 thread)\n",
+              what, two.per_second, two.per_second / one.per_second, target, two.cpu_ms, two.cpu_ms / one.cpu_ms);
+  std::printf("  %s: speed-up over what the machine gives two threads: %.2f\n", what, two.per_second / one.per_second / machine);
+}
+
+int benchSweep(const SweepBenchArgs& a) {
+  const job::Job job = job::loadJob(a.job);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  std::printf("bench sweep: %s, nominal executor, policy remaining, %u cores\n", a.job.c_str(), cores);
+  // memory first, on a fresh process: a sweep keeps rows, never episodes
+  episode::SweepSpec spec;
+  spec.jobs = {&job};
+  spec.policies = {"remaining"};
+  spec.executor = "nominal";
+  spec.threads = 1;
+  std::vector<episode::SweepRow> rows;
+  auto keep = [&](const episode::SweepKey&, episode::SweepRow row) { rows.push_back(std::move(row)); };
+  spec.seeds = episode::parseSeedList("1-100");
+  episode::runSweep(spec, episode::sweepKeys(spec), keep);
+  const double after100 = peakMegabytes();
+  spec.seeds = episode::parseSeedList("101-10000");
+  episode::runSweep(spec, episode::sweepKeys(spec), keep);
+  const double after10000 = peakMegabytes();
+  std::printf("  peak memory: %.1f MB after 100 episodes, %.1f MB after 10,000 (ratio %.3f, target <= 1.10)\n",
+              after100, after10000, after10000 / after100);
+  rows.clear();
+  rows.shrink_to_fit();
+
+  const double machine = machineSpeedUp();
+  std::printf("  the machine: independent arithmetic on 2 threads runs %.2fx as fast as on 1 (the ceiling here)\n", machine);
+  const Throughput one = sweepRate(job, "nominal", a.episodes, 1);
+  const Throughput two = sweepRate(job, "nominal", a.episodes, 2);
+  printScaling("nominal", one, two, machine, ">= 1.8x");
+  if (a.nominal_only) return 0;
+  if (!episode::ExecutorRegistry::global().has("physics")) {
+    std::printf("physics: this build has no physics executor; skipped\n");
+    return 0;
+  }
+  const job::Job physics = job::loadJob(a.physics_job);
+  std::printf("bench sweep: %s, physics executor, %d episodes per run\n", a.physics_job.c_str(), a.physics_episodes);
+  (void)sweepRate(physics, "physics", 1, 1);  // warm-up: the compiled scene is cached
+  const Throughput p1 = sweepRate(physics, "physics", a.physics_episodes, 1);
+  const Throughput p2 = sweepRate(physics, "physics", a.physics_episodes, 2);
+  printScaling("physics", p1, p2, machine, ">= 1.7x");
+  return 0;
+}
 
 }  // namespace
 
@@ -148,6 +269,20 @@ void addBenchCommands(CLI::App& app) {
       ->check(CLI::IsMember({"series", "parallel", "workers"}));
   alloc_cmd->add_flag("--force", args->force, "replace an earlier output of bench alloc");
   alloc_cmd->callback([args] { guarded([&] { return benchAlloc(*args); }); });
+
+  auto sweep_args = std::make_shared<SweepBenchArgs>();
+  auto* sweep_cmd = bench->add_subcommand(
+      "sweep", "Episodes per second of a sweep on 1 and 2 threads (nominal and physics), and its memory");
+  sweep_cmd->add_option("--job", sweep_args->job, "the nominal job")->check(CLI::ExistingDirectory)->capture_default_str();
+  sweep_cmd->add_option("--physics-job", sweep_args->physics_job, "the physics job")->capture_default_str();
+  sweep_cmd->add_option("--episodes", sweep_args->episodes, "nominal episodes per run")
+      ->check(CLI::Range(10, 10000000))
+      ->capture_default_str();
+  sweep_cmd->add_option("--physics-episodes", sweep_args->physics_episodes, "physics episodes per run")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  sweep_cmd->add_flag("--nominal-only", sweep_args->nominal_only, "skip the physics part");
+  sweep_cmd->callback([sweep_args] { guarded([&] { return benchSweep(*sweep_args); }); });
 }
 
 }  // namespace workcell::cli

@@ -148,13 +148,14 @@ void printRun(std::ostream& out, const episode::RunResult& r) {
 
 std::string compareCsv(const std::vector<episode::RunResult>& results) {
   std::ostringstream csv;
-  csv << "policy,status,makespan,solves";
+  csv << "job,policy,seed,executor,solver,status,makespan,solves";
   if (!results.empty()) {
     for (const auto& w : results.front().workers) csv << ",idle_" << w.worker;
   }
   csv << "\n";
   for (const auto& r : results) {
-    csv << r.policy << "," << (r.success ? "success" : "failure") << "," << r.makespan << "," << r.solves;
+    csv << r.job << "," << r.policy << "," << r.seed << "," << r.executor << "," << r.solver << ","
+        << (r.success ? "success" : "failure") << "," << r.makespan << "," << r.solves;
     for (const auto& w : r.workers) csv << "," << w.idle;
     csv << "\n";
   }

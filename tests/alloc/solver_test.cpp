@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "canonical.hpp"
@@ -508,6 +509,37 @@ TEST(CanonicalTest, RejectsInvalidAssignment) {
   } catch (const std::logic_error& e) {
     EXPECT_THAT(e.what(), HasSubstr("worker 1 to task 1"));
   }
+}
+
+// Tests that GLPK solves on two threads at once give what they give one at a time: Debian's GLPK keeps its
+// environment per thread (glp_config("TLS")), which sweeps on a thread pool rely on.
+TEST(SolverThreadsTest, GlpkOnTwoThreadsAgreesWithOne) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> cost(1.0, 50.0);
+  std::vector<Problem> problems;
+  for (int k = 0; k < 60; ++k) {
+    Problem p(5, 7);
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j < 7; ++j) p.setCost(i, j, std::round(cost(rng)));
+    }
+    Budget b;
+    b.limit = 60;
+    b.usage.assign(35, 0.0);
+    for (auto& u : b.usage) u = std::round(cost(rng) / 5);
+    p.addBudget(b);
+    problems.push_back(p);
+  }
+  std::vector<std::vector<int>> alone, together(problems.size());
+  for (const auto& p : problems) alone.push_back(solveWith(SolverChoice::kGlpk, p).worker_of_task);
+  auto half = [&](std::size_t from) {
+    for (int rep = 0; rep < 5; ++rep) {
+      for (std::size_t k = from; k < problems.size(); k += 2) together[k] = solveWith(SolverChoice::kGlpk, problems[k]).worker_of_task;
+    }
+  };
+  std::thread other(half, 1);
+  half(0);
+  other.join();
+  EXPECT_EQ(together, alone);
 }
 
 }  // namespace

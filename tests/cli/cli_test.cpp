@@ -128,8 +128,8 @@ TEST_F(CliTest, CompareWritesTableAndStackedGantt) {
   std::vector<std::string> rows;
   for (std::string line; std::getline(csv, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), 4u);
-  EXPECT_EQ(rows[0], "policy,status,makespan,solves,idle_r1,idle_h1");
-  EXPECT_THAT(rows[1], ::testing::StartsWith("none,success,"));
+  EXPECT_EQ(rows[0], "job,policy,seed,executor,solver,status,makespan,solves,idle_r1,idle_h1");
+  EXPECT_THAT(rows[1], ::testing::StartsWith("small,none,0,nominal,auto,success,"));
   const std::string svg = readFile(dir_ / "cmp" / "gantt.svg");
   for (const char* p : {"policy: none", "policy: binary", "policy: remaining"}) EXPECT_THAT(svg, HasSubstr(p));
 }

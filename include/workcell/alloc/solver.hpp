@@ -65,7 +65,7 @@ class LsapSolver final : public Solver {
 
 /// The docs/method.md section 4 MILP built with the GLPK C API and solved by glp_intopt (presolver on, silent).
 ///
-/// GLPK keeps global state, so do not solve from several threads at once.
+/// Safe on several threads at once: GLPK 5.0 as Debian builds it keeps its environment per thread.
 class GlpkSolver final : public Solver {
  public:
   /// Solves the problem, with or without budgets.
