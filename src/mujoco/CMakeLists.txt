@@ -4,5 +4,5 @@ add_library(workcell_mujoco handles.cpp compile.cpp messages.cpp faults.cpp)
 add_library(workcell::mujoco ALIAS workcell_mujoco)
 target_include_directories(workcell_mujoco PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(workcell_mujoco PUBLIC MuJoCo_mujoco_lib)
+target_link_libraries(workcell_mujoco PUBLIC MuJoCo_mujoco_lib PRIVATE ${CMAKE_DL_LIBS})
 workcell_warnings(workcell_mujoco)

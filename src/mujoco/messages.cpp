@@ -4,6 +4,7 @@
 #include <mutex>
 #include <utility>
 
+#include <dlfcn.h>
 #include <mujoco/mujoco.h>
 
 namespace workcell::mujoco {
@@ -86,3 +87,25 @@ void MessageScope::clear() noexcept {
 }
 
 }  // namespace workcell::mujoco
+
+// MuJoCo 2.2.2's mju_warningText formats into a single static buffer of the library, which mj_warning
+// then reads back: two episodes warning at once on two threads would mangle or swap each other's text.
+// This definition interposes on the library's (libmujoco calls it through its PLT, and the dynamic linker
+// binds that to the executable's definition first): it calls the library's under a lock and hands each
+// thread its own copy. messages_test.cpp checks that it is the one the process uses.
+extern "C" const char* mju_warningText(int warning, int info) {
+  using Fn = const char* (*)(int, int);
+  static const Fn library = [] {
+    void* next = dlsym(RTLD_NEXT, "mju_warningText");
+    return next != nullptr && next != reinterpret_cast<void*>(&mju_warningText) ? reinterpret_cast<Fn>(next) : nullptr;
+  }();
+  thread_local char text[1000];
+  if (library == nullptr) {
+    std::snprintf(text, sizeof(text), "MuJoCo warning %d (info %d)", warning, info);
+    return text;
+  }
+  static std::mutex mutex;
+  const std::lock_guard lock(mutex);
+  std::snprintf(text, sizeof(text), "%s", library(warning, info));
+  return text;
+}

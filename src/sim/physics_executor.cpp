@@ -17,9 +17,9 @@ constexpr double kSlotTolerance = 0.025;  // a part within this horizontal dista
 }  // namespace
 
 PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
-    : job_(job), options_(std::move(options)), rng_(options_.seed) {
+    : job_(job), options_(std::move(options)) {
   // every problem of the job is a job error at its line, found before any scene is built
-  checkJobBeforeScene(job, options_.models_dir);
+  checkJobBeforeScene(job, options_.models_dir, options_.scenes);
   SceneSpec spec;
   spec.models_dir = options_.models_dir;
   for (const auto& w : job.workers) {
@@ -31,14 +31,17 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     spec.arms.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], (*w.mount)[2]}, (*w.mount)[3] * M_PI / 180});
   }
   for (const auto& p : job.parts) spec.parts.push_back({p.kind, p.name, p.at});
-  scene_ = buildScene(spec);
-  const mjModel* m = scene_.model.get();
+  // one compile per distinct scene in the process; this episode simulates a private copy of it
+  SceneCache& scenes = options_.scenes != nullptr ? *options_.scenes : SceneCache::global();
+  const std::shared_ptr<const SharedScene> scene = scenes.get(spec);
+  model_ = scene->copyModel();
+  const mjModel* m = model_.get();
   checkJobAgainstScene(job, m);
   data_.reset(mj_makeData(m));
   scratch_.reset(mj_makeData(m));
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
     const std::string& name = spec.arms[k].name;
-    arms_[name] = std::make_unique<Arm>(m, name + "_", scene_.arms[k].velocity_limits);
+    arms_[name] = std::make_unique<Arm>(m, name + "_", scene->arms()[k].velocity_limits);
   }
   for (const auto& h : spec.humans) {
     humans_[h.name] = std::make_unique<human::HumanProxy>(m, h.name, job.findWorker(h.name)->walk_speed);
@@ -84,7 +87,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
 PhysicsExecutor::~PhysicsExecutor() = default;
 
 PrimitiveWorld PhysicsExecutor::world() const {
-  return PrimitiveWorld{scene_.model.get(), data_.get(), scratch_.get()};
+  return PrimitiveWorld{model_.get(), data_.get(), scratch_.get()};
 }
 
 double PhysicsExecutor::estimate(const std::string& task, const std::string& worker) const {
@@ -118,7 +121,7 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
   if (auto human = humans_.find(worker); human != humans_.end()) {
     if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
     const job::Worker& w = *job_.findWorker(worker);
-    const double pace = episode::humanPace(w, *t, rng_, worked_[worker], ++repetitions_[{worker, task}]);
+    const double pace = episode::humanPace(w, *t, options_.seed, worked_[worker], ++repetitions_[{worker, task}]);
     std::vector<job::Skill> skills = t->skills;
     // a task with no skills is manual work in place, for its nominal time
     if (skills.empty()) skills.push_back(job::WorkSkill{t->duration.at(worker), t->source});
@@ -171,7 +174,7 @@ double PhysicsExecutor::nextEventTime() const {
 }
 
 void PhysicsExecutor::stepOnce() {
-  const mjModel* m = scene_.model.get();
+  const mjModel* m = model_.get();
   mjData* d = data_.get();
   const PrimitiveWorld w = world();
   const std::vector<Eigen::Vector3d> people = human_points_ ? human_points_(d) : std::vector<Eigen::Vector3d>{};
@@ -209,7 +212,7 @@ void PhysicsExecutor::stepOnce() {
     auto busy = busy_.find(name);
     if (busy == busy_.end()) continue;
     Running& r = tasks_.at(busy->second);
-    if (auto outcome = r.human->step(scene_.model.get(), d, clock_.now(), m->opt.timestep)) {
+    if (auto outcome = r.human->step(model_.get(), d, clock_.now(), m->opt.timestep)) {
       r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
       r.reason = outcome->reason;
       r.end = clock_.now();
@@ -238,7 +241,7 @@ void PhysicsExecutor::stepOnce() {
 }
 
 void PhysicsExecutor::advanceTo(double t) {
-  const double dt = scene_.model->opt.timestep;
+  const double dt = model_->opt.timestep;
   // the episode clock counts steps, so its times are exact multiples of the timestep
   // MuJoCo's warnings of these steps go to the episode's log, with the time they came at (one scope per
   // advance, not per step: the physics step is the hot path)
@@ -298,7 +301,7 @@ std::string PhysicsExecutor::activity() const {
 
 episode::ExecutorFigures PhysicsExecutor::figures() const {
   episode::ExecutorFigures f;
-  const mjModel* m = scene_.model.get();
+  const mjModel* m = model_.get();
   int placed = 0, expected = 0, lost = 0;
   for (const auto& p : job_.parts) {
     const int body = mj_name2id(m, mjOBJ_BODY, p.name.c_str());

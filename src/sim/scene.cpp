@@ -201,13 +201,14 @@ std::string modelsDir() {
                            "; set WORKCELL_MODELS_DIR");
 }
 
-Scene buildScene(const SceneSpec& spec) {
+SceneText generateScene(const SceneSpec& spec) {
   const std::string dir = spec.models_dir.empty() ? modelsDir() : spec.models_dir;
   const std::string template_path = dir + "/" + kTemplateFile;
   const std::string urdf_path = dir + "/" + kArmFile;
 
+  SceneText scene;
+  scene.template_path = template_path;
   std::string xml = readFile(template_path, "scene template");
-  Scene scene;
   std::string bodies;
   std::string actuators;
   std::string sensors;
@@ -256,11 +257,16 @@ Scene buildScene(const SceneSpec& spec) {
   replaceMarker(xml, "<!-- PARTS -->", parts, template_path);
   replaceMarker(xml, "<!-- ACTUATORS -->", actuators, template_path);
   replaceMarker(xml, "<!-- SENSORS -->", sensors, template_path);
+  scene.xml = std::move(xml);
+  return scene;
+}
 
+Scene compileScene(SceneText text) {
+  Scene scene;
   try {
-    scene.model = mujoco::compileModel(xml, template_path);
+    scene.model = mujoco::compileModel(text.xml, text.template_path);
   } catch (const mujoco::CompileError& e) {
-    throw std::runtime_error("buildScene: MuJoCo failed to compile the scene built from '" + template_path +
+    throw std::runtime_error("buildScene: MuJoCo failed to compile the scene built from '" + text.template_path +
                              "': " + e.reason());
   }
   // the template's <size> fits no particular scene: size the buffers from what was built
@@ -268,9 +274,13 @@ Scene buildScene(const SceneSpec& spec) {
   scene.model->nconmax = sizes.nconmax;
   scene.model->njmax = sizes.njmax;
   scene.model->nstack = sizes.nstack;
-  writeSizes(xml, sizes);
-  scene.xml = std::move(xml);
+  writeSizes(text.xml, sizes);
+  scene.arms = std::move(text.arms);
+  scene.parts = std::move(text.parts);
+  scene.xml = std::move(text.xml);
   return scene;
 }
+
+Scene buildScene(const SceneSpec& spec) { return compileScene(generateScene(spec)); }
 
 }  // namespace workcell::sim

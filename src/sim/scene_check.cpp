@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "workcell/sim/scene.hpp"
+#include "workcell/sim/scene_cache.hpp"
 
 namespace workcell::sim {
 
@@ -57,11 +58,12 @@ struct Fixtures {
   std::set<std::string> names;                      // every body, geom, site and joint name
 };
 
-Fixtures fixturesOf(const std::string& models_dir) {
+Fixtures fixturesOf(const std::string& models_dir, SceneCache& scenes) {
   SceneSpec spec;
   spec.models_dir = models_dir;
-  const Scene scene = buildScene(spec);
-  const mjModel* m = scene.model.get();
+  // the bare template is the same for every job of the workcell: compiled once, shared read-only
+  const std::shared_ptr<const SharedScene> scene = scenes.get(spec);
+  const mjModel* m = scene->model();
   DataPtr d = makeData(m);
   mj_forward(m, d.get());
   Fixtures f;
@@ -267,8 +269,8 @@ std::vector<std::string> namesOf(const mjModel* m, mjtObj type, int n, const std
 
 }  // namespace
 
-void checkJobBeforeScene(const job::Job& job, const std::string& models_dir) {
-  const Fixtures f = fixturesOf(models_dir);
+void checkJobBeforeScene(const job::Job& job, const std::string& models_dir, SceneCache* scenes) {
+  const Fixtures f = fixturesOf(models_dir, scenes != nullptr ? *scenes : SceneCache::global());
   checkWorkers(job, f);
   checkParts(job, f);
   checkStepParts(job);

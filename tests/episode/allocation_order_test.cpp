@@ -76,7 +76,9 @@ TEST(AllocationOrderTest, EveryListOrderGivesTheSameSchedule) {
       for (const auto& policy : alloc::availabilityPolicyNames()) {
         const Schedule s = scheduleOf(job, policy);
         auto [it, fresh] = reference.emplace(policy, s);
-        if (!fresh) ASSERT_EQ(s, it->second) << "trial " << trial << ", policy " << policy;
+        if (!fresh) {
+          ASSERT_EQ(s, it->second) << "trial " << trial << ", policy " << policy;
+        }
         ++checked;
       }
     } while (std::next_permutation(order.begin(), order.end()));

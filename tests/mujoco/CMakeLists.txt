@@ -1,6 +1,6 @@
 # tests of the MuJoCo layer (handles, VFS compile, message sink)
 find_package(Threads REQUIRED)
 add_executable(workcell_mujoco_tests messages_test.cpp compile_test.cpp faults_test.cpp)
-target_link_libraries(workcell_mujoco_tests PRIVATE workcell::mujoco GTest::gtest_main Threads::Threads)
+target_link_libraries(workcell_mujoco_tests PRIVATE workcell::mujoco GTest::gtest_main Threads::Threads ${CMAKE_DL_LIBS})
 workcell_warnings(workcell_mujoco_tests)
 gtest_discover_tests(workcell_mujoco_tests DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <gtest/gtest-spi.h>
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -214,4 +215,32 @@ TEST(MujocoFixtureTest, UnexpectedWarningFails) {
         f.TearDown();
       },
       "MuJoCo warning: surprise");
+}
+
+// Tests that the process resolves mju_warningText, for libmujoco's own calls too, to this layer's
+// definition rather than the library's, which formats into one buffer shared by every thread.
+TEST(WarningTextTest, TheProcessUsesTheLayersWarningText) {
+  EXPECT_EQ(dlsym(RTLD_DEFAULT, "mju_warningText"), reinterpret_cast<void*>(&mju_warningText));
+}
+
+// Tests that a warning text formatted on one thread survives another thread formatting a different one,
+// and still reads as MuJoCo's own text.
+TEST(WarningTextTest, EachThreadKeepsItsOwnText) {
+  const char* mine = mju_warningText(mjWARN_BADQVEL, 3);
+  std::string theirs;
+  std::thread other([&theirs] { theirs = mju_warningText(mjWARN_CONTACTFULL, 7); });
+  other.join();
+  EXPECT_STREQ(mine, "Nan, Inf or huge value in QVEL at DOF 3. The simulation is unstable.");
+  EXPECT_EQ(theirs, "Pre-allocated contact buffer is full. Increase nconmax above 7.");
+}
+
+// Tests that mj_warning inside libmujoco still hands the scope MuJoCo's text with the time.
+TEST(WarningTextTest, MjWarningReportsTheTextWithTheTime) {
+  const wm::MessageScope scope;
+  const wm::ModelPtr m = wm::compileModel(wm::testing::boxesOnFloor(1, "<size nstack=\"100000\"/>"), "boxes.xml");
+  const wm::DataPtr d = wm::makeData(m.get());
+  d->time = 1.5;
+  mj_warning(d.get(), mjWARN_BADQACC, 2);
+  ASSERT_EQ(scope.warnings().size(), 1u);
+  EXPECT_EQ(scope.warnings()[0], "Nan, Inf or huge value in QACC at DOF 2. The simulation is unstable. Time = 1.5000.");
 }

@@ -15,6 +15,7 @@
 #include "workcell/sim/mujoco_handles.hpp"
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"
+#include "workcell/sim/scene_cache.hpp"
 #include "workcell/sim/separation.hpp"
 
 namespace workcell::sim {
@@ -24,6 +25,7 @@ struct PhysicsOptions {
   double tick_rate = 50;  // Hz of tree ticks, in simulation time
   std::uint64_t seed = 0; // the episode's seed: human paces are drawn from it
   std::string models_dir;  // empty: modelsDir()
+  SceneCache* scenes = nullptr;  // where compiled scenes are shared; null: SceneCache::global()
 };
 
 /// Runs robot tasks as motion primitives in MuJoCo: steps the physics at the model's timestep, drives every
@@ -33,7 +35,9 @@ struct PhysicsOptions {
 class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSource {
  public:
   /// Checks the job against the workcell first (job::JobError at the job.yaml line: mounts, part kinds,
-  /// names, slots, targets), then builds it (its robots at their mounts, its parts, its people).
+  /// names, slots, targets), then builds it (its robots at their mounts, its parts, its people): the
+  /// compiled scene comes from the scene cache, and the executor simulates its own copy of it, so
+  /// executors on different threads share one compile and never each other's state.
   PhysicsExecutor(const job::Job& job, PhysicsOptions options = {});
   ~PhysicsExecutor() override;
   std::string_view name() const override { return "physics"; }
@@ -69,7 +73,8 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   /// What each worker is doing now, one line per worker ("left: kit_box"), for overlays.
   std::string activity() const override;
 
-  const mjModel* model() const { return scene_.model.get(); }
+  /// This episode's model: a copy of the shared compiled scene (the people's welds change it).
+  const mjModel* model() const { return model_.get(); }
   mjData* data() const { return data_.get(); }
   /// Physics steps taken so far.
   long steps() const { return steps_; }
@@ -94,12 +99,11 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
 
   const job::Job& job_;
   PhysicsOptions options_;
-  Scene scene_;
+  ModelPtr model_;  // the episode's own copy: MuJoCo 2.2.2 keeps the welds' eq_active and eq_data here
   DataPtr data_;
   DataPtr scratch_;
   std::map<std::string, std::unique_ptr<Arm>> arms_;    // by worker name
   std::map<std::string, std::unique_ptr<human::HumanProxy>> humans_;  // by worker name
-  std::mt19937_64 rng_;
   std::map<std::string, double> worked_;                       // seconds each person has worked
   std::map<std::pair<std::string, std::string>, int> repetitions_;
   std::map<std::string, Eigen::VectorXd> home_;         // each arm's starting joint angles

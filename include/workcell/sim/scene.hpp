@@ -85,7 +85,24 @@ BufferSizes sceneBufferSizes(const mjModel* m);
 /// throws std::runtime_error naming every folder it tried.
 std::string modelsDir();
 
-/// Builds and compiles the scene; throws std::runtime_error naming the file on any error.
+/// The MJCF text of a scene and what it holds, before MuJoCo compiles it.
+struct SceneText {
+  std::vector<UrdfArmMjcf> arms;  ///< per arm, same order as SceneSpec::arms
+  std::vector<std::string> parts; ///< part body names, same order as SceneSpec::parts
+  std::string xml;                ///< the generated MJCF, still with the template's <size>
+  std::string template_path;      ///< the template it was built from, for messages
+};
+
+/// Generates the scene's MJCF text without compiling it (reads the template and the URDF); throws
+/// std::runtime_error naming the file on any error. The same spec and files give the same text.
+SceneText generateScene(const SceneSpec& spec);
+
+/// Compiles generated text and sizes the buffers (sceneBufferSizes); throws std::runtime_error naming the
+/// template when MuJoCo rejects it.
+Scene compileScene(SceneText text);
+
+/// Builds and compiles the scene (compileScene of generateScene); throws std::runtime_error naming the
+/// file on any error. Every call compiles: episodes share compiled scenes through SceneCache instead.
 Scene buildScene(const SceneSpec& spec);
 
 }  // namespace workcell::sim

@@ -10,12 +10,15 @@
 
 namespace workcell::sim {
 
+class SceneCache;
+
 /// Checks what a physics job asks before its scene is built: every worker has a mount and stands
 /// sensibly (on the table top or the floor, not inside a fixture or another worker), worker and part
 /// names are usable and do not clash with the scene's own, part kinds are known, parts start on the
 /// table and not inside each other or a fixture, and every part named by a step is a part of the job.
-/// models_dir holds the scene template; throws job::JobError at the job.yaml line.
-void checkJobBeforeScene(const job::Job& job, const std::string& models_dir = {});
+/// models_dir holds the scene template, compiled once per process through scenes (null: the process's
+/// SceneCache); throws job::JobError at the job.yaml line.
+void checkJobBeforeScene(const job::Job& job, const std::string& models_dir = {}, SceneCache* scenes = nullptr);
 
 /// Checks a job against its compiled scene: every part's slot is a slot site, and every slot, `to` or
 /// target named by a move, place or goto step is a site or body of the scene; throws job::JobError.
