@@ -216,7 +216,9 @@ int benchSweep(const SweepBenchArgs& a) {
   spec.policies = {"remaining"};
   spec.executor = "nominal";
   spec.threads = 1;
+  // kept as `workcell sweep` keeps them, in a list sized for the whole sweep
   std::vector<episode::SweepRow> rows;
+  rows.reserve(10000);
   auto keep = [&](const episode::SweepKey&, episode::SweepRow row) { rows.push_back(std::move(row)); };
   spec.seeds = episode::parseSeedList("1-100");
   episode::runSweep(spec, episode::sweepKeys(spec), keep);

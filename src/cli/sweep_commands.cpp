@@ -241,7 +241,9 @@ int sweep(const SweepArgs& a) {
   const auto keys = episode::sweepKeys(whole);
   std::set<std::tuple<std::string, std::string, std::uint64_t>> wanted;
   for (const auto& k : keys) wanted.insert({job_names[k.job], spec.policies[k.policy], k.seed});
-  std::vector<episode::SweepRow> rows = previous;
+  std::vector<episode::SweepRow> rows;
+  rows.reserve(keys.size());
+  rows.insert(rows.end(), previous.begin(), previous.end());
   std::erase_if(rows, [&](const episode::SweepRow& r) { return wanted.count({r.job, r.policy, r.seed}) == 0; });
 
   SweepProgress progress(rows.size() + todo.size());
