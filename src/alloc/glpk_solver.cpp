@@ -10,26 +10,12 @@
 #include "canonical.hpp"
 #include "workcell/alloc/solver.hpp"
 
+#include "glpk_support.hpp"
+
 namespace workcell::alloc {
 
 namespace {
 
-struct GlpProbDeleter {
-  void operator()(glp_prob* p) const { glp_delete_prob(p); }
-};
-using GlpProb = std::unique_ptr<glp_prob, GlpProbDeleter>;
-
-// glp_term_out is process-wide state: silence it for the solve and put back what it was
-class TerminalSilencer {
- public:
-  TerminalSilencer() : previous_(glp_term_out(GLP_OFF)) {}
-  ~TerminalSilencer() { glp_term_out(previous_); }
-  TerminalSilencer(const TerminalSilencer&) = delete;
-  TerminalSilencer& operator=(const TerminalSilencer&) = delete;
-
- private:
-  int previous_;
-};
 
 std::string budgetLabel(const Problem& problem, std::size_t k) {
   const Budget& b = problem.budgets()[k];

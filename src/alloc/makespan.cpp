@@ -15,28 +15,14 @@
 #include <utility>
 #include <vector>
 
+#include "glpk_support.hpp"
+
 namespace workcell::alloc {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct GlpProbDeleter {
-  void operator()(glp_prob* p) const { glp_delete_prob(p); }
-};
-using GlpProb = std::unique_ptr<glp_prob, GlpProbDeleter>;
-
-// glp_term_out is process-wide state: silence it for the solve and put back what it was
-class TerminalSilencer {
- public:
-  TerminalSilencer() : previous_(glp_term_out(GLP_OFF)) {}
-  ~TerminalSilencer() { glp_term_out(previous_); }
-  TerminalSilencer(const TerminalSilencer&) = delete;
-  TerminalSilencer& operator=(const TerminalSilencer&) = delete;
-
- private:
-  int previous_;
-};
 
 // the instance with its capable pairs listed once, so every later pass reads the same pairs
 class Instance {
