@@ -11,7 +11,7 @@ mkdir -p "$build"
 echo "sanitize: building into ./$build (log: $build/build.log)"
 start=$SECONDS
 if ! CXXFLAGS="$flags" CFLAGS="$flags" LDFLAGS="-fsanitize=address,undefined" \
-    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWORKCELL_WITH_SIM=OFF -DWORKCELL_BUILD_BENCH=OFF \
+    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWORKCELL_WITH_SIM=OFF -DWORKCELL_BUILD_BENCH=OFF -DWORKCELL_WITH_MPI=OFF \
     >"$build/build.log" 2>&1 ||
    ! cmake --build "$build" -j"$(nproc)" >>"$build/build.log" 2>&1; then
   grep -E 'error|Error' -A5 "$build/build.log" | head -60 >&2
