@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -359,7 +360,18 @@ void addSweepCommands(CLI::App& app) {
   cmd->add_flag("--force", a->force, "replace an earlier workcell output in --out");
   cmd->add_option("--shard", a->shard, "run share I of N of the episodes (batch job arrays); combine with sweep merge");
   cmd->add_option("--time-limit", a->time_limit, "simulated seconds after which an episode fails (default: 10 x nominal + 60)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->check(CLI::Validator(
+                  [](std::string& text) {
+                    try {
+                      std::size_t used = 0;
+                      const double v = std::stod(text, &used);
+                      if (used == text.size() && std::isfinite(v)) return std::string();
+                    } catch (const std::exception&) {
+                    }
+                    return "expected a finite number, found '" + text + "'";
+                  },
+                  "FINITE") &
+              CLI::Range(0.0, 1e9));
   cmd->callback([a, cmd] {
     if (cmd->get_subcommands().empty()) guarded([&] { return sweep(*a); });
   });
