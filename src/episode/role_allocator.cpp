@@ -77,6 +77,11 @@ NodeStatus RoleAllocator::fail(const std::string& reason) {
 }
 
 bool RoleAllocator::allocate() {
+  // nothing started or ended and no time passed since the last solve: its result stands, and the
+  // problem is not even built
+  if (ctx_->now() == last_solve_time_ && ctx_->changes() == last_solve_changes_) return true;
+  last_solve_time_ = ctx_->now();
+  last_solve_changes_ = ctx_->changes();
   const job::Job& job = ctx_->job();
   // the tasks not started yet, by name: a group is a set, so neither the problem nor its tie rule may
   // depend on the order the tree lists them in
@@ -135,11 +140,6 @@ bool RoleAllocator::allocate() {
     }
     problem.addBudget(std::move(budget));
   }
-
-  // nothing started or ended and no time passed since the last solve: its result stands
-  if (ctx_->now() == last_solve_time_ && ctx_->changes() == last_solve_changes_) return true;
-  last_solve_time_ = ctx_->now();
-  last_solve_changes_ = ctx_->changes();
 
   const auto t0 = std::chrono::steady_clock::now();
   alloc::Solution solution;
