@@ -37,10 +37,14 @@ extern "C" void onSignal(int sig) {
   }
 }
 
+std::string& interruptedNote() {
+  static std::string note = "the unfinished output was removed and earlier outputs are as they were";
+  return note;
+}
+
 int interruptedExit() {
   const int sig = g_signal == 0 ? SIGINT : static_cast<int>(g_signal);
-  std::cerr << "workcell: stopped by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT")
-            << "; the unfinished output was removed and earlier outputs are as they were\n";
+  std::cerr << "workcell: stopped by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "; " << interruptedNote() << "\n";
   return 128 + sig;
 }
 
@@ -59,6 +63,8 @@ void installSignalHandlers() {
 }
 
 const std::atomic<bool>& cancelFlag() { return g_cancel; }
+
+void setInterruptedNote(std::string note) { interruptedNote() = std::move(note); }
 
 void setInterruptibleInput(int fd) { g_input_fd.store(fd); }
 

@@ -17,6 +17,9 @@ void installSignalHandlers();
 void setInterruptibleInput(int fd);
 /// True once SIGINT or SIGTERM arrived.
 const std::atomic<bool>& cancelFlag();
+/// What the message of an interruption says is left behind (default: the unfinished output was removed
+/// and earlier outputs are as they were); a command that keeps its partial work says so here.
+void setInterruptedNote(std::string note);
 
 /// Remembers the command line, for the manifest of every output folder.
 void setCommandLine(int argc, char** argv);

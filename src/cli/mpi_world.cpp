@@ -37,6 +37,10 @@ void MpiWorld::barrier() const {
   if (started_) MPI_Barrier(MPI_COMM_WORLD);
 }
 
+void MpiWorld::abortAll(int code) const {
+  if (started_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
+}
+
 std::vector<std::string> MpiWorld::gatherToRoot(const std::string& text) const {
   if (!started_) return {text};
   if (text.size() > static_cast<std::size_t>(INT32_MAX)) throw std::runtime_error("sweep: a rank's rows exceed 2 GB");
@@ -66,6 +70,7 @@ std::vector<std::string> MpiWorld::gatherToRoot(const std::string& text) const {
 MpiWorld::MpiWorld() = default;
 MpiWorld::~MpiWorld() = default;
 void MpiWorld::barrier() const {}
+void MpiWorld::abortAll(int) const {}
 std::vector<std::string> MpiWorld::gatherToRoot(const std::string& text) const { return {text}; }
 
 #endif

@@ -18,6 +18,9 @@ class MpiWorld {
   void barrier() const;
   /// Every rank's text, on rank 0 in rank order (rank 0's own first); other ranks get an empty list.
   std::vector<std::string> gatherToRoot(const std::string& text) const;
+  /// Ends every rank with this exit code (MPI_Abort): one rank's error must not leave the others waiting
+  /// in a collective. Does nothing without MPI.
+  void abortAll(int code) const;
 
  private:
   MpiWorld();

@@ -3,7 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -16,12 +19,14 @@
 #include "guard.hpp"
 #include "mpi_world.hpp"
 #include "workcell/alloc/availability_policy.hpp"
+#include "workcell/bt/errors.hpp"
 #include "workcell/episode/episode.hpp"
 #include "workcell/episode/sweep.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/report/output_folder.hpp"
 #include "workcell/report/sweep_folder.hpp"
 #include "workcell/report/sweep_report.hpp"
+#include "workcell/version.hpp"
 
 namespace workcell::cli {
 
@@ -85,6 +90,26 @@ std::pair<int, int> parseShard(const std::string& text) {
   const int i = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
   if (i < 1 || n < 1 || i > n || n > 100000) throw std::invalid_argument(expected);
   return {i - 1, n};
+}
+
+// FNV-1a of the job's files, so that a resume or a merge sees an edited job as another sweep
+std::string jobHash(const job::Job& job) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const fs::path& f : {job.file, job.dir / "tree.xml"}) {
+    std::ifstream in(f, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (unsigned char c : f.filename().string() + "\n" + text) h = (h ^ c) * 0x100000001b3ULL;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+// the shortest text that reads back as the same number
+std::string numberText(double v) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
 }
 
 std::string folderOf(const job::Job& job) {
@@ -191,17 +216,17 @@ int sweep(const SweepArgs& a) {
     job_paths.push_back(fs::absolute(j.dir).lexically_normal().string());
     job_names.push_back(j.name);
   }
+  std::vector<std::string> hashes;
+  for (const auto& j : jobs) hashes.push_back(jobHash(j));
   settings["jobs"] = joined(job_paths);
   settings["job_names"] = joined(job_names);
+  settings["job_files"] = joined(hashes);
+  settings["workcell_version"] = kVersion;
   settings["policies"] = joined(spec.policies);
   settings["seeds"] = seedText(spec.seeds);
   settings["executor"] = a.executor;
   settings["solver"] = a.solver;
-  {
-    std::ostringstream t;
-    t << a.time_limit;
-    settings["time_limit"] = t.str();
-  }
+  settings["time_limit"] = numberText(a.time_limit);
   // MPI ranks write one output, the shards of a batch scheduler one each
   const bool mpi = world.size() > 1;
   const bool writer = !mpi || world.rank() == 0;
@@ -221,10 +246,13 @@ int sweep(const SweepArgs& a) {
   if (writer) {
     folder = std::make_unique<report::SweepFolder>(request, settings, a.resume);
     previous = folder->previous();
-  } else if (a.resume) {
-    previous = report::readJournal(request.dir);  // each rank skips what the journal holds
   }
-  world.barrier();  // rank 0 has checked and made the folder before anyone runs
+  world.barrier();  // rank 0 has checked the folder and rewritten its journal before anyone reads it
+  if (!writer && a.resume) previous = report::readJournal(request.dir);  // each rank skips what it holds
+  if (folder) {
+    setInterruptedNote("the finished episodes are kept in " + (folder->path() / report::kJournalName).string() +
+                       "; run the same command with --resume to continue");
+  }
 
   // the episodes still to run: this process's share, less those in the journal
   std::set<std::tuple<std::string, std::string, std::uint64_t>> have;
@@ -258,11 +286,7 @@ int sweep(const SweepArgs& a) {
       progress.done(rows.size());
     });
   } catch (const episode::Interrupted&) {
-    if (folder) {
-      std::cerr << "sweep: interrupted after " << rows.size() << " of " << keys.size() << " episodes; "
-                << "the finished ones are in " << (folder->path() / report::kJournalName).string()
-                << "; run the same command with --resume to continue\n";
-    }
+    if (folder) std::cerr << "sweep: interrupted after " << rows.size() << " of " << keys.size() << " episodes\n";
     throw;
   }
   if (mpi) {
@@ -301,18 +325,55 @@ int merge(const SweepArgs& a) {
     report::SweepSettings s = m->settings;
     auto shard = s.find("shard");
     if (shard == s.end()) throw std::invalid_argument("sweep merge: '" + d + "' is a whole sweep, not a shard (--shard I/N)");
-    const auto [i, n] = parseShard(shard->second);
+    const std::string shard_text = shard->second;
+    const auto [i, n] = parseShard(shard_text);
     s.erase(shard);
+    // where the job folders were does not matter (shards run on other machines); what they held does
+    s.erase("jobs");
     if (count == 0) {
       common = s;
       count = n;
-    } else if (s != common || n != count) {
-      throw std::invalid_argument("sweep merge: '" + d + "' is a shard of another sweep (its settings differ)");
+    } else {
+      if (n != count) throw std::invalid_argument("sweep merge: '" + d + "' is shard " + shard_text + ", of another split");
+      for (const auto& [key, value] : common) {
+        auto it = s.find(key);
+        if (it == s.end() || it->second != value) {
+          throw std::invalid_argument("sweep merge: '" + d + "' is a shard of another sweep: its " + key + " is " +
+                                      (it == s.end() ? std::string("(none)") : it->second) + ", not " + value);
+        }
+      }
+      if (s.size() != common.size()) throw std::invalid_argument("sweep merge: '" + d + "' is a shard of another sweep");
     }
-    if (!shards.insert(i).second) throw std::invalid_argument("sweep merge: shard " + shard->second + " is given twice");
+    if (!shards.insert(i).second) throw std::invalid_argument("sweep merge: shard " + shard_text + " is given twice");
     std::size_t dropped = 0;
     auto part = report::readJournal(d, &dropped);
     if (dropped > 0) throw std::invalid_argument("sweep merge: '" + d + "' has a damaged results.jsonl");
+    // the shard's rows must be exactly its episodes: none missing, none twice, none of another shard
+    std::set<std::tuple<std::string, std::string, std::uint64_t>> expected, seen;
+    {
+      const auto names = splitList(s["job_names"]);
+      const auto policies = splitList(s["policies"]);
+      const auto seeds = episode::parseSeedList(s["seeds"]);
+      std::size_t place = 0;
+      for (const auto& job : names) {
+        for (const auto& policy : policies) {
+          for (std::uint64_t seed : seeds) {
+            if (place++ % static_cast<std::size_t>(n) == static_cast<std::size_t>(i)) expected.insert({job, policy, seed});
+          }
+        }
+      }
+    }
+    for (const auto& r : part) {
+      const auto key = std::make_tuple(r.job, r.policy, r.seed);
+      if (expected.count(key) == 0 || !seen.insert(key).second) {
+        throw std::invalid_argument("sweep merge: '" + d + "' holds an episode that is not its shard's, or one twice (" +
+                                    r.job + ", " + r.policy + ", seed " + std::to_string(r.seed) + ")");
+      }
+    }
+    if (seen.size() != expected.size()) {
+      throw std::invalid_argument("sweep merge: '" + d + "' holds " + std::to_string(seen.size()) + " of its shard's " +
+                                  std::to_string(expected.size()) + " episodes");
+    }
     rows.insert(rows.end(), part.begin(), part.end());
   }
   if (static_cast<int>(shards.size()) != count) {
@@ -373,7 +434,26 @@ void addSweepCommands(CLI::App& app) {
                   "FINITE") &
               CLI::Range(0.0, 1e9));
   cmd->callback([a, cmd] {
-    if (cmd->get_subcommands().empty()) guarded([&] { return sweep(*a); });
+    if (!cmd->get_subcommands().empty()) return;
+    guarded([&] {
+      const MpiWorld& world = MpiWorld::get();
+      if (world.size() == 1) return sweep(*a);
+      // under mpirun, a rank that stops on an error ends every rank, so none waits in a collective
+      try {
+        return sweep(*a);
+      } catch (const episode::Interrupted&) {
+        world.abortAll(130);
+        throw;
+      } catch (const std::exception& e) {
+        const bool input = dynamic_cast<const std::invalid_argument*>(&e) != nullptr ||
+                           dynamic_cast<const report::OutputRefused*>(&e) != nullptr ||
+                           dynamic_cast<const job::JobError*>(&e) != nullptr ||
+                           dynamic_cast<const bt::RuntimeError*>(&e) != nullptr;
+        std::cerr << e.what() << " (rank " << world.rank() << " of " << world.size() << ")\n";
+        world.abortAll(input ? 2 : 1);
+        throw;
+      }
+    });
   });
 
   auto* m = cmd->add_subcommand("merge", "Combine the output folders of the shards of one sweep into the files one run writes");

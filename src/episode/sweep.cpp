@@ -97,6 +97,14 @@ void checkSweep(const SweepSpec& spec, const ExecutorRegistry& registry) {
   for (std::size_t k = 1; k < spec.seeds.size(); ++k) {
     if (spec.seeds[k] <= spec.seeds[k - 1]) throw std::invalid_argument("--seeds: expected ascending seeds without repeats");
   }
+  constexpr double kMaxEpisodes = 10'000'000;
+  const double episodes = static_cast<double>(spec.jobs.size()) * static_cast<double>(spec.policies.size()) *
+                          static_cast<double>(spec.seeds.size());
+  if (episodes > kMaxEpisodes) {
+    throw std::invalid_argument("--seeds: " + std::to_string(spec.jobs.size()) + " job(s) x " +
+                                std::to_string(spec.policies.size()) + " policies x " + std::to_string(spec.seeds.size()) +
+                                " seeds is more than 10000000 episodes; split the sweep with --shard or fewer seeds");
+  }
   if (spec.threads < 1) throw std::invalid_argument("--threads: expected 1 or more");
   if (spec.shard_count < 1 || spec.shard_index < 0 || spec.shard_index >= spec.shard_count) {
     throw std::invalid_argument("--shard: expected I/N with 1 <= I <= N");

@@ -111,8 +111,16 @@ fs::path checkOutputDestination(const OutputRequest& request, bool earlier_outpu
   for (const auto& p : request.protected_paths) {
     if (holds(dir, resolved(p))) refuse("refusing to write over " + quoted(p) + ", an input of this run");
   }
-  const fs::file_status st = fs::symlink_status(request.dir, ec);
+  // "out/" names the same entry as "out": a link there is a link, whatever the trailing separator
+  fs::path named = request.dir;
+  while (named.has_parent_path() && !named.has_filename() && named != named.root_path()) named = named.parent_path();
+  const fs::file_status st = fs::symlink_status(named, ec);
   if (fs::is_symlink(st)) refuse("is a symbolic link; choose a real folder");
+  // an output inside an earlier output would be a file that output did not write
+  for (fs::path up = dir.parent_path(); !up.empty(); up = up.parent_path()) {
+    if (readManifest(up)) refuse("is inside " + quoted(up) + ", an earlier workcell output; choose a folder outside it");
+    if (up == up.parent_path()) break;
+  }
   if (fs::exists(st) && !fs::is_directory(st)) refuse("exists and is not a folder; choose a new folder");
   if (fs::is_directory(st)) {
     const auto manifest = readManifest(dir);
@@ -128,7 +136,8 @@ fs::path checkOutputDestination(const OutputRequest& request, bool earlier_outpu
       own.insert(std::string(kManifestName));
       for (const auto& entry : fs::recursive_directory_iterator(dir)) {
         const std::string rel = entry.path().lexically_relative(dir).string();
-        if (entry.is_directory() && !entry.is_symlink()) continue;
+        if (entry.is_symlink()) refuse("holds '" + rel + "', a symbolic link, which workcell never writes; move it away first");
+        if (entry.is_directory()) continue;
         if (own.count(rel) == 0) refuse("holds '" + rel + "', which workcell did not write; move it away first");
       }
     }

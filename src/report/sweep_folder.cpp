@@ -23,6 +23,28 @@ constexpr const char* kKind = "sweep";
 
 std::string systemError(int err) { return std::strerror(err); }
 
+// the name a file of the folder is written under before it is renamed in; fixed, so that a manifest can
+// name it before it exists and a later run may remove what an interrupted one left
+std::string temporaryName(const std::string& name) { return "." + name + ".workcell-tmp"; }
+
+// writes content under the temporary name, then renames it over name: the file is whole or as it was
+void replaceFile(const fs::path& dir, const std::string& name, std::string_view content) {
+  const fs::path tmp = dir / temporaryName(name);
+  try {
+    writeFileChecked(tmp, content);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(tmp, dir / name, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw WriteError("cannot write " + (dir / name).string() + ": " + ec.message());
+  }
+}
+
 }  // namespace
 
 std::optional<SweepManifest> readSweepManifest(const fs::path& dir) {
@@ -89,8 +111,11 @@ SweepFolder::SweepFolder(const OutputRequest& request, SweepSettings settings, b
       throw OutputRefused(request.option + " " + shown + ": was a sweep of other settings; --resume continues the same sweep");
     }
     previous_ = readJournal(dir_);
+    // the earlier run's files stay named in the manifest until this run replaces them
+    kept_ = earlier->files;
   } else if (earlier) {
-    // forced (checkOutputDestination refused it otherwise): the earlier output's own files go
+    // forced (checkOutputDestination refused it otherwise): the earlier output's own files go now,
+    // since a sweep is written in place so that it can be resumed
     for (const auto& f : earlier->files) fs::remove(dir_ / f, ec);
     fs::remove(dir_ / kManifestName, ec);
   }
@@ -98,12 +123,16 @@ SweepFolder::SweepFolder(const OutputRequest& request, SweepSettings settings, b
     fs::create_directories(dir_, ec);
     if (ec) throw OutputRefused(request.option + " " + shown + ": cannot create the folder: " + ec.message());
   }
-  // the journal is rewritten from its whole lines, so a line cut short is not continued
+  // the journal is rewritten from its whole lines, so a line cut short is not continued; it is written
+  // beside and renamed over, so a failure here loses none of it
+  std::vector<std::string> names = kept_;
+  names.push_back(kJournalName);
+  names.push_back(temporaryName(kJournalName));
+  writeManifest(false, names);
   std::string whole;
   for (const auto& row : previous_) whole += rowJsonLine(row);
+  replaceFile(dir_, kJournalName, whole);
   const fs::path journal = dir_ / kJournalName;
-  writeFileChecked(journal, whole);
-  writeManifest(false, {kJournalName});
   journal_ = std::fopen(journal.c_str(), "ab");
   if (journal_ == nullptr) throw WriteError("cannot open " + journal.string() + ": " + systemError(errno));
 }
@@ -131,15 +160,10 @@ void SweepFolder::writeManifest(bool complete, const std::vector<std::string>& f
   for (const auto& [k, v] : settings_) s[k] = v;
   m["sweep"] = s;
   std::set<std::string> sorted(files.begin(), files.end());
+  // a kill between writing the manifest and renaming it in leaves its temporary file: named too
+  sorted.insert(temporaryName(std::string(kManifestName)));
   m["files"] = std::vector<std::string>(sorted.begin(), sorted.end());
-  const fs::path tmp = dir_ / (".workcell-manifest.json.workcell-" + std::to_string(::getpid()));
-  writeFileChecked(tmp, m.dump(2) + "\n");
-  std::error_code ec;
-  fs::rename(tmp, dir_ / kManifestName, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw WriteError("cannot write " + (dir_ / kManifestName).string() + ": " + ec.message());
-  }
+  replaceFile(dir_, std::string(kManifestName), m.dump(2) + "\n");
 }
 
 void SweepFolder::finish(const std::map<std::string, std::string>& files) {
@@ -148,25 +172,19 @@ void SweepFolder::finish(const std::map<std::string, std::string>& files) {
     journal_ = nullptr;
     if (closed != 0) throw WriteError("cannot write " + (dir_ / kJournalName).string() + ": " + systemError(errno));
   }
+  // the manifest names every file before it is written, so a run stopped in between leaves a folder
+  // that can still be resumed or replaced
+  std::vector<std::string> all = kept_;
   std::vector<std::string> names{kJournalName};
-  // each file is whole or absent: written beside its name, then renamed over it
+  all.push_back(kJournalName);
   for (const auto& [name, content] : files) {
-    const fs::path tmp = dir_ / ("." + name + ".workcell-" + std::to_string(::getpid()));
-    try {
-      writeFileChecked(tmp, content);
-    } catch (...) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw;
-    }
-    std::error_code ec;
-    fs::rename(tmp, dir_ / name, ec);
-    if (ec) {
-      fs::remove(tmp, ec);
-      throw WriteError("cannot write " + (dir_ / name).string() + ": " + ec.message());
-    }
+    all.push_back(name);
+    all.push_back(temporaryName(name));
     names.push_back(name);
   }
+  writeManifest(false, all);
+  // each file is whole or as it was: written beside its name, then renamed over it
+  for (const auto& [name, content] : files) replaceFile(dir_, name, content);
   writeManifest(true, names);
 }
 

@@ -60,6 +60,7 @@ class SweepFolder {
   std::string command_;
   SweepSettings settings_;
   std::vector<episode::SweepRow> previous_;
+  std::vector<std::string> kept_;  // files of the run this one resumes, still named until replaced
   std::FILE* journal_ = nullptr;
 };
 

@@ -1,0 +1,1 @@
+"$WORKCELL_BIN" sweep job --seeds 1-2 --policies none --out s >/dev/null
