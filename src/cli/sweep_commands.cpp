@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cmath>
-#include <fstream>
-#include <iterator>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -150,8 +150,10 @@ class SweepProgress {
 };
 
 // the files every sweep (a single run, a shard, a merge) writes from its rows
-std::map<std::string, std::string> sweepFiles(std::vector<episode::SweepRow> rows, const std::vector<std::string>& policies,
-                                              const report::SweepSettings& settings, const report::SweepSummary& summary) {
+std::map<std::string, std::string> sweepFiles(std::vector<episode::SweepRow> rows,
+                                              const std::vector<std::string>& policies,
+                                              const report::SweepSettings& settings,
+                                              const report::SweepSummary& summary) {
   std::vector<report::SummaryField> extra;
   // the settings, but not where the job folders are: the same sweep elsewhere gives the same summary
   for (const auto& [k, v] : settings) {
@@ -179,7 +181,8 @@ void sortRows(std::vector<episode::SweepRow>& rows, const std::vector<std::strin
   });
 }
 
-void printOutcome(const std::vector<episode::SweepRow>& rows, const report::SweepSummary& summary, const fs::path& dir) {
+void printOutcome(const std::vector<episode::SweepRow>& rows, const report::SweepSummary& summary,
+                  const fs::path& dir) {
   report::printSweep(std::cout, summary);
   std::cout << "wrote " << (dir / "episodes.csv").string() << " (" << rows.size()
             << " episodes), summary.json, makespan.svg, paired.svg, timing.csv\n";
@@ -201,7 +204,8 @@ int sweep(const SweepArgs& a) {
   spec.cancel = &cancelFlag();
   const MpiWorld& world = MpiWorld::get();
   if (!a.shard.empty()) {
-    if (world.size() > 1) throw std::invalid_argument("--shard: mpirun already splits the sweep across its ranks; leave --shard out");
+    if (world.size() > 1)
+      throw std::invalid_argument("--shard: mpirun already splits the sweep across its ranks; leave --shard out");
     std::tie(spec.shard_index, spec.shard_count) = parseShard(a.shard);
   } else if (world.size() > 1) {
     spec.shard_index = world.rank();
@@ -230,7 +234,8 @@ int sweep(const SweepArgs& a) {
   // MPI ranks write one output, the shards of a batch scheduler one each
   const bool mpi = world.size() > 1;
   const bool writer = !mpi || world.rank() == 0;
-  if (!a.shard.empty()) settings["shard"] = std::to_string(spec.shard_index + 1) + "/" + std::to_string(spec.shard_count);
+  if (!a.shard.empty())
+    settings["shard"] = std::to_string(spec.shard_index + 1) + "/" + std::to_string(spec.shard_count);
 
   report::OutputRequest request;
   request.dir = a.out.empty() ? fs::path("out") / (folderOf(jobs.front()) + "-sweep") : fs::path(a.out);
@@ -321,10 +326,12 @@ int merge(const SweepArgs& a) {
   for (const auto& d : a.merge_dirs) {
     const auto m = report::readSweepManifest(d);
     if (!m) throw std::invalid_argument("sweep merge: '" + d + "' holds no workcell sweep (no sweep manifest)");
-    if (!m->complete) throw std::invalid_argument("sweep merge: '" + d + "' is not complete; finish it with --resume first");
+    if (!m->complete)
+      throw std::invalid_argument("sweep merge: '" + d + "' is not complete; finish it with --resume first");
     report::SweepSettings s = m->settings;
     auto shard = s.find("shard");
-    if (shard == s.end()) throw std::invalid_argument("sweep merge: '" + d + "' is a whole sweep, not a shard (--shard I/N)");
+    if (shard == s.end())
+      throw std::invalid_argument("sweep merge: '" + d + "' is a whole sweep, not a shard (--shard I/N)");
     const std::string shard_text = shard->second;
     const auto [i, n] = parseShard(shard_text);
     s.erase(shard);
@@ -334,7 +341,8 @@ int merge(const SweepArgs& a) {
       common = s;
       count = n;
     } else {
-      if (n != count) throw std::invalid_argument("sweep merge: '" + d + "' is shard " + shard_text + ", of another split");
+      if (n != count)
+        throw std::invalid_argument("sweep merge: '" + d + "' is shard " + shard_text + ", of another split");
       for (const auto& [key, value] : common) {
         auto it = s.find(key);
         if (it == s.end() || it->second != value) {
@@ -342,7 +350,8 @@ int merge(const SweepArgs& a) {
                                       (it == s.end() ? std::string("(none)") : it->second) + ", not " + value);
         }
       }
-      if (s.size() != common.size()) throw std::invalid_argument("sweep merge: '" + d + "' is a shard of another sweep");
+      if (s.size() != common.size())
+        throw std::invalid_argument("sweep merge: '" + d + "' is a shard of another sweep");
     }
     if (!shards.insert(i).second) throw std::invalid_argument("sweep merge: shard " + shard_text + " is given twice");
     std::size_t dropped = 0;
@@ -358,7 +367,8 @@ int merge(const SweepArgs& a) {
       for (const auto& job : names) {
         for (const auto& policy : policies) {
           for (std::uint64_t seed : seeds) {
-            if (place++ % static_cast<std::size_t>(n) == static_cast<std::size_t>(i)) expected.insert({job, policy, seed});
+            if (place++ % static_cast<std::size_t>(n) == static_cast<std::size_t>(i))
+              expected.insert({job, policy, seed});
           }
         }
       }
@@ -366,8 +376,9 @@ int merge(const SweepArgs& a) {
     for (const auto& r : part) {
       const auto key = std::make_tuple(r.job, r.policy, r.seed);
       if (expected.count(key) == 0 || !seen.insert(key).second) {
-        throw std::invalid_argument("sweep merge: '" + d + "' holds an episode that is not its shard's, or one twice (" +
-                                    r.job + ", " + r.policy + ", seed " + std::to_string(r.seed) + ")");
+        throw std::invalid_argument("sweep merge: '" + d +
+                                    "' holds an episode that is not its shard's, or one twice (" + r.job + ", " +
+                                    r.policy + ", seed " + std::to_string(r.seed) + ")");
       }
     }
     if (seen.size() != expected.size()) {
@@ -379,7 +390,8 @@ int merge(const SweepArgs& a) {
   if (static_cast<int>(shards.size()) != count) {
     std::string missing;
     for (int i = 0; i < count; ++i) {
-      if (shards.count(i) == 0) missing += (missing.empty() ? "" : ", ") + std::to_string(i + 1) + "/" + std::to_string(count);
+      if (shards.count(i) == 0)
+        missing += (missing.empty() ? "" : ", ") + std::to_string(i + 1) + "/" + std::to_string(count);
     }
     throw std::invalid_argument("sweep merge: shard(s) " + missing + " missing");
   }
@@ -404,23 +416,29 @@ int merge(const SweepArgs& a) {
 
 void addSweepCommands(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
-  auto* cmd = app.add_subcommand("sweep", "Run jobs over many seeds under several policies and compare them with paired statistics");
+  auto* cmd = app.add_subcommand(
+      "sweep", "Run jobs over many seeds under several policies and compare them with paired statistics");
   cmd->add_option("JOB", a->jobs, "job folders")->check(CLI::ExistingPath);
   std::string names;
   for (const auto& n : alloc::availabilityPolicyNames()) names += (names.empty() ? "" : ",") + n;
   cmd->add_option("--policies", a->policies, "comma-separated policies (default: " + names + ")");
   cmd->add_option("--seeds", a->seeds, "seeds: 1-200, 1,5,9 or 1-10,20-30")->capture_default_str();
-  cmd->add_option("--executor", a->executor, "how tasks are executed (auto: physics when the job has a physics workcell)")
+  cmd->add_option("--executor", a->executor,
+                  "how tasks are executed (auto: physics when the job has a physics workcell)")
       ->check(CLI::IsMember({"auto", "nominal", "physics"}))
       ->capture_default_str();
-  cmd->add_option("--solver", a->solver, "allocation solver")->check(CLI::IsMember({"auto", "glpk", "lsap"}))->capture_default_str();
+  cmd->add_option("--solver", a->solver, "allocation solver")
+      ->check(CLI::IsMember({"auto", "glpk", "lsap"}))
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads, "episodes at once (default: one per core); the results do not depend on it")
       ->check(CLI::Range(1, 1024));
-  cmd->add_option("--out", a->out, "output folder (default out/FOLDER-sweep, FOLDER being the first job folder's name)");
+  cmd->add_option("--out", a->out,
+                  "output folder (default out/FOLDER-sweep, FOLDER being the first job folder's name)");
   cmd->add_flag("--resume", a->resume, "continue an interrupted sweep in --out from its results.jsonl");
   cmd->add_flag("--force", a->force, "replace an earlier workcell output in --out");
   cmd->add_option("--shard", a->shard, "run share I of N of the episodes (batch job arrays); combine with sweep merge");
-  cmd->add_option("--time-limit", a->time_limit, "simulated seconds after which an episode fails (default: 10 x nominal + 60)")
+  cmd->add_option("--time-limit", a->time_limit,
+                  "simulated seconds after which an episode fails (default: 10 x nominal + 60)")
       ->check(CLI::Validator(
                   [](std::string& text) {
                     try {
@@ -456,7 +474,8 @@ void addSweepCommands(CLI::App& app) {
     });
   });
 
-  auto* m = cmd->add_subcommand("merge", "Combine the output folders of the shards of one sweep into the files one run writes");
+  auto* m = cmd->add_subcommand("merge",
+                                "Combine the output folders of the shards of one sweep into the files one run writes");
   m->add_option("DIR", a->merge_dirs, "the shards' output folders")->required()->check(CLI::ExistingDirectory);
   m->add_option("--out", a->out, "output folder (default out/sweep-merged)");
   m->add_flag("--force", a->force, "replace an earlier workcell output in --out");

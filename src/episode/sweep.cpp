@@ -55,7 +55,9 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text) {
       seeds.push_back(parseWhole(item, text));
     } else {
       const std::uint64_t a = parseWhole(item.substr(0, dash), text), b = parseWhole(item.substr(dash + 1), text);
-      if (b < a) throw std::invalid_argument("--seeds: the range '" + item + "' runs backwards; expected FROM-TO with FROM <= TO");
+      if (b < a)
+        throw std::invalid_argument("--seeds: the range '" + item +
+                                    "' runs backwards; expected FROM-TO with FROM <= TO");
       if (b - a >= kMaxSeeds || seeds.size() + (b - a) >= kMaxSeeds) {
         throw std::invalid_argument("--seeds: more than 10000000 seeds; expected a smaller range");
       }
@@ -87,22 +89,26 @@ void checkSweep(const SweepSpec& spec, const ExecutorRegistry& registry) {
   for (const auto& n : alloc::availabilityPolicyNames()) known += (known.empty() ? "" : ", ") + n;
   for (std::size_t k = 0; k < spec.policies.size(); ++k) {
     if (!alloc::makeAvailabilityPolicy(spec.policies[k])) {
-      throw std::invalid_argument("--policies: unknown policy '" + spec.policies[k] + "'; expected a comma-separated list of " + known);
+      throw std::invalid_argument("--policies: unknown policy '" + spec.policies[k] +
+                                  "'; expected a comma-separated list of " + known);
     }
     for (std::size_t j = 0; j < k; ++j) {
-      if (spec.policies[j] == spec.policies[k]) throw std::invalid_argument("--policies: '" + spec.policies[k] + "' is listed twice");
+      if (spec.policies[j] == spec.policies[k])
+        throw std::invalid_argument("--policies: '" + spec.policies[k] + "' is listed twice");
     }
   }
   if (spec.seeds.empty()) throw std::invalid_argument("--seeds: expected at least one seed");
   for (std::size_t k = 1; k < spec.seeds.size(); ++k) {
-    if (spec.seeds[k] <= spec.seeds[k - 1]) throw std::invalid_argument("--seeds: expected ascending seeds without repeats");
+    if (spec.seeds[k] <= spec.seeds[k - 1])
+      throw std::invalid_argument("--seeds: expected ascending seeds without repeats");
   }
   constexpr double kMaxEpisodes = 10'000'000;
   const double episodes = static_cast<double>(spec.jobs.size()) * static_cast<double>(spec.policies.size()) *
                           static_cast<double>(spec.seeds.size());
   if (episodes > kMaxEpisodes) {
     throw std::invalid_argument("--seeds: " + std::to_string(spec.jobs.size()) + " job(s) x " +
-                                std::to_string(spec.policies.size()) + " policies x " + std::to_string(spec.seeds.size()) +
+                                std::to_string(spec.policies.size()) + " policies x " +
+                                std::to_string(spec.seeds.size()) +
                                 " seeds is more than 10000000 episodes; split the sweep with --shard or fewer seeds");
   }
   if (spec.threads < 1) throw std::invalid_argument("--threads: expected 1 or more");
@@ -114,7 +120,8 @@ void checkSweep(const SweepSpec& spec, const ExecutorRegistry& registry) {
     if (!registry.has(executor)) {
       std::string list;
       for (const auto& n : registry.names()) list += (list.empty() ? "" : ", ") + n;
-      throw std::invalid_argument("--executor: '" + executor + "' is not available in this build; expected one of: " + list);
+      throw std::invalid_argument("--executor: '" + executor +
+                                  "' is not available in this build; expected one of: " + list);
     }
     const bt::TreeDocument tree = jobTree(*job);
     checkTreeCoversJob(*job, tree);

@@ -5,10 +5,9 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "workcell/report/sweep_report.hpp"
 #include "workcell/version.hpp"
@@ -75,8 +74,10 @@ std::vector<episode::SweepRow> readJournal(const fs::path& dir, std::size_t* dro
       ++bad;
       break;
     }
-    if (auto row = parseRowJsonLine(line)) rows.push_back(std::move(*row));
-    else ++bad;
+    if (auto row = parseRowJsonLine(line))
+      rows.push_back(std::move(*row));
+    else
+      ++bad;
   }
   if (dropped != nullptr) *dropped = bad;
   return rows;
@@ -98,7 +99,9 @@ SweepFolder::SweepFolder(const OutputRequest& request, SweepSettings settings, b
       throw OutputRefused(request.option + " " + shown + ": holds no sweep to resume; run the sweep without --resume");
     }
     const auto sweep = readSweepManifest(dir_);
-    if (!sweep) throw OutputRefused(request.option + " " + shown + ": holds a workcell output that is not a sweep; nothing to resume");
+    if (!sweep)
+      throw OutputRefused(request.option + " " + shown +
+                          ": holds a workcell output that is not a sweep; nothing to resume");
     for (const auto& [key, value] : settings_) {
       auto it = sweep->settings.find(key);
       const std::string was = it == sweep->settings.end() ? "(none)" : it->second;
@@ -108,7 +111,8 @@ SweepFolder::SweepFolder(const OutputRequest& request, SweepSettings settings, b
       }
     }
     if (sweep->settings.size() != settings_.size()) {
-      throw OutputRefused(request.option + " " + shown + ": was a sweep of other settings; --resume continues the same sweep");
+      throw OutputRefused(request.option + " " + shown +
+                          ": was a sweep of other settings; --resume continues the same sweep");
     }
     previous_ = readJournal(dir_);
     // the earlier run's files stay named in the manifest until this run replaces them

@@ -17,8 +17,8 @@ namespace workcell::episode {
 /// One episode of a sweep, as episodes.csv holds it: everything but wall_ms is a function of the sweep's
 /// arguments alone, so the same arguments give the same rows whatever the threads, shards or ranks.
 struct SweepRow {
-  std::string job;       ///< the job's name (job: in job.yaml)
-  std::string policy;    ///< none, binary, remaining, wait, greedy
+  std::string job;     ///< the job's name (job: in job.yaml)
+  std::string policy;  ///< none, binary, remaining, wait, greedy
   std::uint64_t seed = 0;
   std::string executor;  ///< nominal or physics (auto resolved)
   std::string solver;    ///< auto, glpk or lsap
@@ -49,8 +49,8 @@ struct SweepSpec {
   std::vector<std::uint64_t> seeds;   ///< ascending, no repeats
   std::string executor = "auto";      ///< resolved per job
   alloc::SolverChoice solver = alloc::SolverChoice::kAuto;
-  double time_limit = 0;              ///< per episode (0: run()'s default)
-  int threads = 1;                    ///< episodes run at once in this process
+  double time_limit = 0;  ///< per episode (0: run()'s default)
+  int threads = 1;        ///< episodes run at once in this process
   /// The share of the episodes this process runs: those whose place in the full, ordered list is
   /// shard_index modulo shard_count (0-based; 0 of 1 runs everything).
   int shard_index = 0;
