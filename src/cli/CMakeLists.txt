@@ -1,5 +1,5 @@
 add_executable(workcell main.cpp guard.cpp tree_commands.cpp episode_commands.cpp bench_commands.cpp node_registry.cpp
-  optimum_command.cpp sweep_commands.cpp mpi_world.cpp)
+  optimum_command.cpp sweep_commands.cpp mpi_world.cpp arguments.cpp)
 target_link_libraries(workcell PRIVATE workcell::bt workcell::episode workcell::report CLI11::CLI11)
 workcell_warnings(workcell)
 set_target_properties(workcell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

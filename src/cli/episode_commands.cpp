@@ -15,6 +15,7 @@
 #include <limits>
 #include <sstream>
 
+#include "arguments.hpp"
 #include "guard.hpp"
 #include "workcell/alloc/availability_policy.hpp"
 #include "workcell/bt/xml_writer.hpp"
@@ -64,16 +65,6 @@ std::uint64_t parseSeed(const std::string& text) {
     v = v * 10 + digit;
   }
   return v;
-}
-
-// the job folder's own name: outputs are named after it, never after a name written inside the job
-std::string folderName(const job::Job& job) {
-  std::error_code ec;
-  fs::path dir = fs::weakly_canonical(fs::absolute(job.dir), ec);
-  if (ec) dir = fs::absolute(job.dir).lexically_normal();
-  if (!dir.has_filename()) dir = dir.parent_path();
-  const std::string name = dir.filename().string();
-  return name.empty() ? "job" : name;
 }
 
 report::OutputRequest outputRequest(const job::Job& job, const std::string& option, const std::string& given,
@@ -342,19 +333,6 @@ int buildTree(const std::string& job_path, bool to_stdout, bool force) {
   return 0;
 }
 
-// a number that is finite (CLI11's ranges let NaN through)
-const CLI::Validator kFinite(
-    [](std::string& text) {
-      try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(v)) return std::string();
-      } catch (const std::exception&) {
-      }
-      return "expected a finite number, found '" + text + "'";
-    },
-    "FINITE");
-
 void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("JOB", a.job, "job folder (holding job.yaml and tree.xml)")->required()->check(CLI::ExistingPath);
   cmd.add_option("--executor", a.executor,
@@ -367,7 +345,7 @@ void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--seed", a.seed, "seed of the episode's random generator (0 to 2^64-1)")->capture_default_str();
   cmd.add_option("--time-limit", a.time_limit,
                  "simulated seconds after which an episode fails (default: 10 x the job's nominal length + 60)")
-      ->check(kFinite & CLI::Range(0.0, 1e9));
+      ->check(finiteNumber() & CLI::Range(0.0, 1e9));
   cmd.add_flag("--force", a.force, "replace an earlier workcell output of the same name");
 }
 
@@ -388,7 +366,7 @@ void addEpisodeCommands(CLI::App& app) {
   run_cmd->add_option("--human-out", args->human_out, "where the human workers' task messages go (default stdout)");
   run_cmd->add_option("--render", args->render_dir, "render the physics episode to DIR/frame_000000.png, ...");
   run_cmd->add_option("--fps", args->fps, "frames per second of simulation time")
-      ->check(kFinite & CLI::Range(0.1, 1000.0))
+      ->check(finiteNumber() & CLI::Range(0.1, 1000.0))
       ->capture_default_str();
   run_cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
   run_cmd->add_option("--camera", args->camera, "a camera of the scene (overview, cam_left, cam_right, cam_human), or free:x,y,z:tx,ty,tz")

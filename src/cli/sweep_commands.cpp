@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "arguments.hpp"
 #include "guard.hpp"
 #include "mpi_world.hpp"
 #include "workcell/alloc/availability_policy.hpp"
@@ -110,14 +111,6 @@ std::string numberText(double v) {
   char buf[32];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
-}
-
-std::string folderOf(const job::Job& job) {
-  std::error_code ec;
-  fs::path dir = fs::weakly_canonical(fs::absolute(job.dir), ec);
-  if (ec) dir = fs::absolute(job.dir).lexically_normal();
-  if (!dir.has_filename()) dir = dir.parent_path();
-  return dir.filename().empty() ? "job" : dir.filename().string();
 }
 
 // count, rate and time left on a terminal, a few times a second; silent otherwise
@@ -238,7 +231,7 @@ int sweep(const SweepArgs& a) {
     settings["shard"] = std::to_string(spec.shard_index + 1) + "/" + std::to_string(spec.shard_count);
 
   report::OutputRequest request;
-  request.dir = a.out.empty() ? fs::path("out") / (folderOf(jobs.front()) + "-sweep") : fs::path(a.out);
+  request.dir = a.out.empty() ? fs::path("out") / (folderName(jobs.front()) + "-sweep") : fs::path(a.out);
   request.option = "--out";
   request.force = a.force;
   request.command = commandLine();
@@ -439,18 +432,7 @@ void addSweepCommands(CLI::App& app) {
   cmd->add_option("--shard", a->shard, "run share I of N of the episodes (batch job arrays); combine with sweep merge");
   cmd->add_option("--time-limit", a->time_limit,
                   "simulated seconds after which an episode fails (default: 10 x nominal + 60)")
-      ->check(CLI::Validator(
-                  [](std::string& text) {
-                    try {
-                      std::size_t used = 0;
-                      const double v = std::stod(text, &used);
-                      if (used == text.size() && std::isfinite(v)) return std::string();
-                    } catch (const std::exception&) {
-                    }
-                    return "expected a finite number, found '" + text + "'";
-                  },
-                  "FINITE") &
-              CLI::Range(0.0, 1e9));
+      ->check(finiteNumber() & CLI::Range(0.0, 1e9));
   cmd->callback([a, cmd] {
     if (!cmd->get_subcommands().empty()) return;
     guarded([&] {
