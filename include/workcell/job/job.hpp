@@ -37,6 +37,18 @@ struct Source {
 /// A position in metres, x y z.
 using Vec3 = std::array<double, 3>;
 
+/// The robot a worker is, as its `model:` key writes it (paths resolved against the job folder).
+struct RobotModel {
+  std::filesystem::path urdf;          ///< a URDF file, or empty
+  std::filesystem::path mjcf;          ///< a MuJoCo model file, or empty (exactly one of them is set)
+  std::string tool;                    ///< the flange or hand link the tool centre point sits on
+  std::optional<Vec3> tcp_offset;      ///< the tool centre point in the tool frame [m]
+  std::string base;                    ///< the first link of the chain; empty: the root link
+  std::string gripper = "workcell";    ///< workcell, own or none
+  std::vector<std::string> fingers;    ///< gripper own: the model's finger joints
+  Source source;                       ///< where the model was written
+};
+
 /// A member of the team.
 struct Worker {
   std::string name;
@@ -52,6 +64,8 @@ struct Worker {
   double learning = 0;
   /// How fast the human proxy walks, m/s (kMinWalkSpeed..kMaxWalkSpeed).
   double walk_speed = 1.2;
+  /// A robot's own model; none: the shipped 6-DoF arm with its gripper.
+  std::optional<RobotModel> model;
   /// Where the worker was written.
   Source source;
 };
@@ -197,6 +211,12 @@ struct Job {
   /// stopped at or within minimum metres.
   double separation_protective = 1.0;
   double separation_minimum = 0.3;
+  /// Roots of package://NAME/... mesh and model URIs, by package name (resolved against the job folder).
+  std::map<std::string, std::filesystem::path> packages;
+  /// The scene's MJCF files in merge order (resolved against the job folder); empty: the shipped
+  /// models/workcell.xml. scene_sources holds where each was written.
+  std::vector<std::filesystem::path> scene;
+  std::vector<Source> scene_sources;
   /// Where the top-level keys were written.
   Source source;
 

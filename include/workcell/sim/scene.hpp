@@ -14,6 +14,7 @@ struct ArmMount {
   std::string name;                          ///< e.g. "left" -> names "left_joint1", ...
   std::array<double, 3> pos{0.0, 0.0, 0.0};  ///< base position in the world [m]
   double yaw = 0;                            ///< base rotation about world z [rad]
+  RobotModelSpec model{};                    ///< which robot; default: the shipped arm
 };
 
 /// One free part: kind from partKinds(), optional name, and the position of its centre.
@@ -36,6 +37,9 @@ struct SceneSpec {
   std::vector<PartSpec> parts; ///< free parts
   std::vector<HumanMount> humans;  ///< human proxies, each with a weld per part for carrying
   std::string models_dir;      ///< directory of workcell.xml and arm6.urdf; empty -> modelsDir()
+  /// The scene's MJCF files, merged in order (the first is the base document, the others add their
+  /// assets, defaults, bodies, contacts and equalities); empty: models_dir/workcell.xml alone.
+  std::vector<std::string> fragments;
 };
 
 /// A compiled scene with the metadata of each generated arm.
@@ -44,6 +48,7 @@ struct Scene {
   std::vector<UrdfArmMjcf> arms;  ///< per arm, same order as SceneSpec::arms
   std::vector<std::string> parts; ///< part body names, same order as SceneSpec::parts
   std::string xml;                ///< the full generated MJCF text
+  std::vector<std::string> warnings;  ///< what importing the arms warned of, one line each
 };
 
 /// Geometry and mass of a part kind.
@@ -91,6 +96,8 @@ struct SceneText {
   std::vector<std::string> parts; ///< part body names, same order as SceneSpec::parts
   std::string xml;                ///< the generated MJCF, still with the template's <size>
   std::string template_path;      ///< the template it was built from, for messages
+  std::vector<mujoco::VirtualFile> files;  ///< meshes the text names, compiled through the VFS
+  std::vector<std::string> warnings;       ///< what importing the arms warned of, one line each
 };
 
 /// Generates the scene's MJCF text without compiling it (reads the template and the URDF); throws

@@ -1,8 +1,13 @@
 #pragma once
 
+// Importing a robot arm from URDF (or MJCF) into MJCF fragments of the workcell scene.
 #include <array>
+#include <map>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "workcell/mujoco/compile.hpp"
 
 namespace workcell::sim {
 
@@ -21,39 +26,88 @@ inline constexpr int kPad = 8;     ///< finger pads
 inline constexpr int kPartAffinity = kStatic | kPart | kArm | kPad;  ///< parts touch everything
 }  // namespace contact_bits
 
-/// MJCF fragments and metadata generated from one URDF arm. All names carry the prefix.
-struct UrdfArmMjcf {
-  std::string prefix;     ///< name prefix, e.g. "left_"
-  std::string body;       ///< <body> subtree for <worldbody>
-  std::string actuators;  ///< <motor>/<position> elements for <actuator>
-  std::string sensors;    ///< <jointpos>/<jointvel>/<touch> elements for <sensor>
-
-  std::string base_body;  ///< root body, "<prefix><root link>"
-  std::string tcp_site;   ///< "<prefix>tcp" (site at the tcp link origin)
-
-  std::vector<std::string> arm_joints;       ///< hinge joints in chain order, "<prefix>joint1".."6"
-  std::vector<std::string> arm_actuators;    ///< motors, same names and order as arm_joints
-  std::vector<std::string> arm_pos_sensors;  ///< "<prefix>jointN_pos", same order
-  std::vector<std::string> arm_vel_sensors;  ///< "<prefix>jointN_vel", same order
-  std::vector<double> velocity_limits;       ///< URDF velocity limit per arm joint [rad/s]
-  std::vector<double> effort_limits;         ///< URDF effort limit per arm joint [N m] (= ctrlrange)
-  std::vector<double> lower_limits;          ///< joint lower limit per arm joint [rad]
-  std::vector<double> upper_limits;          ///< joint upper limit per arm joint [rad]
-
-  std::vector<std::string> finger_joints;     ///< slide joints, "<prefix>finger_left_joint", "..right.."
-  std::vector<std::string> finger_actuators;  ///< "<prefix>finger_left", "<prefix>finger_right"
-  std::vector<std::string> touch_sensors;     ///< "<prefix>finger_left_touch", ... (sites too)
-  std::vector<double> finger_velocity_limits; ///< URDF velocity limit per finger [m/s]
-  std::vector<double> finger_effort_limits;   ///< URDF effort limit per finger [N] (= forcerange)
-  std::vector<double> finger_upper_limits;    ///< max opening per finger [m] (ctrlrange upper)
+/// How an arm holds parts.
+enum class GripperMode {
+  kWorkcell,  ///< the shipped parallel gripper (models/gripper.urdf) is attached at the tool frame
+  kOwn,       ///< the model's own finger joints are driven (mimic joints follow their leader)
+  kNone,      ///< no gripper: the arm only moves, presses and holds
 };
 
-/// Converts a URDF arm (text) into MJCF fragments with every name prefixed; throws std::runtime_error.
-UrdfArmMjcf urdfToMjcf(const std::string& urdf_xml, const std::string& prefix,
-                       const MountPose& mount);
+/// "workcell", "own" or "none".
+std::string_view toString(GripperMode mode);
+
+/// What a worker's `model:` asks for. Paths are absolute or relative to the process's working folder
+/// (the job loader resolves them against the job folder).
+struct RobotModelSpec {
+  std::string urdf;  ///< a URDF file, or empty
+  std::string mjcf;  ///< a MuJoCo model file (as MuJoCo Menagerie ships them), or empty
+  /// Neither urdf nor mjcf: the shipped arm (models/arm6.urdf) with its own two-finger gripper and its
+  /// link "tcp" as the tool; the other fields are then ignored.
+  std::string tool;                            ///< the flange or hand link (MJCF: body) the tcp sits on
+  std::array<double, 3> tcp_offset{0, 0, 0};   ///< the tool centre point in the tool frame [m]
+  std::string base;                            ///< the first link of the chain; empty: the root link
+  GripperMode gripper = GripperMode::kWorkcell;
+  std::vector<std::string> fingers;            ///< kOwn: the finger joints (URDF names)
+  /// Roots of package://NAME/... URIs, by package name; after them each folder of ROS_PACKAGE_PATH is
+  /// searched for a folder NAME.
+  std::map<std::string, std::string> packages;
+  /// True when this is the shipped arm (neither urdf nor mjcf given).
+  bool shipped() const { return urdf.empty() && mjcf.empty(); }
+};
+
+/// MJCF fragments and metadata of one imported arm. All MuJoCo names carry the prefix.
+struct RobotMjcf {
+  std::string prefix;      ///< name prefix, e.g. "left_"
+  std::string source;      ///< the model file it came from, for messages
+  std::string body;        ///< <body> subtree for <worldbody>
+  std::string assets;      ///< <mesh> elements for <asset> (names prefixed)
+  std::string actuators;   ///< <motor>/<position> elements for <actuator>
+  std::string sensors;     ///< <jointpos>/<jointvel>/<touch> elements for <sensor>
+  std::string equalities;  ///< <joint> equalities (mimic joints) for <equality>
+  std::string contacts;    ///< <exclude> elements for <contact>
+  std::vector<mujoco::VirtualFile> files;  ///< the mesh files the assets name, by their VFS names
+  std::vector<std::string> warnings;       ///< one line each, "FILE: link 'x': what was done"
+
+  std::string base_body;  ///< root body of the arm, prefixed
+  std::string tcp_site;   ///< "<prefix>tcp": the tool centre point
+
+  /// Bodies from the base to the tool (the tcp's body last), for separation monitoring.
+  std::vector<std::string> chain_bodies;
+  std::vector<std::string> arm_joints;       ///< actuated hinge joints of the chain, base to tool
+  std::vector<std::string> arm_actuators;    ///< a motor per arm joint, same order
+  std::vector<std::string> arm_pos_sensors;  ///< "<joint>_pos", same order
+  std::vector<std::string> arm_vel_sensors;  ///< "<joint>_vel", same order
+  std::vector<double> velocity_limits;       ///< per arm joint [rad/s]
+  std::vector<double> effort_limits;         ///< per arm joint [N m] (= ctrlrange)
+  std::vector<double> lower_limits;          ///< per arm joint [rad]
+  std::vector<double> upper_limits;          ///< per arm joint [rad]
+  double mass = 0;                           ///< the arm's total mass with its gripper [kg]
+
+  GripperMode gripper = GripperMode::kWorkcell;
+  std::vector<std::string> finger_joints;      ///< driven finger slide joints (mimic followers excluded)
+  std::vector<std::string> finger_actuators;   ///< a position servo per driven finger, same order
+  std::vector<std::string> touch_sensors;      ///< touch sensors (and their sites) on the pads
+  std::vector<double> finger_velocity_limits;  ///< per driven finger [m/s]
+  std::vector<double> finger_effort_limits;    ///< per driven finger [N] (= forcerange)
+  std::vector<double> finger_lower_limits;     ///< per driven finger: joint value when closed [m]
+  std::vector<double> finger_upper_limits;     ///< per driven finger: joint value when open [m]
+};
+
+/// The former name of RobotMjcf.
+using UrdfArmMjcf = RobotMjcf;
+
+/// Imports the arm a spec asks for: reads the model file (models_dir/arm6.urdf when spec.shipped(), and
+/// models_dir/gripper.urdf for GripperMode::kWorkcell), resolves package:// and relative mesh paths,
+/// and converts it with every name prefixed. Throws std::runtime_error naming the model file and the
+/// link or joint.
+RobotMjcf importRobot(const RobotModelSpec& spec, const std::string& prefix, const MountPose& mount,
+                      const std::string& models_dir);
+
+/// Converts a URDF arm (text) into MJCF fragments with every name prefixed, the shipped arm's way: the
+/// link "tcp" is the tool and the prismatic joints are the fingers; throws std::runtime_error.
+RobotMjcf urdfToMjcf(const std::string& urdf_xml, const std::string& prefix, const MountPose& mount);
 
 /// Returns only the MJCF <body> subtree of urdfToMjcf().
-std::string urdfToMjcfBody(const std::string& urdf_xml, const std::string& prefix,
-                           const MountPose& mount);
+std::string urdfToMjcfBody(const std::string& urdf_xml, const std::string& prefix, const MountPose& mount);
 
 }  // namespace workcell::sim

@@ -1,0 +1,3 @@
+// IK benchmark: filled in by the change that adds it
+#include <benchmark/benchmark.h>
+BENCHMARK_MAIN();

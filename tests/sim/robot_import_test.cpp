@@ -1,0 +1,2 @@
+// Import tests: filled in by the change that adds them
+#include <gtest/gtest.h>
