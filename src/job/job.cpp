@@ -69,12 +69,17 @@ class Reader : public YamlReader {
     Job job;
     if (!root.IsMap()) fail(root, "(top)", "expected a map with keys job, workers, tasks, groups");
     checkStructure(root, "");
-    onlyKeys(root, "", {"job", "description", "workers", "tasks", "groups", "budgets", "parts", "costs", "separation"});
+    onlyKeys(root, "", {"job", "description", "workers", "tasks", "groups", "budgets", "parts", "costs", "separation",
+                        "packages", "scene"});
     job.source = source(root, "");
     if (!root["job"]) fail(root, "job", "missing; expected the job's name");
     job.name = text(root["job"], "job");
     checkJobName(*this, root["job"], job.name);
     if (root["description"]) job.description = text(root["description"], "description");
+
+    // files the job refers to are relative to its folder; they are checked before workers use them
+    if (const YAML::Node packages = root["packages"]) readPackages(packages, job);
+    if (const YAML::Node scene = root["scene"]) readScene(scene, job);
 
     // workers
     const YAML::Node workers = root["workers"];
@@ -141,6 +146,7 @@ class Reader : public YamlReader {
       if (!budgets.IsSequence()) fail(budgets, "budgets", "expected a list of {name, limit, usage}");
       for (std::size_t b = 0; b < budgets.size(); ++b) job.budgets.push_back(readBudget(budgets[b], b, job));
     }
+    checkGrippers(job);
     return job;
   }
 
@@ -154,7 +160,7 @@ class Reader : public YamlReader {
   Worker readWorker(const YAML::Node& w, std::size_t i, const Job& job) {
     const std::string path = "workers[" + std::to_string(i) + "]";
     expectMap(w, path, "a map {name, kind}");
-    onlyKeys(w, path, {"name", "kind", "mount", "variability", "walk_speed"});
+    onlyKeys(w, path, {"name", "kind", "mount", "variability", "walk_speed", "model"});
     if (!w["name"]) fail(w, path + ".name", "missing");
     Worker worker;
     worker.source = source(w, path);
@@ -186,7 +192,108 @@ class Reader : public YamlReader {
       m[3] = inRange(mount[3], path + ".mount[3]", -360, 360, "degrees");
       worker.mount = m;
     }
+    if (const YAML::Node model = w["model"]) {
+      if (worker.kind != WorkerKind::kRobot) fail(model, path + ".model", "only a robot has a model; expected no model on a human");
+      worker.model = readModel(model, path + ".model", job);
+    }
     return worker;
+  }
+
+  // a folder or file named relative to the job folder; it must exist
+  std::filesystem::path jobPath(const YAML::Node& n, const std::string& path, bool folder) const {
+    namespace fs = std::filesystem;
+    const std::string written = text(n, path);
+    if (written.empty()) fail(n, path, std::string("empty; expected a ") + (folder ? "folder" : "file") + " relative to the job folder");
+    const fs::path p = fs::path(file()).parent_path() / written;
+    std::error_code ec;
+    const bool ok = folder ? fs::is_directory(p, ec) : fs::is_regular_file(p, ec);
+    if (!ok) {
+      fail(n, path, "'" + written + "' (" + p.lexically_normal().string() + ") is not " + (folder ? "a folder" : "a file") +
+                        "; expected a path relative to the job folder");
+    }
+    return p.lexically_normal();
+  }
+
+  void readPackages(const YAML::Node& packages, Job& job) {
+    expectMap(packages, "packages", "a map {package name: folder}, the roots of package://NAME/... paths");
+    for (const auto& kv : packages) {
+      const std::string name = text(kv.first, "packages");
+      const std::string path = "packages." + name;
+      if (name.empty() || name.find('/') != std::string::npos) fail(kv.first, path, "bad package name '" + name + "'; expected a name without '/'");
+      job.packages[name] = jobPath(kv.second, path, true);
+    }
+  }
+
+  void readScene(const YAML::Node& scene, Job& job) {
+    if (!scene.IsSequence() || scene.size() == 0) {
+      fail(scene, "scene", "expected a list of MJCF files relative to the job folder (default: the shipped workcell)");
+    }
+    for (std::size_t k = 0; k < scene.size(); ++k) {
+      const std::string path = "scene[" + std::to_string(k) + "]";
+      Source at;
+      at.line = lineOf(scene[k]);
+      at.path = path;
+      // "default" is the shipped models/workcell.xml, found where the models are (empty path)
+      if (scene[k].IsScalar() && scene[k].Scalar() == "default") job.scene.emplace_back();
+      else job.scene.push_back(jobPath(scene[k], path, false));
+      job.scene_sources.push_back(at);
+    }
+  }
+
+  RobotModel readModel(const YAML::Node& n, const std::string& path, const Job& job) {
+    (void)job;
+    expectMap(n, path, "a map {urdf or mjcf, tool, gripper}");
+    onlyKeys(n, path, {"urdf", "mjcf", "tool", "tcp_offset", "base", "gripper", "fingers"});
+    RobotModel m;
+    m.source = source(n, path);
+    if (n["urdf"] && n["mjcf"]) fail(n["mjcf"], path + ".mjcf", "both urdf and mjcf given; expected one of them");
+    if (n["urdf"]) m.urdf = jobPath(n["urdf"], path + ".urdf", false);
+    else if (n["mjcf"]) m.mjcf = jobPath(n["mjcf"], path + ".mjcf", false);
+    else fail(n, path + ".urdf", "missing; expected urdf: FILE or mjcf: FILE (relative to the job folder)");
+    if (!n["tool"]) fail(n, path + ".tool", "missing; expected the flange or hand link the tool centre point sits on");
+    m.tool = text(n["tool"], path + ".tool");
+    if (n["base"]) m.base = text(n["base"], path + ".base");
+    if (n["tcp_offset"]) {
+      const Vec3 v = vector(n["tcp_offset"], path + ".tcp_offset", false);
+      for (double c : v) {
+        if (std::abs(c) > 1) fail(n["tcp_offset"], path + ".tcp_offset", "expected [x, y, z] within 1 m of the tool frame");
+      }
+      m.tcp_offset = v;
+    }
+    if (n["gripper"]) {
+      m.gripper = text(n["gripper"], path + ".gripper");
+      if (m.gripper != "workcell" && m.gripper != "own" && m.gripper != "none") {
+        fail(n["gripper"], path + ".gripper", "expected workcell (the shipped gripper), own (the model's fingers) or none, found '" +
+                                                  m.gripper + "'");
+      }
+    }
+    if (const YAML::Node fingers = n["fingers"]) {
+      if (m.gripper != "own") fail(fingers, path + ".fingers", "fingers are for gripper: own; expected no fingers with gripper: " + m.gripper);
+      if (!fingers.IsSequence() || fingers.size() == 0) fail(fingers, path + ".fingers", "expected a list of the model's finger joints");
+      for (std::size_t k = 0; k < fingers.size(); ++k) m.fingers.push_back(text(fingers[k], path + ".fingers[" + std::to_string(k) + "]"));
+    } else if (m.gripper == "own") {
+      fail(n, path + ".fingers", "missing; gripper: own drives the model's finger joints, expected fingers: [JOINT, ...]");
+    }
+    return m;
+  }
+
+  // a robot without a gripper cannot be given a task that picks, grasps, releases or places
+  void checkGrippers(const Job& job) const {
+    for (const auto& w : job.workers) {
+      if (!w.model || w.model->gripper != "none") continue;
+      for (const auto& t : job.tasks) {
+        if (!t.capable(w.name)) continue;
+        for (const auto& step : t.primitives) {
+          if (std::holds_alternative<MovePrimitive>(step) || std::holds_alternative<HoldPrimitive>(step) ||
+              std::holds_alternative<PressPrimitive>(step)) {
+            continue;
+          }
+          const Source& at = sourceOf(step);
+          failAt(file(), at, "robot '" + w.name + "' has gripper: none but task '" + t.name + "' gives it a " +
+                       std::string(typeName(step)) + " step; expected only move, hold and press steps for it, or a gripper");
+        }
+      }
+    }
   }
 
   Part readPart(const YAML::Node& p, std::size_t k, const Job& job) {
