@@ -8,12 +8,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iomanip>
 #include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+
+#include <tinyxml2.h>
 
 namespace workcell::sim {
 namespace {
@@ -29,17 +32,6 @@ std::string readFile(const std::string& path, const char* what) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-// replaces the single marker comment, which must exist in the template
-void replaceMarker(std::string& xml, const std::string& marker, const std::string& content,
-                   const std::string& template_path) {
-  const auto at = xml.find(marker);
-  if (at == std::string::npos) {
-    throw std::runtime_error("buildScene: template '" + template_path + "' lacks the marker " +
-                             marker);
-  }
-  xml.replace(at, marker.size(), content);
 }
 
 // constraint rows of one equality when it is active
@@ -65,6 +57,185 @@ void writeSizes(std::string& xml, const BufferSizes& sizes) {
   const auto root = xml.find("<mujoco");
   const auto open_end = root == std::string::npos ? root : xml.find('>', root);
   if (open_end != std::string::npos) xml.insert(open_end + 1, "\n  " + element);
+}
+
+// 64-bit FNV-1a of a file's bytes, in hex: part of a VFS name, so that the scene text (the cache key)
+// changes when a file it uses changes
+std::string contentHash(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  std::ostringstream os;
+  os << std::hex << std::setw(16) << std::setfill('0') << h;
+  return os.str();
+}
+
+// adds a block <tag>content</tag> at the end of the document
+void appendBlock(std::string& xml, const std::string& tag, const std::string& content, const std::string& where) {
+  const auto end = xml.rfind("</mujoco>");
+  if (end == std::string::npos) throw std::runtime_error("buildScene: '" + where + "' has no </mujoco>");
+  xml.insert(end, "  <" + tag + ">\n" + content + "  </" + tag + ">\n");
+}
+
+// adds content inside the document's <tag> section (made when there is none)
+void insertSection(std::string& xml, const std::string& tag, const std::string& content, const std::string& where) {
+  const auto close = xml.find("</" + tag + ">");
+  if (close != std::string::npos) {
+    xml.insert(close, content);
+    return;
+  }
+  const auto empty = xml.find("<" + tag + "/>");
+  if (empty != std::string::npos) {
+    xml.replace(empty, tag.size() + 3, "<" + tag + ">\n" + content + "  </" + tag + ">");
+    return;
+  }
+  appendBlock(xml, tag, content, where);
+}
+
+// puts generated content at the template's marker comment, or at the end of its section without one
+void placeAt(std::string& xml, const std::string& marker, const std::string& tag, const std::string& content,
+             const std::string& where) {
+  const auto at = xml.find(marker);
+  if (at != std::string::npos) {
+    xml.replace(at, marker.size(), content);
+    return;
+  }
+  if (content.empty()) return;
+  insertSection(xml, tag, content, where);
+}
+
+// one scene file, parsed
+struct Fragment {
+  std::string path;
+  std::unique_ptr<tinyxml2::XMLDocument> doc;
+  tinyxml2::XMLElement* root = nullptr;
+};
+
+[[noreturn]] void fragmentError(const std::string& path, const tinyxml2::XMLElement* e, const std::string& what) {
+  throw std::runtime_error(path + ":" + std::to_string(e != nullptr ? e->GetLineNum() : 0) + ": " + what);
+}
+
+Fragment readFragment(const std::string& path) {
+  Fragment f;
+  f.path = path;
+  const std::string text = readFile(path, "scene file");
+  f.doc = std::make_unique<tinyxml2::XMLDocument>();
+  if (f.doc->Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error(path + ":" + std::to_string(f.doc->ErrorLineNum()) + ": not well-formed XML (" +
+                             (f.doc->ErrorStr() != nullptr ? f.doc->ErrorStr() : "unknown error") +
+                             "); expected an MJCF document <mujoco>...</mujoco>");
+  }
+  f.root = f.doc->RootElement();
+  if (f.root == nullptr || std::string(f.root->Name()) != "mujoco") {
+    fragmentError(path, f.root, "the root element is not <mujoco>; expected an MJCF document");
+  }
+  return f;
+}
+
+// every element below e (e included), depth first
+template <typename Visit>
+void eachElement(tinyxml2::XMLElement* e, const Visit& visit) {
+  visit(e);
+  for (auto* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) eachElement(c, visit);
+}
+
+// moves the files a fragment names (meshes, textures, height fields, skins) into the VFS under names of
+// their own, relative to the fragment's folder and its compiler's meshdir/texturedir/assetdir
+void collectFiles(Fragment& f, std::vector<mujoco::VirtualFile>& files) {
+  const std::filesystem::path folder = std::filesystem::path(f.path).parent_path();
+  std::string meshdir, texturedir;
+  if (auto* c = f.root->FirstChildElement("compiler")) {
+    const char* asset = c->Attribute("assetdir");
+    const char* mesh = c->Attribute("meshdir");
+    const char* tex = c->Attribute("texturedir");
+    meshdir = mesh != nullptr ? mesh : (asset != nullptr ? asset : "");
+    texturedir = tex != nullptr ? tex : (asset != nullptr ? asset : "");
+    c->DeleteAttribute("assetdir");
+    c->DeleteAttribute("meshdir");
+    c->DeleteAttribute("texturedir");
+  }
+  eachElement(f.root, [&](tinyxml2::XMLElement* e) {
+    const std::string name = e->Name();
+    if (name == "include") fragmentError(f.path, e, "<include> is not supported in a scene file; list the file under scene: in job.yaml instead");
+    const char* file = e->Attribute("file");
+    if (file == nullptr || !(name == "mesh" || name == "texture" || name == "hfield" || name == "skin")) return;
+    const std::string sub = name == "texture" ? texturedir : meshdir;
+    const std::filesystem::path path = folder / sub / file;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fragmentError(f.path, e, "cannot read the " + name + " file '" + path.string() + "'");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    const std::string bytes = ss.str();
+    const std::string vfs_name = "scene_" + contentHash(bytes) + "_" + path.filename().string();
+    e->SetAttribute("file", vfs_name.c_str());
+    bool known = false;
+    for (const auto& v : files) known = known || v.name == vfs_name;
+    if (!known) files.push_back({vfs_name, bytes});
+  });
+}
+
+// the first child <tag> of the root, made when there is none (assets and defaults first, as MJCF reads them
+// before the world whatever their place)
+tinyxml2::XMLElement* section(Fragment& base, const char* tag) {
+  if (auto* e = base.root->FirstChildElement(tag)) return e;
+  auto* e = base.doc->NewElement(tag);
+  const std::string t = tag;
+  if (t == "asset" || t == "default") base.root->InsertFirstChild(e);
+  else base.root->InsertEndChild(e);
+  return e;
+}
+
+// the scene text of several MJCF files: the first is the base document; each later one adds its assets,
+// default classes, world bodies, contacts, equalities and tendons
+std::string mergeFragments(const std::vector<std::string>& paths, std::vector<mujoco::VirtualFile>& files) {
+  std::vector<Fragment> fragments;
+  bool has_files = false;
+  for (const auto& p : paths) {
+    fragments.push_back(readFragment(p));
+    eachElement(fragments.back().root, [&](tinyxml2::XMLElement* e) {
+      has_files = has_files || e->Attribute("file") != nullptr || std::string(e->Name()) == "include";
+    });
+  }
+  if (fragments.size() == 1 && !has_files) return readFile(paths.front(), "scene file");
+  for (auto& f : fragments) collectFiles(f, files);
+
+  Fragment& base = fragments.front();
+  auto angleOf = [](const Fragment& f) {
+    const auto* c = f.root->FirstChildElement("compiler");
+    const char* a = c != nullptr ? c->Attribute("angle") : nullptr;
+    return std::string(a != nullptr ? a : "degree");
+  };
+  for (std::size_t k = 1; k < fragments.size(); ++k) {
+    Fragment& f = fragments[k];
+    for (auto* top = f.root->FirstChildElement(); top != nullptr; top = top->NextSiblingElement()) {
+      const std::string tag = top->Name();
+      if (tag == "compiler") {
+        if (angleOf(f) != angleOf(base)) {
+          fragmentError(f.path, top, "<compiler angle=\"" + angleOf(f) + "\"> differs from the first scene file's (" +
+                                         angleOf(base) + "); expected the same angle unit in every scene file");
+        }
+        continue;
+      }
+      if (tag == "asset" || tag == "worldbody" || tag == "contact" || tag == "equality" || tag == "tendon" ||
+          tag == "default") {
+        auto* into = section(base, tag.c_str());
+        for (auto* c = top->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+          if (tag == "default" && std::string(c->Name()) != "default") {
+            fragmentError(f.path, c, "a later scene file may add default classes only; expected <default class=\"...\">");
+          }
+          into->InsertEndChild(c->DeepClone(base.doc.get()));
+        }
+        continue;
+      }
+      fragmentError(f.path, top, "<" + tag + "> may only be set by the first scene file (" + base.path +
+                                     "); expected asset, default, worldbody, contact, equality or tendon");
+    }
+  }
+  tinyxml2::XMLPrinter printer;
+  base.doc->Print(&printer);
+  return printer.CStr();
 }
 
 }  // namespace
@@ -203,31 +374,40 @@ std::string modelsDir() {
 
 SceneText generateScene(const SceneSpec& spec) {
   const std::string dir = spec.models_dir.empty() ? modelsDir() : spec.models_dir;
-  const std::string template_path = dir + "/" + kTemplateFile;
-  const std::string urdf_path = dir + "/" + kArmFile;
 
   SceneText scene;
-  scene.template_path = template_path;
-  std::string xml = readFile(template_path, "scene template");
+  std::string xml;
+  if (spec.fragments.empty()) {
+    scene.template_path = dir + "/" + kTemplateFile;
+    xml = readFile(scene.template_path, "scene template");
+  } else {
+    scene.template_path = spec.fragments.front();
+    xml = mergeFragments(spec.fragments, scene.files);
+  }
   std::string bodies;
+  std::string assets;
   std::string actuators;
   std::string sensors;
+  std::string equalities;
+  std::string contacts;
 
-  // the urdf is read once and instantiated per arm with its own prefix
-  if (!spec.arms.empty()) {
-    const std::string urdf = readFile(urdf_path, "arm URDF");
-    for (const auto& arm : spec.arms) {
-      if (arm.name.empty()) throw std::runtime_error("buildScene: an arm has an empty name");
-      try {
-        scene.arms.push_back(urdfToMjcf(urdf, arm.name + "_", MountPose{arm.pos, arm.yaw}));
-      } catch (const std::exception& e) {
-        throw std::runtime_error("buildScene: arm '" + arm.name + "' from '" + urdf_path +
-                                 "': " + e.what());
-      }
-      bodies += scene.arms.back().body;
-      actuators += scene.arms.back().actuators;
-      sensors += scene.arms.back().sensors;
+  // each arm is imported with its own prefix (the shipped arm from models_dir/arm6.urdf)
+  for (const auto& arm : spec.arms) {
+    if (arm.name.empty()) throw std::runtime_error("buildScene: an arm has an empty name");
+    try {
+      scene.arms.push_back(importRobot(arm.model, arm.name + "_", MountPose{arm.pos, arm.yaw}, dir));
+    } catch (const std::exception& e) {
+      throw ArmImportError(arm.name, "arm '" + arm.name + "': " + e.what());
     }
+    RobotMjcf& r = scene.arms.back();
+    bodies += r.body;
+    assets += r.assets;
+    actuators += r.actuators;
+    sensors += r.sensors;
+    equalities += r.equalities;
+    contacts += r.contacts;
+    for (auto& f : r.files) scene.files.push_back(f);
+    for (const auto& w : r.warnings) scene.warnings.push_back("arm '" + arm.name + "': " + w);
   }
 
   // parts without a name are numbered per kind from 1
@@ -242,21 +422,18 @@ SceneText generateScene(const SceneSpec& spec) {
   }
 
   // people: a mocap body each, and an inactive weld per part that their hand may carry
-  std::string welds;
   for (const auto& h : spec.humans) {
     bodies += humanToMjcf(h.name, h.pos, h.yaw);
-    welds += humanWeldsMjcf(h.name, scene.parts);
+    equalities += humanWeldsMjcf(h.name, scene.parts);
   }
-  if (!welds.empty()) {
-    const auto end = xml.rfind("</mujoco>");
-    if (end == std::string::npos) throw std::runtime_error(template_path + ": no </mujoco>");
-    xml.insert(end, "  <equality>\n" + welds + "  </equality>\n");
-  }
-
-  replaceMarker(xml, "<!-- ARMS -->", bodies, template_path);
-  replaceMarker(xml, "<!-- PARTS -->", parts, template_path);
-  replaceMarker(xml, "<!-- ACTUATORS -->", actuators, template_path);
-  replaceMarker(xml, "<!-- SENSORS -->", sensors, template_path);
+  const std::string& where = scene.template_path;
+  if (!assets.empty()) insertSection(xml, "asset", assets, where);
+  if (!equalities.empty()) appendBlock(xml, "equality", equalities, where);
+  if (!contacts.empty()) appendBlock(xml, "contact", contacts, where);
+  placeAt(xml, "<!-- ARMS -->", "worldbody", bodies, where);
+  placeAt(xml, "<!-- PARTS -->", "worldbody", parts, where);
+  placeAt(xml, "<!-- ACTUATORS -->", "actuator", actuators, where);
+  placeAt(xml, "<!-- SENSORS -->", "sensor", sensors, where);
   scene.xml = std::move(xml);
   return scene;
 }
@@ -264,7 +441,7 @@ SceneText generateScene(const SceneSpec& spec) {
 Scene compileScene(SceneText text) {
   Scene scene;
   try {
-    scene.model = mujoco::compileModel(text.xml, text.template_path);
+    scene.model = mujoco::compileModel(text.xml, text.template_path, text.files);
   } catch (const mujoco::CompileError& e) {
     throw std::runtime_error("buildScene: MuJoCo failed to compile the scene built from '" + text.template_path +
                              "': " + e.reason());
@@ -278,6 +455,7 @@ Scene compileScene(SceneText text) {
   scene.arms = std::move(text.arms);
   scene.parts = std::move(text.parts);
   scene.xml = std::move(text.xml);
+  scene.warnings = std::move(text.warnings);
   return scene;
 }
 

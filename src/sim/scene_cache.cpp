@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <exception>
+#include <iostream>
 #include <utility>
 
 #include "workcell/mujoco/handles.hpp"
@@ -51,6 +52,8 @@ std::shared_ptr<const SharedScene> SceneCache::get(const SceneSpec& spec) {
   std::string key = text.xml;
   try {
     auto compiled = std::make_shared<const SharedScene>(compileScene(std::move(text)));
+    // what the import of a robot model repaired is said once per scene and process, not per episode
+    for (const auto& w : compiled->warnings()) std::cerr << "workcell: warning: " << w << "\n";
     promise.set_value(compiled);
     return compiled;
   } catch (...) {

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -408,4 +411,140 @@ TEST_F(SceneTest, FixedContactBufferOverflowsInTheFourArmScene) {
   EXPECT_EQ(fault->kind, workcell::mujoco::FaultKind::contact_buffer);
   EXPECT_NE(fault->message.find("the contact buffer overflowed at t = "), std::string::npos) << fault->message;
   EXPECT_NE(fault->message.find("(nconmax = 100 contacts; the scene needs more)"), std::string::npos) << fault->message;
+}
+
+namespace {
+
+// a folder of scene files for one test, removed at the end
+class SceneFiles {
+ public:
+  explicit SceneFiles(const std::string& name)
+      : dir_(std::filesystem::temp_directory_path() / ("workcell_scene_files_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_ / "meshes");
+  }
+  ~SceneFiles() { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return (dir_ / name).string();
+  }
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+// a binary STL of a tetrahedron scaled by s
+std::string tetrahedronStl(float s) {
+  std::string out(80, '\0');
+  auto put = [&](const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); };
+  const std::uint32_t count = 4;
+  put(&count, 4);
+  const float v[4][3] = {{0, 0, 0}, {s, 0, 0}, {0, s, 0}, {0, 0, s}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& f : faces) {
+    const float normal[3] = {0, 0, 0};
+    put(normal, sizeof normal);
+    for (int k = 0; k < 3; ++k) put(v[f[k]], 3 * sizeof(float));
+    const std::uint16_t attr = 0;
+    put(&attr, 2);
+  }
+  return out;
+}
+
+const char* kSecondTable = R"(<mujoco>
+  <compiler angle="radian" meshdir="meshes"/>
+  <asset>
+    <mesh name="wedge" file="wedge.stl"/>
+    <material name="second_mat" rgba="0.2 0.6 0.3 1"/>
+  </asset>
+  <default>
+    <default class="second">
+      <geom contype="1" conaffinity="0" material="second_mat"/>
+    </default>
+  </default>
+  <worldbody>
+    <body name="second_table" pos="0 2 0">
+      <geom name="second_top" class="second" type="box" size="0.4 0.3 0.02" pos="0 0 0.73"/>
+      <geom name="second_wedge" class="second" type="mesh" mesh="wedge" pos="0 0 0.75"/>
+      <site name="second_slot" pos="0 0 0.75" size="0.01"/>
+    </body>
+  </worldbody>
+</mujoco>
+)";
+
+}  // namespace
+
+// Tests that the scene files of a job are merged in order: the shipped workcell first, then a second table
+// with its own mesh, material and default class, and that arms and parts still go in.
+TEST_F(MujocoTest, SceneFragmentsMergeInOrder) {
+  const SceneFiles files("merge");
+  files.write("meshes/wedge.stl", tetrahedronStl(0.1f));
+  ws::SceneSpec spec = twoArmSpec();
+  spec.fragments = {ws::modelsDir() + "/workcell.xml", files.write("second.xml", kSecondTable)};
+  spec.parts = {{"cube", "c1", {0.0, 2.0, 0.78}}};
+  const ws::Scene scene = ws::buildScene(spec);
+  const mjModel* m = scene.model.get();
+  EXPECT_GE(id(m, mjOBJ_GEOM, "table_top"), 0);
+  EXPECT_GE(id(m, mjOBJ_BODY, "second_table"), 0);
+  EXPECT_GE(id(m, mjOBJ_SITE, "second_slot"), 0);
+  EXPECT_GE(id(m, mjOBJ_BODY, "left_base_link"), 0);
+  EXPECT_GE(id(m, mjOBJ_BODY, "c1"), 0);
+  EXPECT_EQ(m->nmesh, 1);
+  const int wedge = id(m, mjOBJ_GEOM, "second_wedge");
+  ASSERT_GE(wedge, 0);
+  EXPECT_EQ(m->geom_type[wedge], mjGEOM_MESH);
+  // the default class of the second file applies to its geoms
+  EXPECT_EQ(m->geom_contype[id(m, mjOBJ_GEOM, "second_top")], 1);
+  // the mesh is named by a hash of its bytes, so a changed mesh changes the scene text (the cache key)
+  const std::string before = ws::generateScene(spec).xml;
+  files.write("meshes/wedge.stl", tetrahedronStl(0.2f));
+  EXPECT_NE(ws::generateScene(spec).xml, before);
+}
+
+// Tests that a scene file of the user's own can stand alone, without the markers of the shipped one.
+TEST_F(MujocoTest, SceneOfOneFileWithoutMarkers) {
+  const SceneFiles files("alone");
+  const std::string cell = files.write("cell.xml", R"(<mujoco model="cell">
+  <compiler angle="radian"/>
+  <option timestep="0.002" integrator="implicit" cone="elliptic" impratio="10"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="3 3 0.1" contype="1" conaffinity="0"/>
+    <body name="bench" pos="0 0 0">
+      <geom name="bench_top" type="box" size="0.6 0.4 0.02" pos="0 0 0.73" contype="1" conaffinity="0"/>
+    </body>
+  </worldbody>
+</mujoco>
+)");
+  ws::SceneSpec spec = twoArmSpec();
+  spec.fragments = {cell};
+  spec.parts = {{"cube", "c1", {0.0, 0.2, 0.78}}};
+  const ws::Scene scene = ws::buildScene(spec);
+  EXPECT_GE(id(scene.model.get(), mjOBJ_BODY, "right_base_link"), 0);
+  EXPECT_GE(id(scene.model.get(), mjOBJ_BODY, "c1"), 0);
+  EXPECT_GE(id(scene.model.get(), mjOBJ_ACTUATOR, "left_joint1"), 0);
+}
+
+// Tests that what a later scene file may not do is refused with its file and line.
+TEST_F(MujocoTest, SceneFragmentErrorsNameFileAndLine) {
+  const SceneFiles files("errors");
+  auto errorOf = [&](const std::string& text) {
+    ws::SceneSpec spec;
+    spec.fragments = {ws::modelsDir() + "/workcell.xml", files.write("extra.xml", text)};
+    try {
+      (void)ws::generateScene(spec);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string extra = (files.dir() / "extra.xml").string();
+  EXPECT_NE(errorOf("<mujoco>\n  <option timestep=\"0.01\"/>\n</mujoco>").find(extra + ":2: <option> may only be set by the first"),
+            std::string::npos);
+  EXPECT_NE(errorOf("<mujoco>\n<compiler angle=\"degree\"/>\n</mujoco>").find("angle"), std::string::npos);
+  EXPECT_NE(errorOf("<mujoco>\n<include file=\"x.xml\"/>\n</mujoco>").find(":2: <include> is not supported"), std::string::npos);
+  EXPECT_NE(errorOf("<mujoco>\n<worldbody>\n<body>\n</mujoco>").find(extra + ":"), std::string::npos);
+  EXPECT_NE(errorOf("<robot/>").find("the root element is not <mujoco>"), std::string::npos);
+  EXPECT_NE(errorOf("<mujoco><asset><mesh name=\"m\" file=\"gone.stl\"/></asset></mujoco>").find("cannot read the mesh file"),
+            std::string::npos);
 }

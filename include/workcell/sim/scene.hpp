@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,17 @@ BufferSizes sceneBufferSizes(const mjModel* m);
 /// share/workcell/models beside the installed binary, the install prefix's, or the source tree's;
 /// throws std::runtime_error naming every folder it tried.
 std::string modelsDir();
+
+/// An arm's robot model could not be imported; what() names the arm, the model file and the link or joint.
+class ArmImportError : public std::runtime_error {
+ public:
+  ArmImportError(std::string arm, const std::string& what) : std::runtime_error(what), arm_(std::move(arm)) {}
+  /// The arm's name (SceneSpec::arms).
+  const std::string& arm() const noexcept { return arm_; }
+
+ private:
+  std::string arm_;
+};
 
 /// The MJCF text of a scene and what it holds, before MuJoCo compiles it.
 struct SceneText {

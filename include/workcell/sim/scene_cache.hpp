@@ -30,6 +30,8 @@ class SharedScene {
   const std::vector<std::string>& parts() const { return scene_.parts; }
   /// The full generated MJCF text, with its buffer sizes.
   const std::string& xml() const { return scene_.xml; }
+  /// What importing the robot models warned of (repairs and fallbacks), one line each.
+  const std::vector<std::string>& warnings() const { return scene_.warnings; }
   /// A private copy of the model for one episode: a memory copy (mj_copyModel), no compile, the same
   /// model bit for bit.
   ModelPtr copyModel() const;
