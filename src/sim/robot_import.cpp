@@ -1,8 +1,9 @@
-// Importing a robot arm for a worker (first version: the shipped arm only; the importer replaces it).
+// Importing a robot arm for a worker: the shipped arm by its own rules, any other URDF by the general ones.
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "robot_import_urdf.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
 namespace workcell::sim {
@@ -18,13 +19,21 @@ std::string_view toString(GripperMode mode) {
 
 RobotMjcf importRobot(const RobotModelSpec& spec, const std::string& prefix, const MountPose& mount,
                       const std::string& models_dir) {
-  if (!spec.shipped()) throw std::runtime_error("importRobot: only the shipped arm is supported so far");
+  if (!spec.mjcf.empty()) throw std::runtime_error("MJCF robots are not supported yet: " + spec.mjcf);
+  if (!spec.urdf.empty()) return detail::importUrdfRobot(spec, prefix, mount, models_dir);
+
+  // the shipped arm keeps the converter that recorded episodes were made with, byte for byte
   const std::string path = models_dir + "/arm6.urdf";
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read arm URDF '" + path + "'");
   std::ostringstream ss;
   ss << in.rdbuf();
-  RobotMjcf out = urdfToMjcf(ss.str(), prefix, mount);
+  RobotMjcf out;
+  try {
+    out = urdfToMjcf(ss.str(), prefix, mount);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
   out.source = path;
   out.gripper = GripperMode::kOwn;
   return out;

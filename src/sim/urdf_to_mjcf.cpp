@@ -99,6 +99,10 @@ class Converter {
                                     num(std::sin(mount.yaw / 2)) + "\"";
     out_.base_body = prefix_ + root->name;
     out_.tcp_site = prefix_ + kTcpLink;
+    // every link is a body here, so the chain bodies are the links from the root to the tcp
+    for (auto link = model_.getLink(kTcpLink); link; link = link->getParent()) {
+      out_.chain_bodies.insert(out_.chain_bodies.begin(), prefix_ + link->name);
+    }
     emitLink(*root, mount_attrs, nullptr, 1);
     out_.body = body_.str();
     out_.actuators = actuators_.str();
@@ -127,6 +131,7 @@ class Converter {
       inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       const Eigen::Matrix3d body_inertia = r * inertia * r.transpose();
       const auto& p = in.origin.position;
+      out_.mass += in.mass;
       body_ << in2 << "<inertial pos=\"" << vec3(p.x, p.y, p.z) << "\" mass=\"" << num(in.mass)
             << "\" fullinertia=\"" << num(body_inertia(0, 0)) << " " << num(body_inertia(1, 1))
             << " " << num(body_inertia(2, 2)) << " " << num(body_inertia(0, 1)) << " "
@@ -238,6 +243,7 @@ class Converter {
       out_.finger_actuators.push_back(aname);
       out_.finger_velocity_limits.push_back(velocity);
       out_.finger_effort_limits.push_back(effort);
+      out_.finger_lower_limits.push_back(lower);
       out_.finger_upper_limits.push_back(upper);
       return;
     }

@@ -1,2 +1,571 @@
-// Import tests: filled in by the change that adds them
+// Robot import: the shipped arm byte for byte, and synthetic URDF arms (meshes, merged links, mimic
+// joints, grippers, limits) that must each compile and step in MuJoCo.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "workcell/mujoco/compile.hpp"
+#include "workcell/mujoco/messages.hpp"
+#include "workcell/sim/urdf_to_mjcf.hpp"
+
+namespace workcell::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// the 12 outward-facing triangles of a box centred at the origin
+std::vector<float> boxTriangles(float hx, float hy, float hz) {
+  const float c[8][3] = {{-hx, -hy, -hz}, {hx, -hy, -hz}, {hx, hy, -hz}, {-hx, hy, -hz},
+                         {-hx, -hy, hz},  {hx, -hy, hz},  {hx, hy, hz},  {-hx, hy, hz}};
+  const int faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                            {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  std::vector<float> v;
+  for (const auto& f : faces) {
+    for (int k : f) v.insert(v.end(), {c[k][0], c[k][1], c[k][2]});
+  }
+  return v;
+}
+
+void writeBinaryStl(const fs::path& path, float hx, float hy, float hz) {
+  const std::vector<float> v = boxTriangles(hx, hy, hz);
+  const auto n = static_cast<std::uint32_t>(v.size() / 9);
+  std::string bytes(84 + 50 * static_cast<std::size_t>(n), '\0');
+  std::memcpy(bytes.data() + 80, &n, 4);
+  for (std::uint32_t t = 0; t < n; ++t) std::memcpy(bytes.data() + 84 + 50 * t + 12, v.data() + 9 * t, 36);
+  writeText(path, bytes);
+}
+
+void writeAsciiStl(const fs::path& path, float h) {
+  const std::vector<float> v = boxTriangles(h, h, h);
+  std::ostringstream os;
+  os << "solid box\n";
+  for (std::size_t t = 0; t < v.size() / 9; ++t) {
+    os << " facet normal 0 0 0\n  outer loop\n";
+    for (std::size_t k = 0; k < 3; ++k) {
+      os << "   vertex " << v[9 * t + 3 * k] << " " << v[9 * t + 3 * k + 1] << " " << v[9 * t + 3 * k + 2] << "\n";
+    }
+    os << "  endloop\n endfacet\n";
+  }
+  os << "endsolid box\n";
+  writeText(path, os.str());
+}
+
+std::string inertial(double mass, double i = 0.01, const std::string& xyz = "0 0 0.05") {
+  const std::string is = std::to_string(i);
+  return "<inertial><origin xyz=\"" + xyz + "\"/><mass value=\"" + std::to_string(mass) + "\"/><inertia ixx=\"" + is +
+         "\" ixy=\"0\" ixz=\"0\" iyy=\"" + is + "\" iyz=\"0\" izz=\"" + is + "\"/></inertial>";
+}
+
+std::string boxGeoms(const std::string& size = "0.05 0.05 0.1") {
+  return "<visual><origin xyz=\"0 0 0.05\"/><geometry><box size=\"" + size +
+         "\"/></geometry></visual><collision><origin xyz=\"0 0 0.05\"/><geometry><box size=\"" + size +
+         "\"/></geometry></collision>";
+}
+
+std::string revolute(const std::string& name, const std::string& parent, const std::string& child, const char* axis,
+                     const std::string& limit = "<limit lower=\"-2\" upper=\"2\" effort=\"50\" velocity=\"1.5\"/>") {
+  return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"" + axis + "\"/>" + limit + "</joint>";
+}
+
+// a serial arm link0 .. linkN with joints j1 .. jN and a massless flange fixed to linkN; `tail` adds
+// elements inside <robot>, `link_extra` replaces the geometry of chosen links
+std::string serialArm(int n, const std::string& tail = "", const std::map<int, std::string>& link_body = {}) {
+  std::string s = "<?xml version=\"1.0\"?>\n<robot name=\"synthetic\">\n";
+  for (int k = 0; k <= n; ++k) {
+    const auto it = link_body.find(k);
+    s += "<link name=\"link" + std::to_string(k) + "\">" +
+         (it != link_body.end() ? it->second : inertial(1.0) + boxGeoms()) + "</link>\n";
+    if (k > 0) {
+      s += revolute("j" + std::to_string(k), "link" + std::to_string(k - 1), "link" + std::to_string(k),
+                    k % 2 == 1 ? "0 0 1" : "0 1 0") +
+           "\n";
+    }
+  }
+  s += "<link name=\"flange\"/>\n<joint name=\"flange_joint\" type=\"fixed\"><parent link=\"link" +
+       std::to_string(n) + "\"/><child link=\"flange\"/><origin xyz=\"0 0 0.1\"/></joint>\n";
+  return s + tail + "</robot>\n";
+}
+
+// two sliding fingers on the flange; finger_b mimics finger_a when `mimic`
+std::string slideFingers(bool mimic, const char* type = "prismatic") {
+  std::string s;
+  for (const char* f : {"a", "b"}) {
+    const std::string name = std::string("finger_") + f;
+    s += "<link name=\"" + name + "_link\">" + inertial(0.05, 1e-5, "0 0 0.02") + boxGeoms("0.01 0.02 0.04") +
+         "</link>\n<joint name=\"" + name + "_joint\" type=\"" + type +
+         "\"><parent link=\"flange\"/><child link=\"" + name + "_link\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"" +
+         (f[0] == 'a' ? "1 0 0" : "-1 0 0") +
+         "\"/><limit lower=\"0\" upper=\"0.04\" effort=\"20\" velocity=\"0.1\"/>" +
+         (mimic && f[0] == 'b' ? "<mimic joint=\"finger_a_joint\" multiplier=\"1\" offset=\"0.005\"/>" : "") +
+         "</joint>\n";
+  }
+  return s;
+}
+
+class RobotImportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("workcell_import_" + std::to_string(rd()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // writes the URDF and returns a spec for it with tool "flange"
+  RobotModelSpec spec(const std::string& urdf_text, GripperMode gripper = GripperMode::kNone,
+                      const std::string& file = "robot.urdf") {
+    writeText(dir_ / file, urdf_text);
+    RobotModelSpec s;
+    s.urdf = (dir_ / file).string();
+    s.tool = "flange";
+    s.gripper = gripper;
+    return s;
+  }
+
+  static RobotMjcf import(const RobotModelSpec& s) {
+    return importRobot(s, "p_", MountPose{{0.1, 0.2, 0.75}, 0.3}, WORKCELL_MODELS_DIR_FOR_TESTS);
+  }
+
+  // wraps the fragments in a scene of their own, compiles it and steps it 100 times
+  mujoco::ModelPtr compileAndStep(const RobotMjcf& r, int steps = 100) {
+    const std::string xml =
+        "<mujoco model=\"test\">\n<compiler angle=\"radian\" inertiafromgeom=\"auto\"/>\n"
+        "<option timestep=\"0.002\" integrator=\"implicit\" cone=\"elliptic\"/>\n<asset>\n" +
+        r.assets + "</asset>\n<worldbody>\n<geom name=\"floor\" type=\"plane\" size=\"2 2 0.1\"/>\n" + r.body +
+        "</worldbody>\n<actuator>\n" + r.actuators + "</actuator>\n<sensor>\n" + r.sensors +
+        "</sensor>\n<equality>\n" + r.equalities + "</equality>\n<contact>\n" + r.contacts + "</contact>\n</mujoco>\n";
+    mujoco::MessageScope scope;
+    mujoco::ModelPtr m = mujoco::compileModel(xml, "test.xml", r.files);
+    data_ = mujoco::DataPtr(mj_makeData(m.get()));
+    for (int k = 0; k < steps; ++k) mj_step(m.get(), data_.get());
+    for (int k = 0; k < m->nq; ++k) EXPECT_TRUE(std::isfinite(data_->qpos[k])) << "qpos " << k;
+    EXPECT_THAT(scope.warnings(), ::testing::IsEmpty());
+    return m;
+  }
+
+  static std::string expectThrow(const RobotModelSpec& s) {
+    try {
+      import(s);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "import did not throw";
+    return "";
+  }
+
+  fs::path dir_;
+  mujoco::DataPtr data_;
+};
+
+// Tests that the shipped arm's MJCF text is byte-identical to the recorded converter output.
+TEST_F(RobotImportTest, ShippedArmMatchesGolden) {
+  const MountPose mount{{-0.45, -0.3, 0.75}, std::numbers::pi / 2};
+  const RobotMjcf r = importRobot(RobotModelSpec{}, "left_", mount, WORKCELL_MODELS_DIR_FOR_TESTS);
+  const std::string golden = readText(std::string(WORKCELL_FIXTURES_DIR) + "/robots/arm6_left.golden.xml");
+  ASSERT_FALSE(golden.empty());
+  EXPECT_EQ(r.body + r.actuators + r.sensors, golden);
+  const RobotMjcf direct =
+      urdfToMjcf(readText(std::string(WORKCELL_MODELS_DIR_FOR_TESTS) + "/arm6.urdf"), "left_", mount);
+  EXPECT_EQ(direct.body + direct.actuators + direct.sensors, golden);
+}
+
+// Tests that the shipped arm's metadata names its chain, finger range, mass and gripper.
+TEST_F(RobotImportTest, ShippedArmMetadata) {
+  const RobotMjcf r = importRobot(RobotModelSpec{}, "left_", MountPose{}, WORKCELL_MODELS_DIR_FOR_TESTS);
+  EXPECT_THAT(r.chain_bodies,
+              ::testing::ElementsAre("left_base_link", "left_shoulder_link", "left_upper_arm_link", "left_forearm_link",
+                                     "left_wrist1_link", "left_wrist2_link", "left_wrist3_link", "left_gripper_base",
+                                     "left_tcp"));
+  EXPECT_THAT(r.finger_lower_limits, ::testing::ElementsAre(0.0, 0.0));
+  EXPECT_THAT(r.finger_upper_limits, ::testing::ElementsAre(0.04, 0.04));
+  EXPECT_NEAR(r.mass, 18.601, 1e-9);
+  EXPECT_EQ(r.gripper, GripperMode::kOwn);
+  EXPECT_EQ(r.arm_joints.size(), 6u);
+}
+
+// Tests that a massless link on a fixed joint disappears into its parent and that a massive one adds its
+// mass, centre and parallel-axis tensor to the parent body.
+TEST_F(RobotImportTest, FixedLinksMergeWithComposedInertial) {
+  // link6 (1 kg at z 0.05 of its frame) carries a 1 kg plate fixed 0.2 above its frame origin
+  const std::string plate =
+      "<link name=\"plate\">" + inertial(1.0, 0.01, "0 0 0") +
+      "</link><joint name=\"plate_joint\" type=\"fixed\"><parent link=\"link6\"/><child link=\"plate\"/>"
+      "<origin xyz=\"0 0 0.25\"/></joint>";
+  const RobotMjcf r = import(spec(serialArm(6, plate)));
+  const auto m = compileAndStep(r);
+  EXPECT_EQ(mj_name2id(m.get(), mjOBJ_BODY, "p_flange"), -1);
+  EXPECT_EQ(mj_name2id(m.get(), mjOBJ_BODY, "p_plate"), -1);
+  const int b = mj_name2id(m.get(), mjOBJ_BODY, "p_link6");
+  ASSERT_GE(b, 0);
+  EXPECT_NEAR(m->body_mass[b], 2.0, 1e-9);
+  EXPECT_NEAR(m->body_ipos[3 * b + 2], 0.15, 1e-9);
+  // about the common centre: each 1 kg sits 0.1 m away, so xx = yy = 2 (0.01 + 0.01) and zz = 0.02
+  std::vector<double> moments(m->body_inertia + 3 * b, m->body_inertia + 3 * b + 3);
+  std::sort(moments.begin(), moments.end());
+  EXPECT_NEAR(moments[0], 0.02, 1e-9);
+  EXPECT_NEAR(moments[1], 0.04, 1e-9);
+  EXPECT_NEAR(moments[2], 0.04, 1e-9);
+  EXPECT_NEAR(r.mass, 8.0, 1e-9);
+  EXPECT_EQ(m->njnt, 6);
+  // the tcp sits on the last moving body, which ends the chain
+  EXPECT_EQ(r.chain_bodies.size(), 7u);
+  EXPECT_EQ(r.chain_bodies.back(), "p_link6");
+  EXPECT_EQ(m->site_bodyid[mj_name2id(m.get(), mjOBJ_SITE, "p_tcp")], b);
+}
+
+// Tests that a moving link without mass gets the documented tiny inertia and a warning.
+TEST_F(RobotImportTest, MasslessMovingLinkGetsTinyInertia) {
+  const RobotMjcf r = import(spec(serialArm(6, "", {{3, boxGeoms()}})));
+  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr("link 'link3' moves but has no mass")));
+  const auto m = compileAndStep(r);
+  EXPECT_NEAR(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "p_link3")], 1e-3, 1e-12);
+}
+
+// Tests that an inertia breaking the triangle inequality is repaired with a warning and then compiles.
+TEST_F(RobotImportTest, DegenerateInertiaIsRepaired) {
+  const std::string bad =
+      "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/>"
+      "</inertial>" +
+      boxGeoms();
+  const RobotMjcf r = import(spec(serialArm(6, "", {{2, bad}})));
+  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr("link 'link2': inertia with principal moments")));
+  const auto m = compileAndStep(r);
+  const int b = mj_name2id(m.get(), mjOBJ_BODY, "p_link2");
+  const double* i = m->body_inertia + 3 * b;
+  EXPECT_GE(i[0] + i[1], i[2]);
+  EXPECT_GE(i[1] + i[2], i[0]);
+}
+
+// Tests that a mimic finger becomes a joint equality, gets no actuator and follows its leader.
+TEST_F(RobotImportTest, MimicJointBecomesEquality) {
+  RobotModelSpec s = spec(serialArm(6, slideFingers(true)), GripperMode::kOwn);
+  s.fingers = {"finger_a_joint", "finger_b_joint"};
+  const RobotMjcf r = import(s);
+  EXPECT_THAT(r.equalities, HasSubstr("joint1=\"p_finger_b_joint\" joint2=\"p_finger_a_joint\" "
+                                      "polycoef=\"0.005 1 0 0 0\""));
+  EXPECT_THAT(r.finger_joints, ::testing::ElementsAre("p_finger_a_joint"));
+  EXPECT_THAT(r.finger_actuators, ::testing::ElementsAre("p_finger_a"));
+  EXPECT_THAT(r.touch_sensors, ::testing::ElementsAre("p_finger_a_touch", "p_finger_b_touch"));
+  EXPECT_THAT(r.finger_lower_limits, ::testing::ElementsAre(0.0));
+  EXPECT_THAT(r.finger_upper_limits, ::testing::ElementsAre(0.04));
+  const auto m = compileAndStep(r, 0);
+  EXPECT_EQ(m->neq, 1);
+  EXPECT_EQ(m->eq_type[0], mjEQ_JOINT);
+  EXPECT_EQ(m->njnt, 8);
+  EXPECT_EQ(m->nu, 7);
+  // open the leader and let the follower catch up
+  data_->ctrl[mj_name2id(m.get(), mjOBJ_ACTUATOR, "p_finger_a")] = 0.03;
+  for (int k = 0; k < 500; ++k) mj_step(m.get(), data_.get());
+  const double a = data_->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_a_joint")]];
+  const double b = data_->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_b_joint")]];
+  EXPECT_GT(a, 0.01);
+  EXPECT_NEAR(b, a + 0.005, 2e-3);
+}
+
+// Tests that a prismatic joint mimicking a listed finger follows it without being listed.
+TEST_F(RobotImportTest, UnlistedMimicFingerFollows) {
+  RobotModelSpec s = spec(serialArm(6, slideFingers(true)), GripperMode::kOwn);
+  s.fingers = {"finger_a_joint"};
+  const RobotMjcf r = import(s);
+  EXPECT_THAT(r.finger_joints, ::testing::ElementsAre("p_finger_a_joint"));
+  EXPECT_EQ(r.touch_sensors.size(), 2u);
+  const auto m = compileAndStep(r);
+  EXPECT_EQ(m->neq, 1);
+  EXPECT_EQ(m->njnt, 8);
+}
+
+// Tests that COLLADA visuals fall back to the collision mesh with one warning per .dae file, and that
+// one STL used by two links is one asset and one file.
+TEST_F(RobotImportTest, DaeVisualFallsBackToCollisionWithOneWarningPerFile) {
+  writeBinaryStl(dir_ / "meshes" / "shell.stl", 0.03f, 0.03f, 0.05f);
+  writeText(dir_ / "meshes" / "shell.dae", "<COLLADA/>");
+  const std::string meshy = inertial(1.0) +
+                            "<visual><geometry><mesh filename=\"meshes/shell.dae\"/></geometry></visual>"
+                            "<collision><origin xyz=\"0 0 0.05\"/><geometry><mesh filename=\"meshes/shell.stl\"/>"
+                            "</geometry></collision>";
+  const RobotMjcf r = import(spec(serialArm(6, "", {{2, meshy}, {4, meshy}})));
+  int dae_warnings = 0;
+  for (const auto& w : r.warnings) dae_warnings += w.find("shell.dae") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(dae_warnings, 1);
+  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr(": link 'link2': visual mesh 'meshes/shell.dae' is COLLADA, "
+                                                        "which MuJoCo cannot read; shown with its collision geometry")));
+  ASSERT_EQ(r.files.size(), 1u);
+  const auto m = compileAndStep(r);
+  EXPECT_EQ(m->nmesh, 1);
+  // both links show the collision mesh as a visual (group 1) and collide with it (group 3)
+  int visual_meshes = 0, collision_meshes = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] != mjGEOM_MESH) continue;
+    (m->geom_group[g] == 1 ? visual_meshes : collision_meshes) += 1;
+  }
+  EXPECT_EQ(visual_meshes, 2);
+  EXPECT_EQ(collision_meshes, 2);
+}
+
+// Tests that a collision mesh MuJoCo cannot read is an error naming the file and the link.
+TEST_F(RobotImportTest, DaeCollisionIsAnError) {
+  writeText(dir_ / "part.dae", "<COLLADA/>");
+  const std::string body =
+      inertial(1.0) + "<collision><geometry><mesh filename=\"part.dae\"/></geometry></collision>";
+  const RobotModelSpec s = spec(serialArm(6, "", {{1, body}}));
+  const std::string what = expectThrow(s);
+  EXPECT_THAT(what, HasSubstr(s.urdf + ": link 'link1': collision mesh 'part.dae' is COLLADA"));
+}
+
+// Tests that ASCII STL, which MuJoCo 2.2.2 cannot read, is converted to binary STL.
+TEST_F(RobotImportTest, AsciiStlIsConvertedToBinary) {
+  writeAsciiStl(dir_ / "ascii.stl", 0.04f);
+  const std::string body = inertial(1.0) +
+                           "<visual><geometry><mesh filename=\"ascii.stl\" scale=\"2 2 2\"/></geometry></visual>"
+                           "<collision><geometry><mesh filename=\"ascii.stl\"/></geometry></collision>";
+  const RobotMjcf r = import(spec(serialArm(5, "", {{5, body}})));
+  ASSERT_EQ(r.files.size(), 1u);
+  EXPECT_EQ(r.files[0].content.size(), 84u + 50u * 12u);
+  const auto m = compileAndStep(r);
+  // one file, two scales: two assets
+  EXPECT_EQ(m->nmesh, 2);
+  EXPECT_EQ(m->njnt, 5);
+}
+
+// Tests that package:// URIs resolve through spec.packages, and that the VFS name carries the prefix, a
+// hash of the bytes and the base name, so the scene text changes when the mesh does.
+TEST_F(RobotImportTest, PackageUriThroughSpecPackages) {
+  writeBinaryStl(dir_ / "pkgroot" / "meshes" / "link.stl", 0.02f, 0.02f, 0.04f);
+  const std::string body = inertial(1.0) +
+                           "<collision><geometry><mesh filename=\"package://my_robot/meshes/link.stl\"/></geometry>"
+                           "</collision>";
+  RobotModelSpec s = spec(serialArm(6, "", {{1, body}}));
+  s.packages["my_robot"] = (dir_ / "pkgroot").string();
+  const RobotMjcf r = import(s);
+  ASSERT_EQ(r.files.size(), 1u);
+  EXPECT_THAT(r.files[0].name, ::testing::MatchesRegex("p_[0-9a-f]{16}_link\\.stl"));
+  EXPECT_THAT(r.assets, HasSubstr("file=\"" + r.files[0].name + "\""));
+  compileAndStep(r);
+  writeBinaryStl(dir_ / "pkgroot" / "meshes" / "link.stl", 0.02f, 0.02f, 0.05f);
+  EXPECT_NE(import(s).assets, r.assets);
+}
+
+// Tests that package:// URIs fall back to the folders of ROS_PACKAGE_PATH holding the package.
+TEST_F(RobotImportTest, PackageUriThroughRosPackagePath) {
+  writeBinaryStl(dir_ / "ws2" / "my_robot" / "link.stl", 0.02f, 0.02f, 0.04f);
+  fs::create_directories(dir_ / "ws1");
+  const std::string body = inertial(1.0) +
+                           "<collision><geometry><mesh filename=\"package://my_robot/link.stl\"/></geometry>"
+                           "</collision>";
+  const RobotModelSpec s = spec(serialArm(6, "", {{1, body}}));
+  const std::string path = (dir_ / "ws1").string() + ":" + (dir_ / "ws2").string();
+  ::setenv("ROS_PACKAGE_PATH", path.c_str(), 1);
+  RobotMjcf r;
+  EXPECT_NO_THROW(r = import(s));
+  ::unsetenv("ROS_PACKAGE_PATH");
+  ASSERT_EQ(r.files.size(), 1u);
+  compileAndStep(r);
+}
+
+// Tests that a missing mesh names the URDF, the link, the URI and every folder searched.
+TEST_F(RobotImportTest, MissingMeshNamesEverythingSearched) {
+  const std::string body = inertial(1.0) +
+                           "<collision><geometry><mesh filename=\"package://my_robot/gone.stl\"/></geometry>"
+                           "</collision>";
+  RobotModelSpec s = spec(serialArm(6, "", {{2, body}}));
+  s.packages["my_robot"] = (dir_ / "root_a").string();
+  const std::string path = (dir_ / "ws").string();
+  ::setenv("ROS_PACKAGE_PATH", path.c_str(), 1);
+  const std::string what = expectThrow(s);
+  ::unsetenv("ROS_PACKAGE_PATH");
+  EXPECT_THAT(what, HasSubstr(s.urdf + ": link 'link2': mesh 'package://my_robot/gone.stl' not found"));
+  EXPECT_THAT(what, HasSubstr((dir_ / "root_a").string()));
+  EXPECT_THAT(what, HasSubstr((dir_ / "ws" / "my_robot").string()));
+}
+
+// Tests that missing and zero velocity and effort limits get the documented defaults with a warning each.
+TEST_F(RobotImportTest, MissingLimitsGetDefaults) {
+  // serialArm writes each joint after its child link: j1 missing both limits, j2 both zero
+  std::string urdf = serialArm(6);
+  const std::string limit = "<limit lower=\"-2\" upper=\"2\" effort=\"50\" velocity=\"1.5\"/>";
+  const auto j1 = urdf.find(limit);
+  urdf.replace(j1, limit.size(), "<limit lower=\"-2\" upper=\"2\"/>");
+  const auto j2 = urdf.find(limit);
+  urdf.replace(j2, limit.size(), "<limit lower=\"-2\" upper=\"2\" effort=\"0\" velocity=\"0\"/>");
+  const RobotMjcf r = import(spec(urdf));
+  for (const char* j : {"j1", "j2"}) {
+    EXPECT_THAT(r.warnings,
+                ::testing::Contains(HasSubstr("joint '" + std::string(j) + "' has no velocity limit; using 2 rad/s")));
+    EXPECT_THAT(r.warnings,
+                ::testing::Contains(HasSubstr("joint '" + std::string(j) + "' has no effort limit; using 100 N m")));
+  }
+  EXPECT_EQ(r.warnings.size(), 4u);
+  EXPECT_THAT(r.velocity_limits, ::testing::ElementsAre(2.0, 2.0, 1.5, 1.5, 1.5, 1.5));
+  EXPECT_THAT(r.effort_limits, ::testing::ElementsAre(100.0, 100.0, 50.0, 50.0, 50.0, 50.0));
+  EXPECT_THAT(r.actuators, HasSubstr("<motor name=\"p_j1\" joint=\"p_j1\" gear=\"1\" ctrllimited=\"true\" "
+                                     "ctrlrange=\"-100 100\"/>"));
+  compileAndStep(r);
+}
+
+// Tests that a continuous joint stays unlimited, as in the shipped converter.
+TEST_F(RobotImportTest, ContinuousJointIsUnlimited) {
+  std::string urdf = serialArm(6);
+  const std::string j6 = "<joint name=\"j6\" type=\"revolute\">";
+  urdf.replace(urdf.find(j6), j6.size(), "<joint name=\"j6\" type=\"continuous\">");
+  const RobotMjcf r = import(spec(urdf));
+  EXPECT_DOUBLE_EQ(r.lower_limits[5], -std::numbers::pi);
+  EXPECT_DOUBLE_EQ(r.upper_limits[5], std::numbers::pi);
+  const auto m = compileAndStep(r);
+  EXPECT_EQ(m->jnt_limited[mj_name2id(m.get(), mjOBJ_JOINT, "p_j6")], 0);
+}
+
+// Tests that chains of 3 and 8 moving joints are rejected, naming the count and the links.
+TEST_F(RobotImportTest, ChainsOutsideFourToSevenJointsAreRejected) {
+  for (int n : {3, 8}) {
+    const RobotModelSpec s = spec(serialArm(n), GripperMode::kNone, "arm" + std::to_string(n) + ".urdf");
+    EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": the chain from link 'link0' to link 'flange' has " +
+                                          std::to_string(n) + " revolute/continuous joints"));
+  }
+}
+
+// Tests that a prismatic joint inside the chain is an error naming it.
+TEST_F(RobotImportTest, PrismaticJointInChainIsRejected) {
+  std::string urdf = serialArm(6);
+  const std::string j3 = "<joint name=\"j3\" type=\"revolute\">";
+  urdf.replace(urdf.find(j3), j3.size(), "<joint name=\"j3\" type=\"prismatic\">");
+  const RobotModelSpec s = spec(urdf);
+  EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": joint 'j3' between 'link0' and 'flange' is prismatic"));
+}
+
+// Tests that an unknown tool link is an error naming the file and the link.
+TEST_F(RobotImportTest, UnknownToolLinkIsRejected) {
+  RobotModelSpec s = spec(serialArm(6));
+  s.tool = "hand";
+  EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": no link 'hand' (the tool); links: flange, link0"));
+}
+
+// Tests that hinge fingers are rejected with a message that only sliding fingers are supported.
+TEST_F(RobotImportTest, HingeFingersAreRejected) {
+  std::string fingers = slideFingers(false, "revolute");
+  RobotModelSpec s = spec(serialArm(6, fingers), GripperMode::kOwn);
+  s.fingers = {"finger_a_joint", "finger_b_joint"};
+  EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": finger joint 'finger_a_joint' is revolute (a hinge); only "
+                                                 "sliding (prismatic) fingers are supported"));
+}
+
+// Tests that an unknown finger name lists the model's prismatic joints.
+TEST_F(RobotImportTest, UnknownFingerListsPrismaticJoints) {
+  RobotModelSpec s = spec(serialArm(6, slideFingers(false)), GripperMode::kOwn);
+  s.fingers = {"thumb"};
+  EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": no joint 'thumb' (a finger); prismatic joints: finger_a_joint, "
+                                                 "finger_b_joint"));
+}
+
+// Tests that own sliding fingers become force-limited servos with pads and touch sensors.
+TEST_F(RobotImportTest, OwnFingersBecomeServosWithPads) {
+  RobotModelSpec s = spec(serialArm(6, slideFingers(false)), GripperMode::kOwn);
+  s.fingers = {"finger_a_joint", "finger_b_joint"};
+  const RobotMjcf r = import(s);
+  EXPECT_THAT(r.finger_actuators, ::testing::ElementsAre("p_finger_a", "p_finger_b"));
+  // kp: the 20 N effort at 5 cm of error
+  EXPECT_THAT(r.actuators, HasSubstr("<position name=\"p_finger_a\" joint=\"p_finger_a_joint\" kp=\"400\" "
+                                     "ctrllimited=\"true\" ctrlrange=\"0 0.04\" forcelimited=\"true\" "
+                                     "forcerange=\"-20 20\"/>"));
+  const auto m = compileAndStep(r);
+  int pads = 0;
+  for (int g = 0; g < m->ngeom; ++g) pads += m->geom_contype[g] == contact_bits::kPad ? 1 : 0;
+  EXPECT_EQ(pads, 2);
+  EXPECT_EQ(m->nsensor, 6 * 2 + 2);
+}
+
+// Tests that gripper "none" locks the model's fingers with a warning each.
+TEST_F(RobotImportTest, GripperNoneLocksFingers) {
+  const RobotMjcf r = import(spec(serialArm(6, slideFingers(true)), GripperMode::kNone));
+  EXPECT_THAT(r.warnings,
+              ::testing::Contains(HasSubstr("joint 'finger_a_joint' (prismatic) is neither in the chain nor a finger; "
+                                            "locked at 0")));
+  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr("joint 'finger_b_joint' (prismatic)")));
+  EXPECT_TRUE(r.finger_joints.empty());
+  EXPECT_TRUE(r.equalities.empty());
+  const auto m = compileAndStep(r);
+  EXPECT_EQ(m->njnt, 6);
+  EXPECT_EQ(m->nu, 6);
+  // the locked finger links still weigh on the last body
+  EXPECT_NEAR(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "p_link6")], 1.1, 1e-9);
+}
+
+// Tests that the workcell gripper attaches at the tool frame moved by the tcp offset, with its fingers,
+// servos, pads and touch sensors named as the shipped arm's.
+TEST_F(RobotImportTest, WorkcellGripperOnSyntheticArm) {
+  RobotModelSpec s = spec(serialArm(6), GripperMode::kWorkcell);
+  s.tcp_offset = {0, 0, 0.01};
+  const RobotMjcf r = import(s);
+  EXPECT_THAT(r.finger_joints, ::testing::ElementsAre("p_finger_left_joint", "p_finger_right_joint"));
+  EXPECT_THAT(r.finger_actuators, ::testing::ElementsAre("p_finger_left", "p_finger_right"));
+  EXPECT_THAT(r.touch_sensors, ::testing::ElementsAre("p_finger_left_touch", "p_finger_right_touch"));
+  EXPECT_THAT(r.finger_upper_limits, ::testing::ElementsAre(0.04, 0.04));
+  EXPECT_THAT(r.actuators, HasSubstr("kp=\"800\""));
+  EXPECT_NEAR(r.mass, 7.0 + 1.2 + 0.001, 1e-9);
+  const auto m = compileAndStep(r, 0);
+  mj_forward(m.get(), data_.get());
+  // tcp: flange (0.1 above link6) + offset 0.01 + the gripper's 0.10, all along link6's z
+  const int site = mj_name2id(m.get(), mjOBJ_SITE, "p_tcp");
+  const int b6 = mj_name2id(m.get(), mjOBJ_BODY, "p_link6");
+  EXPECT_EQ(m->site_bodyid[site], b6);
+  EXPECT_EQ(r.chain_bodies.back(), "p_link6");
+  const double* sp = data_->site_xpos + 3 * site;
+  const double* bp = data_->xpos + 3 * b6;
+  const double* bz = data_->xmat + 9 * b6;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(sp[k] - bp[k], 0.21 * bz[3 * k + 2], 1e-9);
+  for (int k = 0; k < 100; ++k) mj_step(m.get(), data_.get());
+  EXPECT_TRUE(std::isfinite(data_->qpos[0]));
+  EXPECT_EQ(m->njnt, 8);
+}
+
+// Tests that hinge armature and default damping grow with the inertia a joint carries, with the
+// documented floor on the wrist.
+TEST_F(RobotImportTest, JointTuningScalesWithCarriedInertia) {
+  const RobotMjcf r = import(spec(serialArm(6)));
+  const auto m = compileAndStep(r);
+  for (int k = 1; k < 6; ++k) {
+    EXPECT_LE(m->dof_armature[k], m->dof_armature[k - 1]) << "joint " << k + 1;
+    EXPECT_LE(m->dof_damping[k], m->dof_damping[k - 1]) << "joint " << k + 1;
+  }
+  EXPECT_GT(m->dof_armature[0], 0.05);
+  EXPECT_DOUBLE_EQ(m->dof_armature[5], 0.01);
+  // damping 2/s times (carried inertia + armature), the carried inertia being 10 armatures above the floor
+  EXPECT_NEAR(m->dof_damping[0], 2.0 * (m->dof_armature[0] * 10 + m->dof_armature[0]), 1e-9);
+}
+
+// Tests that MJCF robots are refused with a clear message for now.
+TEST_F(RobotImportTest, MjcfRobotsAreNotSupportedYet) {
+  RobotModelSpec s;
+  s.mjcf = "/some/robot.xml";
+  EXPECT_THAT(expectThrow(s), HasSubstr("MJCF robots are not supported yet: /some/robot.xml"));
+}
+
+}  // namespace
+}  // namespace workcell::sim

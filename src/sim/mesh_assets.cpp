@@ -1,0 +1,235 @@
+// Mesh files of an imported robot: lookup, format checks, ASCII STL conversion and VFS naming.
+#include "mesh_assets.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <fstream>
+#include <limits>
+#include <locale>
+#include <sstream>
+#include <stdexcept>
+
+#include "workcell/mujoco/mjcf_text.hpp"
+
+namespace workcell::sim::detail {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readBytes(const std::string& path, const std::string& model_file, const std::string& link) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(model_file + ": link '" + link + "': cannot read mesh file '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool isBinaryStl(const std::string& bytes) {
+  if (bytes.size() < 84) return false;
+  std::uint32_t n = 0;
+  std::memcpy(&n, bytes.data() + 80, 4);
+  return bytes.size() == 84 + 50 * static_cast<std::uint64_t>(n);
+}
+
+// the vertices of an ASCII STL, three per facet; empty when the text is not ASCII STL
+std::vector<float> asciiStlVertices(const std::string& text) {
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  std::string word;
+  if (!(in >> word) || lower(word) != "solid") return {};
+  std::vector<float> v;
+  while (in >> word) {
+    if (lower(word) != "vertex") continue;
+    float x = 0, y = 0, z = 0;
+    if (!(in >> x >> y >> z)) return {};
+    v.insert(v.end(), {x, y, z});
+  }
+  if (v.empty() || v.size() % 9 != 0) return {};
+  return v;
+}
+
+// binary STL with zero normals: MuJoCo computes its own
+std::string binaryStl(const std::vector<float>& v) {
+  const auto n = static_cast<std::uint32_t>(v.size() / 9);
+  std::string out(84 + 50 * static_cast<std::size_t>(n), '\0');
+  const char header[] = "workcell: converted from ASCII STL";
+  std::memcpy(out.data(), header, sizeof(header) - 1);
+  std::memcpy(out.data() + 80, &n, 4);
+  for (std::uint32_t t = 0; t < n; ++t) {
+    std::memcpy(out.data() + 84 + 50 * static_cast<std::size_t>(t) + 12, v.data() + 9 * static_cast<std::size_t>(t),
+                36);
+  }
+  return out;
+}
+
+void grow(MeshBounds& b, bool& first, double x, double y, double z) {
+  const double p[3] = {x, y, z};
+  for (int k = 0; k < 3; ++k) {
+    b.lo[static_cast<std::size_t>(k)] = first ? p[k] : std::min(b.lo[static_cast<std::size_t>(k)], p[k]);
+    b.hi[static_cast<std::size_t>(k)] = first ? p[k] : std::max(b.hi[static_cast<std::size_t>(k)], p[k]);
+  }
+  first = false;
+}
+
+MeshBounds binaryStlBounds(const std::string& bytes) {
+  MeshBounds b;
+  bool first = true;
+  std::uint32_t n = 0;
+  std::memcpy(&n, bytes.data() + 80, 4);
+  for (std::uint32_t t = 0; t < n; ++t) {
+    float f[9];
+    std::memcpy(f, bytes.data() + 84 + 50 * static_cast<std::size_t>(t) + 12, sizeof(f));
+    for (int k = 0; k < 3; ++k) grow(b, first, f[3 * k], f[3 * k + 1], f[3 * k + 2]);
+  }
+  return b;
+}
+
+MeshBounds objBounds(const std::string& text) {
+  MeshBounds b;
+  bool first = true;
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    std::istringstream ls(line.substr(2));
+    ls.imbue(std::locale::classic());
+    double x = 0, y = 0, z = 0;
+    if (ls >> x >> y >> z) grow(b, first, x, y, z);
+  }
+  return b;
+}
+
+// a VFS name may not hold '/', and MuJoCo picks the reader by the (lower-case) extension
+std::string safeBaseName(const std::string& path) {
+  const fs::path p(path);
+  std::string stem = p.stem().string();
+  for (char& c : stem) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  }
+  return stem + lower(p.extension().string());
+}
+
+}  // namespace
+
+std::uint64_t fnv1a64(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string resolveMeshUri(const std::string& uri, const std::string& model_file, const std::string& link,
+                           const std::map<std::string, std::string>& packages) {
+  const fs::path model_dir = fs::path(model_file).parent_path();
+  std::vector<std::string> searched;
+  auto found = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+  };
+  const std::string pkg = "package://";
+  const std::string file = "file://";
+  if (uri.rfind(pkg, 0) == 0) {
+    const std::string rest = uri.substr(pkg.size());
+    const auto slash = rest.find('/');
+    const std::string name = rest.substr(0, slash);
+    const std::string relative = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    if (const auto it = packages.find(name); it != packages.end()) {
+      searched.push_back(it->second);
+      if (found(fs::path(it->second) / relative)) return (fs::path(it->second) / relative).lexically_normal().string();
+    }
+    // ROS_PACKAGE_PATH folders that hold a folder NAME, in order
+    const char* env = std::getenv("ROS_PACKAGE_PATH");
+    std::istringstream dirs(env != nullptr ? env : "");
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+      if (dir.empty()) continue;
+      const fs::path root = fs::path(dir) / name;
+      searched.push_back(root.string());
+      std::error_code ec;
+      if (fs::is_directory(root, ec) && found(root / relative)) return (root / relative).lexically_normal().string();
+    }
+    std::string list;
+    for (const auto& s : searched) list += (list.empty() ? "" : ", ") + s;
+    throw std::runtime_error(model_file + ": link '" + link + "': mesh '" + uri + "' not found; package '" + name +
+                             "' searched in " + (list.empty() ? "no folder" : list) +
+                             " (model.packages, then ROS_PACKAGE_PATH" +
+                             (env != nullptr ? "=" + std::string(env) : " which is not set") + ")");
+  }
+  const std::string path = uri.rfind(file, 0) == 0 ? uri.substr(file.size()) : uri;
+  const fs::path p = fs::path(path).is_absolute() ? fs::path(path) : model_dir / path;
+  if (found(p)) return p.lexically_normal().string();
+  throw std::runtime_error(model_file + ": link '" + link + "': mesh '" + uri + "' not found; searched " +
+                           p.parent_path().lexically_normal().string());
+}
+
+MeshFormat meshFormat(const std::string& path) {
+  const std::string ext = lower(fs::path(path).extension().string());
+  if (ext == ".stl") return {true, "STL"};
+  if (ext == ".obj") return {true, "OBJ"};
+  if (ext == ".dae") return {false, "COLLADA"};
+  return {false, ext.empty() ? "a file without extension" : "a '" + ext + "' file"};
+}
+
+MeshLibrary::MeshLibrary(std::string prefix, std::string model_file)
+    : prefix_(std::move(prefix)), model_file_(std::move(model_file)) {}
+
+std::string MeshLibrary::add(const std::string& path, const std::array<double, 3>& scale, const std::string& link) {
+  const std::string scale_text = mjcf::vec3(scale[0], scale[1], scale[2]);
+  const std::string key = path + "|" + scale_text;
+  if (const auto it = asset_by_key_.find(key); it != asset_by_key_.end()) return it->second;
+
+  auto vfs = vfs_name_by_path_.find(path);
+  if (vfs == vfs_name_by_path_.end()) {
+    const std::string bytes = readBytes(path, model_file_, link);
+    // the hash of the bytes in the name makes the scene text change whenever a mesh file does
+    std::ostringstream name;
+    name << prefix_ << std::hex << std::setfill('0') << std::setw(16) << fnv1a64(bytes) << "_" << safeBaseName(path);
+    std::string content = bytes;
+    MeshBounds b;
+    if (meshFormat(path).name == "STL") {
+      if (!isBinaryStl(bytes)) {
+        // MuJoCo 2.2.2 reads binary STL only
+        const std::vector<float> v = asciiStlVertices(bytes);
+        if (v.empty()) {
+          throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path +
+                                   "' is neither binary nor ASCII STL");
+        }
+        content = binaryStl(v);
+      }
+      b = binaryStlBounds(content);
+    } else {
+      b = objBounds(bytes);
+    }
+    file_bounds_[path] = b;
+    vfs = vfs_name_by_path_.emplace(path, name.str()).first;
+    // the same bytes under the same base name from another folder are the same VFS file
+    const bool known = std::any_of(files_.begin(), files_.end(),
+                                   [&](const mujoco::VirtualFile& f) { return f.name == vfs->second; });
+    if (!known) files_.push_back({vfs->second, std::move(content)});
+  }
+
+  std::string stem = fs::path(path).stem().string();
+  for (char& c : stem) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  }
+  const int use = ++stem_uses_[stem];
+  const std::string asset = prefix_ + "mesh_" + stem + (use > 1 ? "_" + std::to_string(use) : "");
+  assets_ += "    <mesh name=\"" + asset + "\" file=\"" + vfs->second + "\" scale=\"" + scale_text + "\"/>\n";
+  asset_by_key_[key] = asset;
+  bounds_[asset] = file_bounds_.at(path);
+  return asset;
+}
+
+}  // namespace workcell::sim::detail
