@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "geometry.hpp"
+#include "workcell/human/floor_map.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 
 namespace workcell::human {
@@ -96,6 +97,7 @@ HumanProxy::HumanProxy(const mjModel* m, const std::string& name, double walk_sp
     }
     welds_[mj_id2name(m, mjOBJ_BODY, m->eq_obj2id[i])] = i;
   }
+  floor_ = floorMapOf(m);
 }
 
 int HumanProxy::weldFor(const std::string& part) const {

@@ -129,9 +129,19 @@ struct HumanSkillRunner::Impl {
     }
   }
 
-  // appends the walk (turn, straight, turn, ...) to goal and the final turn to face face_at
-  void addWalk(std::vector<Phase>& out, PlanState& st, const Eigen::Vector2d& goal,
-               const Eigen::Vector2d& face_at) const {
+  const FloorMap& floor() const { return proxy->floorMap(); }
+
+  // appends the walk (turn, straight, turn, ...) to goal and the final turn to face face_at (if any);
+  // the failure reason when no path leads there
+  std::optional<std::string> addWalk(std::vector<Phase>& out, PlanState& st, const Eigen::Vector2d& goal,
+                                     const std::optional<Eigen::Vector2d>& face_at) const {
+    const auto path = floor().planPath(st.pose.root.head<2>(), goal);
+    if (!path) {
+      std::ostringstream os;
+      os << std::setprecision(3) << "no walkable path to (" << goal.x() << ", " << goal.y()
+         << "): the fixtures' clearances close it off";
+      return os.str();
+    }
     const double v = proxy->walkSpeed();
     auto turnTo = [&](double yaw) {
       const double dyaw = wrapAngle(yaw - st.pose.yaw);
@@ -145,7 +155,7 @@ struct HumanSkillRunner::Impl {
       out.push_back(ph);
       st.pose = endPose(ph, v);
     };
-    for (const auto& wp : planPath(st.pose.root.head<2>(), goal)) {
+    for (const auto& wp : *path) {
       const Eigen::Vector2d d = wp - st.pose.root.head<2>();
       if (d.norm() < 1e-6) continue;
       turnTo(std::atan2(d.y(), d.x()));
@@ -158,21 +168,23 @@ struct HumanSkillRunner::Impl {
       out.push_back(ph);
       st.pose = endPose(ph, v);
     }
-    const Eigen::Vector2d f = face_at - st.pose.root.head<2>();
+    if (!face_at) return std::nullopt;
+    const Eigen::Vector2d f = *face_at - st.pose.root.head<2>();
     if (f.norm() > 1e-6) turnTo(std::atan2(f.y(), f.x()));
+    return std::nullopt;
   }
 
-  // walks next to an on-table target when it is farther than the near distance
-  void walkNear(std::vector<Phase>& out, PlanState& st, const Eigen::Vector3d& target) const {
+  // walks next to a target on a fixture when it is farther than the near distance
+  std::optional<std::string> walkNear(std::vector<Phase>& out, PlanState& st, const Eigen::Vector3d& target) const {
     const Eigen::Vector2d t = target.head<2>();
-    if ((t - st.pose.root.head<2>()).norm() <= kNearDistance) return;
-    Eigen::Vector2d goal = insideWalkArea(t) ? projectToBoundary(t) : t;
-    // off the table: stop short of it
-    if (!insideWalkArea(t)) {
+    if ((t - st.pose.root.head<2>()).norm() <= kNearDistance) return std::nullopt;
+    Eigen::Vector2d goal = floor().projectOut(t);
+    // off every fixture: stop short of it
+    if (!floor().blocked(t)) {
       const Eigen::Vector2d dir = (t - st.pose.root.head<2>()).normalized();
       goal = t - 0.4 * dir;
     }
-    addWalk(out, st, goal, t);
+    return addWalk(out, st, goal, t);
   }
 
   void addReach(std::vector<Phase>& out, PlanState& st, const Eigen::Vector3d& to) const {
@@ -212,9 +224,11 @@ struct HumanSkillRunner::Impl {
         return where + "needs 'to' or 'position'";
       }
       const Eigen::Vector2d t = target->head<2>();
-      const Eigen::Vector2d goal = insideWalkArea(t) ? projectToBoundary(t) : t;
-      // on-table targets are faced, floor targets face the table
-      addWalk(out, st, goal, insideWalkArea(t) ? t : nearestTablePoint(goal));
+      const Eigen::Vector2d goal = floor().projectOut(t);
+      // targets on a fixture are faced, floor targets face the nearest fixture
+      if (auto r = addWalk(out, st, goal, floor().blocked(t) ? std::optional(t) : floor().nearestFixturePoint(goal))) {
+        return where + *r;
+      }
       return std::nullopt;
     }
     if (const auto* s = std::get_if<job::ReachSkill>(&skill)) {
@@ -231,7 +245,7 @@ struct HumanSkillRunner::Impl {
       const auto p = positionOf(d, part, st);
       const auto hh = halfHeight(part);
       if (!p || !hh) return where + "unknown part '" + part + "'";
-      walkNear(out, st, *p);
+      if (auto r = walkNear(out, st, *p)) return where + *r;
       const Eigen::Vector3d grasp = *p + Eigen::Vector3d(0, 0, *hh + kHandRadius + kGraspGap);
       if (auto r = checkReach(st, grasp, "part '" + part + "'")) return where + *r;
       // approach from above so the hand does not push the part sideways
@@ -257,15 +271,24 @@ struct HumanSkillRunner::Impl {
         slot = positionOf(d, s->slot, st);
         if (!slot) return where + "unknown slot '" + s->slot + "'";
       } else if (s->position) {
-        // "x y" sets the part on the table top
+        // "x y" sets the part on the top of the fixture under that point
         slot = toEigen(*s->position);
-        if (s->on_table) slot->z() = kTableTop;
+        if (s->on_table) {
+          const auto top = floor().surfaceTop(slot->head<2>());
+          if (!top) {
+            std::ostringstream os;
+            os << std::setprecision(3) << "no surface under (" << slot->x() << ", " << slot->y()
+               << ") to set '" << part << "' on";
+            return where + os.str();
+          }
+          slot->z() = *top;
+        }
       } else {
         return where + "needs 'slot' or 'position'";
       }
       const auto hh = halfHeight(part);
       if (!hh) return where + "unknown part '" + part + "'";
-      walkNear(out, st, *slot);
+      if (auto r = walkNear(out, st, *slot)) return where + *r;
       const Eigen::Vector3d rest_at = *slot + Eigen::Vector3d(0, 0, *hh + kPlaceGap);
       const Eigen::Vector3d hand = rest_at - rotZ(st.pose.yaw, st.held_offset);
       if (auto r = checkReach(st, hand, "slot")) return where + *r;

@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "workcell/human/floor_map.hpp"
 #include "workcell/sim/scene.hpp"
 #include "workcell/sim/scene_cache.hpp"
 
@@ -51,23 +52,68 @@ std::string fmt(double v) {
   return os.str();
 }
 
+// the top of a static box: where a part may rest and an arm may stand
+struct Surface {
+  std::string name;  // its body's name (or its geom's on the world body)
+  Box box;           // its bounds; the top is box.hi[2]
+  bool under(double x, double y) const { return x >= box.lo[0] && x <= box.hi[0] && y >= box.lo[1] && y <= box.hi[1]; }
+};
+
 // the fixed geometry of the scene without workers or parts: what a worker or part may not start inside
 struct Fixtures {
   std::vector<std::pair<std::string, Box>> boxes;  // name (or body name) and bounds of each static geom
-  Box table;                                        // the table top
-  std::set<std::string> names;                      // every body, geom, site and joint name
+  std::vector<Surface> surfaces;                   // every static box geom
+  std::vector<Surface> groups;                     // the surfaces of one name merged, those inside another dropped
+  std::set<std::string> names;                     // every body, geom, site and joint name
 };
 
-Fixtures fixturesOf(const std::string& models_dir, SceneCache& scenes) {
+// the job's scene as the physics executor builds it: its files in order, an empty entry the shipped one
+SceneSpec sceneOf(const job::Job& job, const std::string& models_dir) {
   SceneSpec spec;
   spec.models_dir = models_dir;
-  // the bare template is the same for every job of the workcell: compiled once, shared read-only
-  const std::shared_ptr<const SharedScene> scene = scenes.get(spec);
+  const bool only_default = std::all_of(job.scene.begin(), job.scene.end(), [](const auto& f) { return f.empty(); });
+  if (only_default) return spec;
+  const std::string dir = models_dir.empty() ? modelsDir() : models_dir;
+  for (const auto& f : job.scene) spec.fragments.push_back(f.empty() ? dir + "/workcell.xml" : f.string());
+  return spec;
+}
+
+// the surfaces merged by name, then those lying within another one dropped: what messages list
+std::vector<Surface> surfaceGroups(const std::vector<Surface>& surfaces) {
+  std::vector<Surface> merged;
+  for (const auto& s : surfaces) {
+    auto it = std::find_if(merged.begin(), merged.end(), [&](const Surface& m) { return m.name == s.name; });
+    if (it == merged.end()) {
+      merged.push_back(s);
+      continue;
+    }
+    for (int i = 0; i < 3; ++i) {
+      it->box.lo[i] = std::min(it->box.lo[i], s.box.lo[i]);
+      it->box.hi[i] = std::max(it->box.hi[i], s.box.hi[i]);
+    }
+  }
+  std::vector<Surface> out;
+  for (std::size_t j = 0; j < merged.size(); ++j) {
+    bool inner = false;
+    for (std::size_t i = 0; i < merged.size() && !inner; ++i) {
+      const Box& a = merged[i].box;
+      const Box& b = merged[j].box;
+      const bool within = a.lo[0] <= b.lo[0] && a.lo[1] <= b.lo[1] && a.hi[0] >= b.hi[0] && a.hi[1] >= b.hi[1];
+      const bool same = within && a.lo[0] == b.lo[0] && a.lo[1] == b.lo[1] && a.hi[0] == b.hi[0] && a.hi[1] == b.hi[1];
+      inner = i != j && within && (!same || i < j);
+    }
+    if (!inner) out.push_back(merged[j]);
+  }
+  return out;
+}
+
+Fixtures fixturesOf(const job::Job& job, const std::string& models_dir, SceneCache& scenes) {
+  // the job's scene without workers or parts: compiled once per distinct scene, shared read-only
+  const std::shared_ptr<const SharedScene> scene = scenes.get(sceneOf(job, models_dir));
   const mjModel* m = scene->model();
   DataPtr d = makeData(m);
   mj_forward(m, d.get());
   Fixtures f;
-  f.table = boxAround({0, 0, 0.74}, {0.8, 0.4, 0.01});
   for (const mjtObj type : {mjOBJ_BODY, mjOBJ_GEOM, mjOBJ_SITE, mjOBJ_JOINT}) {
     const int n = type == mjOBJ_BODY ? m->nbody : type == mjOBJ_GEOM ? m->ngeom : type == mjOBJ_SITE ? m->nsite : m->njnt;
     for (int i = 0; i < n; ++i) {
@@ -96,15 +142,24 @@ Fixtures fixturesOf(const std::string& models_dir, SceneCache& scenes) {
     const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
     const char* bname = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]);
     std::string name = m->geom_bodyid[g] != 0 && bname != nullptr ? bname : (gname != nullptr ? gname : "a fixture");
-    if (gname != nullptr && std::string(gname) == "table_top") {
-      f.table = boxAround(centre, half);
-      name = "table";
-    } else if (gname != nullptr && std::string(gname).rfind("table", 0) == 0) {
-      name = "table";
-    }
-    f.boxes.emplace_back(name, boxAround(centre, half));
+    if (gname != nullptr && std::string(gname).rfind("table", 0) == 0) name = "table";
+    const Box box = boxAround(centre, half);
+    f.boxes.emplace_back(name, box);
+    // a box of a body that never moves is a surface (a turned one offers its highest point)
+    if (m->geom_type[g] == mjGEOM_BOX && human::isStaticBody(m, m->geom_bodyid[g])) f.surfaces.push_back({name, box});
   }
+  f.groups = surfaceGroups(f.surfaces);
   return f;
+}
+
+// "table (x from -0.8 to 0.8, y from -0.4 to 0.4, top at z 0.75), ..." for messages
+std::string listSurfaces(const std::vector<Surface>& groups) {
+  std::string out;
+  for (const auto& s : groups) {
+    out += (out.empty() ? "" : ", ") + s.name + " (x from " + fmt(s.box.lo[0]) + " to " + fmt(s.box.hi[0]) + ", y from " +
+           fmt(s.box.lo[1]) + " to " + fmt(s.box.hi[1]) + ", top at z " + fmt(s.box.hi[2]) + ")";
+  }
+  return out.empty() ? "none in this scene" : out;
 }
 
 bool mjcfSafe(const std::string& name) {
@@ -151,10 +206,16 @@ void checkWorkers(const job::Job& job, const Fixtures& f) {
       }
     }
   }
-  // where each stands
-  const double top = f.table.hi[2];
-  auto onTable = [&](double x, double y) {
-    return x >= f.table.lo[0] && x <= f.table.hi[0] && y >= f.table.lo[1] && y <= f.table.hi[1];
+  // where each stands: an arm on a surface top or the floor beside every surface
+  auto standsOnTop = [&](const std::array<double, 4>& m) {
+    return std::any_of(f.surfaces.begin(), f.surfaces.end(), [&](const Surface& s) {
+      return std::abs(m[2] - s.box.hi[2]) <= kStandTolerance && s.under(m[0], m[1]);
+    });
+  };
+  auto standsOnFloor = [&](const std::array<double, 4>& m) {
+    return std::abs(m[2]) <= kStandTolerance && std::none_of(f.surfaces.begin(), f.surfaces.end(), [&](const Surface& s) {
+             return s.box.hi[2] > kStandTolerance && s.under(m[0], m[1]);
+           });
   };
   for (std::size_t i = 0; i < job.workers.size(); ++i) {
     const job::Worker& w = job.workers[i];
@@ -162,11 +223,14 @@ void checkWorkers(const job::Job& job, const Fixtures& f) {
     const job::Source at = w.source.at("mount");
     Box body;
     if (w.kind == job::WorkerKind::kRobot) {
-      const bool on_top = std::abs(m[2] - top) <= kStandTolerance && onTable(m[0], m[1]);
-      const bool on_floor = std::abs(m[2]) <= kStandTolerance && !onTable(m[0], m[1]);
-      if (!on_top && !on_floor) {
+      if (!standsOnTop(m) && !standsOnFloor(m)) {
+        // one surface (the shipped table, with its bins and tray on it) is named; several are listed
+        const std::string where = f.groups.size() == 1
+                                      ? "the " + f.groups[0].name + " top (z " + fmt(f.groups[0].box.hi[2]) + ", x and y on the " +
+                                            f.groups[0].name + ")"
+                                      : "a surface top (" + listSurfaces(f.groups) + ")";
         job.fail(at, "robot '" + w.name + "' stands on nothing at [" + fmt(m[0]) + ", " + fmt(m[1]) + ", " + fmt(m[2]) +
-                         "]; expected its base on the table top (z " + fmt(top) + ", x and y on the table) or on the floor (z 0)");
+                         "]; expected its base on " + where + " or on the floor (z 0)");
       }
       body = boxAround({m[0], m[1], m[2] + kArmBaseHeight / 2 + kTouch}, {kArmBaseRadius, kArmBaseRadius, kArmBaseHeight / 2});
     } else {
@@ -215,14 +279,25 @@ void checkParts(const job::Job& job, const Fixtures& f) {
                                            ? std::array<double, 3>{kind->size[0], kind->size[1], kind->size[2]}
                                            : std::array<double, 3>{kind->size[0], kind->size[0], kind->size[1]};
     const job::Source at = p.source.at("at");
-    const double top = f.table.hi[2];
-    if (p.at[0] < f.table.lo[0] || p.at[0] > f.table.hi[0] || p.at[1] < f.table.lo[1] || p.at[1] > f.table.hi[1]) {
-      job.fail(at, "part '" + p.name + "' is not above the table; expected x from " + fmt(f.table.lo[0]) + " to " +
-                       fmt(f.table.hi[0]) + " and y from " + fmt(f.table.lo[1]) + " to " + fmt(f.table.hi[1]));
+    // it rests above some surface: the lowest one under it is the least it must clear
+    const Surface* lowest = nullptr;
+    for (const auto& s : f.surfaces) {
+      if (s.under(p.at[0], p.at[1]) && (lowest == nullptr || s.box.hi[2] < lowest->box.hi[2])) lowest = &s;
     }
+    if (lowest == nullptr) {
+      if (f.groups.size() == 1) {
+        const Box& b = f.groups[0].box;
+        job.fail(at, "part '" + p.name + "' is not above the " + f.groups[0].name + "; expected x from " + fmt(b.lo[0]) + " to " +
+                         fmt(b.hi[0]) + " and y from " + fmt(b.lo[1]) + " to " + fmt(b.hi[1]));
+      }
+      job.fail(at, "part '" + p.name + "' is not above any surface at [" + fmt(p.at[0]) + ", " + fmt(p.at[1]) +
+                       "]; expected x and y over one of: " + listSurfaces(f.groups));
+    }
+    const double top = lowest->box.hi[2];
     if (p.at[2] - kind->half_height < top - kTouch) {
-      job.fail(at, "part '" + p.name + "' starts below the table top (its bottom at z " + fmt(p.at[2] - kind->half_height) +
-                       "); expected z of at least " + fmt(top + kind->half_height) + " for a " + p.kind);
+      job.fail(at, "part '" + p.name + "' starts below the " + lowest->name + " top (its bottom at z " +
+                       fmt(p.at[2] - kind->half_height) + "); expected z of at least " + fmt(top + kind->half_height) + " for a " +
+                       p.kind);
     }
     const Box box = boxAround(p.at, half);
     if (const std::string* fixture = insideFixture(f, box)) {
@@ -270,7 +345,7 @@ std::vector<std::string> namesOf(const mjModel* m, mjtObj type, int n, const std
 }  // namespace
 
 void checkJobBeforeScene(const job::Job& job, const std::string& models_dir, SceneCache* scenes) {
-  const Fixtures f = fixturesOf(models_dir, scenes != nullptr ? *scenes : SceneCache::global());
+  const Fixtures f = fixturesOf(job, models_dir, scenes != nullptr ? *scenes : SceneCache::global());
   checkWorkers(job, f);
   checkParts(job, f);
   checkStepParts(job);

@@ -10,6 +10,7 @@
 
 #include "../support/mujoco_test.hpp"
 #include "workcell/human/human_proxy.hpp"
+#include "workcell/mujoco/compile.hpp"
 #include "workcell/sim/scene.hpp"
 
 namespace ws = workcell::sim;
@@ -271,6 +272,158 @@ TEST_F(HumanTest, FailsOnUnknownNamesAndUnreachableTargets) {
     const auto out = run(runner);
     EXPECT_FALSE(out.ok);
     EXPECT_THAT(out.reason, HasSubstr("too far"));
+  }
+}
+
+// Tests that the map of the shipped workcell is its table: the legs, bins and tray lie within it.
+TEST_F(HumanTest, ShippedSceneMapIsTheTable) {
+  build();
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  const wh::FloorMap& map = proxy.floorMap();
+  ASSERT_EQ(map.regions().size(), map.footprints().size());
+  // the table top's footprint, exactly, with the table's height
+  const auto table = std::find_if(map.footprints().begin(), map.footprints().end(),
+                                  [](const wh::Footprint& f) { return f.corners.size() == 4 && f.corners[0] == Eigen::Vector2d(0.8, 0.4); });
+  ASSERT_NE(table, map.footprints().end());
+  EXPECT_EQ(table->corners[2], Eigen::Vector2d(-0.8, -0.4));
+  EXPECT_EQ(table->top, 0.75);
+  EXPECT_EQ(table->name, "table");
+  for (const auto& f : map.footprints()) {
+    for (const auto& c : f.corners) {
+      EXPECT_LE(std::abs(c.x()), 0.8) << f.name;
+      EXPECT_LE(std::abs(c.y()), 0.4) << f.name;
+    }
+  }
+  // one region is planned round: the table's, grown by the clearance with square corners
+  EXPECT_TRUE(map.blocked({1.14, 0.74}));
+  EXPECT_FALSE(map.blocked({1.16, 0.0}));
+  EXPECT_FALSE(map.blocked({0.0, 0.76}));
+  const auto path = map.planPath({0, 1.4}, {0.5, -1.2});
+  ASSERT_TRUE(path);
+  ASSERT_EQ(path->size(), 3u);
+  EXPECT_EQ((*path)[0], Eigen::Vector2d(1.15, 0.75));
+  EXPECT_EQ((*path)[1], Eigen::Vector2d(1.15, -0.75));
+  // the person and the cube are not fixtures; the bins and tray are surfaces over the table
+  EXPECT_DOUBLE_EQ(*map.surfaceTop({0.3, 0.25}), 0.75);
+  EXPECT_NEAR(*map.surfaceTop({0.6, 0.15}), 0.76, 1e-9);
+  EXPECT_FALSE(map.surfaceTop({0, 1.4}));
+}
+
+// two tables across an aisle 1.0 m wide (room for the 0.35 m clearances), the second higher, with a
+// cylinder post and a turned crate by them; one person and a cube on the second table
+std::string twoTables(const std::array<double, 3>& start) {
+  return R"(<mujoco model="two_tables">
+  <compiler angle="radian"/>
+  <option timestep="0.002"/>
+  <default>
+    <default class="static"><geom contype="1" conaffinity="0" condim="3"/></default>
+  </default>
+  <worldbody>
+    <geom name="floor" class="static" type="plane" size="5 5 0.1"/>
+    <body name="north" pos="0 0.9 0">
+      <geom name="north_top" class="static" type="box" size="0.8 0.4 0.02" pos="0 0 0.73"/>
+      <geom name="north_leg" class="static" type="box" size="0.03 0.03 0.355" pos="0.75 0.35 0.355"/>
+    </body>
+    <body name="south" pos="0 -0.9 0">
+      <geom name="south_top" class="static" type="box" size="0.8 0.4 0.02" pos="0 0 0.88"/>
+    </body>
+    <geom name="post" class="static" type="cylinder" size="0.1 0.6" pos="2.5 2.5 0.6"/>
+    <body name="crate" pos="-2.5 -2.5 0" euler="0 0 0.6">
+      <geom name="crate_box" class="static" type="box" size="0.3 0.2 0.25" pos="0.1 0 0.25"/>
+    </body>
+    <geom name="mat" class="static" type="box" size="0.5 0.5 0.005" pos="-2 2 0.005"/>
+)" + ws::partToMjcf(ws::partKind("cube"), "cube", {0.3, -0.75, 0.9 + 0.025 + 0.001}) +
+         wh::humanToMjcf(kHuman, start, 0.0) + R"(  </worldbody>
+  <equality>
+)" + wh::humanWeldsMjcf(kHuman, {"cube"}) +
+         R"(  </equality>
+</mujoco>
+)";
+}
+
+// Tests that the footprints composed from the model alone equal those from the kinematics.
+TEST_F(HumanTest, FootprintsFromTheModelMatchTheKinematics) {
+  model_ = workcell::mujoco::compileModel(twoTables({-2.0, 0.0, 0.0}), "two_tables.xml");
+  data_ = ws::makeData(model_.get());
+  mj_forward(model_.get(), data_.get());
+  const auto composed = wh::fixtureFootprints(model_.get());
+  const auto read = wh::fixtureFootprints(model_.get(), data_.get());
+  // the floor and the mat are stepped on; the person and the cube move (world geoms come first)
+  std::vector<std::string> names;
+  for (const auto& f : composed) names.push_back(f.name);
+  EXPECT_THAT(names, ::testing::ElementsAre("post", "north", "north", "south", "crate"));
+  ASSERT_EQ(composed.size(), read.size());
+  for (std::size_t i = 0; i < composed.size(); ++i) {
+    EXPECT_NEAR(composed[i].top, read[i].top, 1e-12);
+    ASSERT_EQ(composed[i].corners.size(), read[i].corners.size());
+    for (std::size_t k = 0; k < composed[i].corners.size(); ++k) EXPECT_LT((composed[i].corners[k] - read[i].corners[k]).norm(), 1e-12);
+  }
+  // the post's octagon holds its circle; the turned crate is a turned rectangle
+  EXPECT_EQ(composed[0].corners.size(), 8u);
+  for (const auto& c : composed[0].corners) EXPECT_GE((c - Eigen::Vector2d(2.5, 2.5)).norm(), 0.1);
+  EXPECT_EQ(composed[4].corners.size(), 4u);
+  EXPECT_NEAR(composed[4].top, 0.5, 1e-12);
+}
+
+// Tests that a person walks straight along the aisle between two tables, and round a table to reach
+// behind it, never closer to a table than the clearance allows.
+TEST_F(HumanTest, WalksBetweenTwoTables) {
+  model_ = workcell::mujoco::compileModel(twoTables({-2.0, 0.0, 0.0}), "two_tables.xml");
+  data_ = ws::makeData(model_.get());
+  mj_forward(model_.get(), data_.get());
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  wh::HumanSkillRunner runner(proxy, {job::GotoSkill{.position = job::Vec3{2.0, 0.0, 0}},
+                                      job::GotoSkill{.position = job::Vec3{0.0, 1.8, 0}}});
+  auto distToTables = [](const Eigen::Vector3d& p) {
+    auto dist = [&](double cy) { return std::hypot(std::max(0.0, std::abs(p.x()) - 0.8), std::max(0.0, std::abs(p.y() - cy) - 0.4)); };
+    return std::min(dist(0.9), dist(-0.9));
+  };
+  double min_dist = 1e9, max_abs_y_in_aisle = 0, to_corner = 1e9;
+  bool reached_aisle_end = false;
+  const auto out = run(runner, 30.0, [&] {
+    const Eigen::Vector3d r = proxy.rootPosition(data_.get());
+    min_dist = std::min(min_dist, distToTables(r));
+    if (!reached_aisle_end) max_abs_y_in_aisle = std::max(max_abs_y_in_aisle, std::abs(r.y()));
+    if ((r.head<2>() - Eigen::Vector2d(2.0, 0.0)).norm() < 1e-9) reached_aisle_end = true;
+    to_corner = std::min(to_corner, (r.head<2>() - Eigen::Vector2d(1.15, 1.65)).norm());
+  });
+  ASSERT_TRUE(out.ok) << out.reason;
+  EXPECT_TRUE(reached_aisle_end);
+  EXPECT_LT(max_abs_y_in_aisle, 1e-9);  // straight down the aisle
+  EXPECT_GE(min_dist, 0.35 - 1e-6);
+  EXPECT_LT(to_corner, 0.02);  // round the +x end of the north table, by its clearance's corner
+  const wh::HumanPose end = proxy.pose(data_.get());
+  EXPECT_NEAR(end.root.x(), 0.0, 1e-9);
+  EXPECT_NEAR(end.root.y(), 1.8, 1e-9);
+  EXPECT_NEAR(end.yaw, -std::numbers::pi / 2, 1e-6);  // faces the north table
+  expectNoSimWarnings(data_.get());
+}
+
+// Tests that a place "on the table" sets the part on the top of the fixture under it (the higher
+// second table here), and that a place over the bare floor fails with a reason.
+TEST_F(HumanTest, PlacesOnTheSurfaceUnderThePoint) {
+  model_ = workcell::mujoco::compileModel(twoTables({0.0, -1.8, 0.0}), "two_tables.xml");
+  data_ = ws::makeData(model_.get());
+  mj_forward(model_.get(), data_.get());
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  {
+    wh::HumanSkillRunner runner(proxy, {job::PickSkill{.part = "cube"},
+                                        job::PlaceSkill{.part = "cube", .position = job::Vec3{-0.3, -0.75, 0}, .on_table = true}});
+    const auto out = run(runner, 30.0);
+    ASSERT_TRUE(out.ok) << out.reason;
+    for (int i = 0; i < 250; ++i) mj_step(model_.get(), data_.get());
+    const int cube = mj_name2id(model_.get(), mjOBJ_BODY, "cube");
+    EXPECT_LT((bodyPos(data_.get(), cube) - Eigen::Vector3d(-0.3, -0.75, 0.925)).norm(), 0.02);
+  }
+  {
+    wh::HumanSkillRunner runner(proxy, {job::PickSkill{.part = "cube"},
+                                        job::PlaceSkill{.part = "cube", .position = job::Vec3{0.0, 0.0, 0}, .on_table = true}});
+    std::string reason;
+    EXPECT_FALSE(runner.estimate(data_.get(), &reason));
+    EXPECT_THAT(reason, HasSubstr("no surface under (0, 0)"));
+    const auto out = run(runner, 60.0);
+    EXPECT_FALSE(out.ok);
+    EXPECT_THAT(out.reason, HasSubstr("no surface under"));
   }
 }
 

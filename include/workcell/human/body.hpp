@@ -4,10 +4,13 @@
 #include <array>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
+
+#include "workcell/human/walk_planner.hpp"
 
 namespace workcell::human {
 
@@ -34,8 +37,8 @@ struct HumanPose {
 /// Binds one human of a compiled model (its mocap root, hand and hand welds) and moves it.
 class HumanProxy {
  public:
-  /// Binds "<name>" and "<name>_hand" mocap bodies and the "<name>_holds_*" welds; throws
-  /// std::runtime_error naming what is missing.
+  /// Binds "<name>" and "<name>_hand" mocap bodies and the "<name>_holds_*" welds, and maps the
+  /// model's static fixtures (floorMapOf()) to walk round; throws std::runtime_error naming what is missing.
   HumanProxy(const mjModel* m, const std::string& name, double walk_speed = 1.2);
 
   /// The human's name (its root body).
@@ -59,6 +62,10 @@ class HumanProxy {
   void setPose(mjData* d, const HumanPose& p) const;
   /// The right shoulder in the world for a pose.
   static Eigen::Vector3d shoulder(const HumanPose& p);
+  /// The floor the person walks on: the footprints of the model's static fixtures.
+  const FloorMap& floorMap() const { return floor_; }
+  /// Replaces the floor map (a planner's own layout, or one with another clearance).
+  void setFloorMap(FloorMap floor) { floor_ = std::move(floor); }
   /// The model the proxy was bound to.
   const mjModel* model() const { return model_; }
   /// Root (pelvis) position in the world.
@@ -75,6 +82,7 @@ class HumanProxy {
   int root_mocap_ = -1;
   int hand_mocap_ = -1;
   std::map<std::string, int> welds_;  // part body name -> weld id
+  FloorMap floor_;
 };
 
 }  // namespace workcell::human

@@ -2,6 +2,7 @@
 
 // The person of the physics workcell: body and proxy, walk planner and skill runner.
 #include "workcell/human/body.hpp"
+#include "workcell/human/floor_map.hpp"
 #include "workcell/human/skill_runner.hpp"
 #include "workcell/human/walk_planner.hpp"
 

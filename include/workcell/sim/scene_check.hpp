@@ -12,12 +12,15 @@ namespace workcell::sim {
 
 class SceneCache;
 
-/// Checks what a physics job asks before its scene is built: every worker has a mount and stands
-/// sensibly (on the table top or the floor, not inside a fixture or another worker), worker and part
-/// names are usable and do not clash with the scene's own, part kinds are known, parts start on the
-/// table and not inside each other or a fixture, and every part named by a step is a part of the job.
-/// models_dir holds the scene template, compiled once per process through scenes (null: the process's
-/// SceneCache); throws job::JobError at the job.yaml line.
+/// Checks what a physics job asks before its scene is built, against the job's own scene (job.scene,
+/// else the shipped workcell) without workers or parts: every worker has a mount and stands sensibly
+/// (an arm on a surface top, the top of any static box, or on the floor beside every surface; no one
+/// inside a fixture or another worker), worker and part names are usable and do not clash with the
+/// scene's own, part kinds are known, parts start above a surface, not below its top and not inside
+/// each other or a fixture, and every part named by a step is a part of the job. models_dir holds the
+/// shipped models; the scene is compiled once per distinct scene through scenes (null: the process's
+/// SceneCache). Throws job::JobError at the job.yaml line, std::runtime_error when a scene file cannot
+/// be read or merged.
 void checkJobBeforeScene(const job::Job& job, const std::string& models_dir = {}, SceneCache* scenes = nullptr);
 
 /// Checks a job against its compiled scene: every part's slot is a slot site, and every slot, `to` or
