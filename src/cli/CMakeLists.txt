@@ -4,7 +4,7 @@ target_link_libraries(workcell PRIVATE workcell::bt workcell::episode workcell::
 workcell_warnings(workcell)
 set_target_properties(workcell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 if(WORKCELL_WITH_SIM)
-  target_sources(workcell PRIVATE physics_commands.cpp)
+  target_sources(workcell PRIVATE physics_commands.cpp robot_commands.cpp)
   target_link_libraries(workcell PRIVATE workcell::sim workcell::render)
   target_compile_definitions(workcell PRIVATE WORKCELL_HAS_SIM)
 endif()

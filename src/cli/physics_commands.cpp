@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "guard.hpp"
+#include "robot_commands.hpp"
 #include "workcell/episode/run.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/render/frame_recorder.hpp"
@@ -147,6 +148,7 @@ int benchRender(const std::string& job_path, double fps, const std::string& size
 
 void addPhysics(CLI::App& app) {
   registerPhysics(episode::ExecutorRegistry::global());
+  addRobotCommands(app);
   auto* bench = app.get_subcommand("bench");
   auto job_path = std::make_shared<std::string>("jobs/kitting");
   auto* physics_cmd = bench->add_subcommand("physics", "Wall time of a physics episode against a bare mj_step loop");

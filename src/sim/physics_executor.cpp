@@ -14,26 +14,75 @@ namespace {
 
 constexpr double kSlotTolerance = 0.025;  // a part within this horizontal distance of its slot is in it
 
+std::size_t armIndex(const SceneSpec& spec, const std::string& name) {
+  for (std::size_t k = 0; k < spec.arms.size(); ++k) {
+    if (spec.arms[k].name == name) return k;
+  }
+  throw std::logic_error("no arm '" + name + "' in the scene");
+}
+
 }  // namespace
+
+RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
+  RobotModelSpec spec;
+  if (!worker.model) return spec;  // the shipped arm
+  const job::RobotModel& m = *worker.model;
+  spec.urdf = m.urdf.string();
+  spec.mjcf = m.mjcf.string();
+  spec.tool = m.tool;
+  spec.base = m.base;
+  if (m.tcp_offset) spec.tcp_offset = *m.tcp_offset;
+  spec.gripper = m.gripper == "own" ? GripperMode::kOwn : m.gripper == "none" ? GripperMode::kNone : GripperMode::kWorkcell;
+  spec.fingers = m.fingers;
+  for (const auto& [name, dir] : job.packages) spec.packages[name] = dir.string();
+  return spec;
+}
+
+SceneSpec sceneSpecOf(const job::Job& job, const std::string& models_dir) {
+  SceneSpec spec;
+  spec.models_dir = models_dir;
+  // an empty entry ("default" in job.yaml) is the shipped workcell; the shipped one alone is no list
+  bool only_default = true;
+  for (const auto& f : job.scene) only_default = only_default && f.empty();
+  if (only_default) return spec;
+  const std::string dir = models_dir.empty() ? modelsDir() : models_dir;
+  for (const auto& f : job.scene) spec.fragments.push_back(f.empty() ? dir + "/workcell.xml" : f.string());
+  return spec;
+}
 
 PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     : job_(job), options_(std::move(options)) {
   // every problem of the job is a job error at its line, found before any scene is built
-  checkJobBeforeScene(job, options_.models_dir, options_.scenes);
-  SceneSpec spec;
-  spec.models_dir = options_.models_dir;
+  try {
+    checkJobBeforeScene(job, options_.models_dir, options_.scenes);
+  } catch (const job::JobError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    // a scene file that cannot be read or merged
+    job.fail(job.source.at("scene"), e.what());
+  }
+  SceneSpec spec = sceneSpecOf(job, options_.models_dir);
   for (const auto& w : job.workers) {
     if (w.kind == job::WorkerKind::kHuman) {
       // a person stands on the floor: the mount's z is ignored
       spec.humans.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], 0.0}, (*w.mount)[3] * M_PI / 180});
       continue;
     }
-    spec.arms.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], (*w.mount)[2]}, (*w.mount)[3] * M_PI / 180});
+    spec.arms.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], (*w.mount)[2]}, (*w.mount)[3] * M_PI / 180,
+                         robotModelSpec(job, w)});
   }
   for (const auto& p : job.parts) spec.parts.push_back({p.kind, p.name, p.at});
   // one compile per distinct scene in the process; this episode simulates a private copy of it
   SceneCache& scenes = options_.scenes != nullptr ? *options_.scenes : SceneCache::global();
-  const std::shared_ptr<const SharedScene> scene = scenes.get(spec);
+  std::shared_ptr<const SharedScene> scene;
+  try {
+    scene = scenes.get(spec);
+  } catch (const ArmImportError& e) {
+    // a robot model that cannot be imported is an error of the worker that names it
+    const job::Worker* w = job.findWorker(e.arm());
+    job.fail(w != nullptr && w->model ? w->model->source : job.source, std::string(e.what()) +
+                                                                        "; expected a model workcell can import");
+  }
   model_ = scene->copyModel();
   const mjModel* m = model_.get();
   checkJobAgainstScene(job, m);
@@ -74,9 +123,10 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
       job.fail(w->source.at("mount"), "robot '" + name + "' cannot reach its ready pose from this mount (" + ik.reason +
                                           "); expected a mount from which the tool reaches 0.4 m in front of the base");
     }
-    for (int j = 0; j < 6; ++j) {
-      const int id = mj_name2id(m, mjOBJ_JOINT, (name + "_joint" + std::to_string(j + 1)).c_str());
-      data_->qpos[m->jnt_qposadr[id]] = ik.q[j];
+    const std::vector<std::string>& joints = scene->arms()[armIndex(spec, name)].arm_joints;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const int id = mj_name2id(m, mjOBJ_JOINT, joints[j].c_str());
+      data_->qpos[m->jnt_qposadr[id]] = ik.q[static_cast<Eigen::Index>(j)];
     }
     home_[name] = ik.q;
   }

@@ -1,0 +1,157 @@
+#include "robot_commands.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "guard.hpp"
+#include "workcell/sim/robot_report.hpp"
+#include "workcell/sim/scene.hpp"
+
+namespace workcell::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RobotOptions {
+  std::string model;
+  std::string tool;
+  std::string base;
+  std::vector<double> tcp_offset;
+  std::string gripper = "workcell";
+  std::vector<std::string> fingers;
+  std::vector<std::string> packages;
+  std::string out;
+  int samples = 4000;
+};
+
+sim::RobotModelSpec specOf(const RobotOptions& o) {
+  sim::RobotModelSpec spec;
+  const std::string ext = fs::path(o.model).extension().string();
+  if (ext == ".urdf") spec.urdf = o.model;
+  else if (ext == ".xml" || ext == ".mjcf") spec.mjcf = o.model;
+  else throw std::invalid_argument("MODEL: '" + o.model + "' is neither a .urdf nor an MJCF .xml file");
+  if (o.tool.empty()) throw std::invalid_argument("--tool: missing; expected the flange or hand link of " + o.model);
+  spec.tool = o.tool;
+  spec.base = o.base;
+  if (!o.tcp_offset.empty()) {
+    if (o.tcp_offset.size() != 3) throw std::invalid_argument("--tcp-offset: expected X,Y,Z in metres");
+    spec.tcp_offset = {o.tcp_offset[0], o.tcp_offset[1], o.tcp_offset[2]};
+  }
+  if (o.gripper == "workcell") spec.gripper = sim::GripperMode::kWorkcell;
+  else if (o.gripper == "own") spec.gripper = sim::GripperMode::kOwn;
+  else if (o.gripper == "none") spec.gripper = sim::GripperMode::kNone;
+  else throw std::invalid_argument("--gripper: expected workcell, own or none, found '" + o.gripper + "'");
+  if (spec.gripper == sim::GripperMode::kOwn && o.fingers.empty()) {
+    throw std::invalid_argument("--fingers: missing; --gripper own drives the model's finger joints");
+  }
+  if (spec.gripper != sim::GripperMode::kOwn && !o.fingers.empty()) {
+    throw std::invalid_argument("--fingers: only with --gripper own");
+  }
+  spec.fingers = o.fingers;
+  for (const auto& p : o.packages) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == p.size()) {
+      throw std::invalid_argument("--package: expected NAME=FOLDER, found '" + p + "'");
+    }
+    spec.packages[p.substr(0, eq)] = p.substr(eq + 1);
+  }
+  return spec;
+}
+
+// writes bytes to path through a temporary file in the same folder, never over an existing file
+void writeNew(const fs::path& path, const std::string& bytes) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(path, ec))) {
+    throw std::invalid_argument("--mjcf: '" + path.string() + "' exists; workcell writes only new files");
+  }
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".workcell-tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << bytes;
+    out.close();
+    if (!out) {
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write '" + tmp.string() + "'");
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot write '" + path.string() + "'");
+  }
+}
+
+// the converted document and the meshes it names, beside it
+void writeModel(const sim::RobotReport& report, const fs::path& out) {
+  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  if (!fs::is_directory(dir)) throw std::invalid_argument("--mjcf: the folder '" + dir.string() + "' does not exist");
+  for (const auto& f : report.robot.files) {
+    const fs::path p = dir / f.name;
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(p, ec))) {
+      throw std::invalid_argument("--mjcf: the mesh file '" + p.string() + "' exists; workcell writes only new files");
+    }
+  }
+  if (fs::exists(fs::symlink_status(out))) {
+    throw std::invalid_argument("--mjcf: '" + out.string() + "' exists; workcell writes only new files");
+  }
+  for (const auto& f : report.robot.files) writeNew(dir / f.name, f.content);
+  writeNew(out, report.mjcf);
+}
+
+int checkRobotCommand(const RobotOptions& o) {
+  const sim::RobotModelSpec spec = specOf(o);
+  sim::RobotReport report;
+  try {
+    report = sim::checkRobot(spec, sim::modelsDir(), o.samples);
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    // a broken model is bad input
+    throw std::invalid_argument(std::string(e.what()));
+  }
+  std::cout << sim::formatRobotReport(report);
+  if (!o.out.empty()) {
+    writeModel(report, o.out);
+    std::cout << "wrote " << o.out;
+    if (!report.robot.files.empty()) std::cout << " and " << report.robot.files.size() << " mesh files beside it";
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addRobotCommands(CLI::App& app) {
+  auto* robot = app.add_subcommand("robot", "Check robot models (URDF or MJCF) before a job uses them");
+  robot->require_subcommand(1);
+  auto* check = robot->add_subcommand(
+      "check", "Import a robot arm and print its chain, limits, mass, tool frame and reach");
+  auto o = std::make_shared<RobotOptions>();
+  check->add_option("MODEL", o->model, "a URDF (.urdf) or MJCF (.xml) file")->required()->check(CLI::ExistingFile);
+  check->add_option("--tool", o->tool, "the flange or hand link the tool centre point sits on")->required();
+  check->add_option("--base", o->base, "the first link of the chain (default: the root link)");
+  check->add_option("--tcp-offset", o->tcp_offset, "X,Y,Z of the tool centre point in the tool frame, metres")
+      ->delimiter(',')
+      ->check(finiteNumber());
+  check->add_option("--gripper", o->gripper, "workcell (the shipped gripper), own (the model's fingers) or none")
+      ->capture_default_str();
+  check->add_option("--fingers", o->fingers, "with --gripper own: the model's finger joints")->delimiter(',');
+  check->add_option("--package", o->packages, "NAME=FOLDER, the root of package://NAME/... (repeatable)");
+  check->add_option("--mjcf", o->out, "write the converted model to this new file (its meshes beside it)");
+  check->add_option("--samples", o->samples, "joint configurations sampled for the reach")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  check->callback([o] { guarded([&] { return checkRobotCommand(*o); }); });
+}
+
+}  // namespace workcell::cli

@@ -1,0 +1,1 @@
+<robot name="ur5"><link name="base_link">

@@ -1,0 +1,3 @@
+<mujoco>
+  <option timestep="0.01"/>
+</mujoco>
