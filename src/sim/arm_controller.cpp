@@ -9,9 +9,9 @@ namespace workcell::sim {
 
 namespace {
 
-int require(const mjModel* m, mjtObj type, const std::string& name, const char* what) {
+int require(const mjModel* m, mjtObj type, const std::string& name, const char* what, const std::string& source) {
   const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) throw std::runtime_error("the scene has no " + std::string(what) + " '" + name + "'");
+  if (id < 0) throw std::runtime_error("the scene has no " + std::string(what) + " '" + name + "'" + source);
   return id;
 }
 
@@ -22,6 +22,25 @@ Eigen::Vector3d orientationError(const Eigen::Quaterniond& target, const Eigen::
   const Eigen::AngleAxisd aa(e);
   return aa.axis() * aa.angle();
 }
+
+// the world-frame rotation that turns the current tool axis onto the target's, as a rotation vector
+Eigen::Vector3d axisError(const Eigen::Quaterniond& target, const Eigen::Quaterniond& current) {
+  const Eigen::Vector3d want = target * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d have = current * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d cross = have.cross(want);
+  const double s = cross.norm();
+  const double angle = std::atan2(s, have.dot(want));
+  if (s < 1e-12) {
+    // aligned, or opposite: then any perpendicular axis turns it
+    if (angle < 1) return Eigen::Vector3d::Zero();
+    return angle * have.unitOrthogonal();
+  }
+  return cross * (angle / s);
+}
+
+// the shipped arm's link bodies, base to tool, without the prefix
+constexpr const char* kShippedLinks[] = {"base_link",   "shoulder_link", "upper_arm_link", "forearm_link", "wrist1_link",
+                                         "wrist2_link", "wrist3_link",   "gripper_base",   "tcp"};
 
 }  // namespace
 
@@ -56,32 +75,114 @@ double JointPath::velocityRatio(const Eigen::VectorXd& limits) const {
   return ratio;
 }
 
+Arm::Arm(const mjModel* model, const RobotMjcf& meta, double acceleration_limit)
+    : model_(model), prefix_(meta.prefix), acceleration_limit_(acceleration_limit) {
+  const std::string where = " (robot '" + name() + "'" + (meta.source.empty() ? "" : " from " + meta.source) + ")";
+  if (meta.arm_actuators.size() != meta.arm_joints.size()) {
+    throw std::runtime_error("an arm needs one actuator per joint" + where);
+  }
+  if (meta.velocity_limits.size() != meta.arm_joints.size()) {
+    throw std::runtime_error("an arm needs one velocity limit per joint" + where);
+  }
+  Binding b;
+  b.joints = meta.arm_joints;
+  b.actuators = meta.arm_actuators;
+  b.tcp_site = meta.tcp_site.empty() ? meta.prefix + "tcp" : meta.tcp_site;
+  b.chain_bodies = meta.chain_bodies;
+  if (meta.gripper != GripperMode::kNone) {
+    if (meta.finger_actuators.size() != meta.finger_joints.size()) {
+      throw std::runtime_error("a gripper needs one actuator per finger joint" + where);
+    }
+    b.finger_joints = meta.finger_joints;
+    b.finger_actuators = meta.finger_actuators;
+    if (meta.finger_lower_limits.size() == meta.finger_joints.size() &&
+        meta.finger_upper_limits.size() == meta.finger_joints.size()) {
+      b.finger_closed = meta.finger_lower_limits;
+      b.finger_open = meta.finger_upper_limits;
+    }
+  }
+  if (meta.lower_limits.size() == meta.arm_joints.size() && meta.upper_limits.size() == meta.arm_joints.size()) {
+    b.lower = meta.lower_limits;
+    b.upper = meta.upper_limits;
+  }
+  b.source = where;
+  bind(b);
+  velocity_limits_ = Eigen::Map<const Eigen::VectorXd>(meta.velocity_limits.data(), dofs());
+}
+
 Arm::Arm(const mjModel* model, const std::string& prefix, std::vector<double> velocity_limits,
          double acceleration_limit)
-    : model_(model), prefix_(prefix), lower_(6), upper_(6), velocity_limits_(6), acceleration_limit_(acceleration_limit) {
+    : model_(model), prefix_(prefix), acceleration_limit_(acceleration_limit) {
   if (velocity_limits.size() != 6) throw std::runtime_error("an arm needs 6 velocity limits");
+  Binding b;
   for (int k = 0; k < 6; ++k) {
-    const std::string joint = prefix + "joint" + std::to_string(k + 1);
-    const int j = require(model, mjOBJ_JOINT, joint, "joint");
-    qpos_[k] = model->jnt_qposadr[j];
-    dof_[k] = model->jnt_dofadr[j];
-    actuator_[k] = require(model, mjOBJ_ACTUATOR, joint, "actuator");
-    lower_[k] = model->jnt_range[2 * j];
-    upper_[k] = model->jnt_range[2 * j + 1];
-    velocity_limits_[k] = velocity_limits[static_cast<std::size_t>(k)];
+    b.joints.push_back(prefix + "joint" + std::to_string(k + 1));
+    b.actuators.push_back(b.joints.back());
   }
-  const char* fingers[2] = {"finger_left", "finger_right"};
-  for (int k = 0; k < 2; ++k) {
-    const int j = require(model, mjOBJ_JOINT, prefix + fingers[k] + "_joint", "joint");
-    finger_qpos_[k] = model->jnt_qposadr[j];
-    finger_actuator_[k] = require(model, mjOBJ_ACTUATOR, prefix + fingers[k], "actuator");
+  for (const char* finger : {"finger_left", "finger_right"}) {
+    b.finger_joints.push_back(prefix + finger + "_joint");
+    b.finger_actuators.push_back(prefix + finger);
   }
-  tcp_site_ = require(model, mjOBJ_SITE, prefix + "tcp", "site");
-  for (const char* link : {"base_link", "shoulder_link", "upper_arm_link", "forearm_link", "wrist1_link",
-                           "wrist2_link", "wrist3_link", "gripper_base", "tcp"}) {
-    const int b = mj_name2id(model, mjOBJ_BODY, (prefix + link).c_str());
-    if (b >= 0) chain_bodies_.push_back(b);
+  b.tcp_site = prefix + "tcp";
+  for (const char* link : kShippedLinks) b.chain_bodies.push_back(prefix + link);
+  b.chain_optional = true;
+  bind(b);
+  velocity_limits_ = Eigen::Map<const Eigen::VectorXd>(velocity_limits.data(), 6);
+}
+
+void Arm::bind(const Binding& b) {
+  const int n = static_cast<int>(b.joints.size());
+  if (n < 4 || n > 7) {
+    throw std::runtime_error("an arm needs 4 to 7 joints, not " + std::to_string(n) + b.source);
   }
+  if (b.actuators.size() != b.joints.size()) throw std::runtime_error("an arm needs one actuator per joint" + b.source);
+  lower_.resize(n);
+  upper_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    const int j = require(model_, mjOBJ_JOINT, b.joints[i], "joint", b.source);
+    if (model_->jnt_type[j] != mjJNT_HINGE) throw std::runtime_error("arm joint '" + b.joints[i] + "' is not a hinge" + b.source);
+    qpos_.push_back(model_->jnt_qposadr[j]);
+    dof_.push_back(model_->jnt_dofadr[j]);
+    actuator_.push_back(require(model_, mjOBJ_ACTUATOR, b.actuators[i], "actuator", b.source));
+    if (model_->jnt_limited[j]) {
+      lower_[k] = model_->jnt_range[2 * j];
+      upper_[k] = model_->jnt_range[2 * j + 1];
+    } else {
+      // a joint without limits is kept within one turn, so that restarts and the posture task have a range
+      lower_[k] = b.lower.empty() ? -M_PI : b.lower[i];
+      upper_[k] = b.upper.empty() ? M_PI : b.upper[i];
+    }
+  }
+  if (b.finger_actuators.size() != b.finger_joints.size()) {
+    throw std::runtime_error("a gripper needs one actuator per finger joint" + b.source);
+  }
+  for (std::size_t k = 0; k < b.finger_joints.size(); ++k) {
+    const int j = require(model_, mjOBJ_JOINT, b.finger_joints[k], "joint", b.source);
+    Finger f;
+    f.qpos = model_->jnt_qposadr[j];
+    f.actuator = require(model_, mjOBJ_ACTUATOR, b.finger_actuators[k], "actuator", b.source);
+    if (!b.finger_closed.empty()) {
+      f.closed = b.finger_closed[k];
+      f.open = b.finger_open[k];
+    } else {
+      f.closed = model_->jnt_range[2 * j];
+      f.open = model_->jnt_range[2 * j + 1];
+    }
+    f.direction = f.open >= f.closed ? 1.0 : -1.0;
+    fingers_.push_back(f);
+  }
+  tcp_site_ = require(model_, mjOBJ_SITE, b.tcp_site, "site", b.source);
+  for (const std::string& link : b.chain_bodies) {
+    const int body = mj_name2id(model_, mjOBJ_BODY, link.c_str());
+    if (body >= 0) chain_bodies_.push_back(body);
+    else if (!b.chain_optional) throw std::runtime_error("the scene has no body '" + link + "'" + b.source);
+  }
+}
+
+std::string Arm::name() const {
+  if (!prefix_.empty() && prefix_.back() == '_') return prefix_.substr(0, prefix_.size() - 1);
+  return prefix_;
 }
 
 std::vector<Eigen::Vector3d> Arm::linkChain(const mjData* d) const {
@@ -92,19 +193,19 @@ std::vector<Eigen::Vector3d> Arm::linkChain(const mjData* d) const {
 }
 
 Eigen::VectorXd Arm::jointPositions(const mjData* d) const {
-  Eigen::VectorXd q(6);
-  for (int k = 0; k < 6; ++k) q[k] = d->qpos[qpos_[k]];
+  Eigen::VectorXd q(dofs());
+  for (int k = 0; k < dofs(); ++k) q[k] = d->qpos[qpos_[static_cast<std::size_t>(k)]];
   return q;
 }
 
 Eigen::VectorXd Arm::jointVelocities(const mjData* d) const {
-  Eigen::VectorXd qd(6);
-  for (int k = 0; k < 6; ++k) qd[k] = d->qvel[dof_[k]];
+  Eigen::VectorXd qd(dofs());
+  for (int k = 0; k < dofs(); ++k) qd[k] = d->qvel[dof_[static_cast<std::size_t>(k)]];
   return qd;
 }
 
 Pose Arm::forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const {
-  for (int k = 0; k < 6; ++k) scratch->qpos[qpos_[k]] = q[k];
+  for (int k = 0; k < dofs(); ++k) scratch->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
   mj_kinematics(model_, scratch);
   Pose p;
   p.position = Eigen::Map<const Eigen::Vector3d>(scratch->site_xpos + 3 * tcp_site_);
@@ -116,50 +217,112 @@ Pose Arm::forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const {
 
 IkResult Arm::inverseKinematics(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
                                 bool position_only) const {
+  if (seed.size() != dofs()) throw std::invalid_argument("inverseKinematics: the seed has the wrong size");
+  // the shipped 6-joint arm runs on fixed-size matrices, exactly as before arms had other sizes
+  if (dofs() == 6) return solveIk<6>(scratch, target, seed, position_only);
+  return solveIk<Eigen::Dynamic>(scratch, target, seed, position_only);
+}
+
+template <int Cols>
+IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only) const {
+  const int n = dofs();
   const int nv = model_->nv;
+  // fewer than 6 joints: the tool axis instead of the full orientation; more: a posture task in the null space
+  const bool axis_only = n < 6;
+  const bool redundant = n > 6 && posture_gain_ > 0 && !position_only;
   std::vector<mjtNum> jacp(3 * static_cast<std::size_t>(nv)), jacr(3 * static_cast<std::size_t>(nv));
+  Eigen::VectorXd mid, gain;
+  if (redundant) {
+    mid = 0.5 * (lower_ + upper_);
+    // gradient descent on the sum of squared distances to mid-range in units of each joint's range, scaled
+    // so that the narrowest range moves by posture_gain_ of its distance per iteration
+    const Eigen::VectorXd range = (upper_ - lower_).cwiseMax(1e-3);
+    gain = posture_gain_ * range.cwiseInverse().cwiseAbs2() * (range.minCoeff() * range.minCoeff());
+  }
   IkResult best;
   best.position_error = 1e9;
+  // a redundant arm keeps improving its posture after reaching the pose, for at most this many iterations
+  constexpr int kPostureIterations = 100;
+  // singular values of the Jacobian (metres or radians per radian) below which a direction is free
+  constexpr double kFreeSingularValue = 1e-3;
+  int converged_at = -1;
   // restarts come from a fixed generator, so IK is deterministic
   std::mt19937 rng(12345);
-  for (int attempt = 0; attempt < 8; ++attempt) {
+  // (the shipped 6-joint arm keeps its 8 attempts: its episodes reproduce byte for byte)
+  const int attempts = n == 6 ? 8 : 16;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     Eigen::VectorXd q = seed;
     if (attempt > 0) {
-      for (int k = 0; k < 6; ++k) q[k] = std::uniform_real_distribution<double>(lower_[k], upper_[k])(rng);
+      for (int k = 0; k < n; ++k) q[k] = std::uniform_real_distribution<double>(lower_[k], upper_[k])(rng);
     }
     for (int iter = 0; iter < 300; ++iter) {
       const Pose p = forwardKinematics(scratch, q);
       Eigen::Matrix<double, 6, 1> e;
       e.head<3>() = target.position - p.position;
-      e.tail<3>() = position_only ? Eigen::Vector3d::Zero() : orientationError(target.orientation, p.orientation);
+      if (position_only) e.tail<3>() = Eigen::Vector3d::Zero();
+      else if (axis_only) e.tail<3>() = axisError(target.orientation, p.orientation);
+      else e.tail<3>() = orientationError(target.orientation, p.orientation);
       const double pe = e.head<3>().norm(), re = e.tail<3>().norm();
-      if (pe < best.position_error || (pe < 1e-3 && re < best.orientation_error)) {
+      const bool reached = pe < 2e-4 && re < 1e-3;
+      if (redundant && reached) {
+        // the latest posture within tolerance wins
         best.q = q;
         best.position_error = pe;
         best.orientation_error = re;
+        best.ok = true;
+        if (converged_at < 0) converged_at = iter;
+      } else if (pe < best.position_error || (pe < 1e-3 && re < best.orientation_error)) {
+        if (!best.ok) {
+          best.q = q;
+          best.position_error = pe;
+          best.orientation_error = re;
+        }
       }
-      if (pe < 2e-4 && re < 1e-3) {
+      if (reached && !redundant) {
         best.ok = true;
         return best;
       }
+      if (redundant && converged_at >= 0 && iter - converged_at >= kPostureIterations) return best;
       mj_comPos(model_, scratch);
       mj_jacSite(model_, scratch, jacp.data(), jacr.data(), tcp_site_);
-      Eigen::Matrix<double, 6, 6> j;
-      for (int k = 0; k < 6; ++k) {
+      Eigen::Matrix<double, 6, Cols> j(6, n);
+      for (int k = 0; k < n; ++k) {
+        const std::size_t dof = static_cast<std::size_t>(dof_[static_cast<std::size_t>(k)]);
         for (int r = 0; r < 3; ++r) {
-          j(r, k) = jacp[static_cast<std::size_t>(r * nv + dof_[k])];
-          j(r + 3, k) = position_only ? 0.0 : jacr[static_cast<std::size_t>(r * nv + dof_[k])];
+          j(r, k) = jacp[static_cast<std::size_t>(r * nv) + dof];
+          j(r + 3, k) = position_only ? 0.0 : jacr[static_cast<std::size_t>(r * nv) + dof];
         }
+      }
+      if (axis_only && !position_only) {
+        // turning about the tool axis does not move it: only the perpendicular part of the angular rows counts
+        const Eigen::Vector3d z = p.orientation * Eigen::Vector3d::UnitZ();
+        j.template bottomRows<3>() = (Eigen::Matrix3d::Identity() - z * z.transpose()) * j.template bottomRows<3>();
       }
       // damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e, with steps capped for stability
       const double lambda = 0.05;
       Eigen::Matrix<double, 6, 6> jjt = j * j.transpose();
       jjt.diagonal().array() += lambda * lambda;
       Eigen::VectorXd dq = j.transpose() * jjt.ldlt().solve(e);
+      if (redundant) {
+        // posture: dq += (I - J+ J) k (q_mid - q). The projector is the exact one, from the SVD of J (a damped
+        // J+ would leak the posture into the pose near singularities); directions J barely moves count as free
+        const Eigen::VectorXd z = gain.cwiseProduct(mid - q);
+        const Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeFullV);
+        const Eigen::VectorXd& sigma = svd.singularValues();
+        Eigen::VectorXd pz = z;
+        for (Eigen::Index c = 0; c < sigma.size(); ++c) {
+          if (sigma[c] <= kFreeSingularValue) continue;
+          pz -= svd.matrixV().col(c) * svd.matrixV().col(c).dot(z);
+        }
+        // the posture has settled: nothing left to gain
+        if (converged_at >= 0 && pz.cwiseAbs().maxCoeff() < 1e-5) return best;
+        dq += pz;
+      }
       const double step = dq.cwiseAbs().maxCoeff();
       if (step > 0.2) dq *= 0.2 / step;
       q = (q + dq).cwiseMax(lower_).cwiseMin(upper_);
     }
+    if (best.ok) return best;
   }
   best.ok = false;
   best.reason = "no IK solution within joint limits (closest: " + std::to_string(best.position_error * 1000) +
@@ -248,11 +411,12 @@ void Arm::control(const mjModel* m, mjData* d, const Eigen::VectorXd& q, const E
   thread_local std::vector<mjtNum> acc, tau;
   acc.assign(static_cast<std::size_t>(m->nv), 0.0);
   tau.assign(static_cast<std::size_t>(m->nv), 0.0);
-  for (int k = 0; k < 6; ++k) {
-    acc[static_cast<std::size_t>(dof_[k])] = kp * (q[k] - d->qpos[qpos_[k]]) + kd * (qd[k] - d->qvel[dof_[k]]);
+  for (std::size_t k = 0; k < dof_.size(); ++k) {
+    const Eigen::Index i = static_cast<Eigen::Index>(k);
+    acc[static_cast<std::size_t>(dof_[k])] = kp * (q[i] - d->qpos[qpos_[k]]) + kd * (qd[i] - d->qvel[dof_[k]]);
   }
   mj_mulM(m, d, tau.data(), acc.data());
-  for (int k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < dof_.size(); ++k) {
     const int dof = dof_[k];
     double u = tau[static_cast<std::size_t>(dof)] + d->qfrc_bias[dof] + m->dof_damping[dof] * d->qvel[dof];
     const int a = actuator_[k];
@@ -265,7 +429,7 @@ void Arm::addToolForce(const mjModel* m, mjData* d, const Eigen::Vector3d& force
   thread_local std::vector<mjtNum> jacp;
   jacp.assign(3 * static_cast<std::size_t>(m->nv), 0.0);
   mj_jacSite(m, d, jacp.data(), nullptr, tcp_site_);
-  for (int k = 0; k < 6; ++k) {
+  for (std::size_t k = 0; k < dof_.size(); ++k) {
     double tau = 0;
     for (int r = 0; r < 3; ++r) tau += jacp[static_cast<std::size_t>(r * m->nv + dof_[k])] * force[r];
     const int a = actuator_[k];
@@ -275,12 +439,31 @@ void Arm::addToolForce(const mjModel* m, mjData* d, const Eigen::Vector3d& force
   }
 }
 
+double Arm::maxOpening() const {
+  if (fingers_.empty()) return 0;
+  double widest = std::abs(fingers_.front().open - fingers_.front().closed);
+  for (const Finger& f : fingers_) widest = std::min(widest, std::abs(f.open - f.closed));
+  return widest;
+}
+
 void Arm::commandGripper(mjData* d, double opening) const {
-  for (int k = 0; k < 2; ++k) d->ctrl[finger_actuator_[k]] = opening;
+  for (const Finger& f : fingers_) {
+    const double lo = std::min(f.closed, f.open), hi = std::max(f.closed, f.open);
+    d->ctrl[f.actuator] = std::clamp(f.closed + f.direction * opening, lo, hi);
+  }
+}
+
+double Arm::gripperCommand(const mjData* d) const {
+  if (fingers_.empty()) return 0;
+  const Finger& f = fingers_.front();
+  return f.direction * (d->ctrl[f.actuator] - f.closed);
 }
 
 double Arm::gripperOpening(const mjData* d) const {
-  return 0.5 * (d->qpos[finger_qpos_[0]] + d->qpos[finger_qpos_[1]]);
+  if (fingers_.empty()) return 0;
+  double sum = 0;
+  for (const Finger& f : fingers_) sum += f.direction * (d->qpos[f.qpos] - f.closed);
+  return sum / static_cast<double>(fingers_.size());
 }
 
 }  // namespace workcell::sim

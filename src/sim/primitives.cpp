@@ -1,5 +1,6 @@
 #include "workcell/sim/primitives.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
@@ -8,7 +9,7 @@ namespace workcell::sim {
 namespace {
 
 constexpr double kApproachHeight = 0.12;  // metres above a part or slot before going straight down
-constexpr double kOpenWidth = 0.04;       // finger opening when open
+constexpr double kOpenWidth = 0.04;       // finger opening when open, unless the fingers open less wide
 constexpr double kLinearSpeed = 0.15;     // m/s for straight-line approach and retreat
 constexpr double kLostDistance = 0.02;    // a carried part that drifts this far from its grasp has slipped
 
@@ -17,6 +18,9 @@ Eigen::Quaterniond toolDown(double yaw) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) *
          Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
 }
+
+// how wide an arm's fingers open to take or let go of a part
+double openWidth(const Arm& arm) { return std::min(kOpenWidth, arm.maxOpening()); }
 
 Eigen::Vector3d toEigen(const job::Vec3& v) { return {v[0], v[1], v[2]}; }
 
@@ -54,7 +58,8 @@ struct PrimitiveRunner::Impl {
   double sequence_start = -1;
   double timeout = 0;
   Eigen::VectorXd last_q;
-  double last_opening = kOpenWidth;
+  double open_width;
+  double last_opening;
   // the part held, and where it sat in the tool frame when grasped
   std::string held;
   Eigen::Vector3d held_offset = Eigen::Vector3d::Zero();
@@ -63,7 +68,8 @@ struct PrimitiveRunner::Impl {
   double open_from = -1;
   double path_time = 0;  // time along the current path, advanced by dt x speed
 
-  explicit Impl(const Arm& a, std::vector<job::Primitive> s) : arm(a), specs(std::move(s)) {}
+  explicit Impl(const Arm& a, std::vector<job::Primitive> s)
+      : arm(a), specs(std::move(s)), open_width(openWidth(a)), last_opening(open_width) {}
 
   // expands the primitives into steps from q0; nullopt with a reason when one cannot be planned
   std::optional<std::vector<Step>> plan(const PrimitiveWorld& w, Eigen::VectorXd q, std::string* reason) const {
@@ -112,6 +118,7 @@ struct PrimitiveRunner::Impl {
       out.push_back(std::move(s));
     };
     std::string held_part = held;
+    const std::string no_gripper = "robot '" + arm.name() + "' has no gripper";
     for (const job::Primitive& step : specs) {
       if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
         Pose target;
@@ -128,6 +135,7 @@ struct PrimitiveRunner::Impl {
         if (!jointMoveTo(target, "move")) return std::nullopt;
       } else if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) {
         const double yaw = pk->yaw_deg * kDegrees;
+        if (!arm.hasGripper()) return fail("pick " + pk->part + ": " + no_gripper);
         const auto at = w.positionOf(pk->part);
         if (!at) return fail("pick: unknown part '" + pk->part + "'");
         Pose above{*at + Eigen::Vector3d(0, 0, kApproachHeight), toolDown(yaw)};
@@ -157,6 +165,7 @@ struct PrimitiveRunner::Impl {
         if (!lineTo(above, "place: retreat")) return std::nullopt;
         held_part.clear();
       } else if (const auto* gr = std::get_if<job::GraspPrimitive>(&step)) {
+        if (!arm.hasGripper()) return fail("grasp " + gr->part + ": " + no_gripper);
         gripper(Step::kClose, gr->part, "grasp " + gr->part);
         held_part = gr->part;
       } else if (std::holds_alternative<job::ReleasePrimitive>(step)) {
@@ -199,7 +208,7 @@ std::optional<double> PrimitiveRunner::estimate(const PrimitiveWorld& world, con
 }
 
 void holdArm(const Arm& arm, const PrimitiveWorld& world, const Eigen::VectorXd& q, double opening) {
-  arm.control(world.model, world.data, q, Eigen::VectorXd::Zero(6));
+  arm.control(world.model, world.data, q, Eigen::VectorXd::Zero(arm.dofs()));
   arm.commandGripper(world.data, opening);
 }
 
@@ -250,7 +259,7 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
     switch (s.kind) {
       case Step::kPath: {
         // a path runs on its own clock, which slows and stops with the speed scale
-        Eigen::VectorXd q(6), qd(6);
+        Eigen::VectorXd q(m.arm.dofs()), qd(m.arm.dofs());
         const double path_t = m.path_time;
         m.path_time += dt * speed;
         s.path.sample(path_t, q, qd);
@@ -273,10 +282,10 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
         if (m.open_from < 0) m.open_from = opening;
         // open by ramping the command up from where the fingers are: both let go together, gently,
         // instead of one pad kicking the part while the other still squeezes
-        const double target = s.kind == Step::kClose ? 0.0 : std::min(kOpenWidth, m.open_from + 0.08 * t);
-        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(6));
+        const double target = s.kind == Step::kClose ? 0.0 : std::min(m.open_width, m.open_from + 0.08 * t);
+        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
         m.arm.commandGripper(world.data, target);
-        m.last_opening = s.kind == Step::kClose ? 0.0 : kOpenWidth;
+        m.last_opening = s.kind == Step::kClose ? 0.0 : m.open_width;
         // the fingers have stopped: closed on the part (or on nothing), or open
         if (m.previous_opening >= 0 && std::abs(opening - m.previous_opening) < 1e-5) {
           if (m.stable_since < 0) m.stable_since = now;
@@ -307,7 +316,7 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
       }
       case Step::kWait:
       case Step::kPress:
-        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(6));
+        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
         if (s.kind == Step::kPress) m.arm.addToolForce(world.model, world.data, Eigen::Vector3d(0, 0, -s.force));
         m.arm.commandGripper(world.data, m.last_opening);
         done = t >= s.duration;

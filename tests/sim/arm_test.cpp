@@ -29,7 +29,7 @@ class ArmTest : public workcell::testing::MujocoTest {
     data_.reset(mj_makeData(scene_.model.get()));
     scratch_.reset(mj_makeData(scene_.model.get()));
     mj_forward(scene_.model.get(), data_.get());
-    arm_ = std::make_unique<Arm>(scene_.model.get(), "left_", scene_.arms[0].velocity_limits);
+    arm_ = std::make_unique<Arm>(scene_.model.get(), scene_.arms[0]);
     // start from a ready pose, the tool pointing down 0.35 m above the table in front of the base
     Pose ready;
     ready.position = {-0.45, 0.1, 1.1};
@@ -37,9 +37,9 @@ class ArmTest : public workcell::testing::MujocoTest {
     mj_copyData(scratch_.get(), scene_.model.get(), data_.get());
     const IkResult ik = arm_->inverseKinematics(scratch_.get(), ready, arm_->jointPositions(data_.get()));
     ASSERT_TRUE(ik.ok) << ik.reason;
-    for (int k = 0; k < 6; ++k) {
-      const int j = mj_name2id(scene_.model.get(), mjOBJ_JOINT, ("left_joint" + std::to_string(k + 1)).c_str());
-      data_->qpos[scene_.model->jnt_qposadr[j]] = ik.q[k];
+    for (int k = 0; k < arm_->dofs(); ++k) {
+      const std::string& joint = scene_.arms[0].arm_joints[static_cast<std::size_t>(k)];
+      data_->qpos[scene_.model->jnt_qposadr[mj_name2id(scene_.model.get(), mjOBJ_JOINT, joint.c_str())]] = ik.q[k];
     }
     mj_forward(scene_.model.get(), data_.get());
   }
@@ -68,8 +68,8 @@ TEST_F(ArmTest, IkReachesRandomReachablePoses) {
   const Eigen::VectorXd lo = arm_->lowerLimits(), hi = arm_->upperLimits();
   const Eigen::VectorXd seed = arm_->jointPositions(data_.get());
   for (int n = 0; n < 20; ++n) {
-    Eigen::VectorXd q(6);
-    for (int k = 0; k < 6; ++k) q[k] = std::uniform_real_distribution<double>(0.6 * lo[k], 0.6 * hi[k])(rng);
+    Eigen::VectorXd q(arm_->dofs());
+    for (int k = 0; k < arm_->dofs(); ++k) q[k] = std::uniform_real_distribution<double>(0.6 * lo[k], 0.6 * hi[k])(rng);
     const Pose target = arm_->forwardKinematics(scratch_.get(), q);
     const IkResult ik = arm_->inverseKinematics(scratch_.get(), target, seed);
     ASSERT_TRUE(ik.ok) << ik.reason;
@@ -100,8 +100,8 @@ TEST_F(ArmTest, TrajectoriesRespectVelocityLimits) {
   std::mt19937 rng(3);
   const Eigen::VectorXd lo = arm_->lowerLimits(), hi = arm_->upperLimits();
   for (int n = 0; n < 10; ++n) {
-    Eigen::VectorXd a(6), b(6);
-    for (int k = 0; k < 6; ++k) {
+    Eigen::VectorXd a(arm_->dofs()), b(arm_->dofs());
+    for (int k = 0; k < arm_->dofs(); ++k) {
       a[k] = std::uniform_real_distribution<double>(0.5 * lo[k], 0.5 * hi[k])(rng);
       b[k] = std::uniform_real_distribution<double>(0.5 * lo[k], 0.5 * hi[k])(rng);
     }

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "workcell/sim/urdf_to_mjcf.hpp"
+
 namespace workcell::sim {
 
 /// A target for the tool centre point (site "<prefix>tcp"), in world coordinates.
@@ -37,20 +39,43 @@ struct JointPath {
   double velocityRatio(const Eigen::VectorXd& limits) const;
 };
 
-/// One 6-DoF arm of a compiled scene, by its name prefix: kinematics, planning and joint control.
+/// One arm of a compiled scene with 4 to 7 hinge joints: kinematics, planning, joint control and its gripper.
+///
+/// Inverse kinematics solves, by the number of joints N:
+///  - N = 6: the full tool pose (position and orientation);
+///  - N = 7: the full tool pose, and in the null space of that task a posture task that pulls each joint
+///    towards the middle of its range (see setPostureGain());
+///  - N = 4 or 5: the tool position and the direction of the tool axis (the tcp site's z axis); the
+///    rotation about the tool axis is left free, and IkResult::orientation_error is the angle between the
+///    tool axes. A 5-joint arm can usually meet both; a 4-joint arm only the axes its structure allows
+///    (e.g. pointing down for a base yaw and three pitch joints).
+/// Restarts are drawn from a fixed generator: 8 for 6 joints (unchanged, so that episodes reproduce), 16
+/// otherwise. A joint without limits is kept within -pi..pi.
 class Arm {
  public:
-  /// Binds to joints "<prefix>joint1".."<prefix>joint6", actuators of the same names, site "<prefix>tcp"
-  /// and the finger joints/actuators; throws std::runtime_error naming what is missing.
+  /// Binds to the joints, actuators, tcp site, chain bodies and fingers that meta names (see RobotMjcf);
+  /// throws std::runtime_error naming what is missing, or when the arm has fewer than 4 or more than 7
+  /// joints.
+  Arm(const mjModel* model, const RobotMjcf& meta, double acceleration_limit = 4.0);
+  /// The shipped 6-DoF arm by its name prefix: joints "<prefix>joint1".."<prefix>joint6", actuators of the
+  /// same names, site "<prefix>tcp" and fingers "<prefix>finger_left/right"; throws std::runtime_error
+  /// naming what is missing. Deprecated: use the RobotMjcf constructor.
   Arm(const mjModel* model, const std::string& prefix, std::vector<double> velocity_limits,
       double acceleration_limit = 4.0);
 
   const std::string& prefix() const { return prefix_; }
-  int dofs() const { return 6; }
+  /// The robot's name: the prefix without its trailing '_'.
+  std::string name() const;
+  /// The number of arm joints (4 to 7).
+  int dofs() const { return static_cast<int>(qpos_.size()); }
   const Eigen::VectorXd& velocityLimits() const { return velocity_limits_; }
   double accelerationLimit() const { return acceleration_limit_; }
   Eigen::VectorXd lowerLimits() const { return lower_; }
   Eigen::VectorXd upperLimits() const { return upper_; }
+
+  /// The gain of the null-space posture task of redundant arms (N > 6), per iteration; 0 turns it off.
+  void setPostureGain(double gain) { posture_gain_ = gain; }
+  double postureGain() const { return posture_gain_; }
 
   /// The arm's joint angles in d.
   Eigen::VectorXd jointPositions(const mjData* d) const;
@@ -58,7 +83,8 @@ class Arm {
   Eigen::VectorXd jointVelocities(const mjData* d) const;
   /// The tool pose for joint angles q (computed on the scratch data, which it overwrites).
   Pose forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const;
-  /// Damped least squares on the site Jacobian, within joint limits, from a seed (then seeded restarts).
+  /// Damped least squares on the site Jacobian, within joint limits, from a seed (then seeded restarts);
+  /// what is solved depends on dofs() (see the class comment). position_only solves the position alone.
   IkResult inverseKinematics(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
                              bool position_only = false) const;
 
@@ -75,11 +101,17 @@ class Arm {
   /// Adds the joint torques J^T f that make the tool push with force f (world frame, newtons) to the ctrl
   /// that control() wrote; d must hold the current kinematics.
   void addToolForce(const mjModel* m, mjData* d, const Eigen::Vector3d& force) const;
-  /// Commands both fingers to an opening per finger (0 closed .. 0.04 open), force-limited by the model.
+
+  /// True when the arm has driven fingers.
+  bool hasGripper() const { return !fingers_.empty(); }
+  /// The widest opening every driven finger can reach (metres from closed); 0 without a gripper.
+  double maxOpening() const;
+  /// Commands each driven finger to an opening in metres from its closed position (0 closed), clamped to
+  /// its range; force-limited by the model. Does nothing without a gripper.
   void commandGripper(mjData* d, double opening) const;
-  /// The opening the fingers are commanded to now.
-  double gripperCommand(const mjData* d) const { return d->ctrl[finger_actuator_[0]]; }
-  /// The current opening of the fingers (mean of both).
+  /// The opening the fingers are commanded to now (of the first driven finger); 0 without a gripper.
+  double gripperCommand(const mjData* d) const;
+  /// The current opening of the fingers: the mean over the driven fingers; 0 without a gripper.
   double gripperOpening(const mjData* d) const;
 
   /// The tcp site's id.
@@ -88,18 +120,40 @@ class Arm {
   std::vector<Eigen::Vector3d> linkChain(const mjData* d) const;
 
  private:
+  // the MuJoCo names to bind to
+  struct Binding {
+    std::vector<std::string> joints, actuators;
+    std::string tcp_site;
+    std::vector<std::string> chain_bodies;
+    bool chain_optional = false;  // skip chain bodies the model lacks (the old constructor's list)
+    std::vector<std::string> finger_joints, finger_actuators;
+    std::vector<double> finger_closed, finger_open;  // empty: the joint ranges
+    std::vector<double> lower, upper;                // for joints without limits; empty: -pi..pi
+    std::string source;                              // for messages
+  };
+  struct Finger {
+    int qpos = -1;
+    int actuator = -1;
+    double closed = 0;     // joint value when closed
+    double open = 0;       // joint value when fully open
+    double direction = 1;  // +1 when opening increases the joint value
+  };
+  void bind(const Binding& b);
+  template <int Cols>
+  IkResult solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only) const;
+
   const mjModel* model_;
   std::string prefix_;
-  int qpos_[6];
-  int dof_[6];
-  int actuator_[6];
-  int finger_qpos_[2];
-  int finger_actuator_[2];
-  int tcp_site_;
+  std::vector<int> qpos_;
+  std::vector<int> dof_;
+  std::vector<int> actuator_;
+  std::vector<Finger> fingers_;
+  int tcp_site_ = -1;
   std::vector<int> chain_bodies_;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd velocity_limits_;
   double acceleration_limit_;
+  double posture_gain_ = 0.5;
 };
 
 }  // namespace workcell::sim

@@ -31,7 +31,8 @@ struct PrimitiveOutcome {
 
 /// Runs the typed primitives of one task on one arm (docs/method.md section 3): plans each from the arm's state when it starts, estimates
 /// the whole sequence before running, steps the controller every physics step, and fails (as a value) on
-/// no IK solution, a grasp that closed on nothing, a part lost while carrying, or a timeout.
+/// no IK solution, a pick or grasp on an arm without a gripper, a grasp that closed on nothing, a part lost
+/// while carrying, or a timeout. Works for arms of any supported number of joints (Arm::dofs()).
 class PrimitiveRunner {
  public:
   PrimitiveRunner(const Arm& arm, std::vector<job::Primitive> primitives);
