@@ -21,6 +21,12 @@ std::size_t armIndex(const SceneSpec& spec, const std::string& name) {
   throw std::logic_error("no arm '" + name + "' in the scene");
 }
 
+// an idle arm keeps its gripper open if it is more than half open, else closed
+double heldOpening(const Arm& arm, const mjData* d) {
+  const double open = std::min(0.04, arm.maxOpening());
+  return arm.gripperOpening(d) > open / 2 ? open : 0.0;
+}
+
 }  // namespace
 
 RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
@@ -90,7 +96,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   scratch_.reset(mj_makeData(m));
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
     const std::string& name = spec.arms[k].name;
-    arms_[name] = std::make_unique<Arm>(m, name + "_", scene->arms()[k].velocity_limits);
+    arms_[name] = std::make_unique<Arm>(m, scene->arms()[k]);
   }
   for (const auto& h : spec.humans) {
     humans_[h.name] = std::make_unique<human::HumanProxy>(m, h.name, job.findWorker(h.name)->walk_speed);
@@ -231,7 +237,7 @@ void PhysicsExecutor::stepOnce() {
   for (auto& [name, arm] : arms_) {
     auto busy = busy_.find(name);
     if (busy == busy_.end()) {
-      holdArm(*arm, w, home_[name], arm->gripperOpening(d) > 0.02 ? 0.04 : 0.0);
+      holdArm(*arm, w, home_[name], heldOpening(*arm, d));
       continue;
     }
     Running& r = tasks_.at(busy->second);
@@ -254,7 +260,7 @@ void PhysicsExecutor::stepOnce() {
       r.end = clock_.now();
       home_[name] = arm->jointPositions(d);
       busy_.erase(busy);
-      holdArm(*arm, w, home_[name], arm->gripperOpening(d) > 0.02 ? 0.04 : 0.0);
+      holdArm(*arm, w, home_[name], heldOpening(*arm, d));
     }
   }
   // people: their skills move the mocap bodies

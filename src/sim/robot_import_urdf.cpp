@@ -599,14 +599,16 @@ class UrdfImporter {
     for (auto& g : collisions) body.collisions.push_back(std::move(g));
   }
 
-  // a moving body needs mass; MuJoCo needs positive principal moments obeying A + B >= C
+  // every body needs mass; MuJoCo needs positive principal moments obeying A + B >= C
   void finishInertials() {
     for (auto& body : bodies_) {
       Inertial& in = body.inertial;
       const std::string& file = body.source->file;
-      if (body.joint != nullptr && in.mass <= 0) {
-        warn(file + ": link '" + body.head_link + "' moves but has no mass; given " + num(kTinyMass) + " kg and " +
-             num(kTinyInertia) + " kg m^2");
+      if (in.mass <= 0) {
+        // MuJoCo refuses a body without mass whose geoms carry none either (ours are massless), even a
+        // fixed one: "body mass is too small"
+        warn(file + ": link '" + body.head_link + "' " + (body.joint != nullptr ? "moves but has" : "has") +
+             " no mass; given " + num(kTinyMass) + " kg and " + num(kTinyInertia) + " kg m^2");
         in.mass = kTinyMass;
         in.com = Vector3d::Zero();
         in.inertia = kTinyInertia * Matrix3d::Identity();
