@@ -1,8 +1,9 @@
-// Importing a robot arm for a worker: the shipped arm by its own rules, any other URDF by the general ones.
+// Importing a robot arm for a worker: the shipped arm by its own rules, any other URDF or MJCF by the general ones.
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "robot_import_mjcf.hpp"
 #include "robot_import_urdf.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
@@ -19,7 +20,7 @@ std::string_view toString(GripperMode mode) {
 
 RobotMjcf importRobot(const RobotModelSpec& spec, const std::string& prefix, const MountPose& mount,
                       const std::string& models_dir) {
-  if (!spec.mjcf.empty()) throw std::runtime_error("MJCF robots are not supported yet: " + spec.mjcf);
+  if (!spec.mjcf.empty()) return detail::importMjcfRobot(spec, prefix, mount, models_dir);
   if (!spec.urdf.empty()) return detail::importUrdfRobot(spec, prefix, mount, models_dir);
 
   // the shipped arm keeps the converter that recorded episodes were made with, byte for byte

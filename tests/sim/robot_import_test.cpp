@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <numbers>
 #include <random>
@@ -560,11 +561,285 @@ TEST_F(RobotImportTest, JointTuningScalesWithCarriedInertia) {
   EXPECT_NEAR(m->dof_damping[0], 2.0 * (m->dof_armature[0] * 10 + m->dof_armature[0]), 1e-9);
 }
 
-// Tests that MJCF robots are refused with a clear message for now.
-TEST_F(RobotImportTest, MjcfRobotsAreNotSupportedYet) {
-  RobotModelSpec s;
-  s.mjcf = "/some/robot.xml";
-  EXPECT_THAT(expectThrow(s), HasSubstr("MJCF robots are not supported yet: /some/robot.xml"));
+// a Menagerie-style MJCF arm: defaults in an included file (class hierarchy, childclass), a binary STL
+// mesh under meshdir, links link1 .. link7 with hinges j1 .. j7, a hand with two slide fingers coupled by
+// a joint equality, model actuators (a motor with gear on j1, a position servo with forcerange on
+// finger_a), a floor plane and a light. Angles in degrees or radians; `link0_extra` goes into link0.
+struct MjcfArm {
+  bool degrees = true;
+  std::string link0_extra;
+  std::string defaults_text;  // replaces the defaults file when not empty
+};
+
+std::string angle(bool degrees, double deg) {
+  std::ostringstream os;
+  os << std::setprecision(17) << (degrees ? deg : deg * std::numbers::pi / 180.0);
+  return os.str();
+}
+
+void writeMjcfArm(const fs::path& dir, const MjcfArm& a) {
+  const bool d = a.degrees;
+  const std::string r170 = angle(d, -170) + " " + angle(d, 170);
+  writeText(dir / "parts" / "defaults.xml",
+            !a.defaults_text.empty()
+                ? a.defaults_text
+                : "<mujoco>\n<default>\n  <geom condim=\"3\"/>\n  <default class=\"arm\">\n"
+                  "    <joint " + std::string(d ? "" : "limited=\"true\" ") + "range=\"" + r170 +
+                      "\" damping=\"2\" armature=\"0.1\"/>\n"
+                  "    <geom rgba=\"0.2 0.3 0.4 1\"/>\n"
+                  "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" group=\"2\" density=\"0\" "
+                  "material=\"grey\"/></default>\n"
+                  "    <default class=\"collision\"><geom group=\"3\" type=\"capsule\" size=\"0.03 0.04\"/></default>\n"
+                  "    <default class=\"finger\">\n      <joint type=\"slide\" " + std::string(d ? "" : "limited=\"true\" ") +
+                      "range=\"0 0.04\" damping=\"10\" armature=\"0.01\"/>\n"
+                  "      <default class=\"pad\"><geom type=\"box\" size=\"0.005 0.01 0.02\" rgba=\"0.9 0.1 0.1 1\" "
+                  "mass=\"0.05\"/></default>\n    </default>\n  </default>\n</default>\n</mujoco>\n");
+  writeBinaryStl(dir / "assets" / "link.stl", 0.03f, 0.03f, 0.05f);
+  std::ostringstream x;
+  x << "<mujoco model=\"menagerie_style\">\n  <compiler angle=\"" << (d ? "degree" : "radian") << "\" meshdir=\"assets\""
+    << (d ? " autolimits=\"true\"" : "") << "/>\n  <option timestep=\"0.002\"/>\n"
+    << "  <include file=\"parts/defaults.xml\"/>\n"
+    << "  <asset>\n    <mesh file=\"link.stl\"/>\n    <material name=\"grey\" rgba=\"0.5 0.5 0.5 1\"/>\n"
+    << "    <texture name=\"unused\" type=\"2d\" file=\"missing.png\"/>\n  </asset>\n"
+    << "  <worldbody>\n    <light name=\"top\" pos=\"0 0 2\"/>\n"
+    << "    <geom name=\"floor\" type=\"plane\" size=\"1 1 0.1\"/>\n"
+    << "    <body name=\"link0\" childclass=\"arm\">\n" << a.link0_extra
+    << "      <geom name=\"link0_visual\" class=\"visual\" type=\"mesh\" mesh=\"link\"/>\n"
+    << "      <geom name=\"link0_collision\" class=\"collision\"/>\n";
+  std::string close;
+  for (int k = 1; k <= 7; ++k) {
+    const std::string n = std::to_string(k);
+    x << "<body name=\"link" << n << "\" pos=\"0 0 0.1\"" << (k == 2 ? " euler=\"0 0 " + angle(d, 90) + "\"" : "")
+      << ">\n<inertial pos=\"0 0 0.05\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>\n"
+      << "<joint name=\"j" << n << "\" axis=\"" << (k % 2 == 1 ? "0 0 1" : "0 1 0") << "\""
+      << (k == 4 ? " range=\"" + angle(d, -120) + " " + angle(d, 10) + "\"" : "") << "/>\n"
+      << "<geom name=\"link" << n << "_visual\" class=\"visual\" type=\"mesh\" mesh=\"link\"/>\n"
+      << "<geom name=\"link" << n << "_collision\" class=\"collision\"/>\n";
+    close += "</body>\n";
+  }
+  x << "<body name=\"hand\" pos=\"0 0 0.1\">\n<geom name=\"hand_collision\" type=\"box\" size=\"0.04 0.02 0.01\" "
+       "mass=\"0.3\"/>\n";
+  for (const char* f : {"a", "b"}) {
+    x << "<body name=\"finger_" << f << "\" pos=\"0 0 0.02\">\n<joint name=\"finger_" << f
+      << "_joint\" class=\"finger\" axis=\"" << (f[0] == 'a' ? "1 0 0" : "-1 0 0") << "\"/>\n<geom name=\"finger_"
+      << f << "_pad\" class=\"pad\" pos=\"0 0 0.02\"/>\n</body>\n";
+  }
+  x << "</body>\n" << close << "    </body>\n  </worldbody>\n"
+    << "  <equality>\n    <joint joint1=\"finger_b_joint\" joint2=\"finger_a_joint\"/>\n  </equality>\n"
+    << "  <actuator>\n    <motor name=\"m1\" joint=\"j1\" ctrlrange=\"-2 2\" gear=\"40\"/>\n"
+    << "    <position name=\"fa\" joint=\"finger_a_joint\" kp=\"100\" ctrlrange=\"0 0.04\" forcerange=\"-30 30\"/>\n"
+    << "  </actuator>\n  <keyframe><key name=\"home\" qpos=\"0 0 0 0 0 0 0 0 0\"/></keyframe>\n</mujoco>\n";
+  writeText(dir / "arm.xml", x.str());
+}
+
+class MjcfImportTest : public RobotImportTest {
+ protected:
+  RobotModelSpec mjcfSpec(const MjcfArm& a = {}, GripperMode gripper = GripperMode::kOwn) {
+    writeMjcfArm(dir_, a);
+    RobotModelSpec s;
+    s.mjcf = (dir_ / "arm.xml").string();
+    s.tool = "link7";
+    s.gripper = gripper;
+    if (gripper == GripperMode::kOwn) s.fingers = {"finger_a_joint", "finger_b_joint"};
+    s.tcp_offset = {0, 0, 0.15};
+    return s;
+  }
+
+  static bool anyWarning(const RobotMjcf& r, const std::string& part) {
+    for (const auto& w : r.warnings) {
+      if (w.find(part) != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  // checks the tcp site sits at tcp_offset in the tool body (FK at q = 0)
+  void expectTcpAt(const mjModel* m, const char* body, double dz) {
+    mj_forward(m, data_.get());
+    const int site = mj_name2id(m, mjOBJ_SITE, "p_tcp");
+    const int b = mj_name2id(m, mjOBJ_BODY, body);
+    ASSERT_GE(site, 0);
+    ASSERT_GE(b, 0);
+    const double* sp = data_->site_xpos + 3 * site;
+    const double* bp = data_->xpos + 3 * b;
+    const double* bz = data_->xmat + 9 * b;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(sp[k] - bp[k], dz * bz[3 * k + 2], 1e-9);
+  }
+};
+
+// Tests that a degree-model arm with its own fingers imports with prefixed names, radian ranges, the
+// effort of its actuators, expanded default classes, coupled fingers and the tcp at the offset.
+TEST_F(MjcfImportTest, OwnFingersFromDegreeModel) {
+  const RobotMjcf r = import(mjcfSpec());
+  EXPECT_EQ(r.base_body, "p_mount");
+  EXPECT_THAT(r.arm_joints, ::testing::ElementsAre("p_j1", "p_j2", "p_j3", "p_j4", "p_j5", "p_j6", "p_j7"));
+  EXPECT_NEAR(r.lower_limits[0], -170 * std::numbers::pi / 180, 1e-9);
+  EXPECT_NEAR(r.upper_limits[3], 10 * std::numbers::pi / 180, 1e-9);
+  EXPECT_DOUBLE_EQ(r.effort_limits[0], 80.0);
+  EXPECT_DOUBLE_EQ(r.effort_limits[1], 100.0);
+  EXPECT_DOUBLE_EQ(r.velocity_limits[0], 2.0);
+  EXPECT_THAT(r.finger_joints, ::testing::ElementsAre("p_finger_a_joint"));  // b follows a
+  EXPECT_THAT(r.finger_effort_limits, ::testing::ElementsAre(30.0));
+  EXPECT_THAT(r.finger_upper_limits, ::testing::ElementsAre(0.04));
+  EXPECT_THAT(r.touch_sensors, ::testing::ElementsAre("p_finger_a_touch", "p_finger_b_touch"));
+  // 7 link inertials, the hand's and the pads' masses, and link0's capsule at density 1000
+  const double capsule = std::numbers::pi * 0.03 * 0.03 * 0.08 + 4.0 / 3.0 * std::numbers::pi * std::pow(0.03, 3);
+  EXPECT_NEAR(r.mass, 7.0 + 0.3 + 0.1 + 1000 * capsule, 1e-9);
+  EXPECT_EQ(r.chain_bodies.front(), "p_mount");
+  EXPECT_EQ(r.chain_bodies.back(), "p_link7");
+  EXPECT_EQ(r.files.size(), 1u);
+  EXPECT_THAT(r.files[0].name, ::testing::MatchesRegex("p_[0-9a-f]{16}_link\\.stl"));
+  EXPECT_TRUE(anyWarning(r, "no velocity limits; the arm joints use 2 rad/s"));
+  EXPECT_TRUE(anyWarning(r, "effort of joints j2, j3, j4, j5, j6, j7; using 100 N m"));
+  EXPECT_TRUE(anyWarning(r, "left out: keyframe, option"));
+  EXPECT_THAT(r.body, ::testing::Not(HasSubstr("class=")));
+  EXPECT_THAT(r.body, ::testing::Not(HasSubstr("light")));
+
+  const auto m = compileAndStep(r);
+  double compiled_mass = 0;
+  for (int b = 1; b < m->nbody; ++b) compiled_mass += m->body_mass[b];
+  EXPECT_NEAR(r.mass, compiled_mass, 1e-9);
+  EXPECT_EQ(m->njnt, 9);
+  EXPECT_EQ(m->nu, 8);
+  EXPECT_EQ(m->neq, 1);
+  EXPECT_EQ(m->eq_obj1id[0], mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_b_joint"));
+  EXPECT_EQ(m->eq_obj2id[0], mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_a_joint"));
+  const int j4 = mj_name2id(m.get(), mjOBJ_JOINT, "p_j4");
+  EXPECT_TRUE(m->jnt_limited[j4]);
+  EXPECT_NEAR(m->jnt_range[2 * j4], -120 * std::numbers::pi / 180, 1e-9);
+  // the body euler in degrees became a quaternion
+  const int l2 = mj_name2id(m.get(), mjOBJ_BODY, "p_link2");
+  EXPECT_NEAR(m->body_quat[4 * l2], std::cos(std::numbers::pi / 4), 1e-9);
+  EXPECT_NEAR(m->body_quat[4 * l2 + 3], std::sin(std::numbers::pi / 4), 1e-9);
+  // default classes: rgba from "arm" through childclass, contact bits rewritten, type from "collision"
+  const int vis = mj_name2id(m.get(), mjOBJ_GEOM, "p_link0_visual");
+  EXPECT_FLOAT_EQ(m->geom_rgba[4 * vis + 2], 0.4f);
+  EXPECT_EQ(m->geom_contype[vis], 0);
+  EXPECT_EQ(m->geom_group[vis], 1);
+  EXPECT_EQ(m->geom_type[vis], mjGEOM_MESH);
+  const int col = mj_name2id(m.get(), mjOBJ_GEOM, "p_link3_collision");
+  EXPECT_EQ(m->geom_type[col], mjGEOM_CAPSULE);
+  EXPECT_EQ(m->geom_contype[col], contact_bits::kArm);
+  EXPECT_EQ(m->geom_conaffinity[col], 0);
+  EXPECT_EQ(m->geom_group[col], 3);
+  const int pad = mj_name2id(m.get(), mjOBJ_GEOM, "p_finger_b_pad");
+  EXPECT_EQ(m->geom_contype[pad], contact_bits::kPad);
+  EXPECT_FLOAT_EQ(m->geom_rgba[4 * pad], 0.9f);
+  const int fa = mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_a_joint");
+  EXPECT_EQ(m->jnt_type[fa], mjJNT_SLIDE);
+  EXPECT_NEAR(m->dof_damping[m->jnt_dofadr[fa]], 10.0, 1e-12);
+  // the arm link inertials are kept: the mesh visuals have density 0
+  EXPECT_NEAR(m->body_mass[mj_name2id(m.get(), mjOBJ_BODY, "p_link5")], 1.0, 1e-9);
+  EXPECT_EQ(mj_name2id(m.get(), mjOBJ_LIGHT, "p_top"), -1);
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_SENSOR, "p_j1_pos"), 0);
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_SENSOR, "p_finger_a_touch"), 0);
+  mj_resetData(m.get(), data_.get());
+  expectTcpAt(m.get(), "p_link7", 0.15);
+  // the follower tracks its leader
+  data_->ctrl[mj_name2id(m.get(), mjOBJ_ACTUATOR, "p_finger_a")] = 0.03;
+  for (int k = 0; k < 500; ++k) mj_step(m.get(), data_.get());
+  const int fb = mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_b_joint");
+  EXPECT_GT(data_->qpos[m->jnt_qposadr[fa]], 0.01);
+  EXPECT_NEAR(data_->qpos[m->jnt_qposadr[fb]], data_->qpos[m->jnt_qposadr[fa]], 2e-3);
+}
+
+// Tests that a radian model gives the same ranges unconverted.
+TEST_F(MjcfImportTest, RadianModelKeepsRanges) {
+  MjcfArm a;
+  a.degrees = false;
+  const RobotMjcf r = import(mjcfSpec(a, GripperMode::kNone));
+  EXPECT_NEAR(r.lower_limits[0], -170 * std::numbers::pi / 180, 1e-9);
+  EXPECT_NEAR(r.lower_limits[3], -120 * std::numbers::pi / 180, 1e-9);
+  const auto m = compileAndStep(r);
+  const int l2 = mj_name2id(m.get(), mjOBJ_BODY, "p_link2");
+  EXPECT_NEAR(m->body_quat[4 * l2 + 3], std::sin(std::numbers::pi / 4), 1e-9);
+}
+
+// Tests that without a gripper the model's fingers are removed with a warning and the tcp is at the offset.
+TEST_F(MjcfImportTest, GripperNoneRemovesFingers) {
+  const RobotMjcf r = import(mjcfSpec({}, GripperMode::kNone));
+  EXPECT_TRUE(r.finger_joints.empty());
+  EXPECT_TRUE(anyWarning(r, "joint 'finger_a_joint' (slide, body 'finger_a') is neither in the chain nor a finger"));
+  EXPECT_TRUE(anyWarning(r, "equality joint '(unnamed)'"));
+  const auto m = compileAndStep(r);
+  EXPECT_EQ(m->njnt, 7);
+  EXPECT_EQ(m->neq, 0);
+  mj_resetData(m.get(), data_.get());
+  expectTcpAt(m.get(), "p_link7", 0.15);
+}
+
+// Tests that the workcell gripper hangs from the tool body, its tcp 0.10 beyond the offset.
+TEST_F(MjcfImportTest, WorkcellGripperAttachesAtTool) {
+  const RobotMjcf r = import(mjcfSpec({}, GripperMode::kWorkcell));
+  EXPECT_THAT(r.finger_joints, ::testing::ElementsAre("p_finger_left_joint", "p_finger_right_joint"));
+  EXPECT_THAT(r.touch_sensors, ::testing::ElementsAre("p_finger_left_touch", "p_finger_right_touch"));
+  EXPECT_EQ(r.chain_bodies.back(), "p_tcp");
+  const auto m = compileAndStep(r);
+  double compiled_mass = 0;
+  for (int b = 1; b < m->nbody; ++b) compiled_mass += m->body_mass[b];
+  EXPECT_NEAR(r.mass, compiled_mass, 1e-9);
+  EXPECT_EQ(m->njnt, 9);
+  EXPECT_EQ(mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_a_joint"), -1);
+  mj_resetData(m.get(), data_.get());
+  expectTcpAt(m.get(), "p_link7", 0.25);
+}
+
+// Tests that a free joint in the robot is refused naming the file and the body.
+TEST_F(MjcfImportTest, FreeJointIsRejected) {
+  MjcfArm a;
+  a.link0_extra = "<freejoint name=\"float\"/>\n";
+  const std::string msg = expectThrow(mjcfSpec(a));
+  EXPECT_THAT(msg, HasSubstr("arm.xml:"));
+  EXPECT_THAT(msg, HasSubstr("body 'link0' has a free joint"));
+}
+
+// Tests that a chain of 3 hinges is refused with the count.
+TEST_F(MjcfImportTest, ShortChainIsRejected) {
+  RobotModelSpec s = mjcfSpec();
+  s.tool = "link3";
+  EXPECT_THAT(expectThrow(s), HasSubstr("has 3 hinge joints (j1, j2, j3); an arm needs 4 to 7"));
+}
+
+// Tests that an unknown tool body is refused listing the bodies.
+TEST_F(MjcfImportTest, UnknownToolIsRejected) {
+  RobotModelSpec s = mjcfSpec();
+  s.tool = "flange";
+  EXPECT_THAT(expectThrow(s), HasSubstr("no body 'flange' (the tool) below the base 'link0'; bodies: link0, link1"));
+}
+
+// Tests that a hinge named as a finger is refused.
+TEST_F(MjcfImportTest, HingeFingerIsRejected) {
+  RobotModelSpec s = mjcfSpec();
+  s.tool = "link5";
+  s.fingers = {"j7"};
+  EXPECT_THAT(expectThrow(s), HasSubstr("finger joint 'j7' is a hinge"));
+}
+
+// Tests that a missing mesh file is named.
+TEST_F(MjcfImportTest, MissingMeshIsNamed) {
+  const RobotModelSpec s = mjcfSpec();
+  fs::remove(dir_ / "assets" / "link.stl");
+  EXPECT_THAT(expectThrow(s), HasSubstr((dir_ / "assets" / "link.stl").string() + "' not found"));
+}
+
+// Tests that malformed XML in an included file names that file and the line.
+TEST_F(MjcfImportTest, MalformedXmlNamesFileAndLine) {
+  MjcfArm a;
+  a.defaults_text = "<mujoco>\n<default>\n<geom rgba=\"1 1 1 1\">\n</default>\n</mujoco>\n";
+  const std::string msg = expectThrow(mjcfSpec(a));
+  EXPECT_THAT(msg, HasSubstr((dir_ / "parts" / "defaults.xml").string() + ":"));
+  EXPECT_THAT(msg, HasSubstr("not valid XML"));
+}
+
+// Tests that a range without limited under MuJoCo 2.2.2's default autolimits="false" is refused, as
+// MuJoCo refuses it.
+TEST_F(MjcfImportTest, RangeWithoutLimitedNeedsAutolimits) {
+  MjcfArm a;
+  a.degrees = false;
+  a.defaults_text =
+      "<mujoco><default><default class=\"arm\"><joint range=\"-1 1\"/><default class=\"visual\"/>"
+      "<default class=\"collision\"/><default class=\"finger\"><default class=\"pad\"/></default></default>"
+      "</default></mujoco>";
+  EXPECT_THAT(expectThrow(mjcfSpec(a, GripperMode::kNone)), HasSubstr("has range but not limited"));
 }
 
 }  // namespace

@@ -1,0 +1,1173 @@
+// Importing an MJCF arm: includes, expanded default classes, radians, prefixed names, the chain, fingers.
+#include "robot_import_mjcf.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <locale>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <tinyxml2.h>
+
+#include "mesh_assets.hpp"
+#include "workcell/mujoco/mjcf_text.hpp"
+
+namespace workcell::sim::detail {
+namespace {
+
+namespace fs = std::filesystem;
+using mjcf::num;
+using mjcf::vec3;
+
+constexpr int kMaxIncludeDepth = 8;
+constexpr double kDefaultHingeEffort = 100.0;  // N m
+constexpr double kDefaultSlideEffort = 100.0;  // N
+constexpr double kFingerForceTravel = 0.05;    // m: a finger servo's kp is its force at 5 cm of error
+constexpr double kDefaultDensity = 1000.0;     // kg/m^3, MuJoCo's
+constexpr const char* kPadFriction = "1.5 0.02 0.001";
+constexpr const char* kPadSolref = "0.004 1";
+constexpr const char* kPadSolimp = "0.95 0.99 0.001";
+constexpr double kTouchMargin = 0.002;  // m around a pad
+
+using Attrs = std::vector<std::pair<std::string, std::string>>;
+
+// one MJCF element with where it was written; includes are already spliced in
+struct Node {
+  std::string tag;
+  Attrs attrs;
+  std::vector<Node> kids;
+  std::string file;
+  int line = 0;
+  std::string raw;  // generated MJCF appended inside the element
+
+  const std::string* get(const std::string& key) const {
+    for (const auto& [k, v] : attrs) {
+      if (k == key) return &v;
+    }
+    return nullptr;
+  }
+  std::string value(const std::string& key, const std::string& fallback = "") const {
+    const std::string* v = get(key);
+    return v ? *v : fallback;
+  }
+  void set(const std::string& key, const std::string& v) {
+    for (auto& [k, old] : attrs) {
+      if (k == key) {
+        old = v;
+        return;
+      }
+    }
+    attrs.emplace_back(key, v);
+  }
+  void erase(const std::string& key) {
+    attrs.erase(std::remove_if(attrs.begin(), attrs.end(), [&](const auto& a) { return a.first == key; }),
+                attrs.end());
+  }
+  std::string where() const { return file + ":" + std::to_string(line); }
+  std::string label() const {
+    const std::string* n = get("name");
+    return tag + (n ? " '" + *n + "'" : " (unnamed)");
+  }
+};
+
+[[noreturn]] void fail(const Node& n, const std::string& what) {
+  throw std::runtime_error(n.where() + ": " + n.label() + ": " + what);
+}
+
+std::vector<double> numbers(const std::string& text) {
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  std::vector<double> out;
+  double v = 0;
+  while (in >> v) out.push_back(v);
+  return out;
+}
+
+std::string numList(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) {
+    if (!out.empty()) out += ' ';
+    out += num(x);
+  }
+  return out;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out.empty() ? "none" : out;
+}
+
+std::string stripJointSuffix(const std::string& name) {
+  const std::string suffix = "_joint";
+  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return name.substr(0, name.size() - suffix.size());
+  }
+  return name;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+void write(std::ostringstream& os, const Node& n, int depth) {
+  const std::string ind(static_cast<std::size_t>(depth) * 2, ' ');
+  os << ind << "<" << n.tag;
+  for (const auto& [k, v] : n.attrs) os << " " << k << "=\"" << xmlEscape(v) << "\"";
+  if (n.kids.empty() && n.raw.empty()) {
+    os << "/>\n";
+    return;
+  }
+  os << ">\n";
+  for (const Node& k : n.kids) write(os, k, depth + 1);
+  os << n.raw;
+  os << ind << "</" << n.tag << ">\n";
+}
+
+// the file's elements with every <include> replaced by the included file's top-level elements
+Node convert(const tinyxml2::XMLElement& e, const std::string& file, int depth);
+
+std::vector<Node> loadIncluded(const Node& include, const std::string& including_file, int depth) {
+  const std::string* name = include.get("file");
+  if (name == nullptr) fail(include, "<include> needs a file attribute");
+  if (depth >= kMaxIncludeDepth) {
+    fail(include, "includes nest deeper than " + std::to_string(kMaxIncludeDepth) + " files (a cycle?)");
+  }
+  fs::path path = fs::path(*name);
+  if (path.is_relative()) path = fs::path(including_file).parent_path() / path;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) fail(include, "included file '" + path.string() + "' not found");
+  const std::string file = path.lexically_normal().string();
+  tinyxml2::XMLDocument doc;
+  const std::string text = readBytes(file);
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error(file + ":" + std::to_string(doc.ErrorLineNum()) + ": not valid XML (" +
+                             doc.ErrorStr() + ")");
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "mujoco") {
+    throw std::runtime_error(file + ": an included file needs a <mujoco> root element");
+  }
+  return convert(*root, file, depth + 1).kids;
+}
+
+Node convert(const tinyxml2::XMLElement& e, const std::string& file, int depth) {
+  Node n;
+  n.tag = e.Name();
+  n.file = file;
+  n.line = e.GetLineNum();
+  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
+    n.attrs.emplace_back(a->Name(), a->Value());
+  }
+  for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    if (std::string(c->Name()) == "include") {
+      Node inc = convert(*c, file, depth);
+      for (Node& k : loadIncluded(inc, file, depth)) n.kids.push_back(std::move(k));
+    } else {
+      n.kids.push_back(convert(*c, file, depth));
+    }
+  }
+  return n;
+}
+
+Node loadModel(const std::string& path) {
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw std::runtime_error("cannot read robot model '" + path + "'");
+  tinyxml2::XMLDocument doc;
+  const std::string text = readBytes(path);
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error(path + ":" + std::to_string(doc.ErrorLineNum()) + ": not valid XML (" +
+                             doc.ErrorStr() + ")");
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "mujoco") {
+    throw std::runtime_error(path + ": not a MuJoCo model (no <mujoco> root element)");
+  }
+  return convert(*root, path, 0);
+}
+
+bool isActuatorTag(const std::string& tag) {
+  static const std::set<std::string> tags{"general", "motor", "position", "velocity", "cylinder", "muscle",
+                                          "intvelocity", "adhesion", "damper"};
+  return tags.count(tag) != 0;
+}
+
+// a default class: the attributes it gives each element kind, and its parent
+struct DefaultClass {
+  std::string parent;
+  std::map<std::string, Attrs> by_tag;
+};
+
+class MjcfImporter {
+ public:
+  MjcfImporter(const RobotModelSpec& spec, std::string prefix, std::string models_dir)
+      : spec_(spec), prefix_(std::move(prefix)), models_dir_(std::move(models_dir)), file_(spec.mjcf),
+        meshes_(prefix_, spec.mjcf) {
+    out_.prefix = prefix_;
+    out_.source = spec.mjcf;
+    out_.gripper = spec.gripper;
+  }
+
+  RobotMjcf run(const MountPose& mount) {
+    root_ = loadModel(file_);
+    readCompiler();
+    for (const Node& k : root_.kids) {
+      if (k.tag == "default") readDefault(k, "");
+    }
+    collectSections();
+    Node base = takeBase();
+    expandBody(base, inherited_class_);
+    convertAngles(base);
+    checkElements(base);
+    std::vector<Node*> path = findTool(base);
+    classifyJoints(base, path);
+    readActuators();
+    prepareAssets(base);
+    handleGeoms(base, false);
+    computeMass(base);
+    keepEqualitiesAndContacts(base);
+    emitArm();
+
+    prefixNames(base);
+    for (Node& a : assets_) prefixNames(a);
+    // chain: the mount, then base .. tool, then the gripper's bodies up to its tcp
+    out_.base_body = prefix_ + "mount";
+    out_.chain_bodies.push_back(out_.base_body);
+    for (const Node* b : path) out_.chain_bodies.push_back(b->value("name"));
+    addGripper(path.back());
+    // adding sites moves bodies in memory: the path is not used after this
+    addSites(base);
+    out_.tcp_site = prefix_ + "tcp";
+
+    Node mount_body;
+    mount_body.tag = "body";
+    mount_body.attrs = {{"name", out_.base_body},
+                        {"pos", vec3(mount.pos[0], mount.pos[1], mount.pos[2])},
+                        {"quat", num(std::cos(mount.yaw / 2)) + " 0 0 " + num(std::sin(mount.yaw / 2))}};
+    mount_body.kids.push_back(std::move(base));
+    std::ostringstream body;
+    write(body, mount_body, 1);
+    out_.body = body.str();
+    std::ostringstream assets;
+    for (const Node& a : assets_) write(assets, a, 2);
+    out_.assets = assets.str();
+    std::ostringstream eq;
+    for (Node& e : equalities_) {
+      prefixNames(e);
+      write(eq, e, 1);
+    }
+    out_.equalities = eq.str() + gripper_equalities_;
+    std::ostringstream contacts;
+    for (Node& c : excludes_) {
+      prefixNames(c);
+      write(contacts, c, 1);
+    }
+    out_.contacts = contacts.str();
+    out_.actuators = actuators_.str() + gripper_actuators_;
+    out_.sensors = sensors_.str() + touch_sensors_.str() + gripper_sensors_;
+    out_.files = meshes_.takeFiles();
+    for (auto& f : other_files_) out_.files.push_back(std::move(f));
+    return std::move(out_);
+  }
+
+ private:
+  void warn(const std::string& line) { out_.warnings.push_back(file_ + ": " + line); }
+
+  // <compiler>: the units and folders of the model
+  void readCompiler() {
+    static const std::set<std::string> handled{"angle", "meshdir", "texturedir", "assetdir", "eulerseq",
+                                               "autolimits", "inertiafromgeom"};
+    for (const Node& c : root_.kids) {
+      if (c.tag != "compiler") continue;
+      if (const auto* v = c.get("angle")) {
+        if (*v != "degree" && *v != "radian") fail(c, "angle must be 'degree' or 'radian', not '" + *v + "'");
+        degrees_ = *v == "degree";
+      }
+      if (const auto* v = c.get("meshdir")) meshdir_ = *v;
+      if (const auto* v = c.get("texturedir")) texturedir_ = *v;
+      if (const auto* v = c.get("assetdir")) assetdir_ = *v;
+      if (const auto* v = c.get("autolimits")) autolimits_ = *v == "true";
+      if (const auto* v = c.get("eulerseq")) {
+        if (v->size() != 3 || lower(*v).find_first_not_of("xyz") != std::string::npos) {
+          fail(c, "eulerseq must be three of x, y, z (either case), not '" + *v + "'");
+        }
+        eulerseq_ = *v;
+      }
+      if (const auto* v = c.get("inertiafromgeom"); v && *v != "auto") {
+        warn("compiler inertiafromgeom=\"" + *v + "\" is not carried over; the scene infers inertia from geoms "
+             "only for bodies without <inertial>");
+      }
+      for (const auto& [k, v] : c.attrs) {
+        if (handled.count(k) == 0) warn("compiler attribute " + k + "=\"" + v + "\" is not carried over");
+      }
+    }
+  }
+
+  void readDefault(const Node& d, const std::string& parent) {
+    std::string name = d.value("class", parent.empty() ? "main" : "");
+    if (name.empty()) fail(d, "a nested <default> needs a class");
+    if (parent.empty()) root_class_ = name;
+    if (classes_.count(name) != 0 && !(parent.empty() && name == "main")) fail(d, "default class '" + name + "' twice");
+    DefaultClass& c = classes_[name];
+    c.parent = parent;
+    for (const Node& k : d.kids) {
+      if (k.tag == "default") {
+        readDefault(k, name);
+        continue;
+      }
+      Attrs& into = c.by_tag[isActuatorTag(k.tag) ? "actuator" : k.tag];
+      for (const auto& [key, v] : k.attrs) {
+        bool replaced = false;
+        for (auto& [ok, ov] : into) {
+          if (ok == key) {
+            ov = v;
+            replaced = true;
+          }
+        }
+        if (!replaced) into.emplace_back(key, v);
+      }
+    }
+  }
+
+  // writes an element's class chain explicitly on it, nearest class first
+  void expand(Node& n, const std::string& inherited) {
+    const bool named = n.get("class") != nullptr;
+    std::string cls = n.value("class", inherited.empty() ? root_class_ : inherited);
+    n.erase("class");
+    if (classes_.empty() && !named) return;
+    if (classes_.count(cls) == 0) fail(n, "unknown default class '" + cls + "'");
+    const std::string tag = isActuatorTag(n.tag) ? "actuator" : n.tag;
+    for (std::string c = cls; !c.empty(); c = classes_.at(c).parent) {
+      const auto& by_tag = classes_.at(c).by_tag;
+      const auto it = by_tag.find(tag);
+      if (it == by_tag.end()) continue;
+      for (const auto& [k, v] : it->second) {
+        if (n.get(k) == nullptr) n.attrs.emplace_back(k, v);
+      }
+    }
+  }
+
+  void expandBody(Node& body, const std::string& inherited) {
+    const std::string cls = body.value("childclass", inherited);
+    if (!cls.empty() && classes_.count(cls) == 0) fail(body, "unknown childclass '" + cls + "'");
+    body.erase("childclass");
+    body.erase("class");
+    for (Node& k : body.kids) {
+      if (k.tag == "body") {
+        expandBody(k, cls);
+      } else if (k.tag != "inertial" && k.tag != "freejoint") {
+        expand(k, cls);
+      }
+    }
+  }
+
+  void collectSections() {
+    std::set<std::string> dropped;
+    for (Node& k : root_.kids) {
+      if (k.tag == "worldbody") {
+        for (Node& c : k.kids) world_.push_back(std::move(c));
+      } else if (k.tag == "asset") {
+        for (Node& c : k.kids) assets_.push_back(std::move(c));
+      } else if (k.tag == "actuator") {
+        for (Node& c : k.kids) model_actuators_.push_back(std::move(c));
+      } else if (k.tag == "equality") {
+        for (Node& c : k.kids) equalities_.push_back(std::move(c));
+      } else if (k.tag == "tendon") {
+        for (Node& c : k.kids) tendons_.push_back(std::move(c));
+        dropped.insert("tendon");
+      } else if (k.tag == "contact") {
+        for (Node& c : k.kids) {
+          if (c.tag == "exclude") {
+            excludes_.push_back(std::move(c));
+          } else {
+            dropped.insert("contact " + c.tag);
+          }
+        }
+      } else if (k.tag != "compiler" && k.tag != "default") {
+        dropped.insert(k.tag);
+      }
+    }
+    if (!dropped.empty()) {
+      warn("left out: " + joinNames(std::vector<std::string>(dropped.begin(), dropped.end())) +
+           " (actuators are rebuilt for the arm and its fingers)");
+    }
+  }
+
+  static bool hasJoint(const Node& body) {
+    for (const Node& k : body.kids) {
+      if (k.tag == "joint" || k.tag == "freejoint" || (k.tag == "body" && hasJoint(k))) return true;
+    }
+    return false;
+  }
+
+  static void bodyNames(const Node& n, std::vector<std::string>& out) {
+    for (const Node& k : n.kids) {
+      if (k.tag != "body") continue;
+      out.push_back(k.value("name", "(unnamed)"));
+      bodyNames(k, out);
+    }
+  }
+
+  std::string worldBodyNames() const {
+    Node w;
+    w.kids = world_;
+    std::vector<std::string> names;
+    bodyNames(w, names);
+    return joinNames(names);
+  }
+
+  // spec.base (or the first world body with joints under it); the rest of the world is left out
+  Node takeBase() {
+    std::optional<std::size_t> top;
+    std::vector<std::size_t> route;  // child indices from the top-level body down to the base
+    std::function<bool(const Node&, std::vector<std::size_t>&)> find = [&](const Node& n,
+                                                                          std::vector<std::size_t>& r) {
+      for (std::size_t i = 0; i < n.kids.size(); ++i) {
+        if (n.kids[i].tag != "body") continue;
+        r.push_back(i);
+        if (n.kids[i].value("name") == spec_.base || find(n.kids[i], r)) return true;
+        r.pop_back();
+      }
+      return false;
+    };
+    for (std::size_t i = 0; i < world_.size() && !top; ++i) {
+      const Node& n = world_[i];
+      if (n.tag != "body") continue;
+      if (spec_.base.empty() ? hasJoint(n) : (n.value("name") == spec_.base || find(n, route))) top = i;
+    }
+    if (!top) {
+      if (spec_.base.empty()) throw std::runtime_error(file_ + ": no body of the worldbody has joints (the arm)");
+      throw std::runtime_error(file_ + ": no body '" + spec_.base + "' (the base); bodies: " + worldBodyNames());
+    }
+    for (std::size_t i = 0; i < world_.size(); ++i) {
+      if (i == *top) continue;
+      const Node& n = world_[i];
+      if (n.tag == "light" || (n.tag == "geom" && n.value("type") == "plane")) continue;
+      warn("world " + n.label() + " (line " + std::to_string(n.line) + ") is left out");
+    }
+    // a nested base keeps its own pose under the mount and the classes its ancestors pass down
+    Node* n = &world_[*top];
+    inherited_class_.clear();
+    for (std::size_t idx : route) {
+      inherited_class_ = n->value("childclass", inherited_class_);
+      n = &n->kids[idx];
+    }
+    if (!route.empty()) {
+      warn("body '" + spec_.base + "' is the base: its ancestors (from '" + world_[*top].value("name") +
+           "') are left out and its pose is taken relative to the mount");
+    }
+    return std::move(*n);
+  }
+
+  // euler to quat (any eulerseq), axisangle and hinge/ball joint angles to radians
+  void convertAngles(Node& n) {
+    const double unit = degrees_ ? std::numbers::pi / 180.0 : 1.0;
+    if (const std::string* e = n.get("euler")) {
+      const std::vector<double> a = numbers(*e);
+      if (a.size() != 3) fail(n, "euler needs 3 numbers");
+      Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+      for (int k = 0; k < 3; ++k) {
+        const char c = eulerseq_[static_cast<std::size_t>(k)];
+        const char lc = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const Eigen::Vector3d axis = lc == 'x' ? Eigen::Vector3d::UnitX()
+                                               : (lc == 'y' ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ());
+        const Eigen::Quaterniond r(Eigen::AngleAxisd(a[static_cast<std::size_t>(k)] * unit, axis));
+        // lower case: axes that move with the frame (intrinsic); upper case: fixed axes
+        q = c == lc ? q * r : r * q;
+      }
+      n.erase("euler");
+      n.set("quat", num(q.w()) + " " + vec3(q.x(), q.y(), q.z()));
+    }
+    if (const std::string* aa = n.get("axisangle"); aa && degrees_) {
+      std::vector<double> a = numbers(*aa);
+      if (a.size() != 4) fail(n, "axisangle needs 4 numbers");
+      a[3] *= unit;
+      n.set("axisangle", numList(a));
+    }
+    if (n.tag == "joint" && degrees_) {
+      const std::string type = n.value("type", "hinge");
+      if (type == "hinge" || type == "ball") {
+        for (const char* key : {"range", "ref", "springref"}) {
+          if (const std::string* v = n.get(key)) {
+            std::vector<double> a = numbers(*v);
+            for (double& x : a) x *= unit;
+            n.set(key, numList(a));
+          }
+        }
+      }
+    }
+    for (Node& k : n.kids) convertAngles(k);
+  }
+
+  // what the scene cannot take, and lights (the scene has its own)
+  void checkElements(Node& body) {
+    static const std::set<std::string> known{"body", "inertial", "joint", "freejoint", "geom", "site", "camera", "light"};
+    for (const Node& k : body.kids) {
+      if (known.count(k.tag) == 0) fail(k, "<" + k.tag + "> in body '" + body.value("name") + "' is not supported");
+      if (k.tag == "freejoint" || (k.tag == "joint" && k.value("type") == "free")) {
+        fail(k, "body '" + body.value("name") + "' has a free joint; an arm must be fixed to its mount");
+      }
+    }
+    const auto lights = std::remove_if(body.kids.begin(), body.kids.end(), [](const Node& k) { return k.tag == "light"; });
+    if (lights != body.kids.end()) {
+      body.kids.erase(lights, body.kids.end());
+      warn("body '" + body.value("name") + "': lights left out");
+    }
+    for (Node& k : body.kids) {
+      if (k.tag == "body") checkElements(k);
+    }
+  }
+
+  std::vector<Node*> findTool(Node& base) {
+    if (spec_.tool.empty()) throw std::runtime_error(file_ + ": no tool body given (model tool:)");
+    std::vector<Node*> path{&base};
+    std::function<bool(Node&)> down = [&](Node& n) {
+      if (n.value("name") == spec_.tool) return true;
+      for (Node& k : n.kids) {
+        if (k.tag != "body") continue;
+        path.push_back(&k);
+        if (down(k)) return true;
+        path.pop_back();
+      }
+      return false;
+    };
+    if (!down(base)) {
+      std::vector<std::string> names{base.value("name")};
+      bodyNames(base, names);
+      throw std::runtime_error(file_ + ": no body '" + spec_.tool + "' (the tool) below the base '" +
+                               base.value("name") + "'; bodies: " + joinNames(names));
+    }
+    return path;
+  }
+
+  // limited as MuJoCo 2.2.2 decides it: explicit true/false, else by autolimits (which defaults to false)
+  bool limitedOf(const Node& n, const char* limited_key, const char* range_key) const {
+    const std::string l = n.value(limited_key, "auto");
+    if (l == "true") return true;
+    if (l == "false") return false;
+    const bool has_range = n.get(range_key) != nullptr;
+    if (has_range && !autolimits_) {
+      fail(n, std::string("has ") + range_key + " but not " + limited_key +
+                  ", which MuJoCo 2.2.2 refuses without <compiler autolimits=\"true\">");
+    }
+    return has_range;
+  }
+
+  // the arm joints along the path, the fingers, and every other joint removed
+  void classifyJoints(Node& base, const std::vector<Node*>& path) {
+    std::vector<std::string> names;
+    for (Node* b : path) {
+      for (Node& k : b->kids) {
+        if (k.tag != "joint") continue;
+        const std::string type = k.value("type", "hinge");
+        if (type != "hinge") {
+          fail(k, "is a " + type + " joint between the base '" + base.value("name") + "' and the tool '" +
+                      spec_.tool + "'; an arm's chain may hold only hinge joints");
+        }
+        chain_.push_back(&k);
+        names.push_back(k.value("name", "(unnamed)"));
+      }
+    }
+    if (chain_.size() < 4 || chain_.size() > 7) {
+      throw std::runtime_error(file_ + ": the chain from body '" + base.value("name") + "' to body '" + spec_.tool +
+                               "' has " + std::to_string(chain_.size()) + " hinge joints (" + joinNames(names) +
+                               "); an arm needs 4 to 7");
+    }
+    for (Node* j : chain_) {
+      if (j->get("name") == nullptr) fail(*j, "an arm joint needs a name");
+    }
+
+    std::map<std::string, std::pair<Node*, Node*>> joints;  // name -> (joint, body)
+    std::vector<std::string> slides;
+    std::function<void(Node&)> gather = [&](Node& b) {
+      for (Node& k : b.kids) {
+        if (k.tag == "joint" && k.get("name")) {
+          joints[*k.get("name")] = {&k, &b};
+          if (k.value("type", "hinge") == "slide") slides.push_back(*k.get("name"));
+        }
+        if (k.tag == "body") gather(k);
+      }
+    };
+    gather(base);
+    if (spec_.gripper == GripperMode::kOwn) {
+      if (spec_.fingers.empty()) {
+        throw std::runtime_error(file_ + ": gripper 'own' needs its finger joints (fingers:); slide joints: " +
+                                 joinNames(slides));
+      }
+      for (const std::string& f : spec_.fingers) {
+        const auto it = joints.find(f);
+        if (it == joints.end()) {
+          throw std::runtime_error(file_ + ": no joint '" + f + "' (a finger) below the base; slide joints: " +
+                                   joinNames(slides));
+        }
+        Node& j = *it->second.first;
+        const std::string type = j.value("type", "hinge");
+        if (std::find(chain_.begin(), chain_.end(), &j) != chain_.end()) fail(j, "a finger joint is in the arm's chain");
+        if (type == "hinge") fail(j, "finger joint '" + f + "' is a hinge; only sliding (slide) fingers are supported");
+        if (type != "slide") fail(j, "finger joint '" + f + "' is a " + type + " joint; fingers must be slide joints");
+        fingers_.push_back({f, &j, it->second.second});
+      }
+    }
+    // every other joint is locked by removing it
+    std::function<void(Node&)> lock = [&](Node& b) {
+      auto& kids = b.kids;
+      for (auto it = kids.begin(); it != kids.end();) {
+        const bool keep = it->tag != "joint" || std::find(chain_.begin(), chain_.end(), &*it) != chain_.end() ||
+                          std::any_of(fingers_.begin(), fingers_.end(), [&](const Finger& f) { return f.joint == &*it; });
+        if (keep) {
+          ++it;
+          continue;
+        }
+        const std::string name = it->value("name");
+        removed_joints_.insert(name);
+        warn("joint '" + name + "' (" + it->value("type", "hinge") + ", body '" + b.value("name") +
+             "') is neither in the chain nor a finger; removed (locked at its reference)");
+        it = kids.erase(it);
+      }
+      for (Node& k : kids) {
+        if (k.tag == "body") lock(k);
+      }
+    };
+    lockJoints(base, lock);
+  }
+
+  // erasing joints moves later siblings: re-find chain and finger pointers after locking
+  void lockJoints(Node& base, const std::function<void(Node&)>& lock) {
+    std::vector<std::string> chain_names, finger_names;
+    for (Node* j : chain_) chain_names.push_back(j->value("name"));
+    for (const Finger& f : fingers_) finger_names.push_back(f.name);
+    lock(base);
+    std::map<std::string, std::pair<Node*, Node*>> joints;
+    std::function<void(Node&)> gather = [&](Node& b) {
+      for (Node& k : b.kids) {
+        if (k.tag == "joint" && k.get("name")) joints[*k.get("name")] = {&k, &b};
+        if (k.tag == "body") gather(k);
+      }
+    };
+    gather(base);
+    chain_.clear();
+    for (const auto& n : chain_names) chain_.push_back(joints.at(n).first);
+    for (Finger& f : fingers_) {
+      f.joint = joints.at(f.name).first;
+      f.body = joints.at(f.name).second;
+    }
+  }
+
+  // the effort of each joint from the model's actuators: forcerange, or ctrlrange x gear for torque inputs
+  void readActuators() {
+    std::map<std::string, std::vector<std::string>> tendon_joints;
+    for (const Node& t : tendons_) {
+      if (t.tag != "fixed" || t.get("name") == nullptr) continue;
+      for (const Node& k : t.kids) {
+        if (k.tag == "joint") tendon_joints[*t.get("name")].push_back(k.value("joint"));
+      }
+    }
+    for (Node& a : model_actuators_) {
+      expand(a, "");
+      std::vector<std::string> targets;
+      if (const auto* j = a.get("joint")) targets.push_back(*j);
+      if (const auto* t = a.get("tendon")) {
+        const auto it = tendon_joints.find(*t);
+        if (it != tendon_joints.end()) targets = it->second;
+      }
+      if (targets.empty()) continue;
+      const std::vector<double> gear = numbers(a.value("gear", "1"));
+      const double g = gear.empty() ? 1.0 : std::abs(gear[0]);
+      double effort = 0;
+      const bool force_limited = a.value("forcelimited", "auto") == "true" ||
+                                 (a.value("forcelimited", "auto") == "auto" && a.get("forcerange"));
+      const bool ctrl_limited = a.value("ctrllimited", "auto") == "true" ||
+                                (a.value("ctrllimited", "auto") == "auto" && a.get("ctrlrange"));
+      const bool torque_input = a.tag == "motor" ||
+                                (a.tag == "general" && a.value("biastype", "none") == "none" &&
+                                 a.value("dyntype", "none") == "none");
+      if (force_limited) {
+        for (double v : numbers(a.value("forcerange"))) effort = std::max(effort, std::abs(v) * g);
+      } else if (ctrl_limited && torque_input) {
+        const std::vector<double> gain = numbers(a.value("gainprm", "1"));
+        const double k = gain.empty() ? 1.0 : std::abs(gain[0]);
+        for (double v : numbers(a.value("ctrlrange"))) effort = std::max(effort, std::abs(v) * g * k);
+      }
+      if (effort > 0) {
+        for (const auto& t : targets) effort_of_.emplace(t, effort);
+      }
+    }
+  }
+
+  // meshes, textures and hfields the kept geoms use: resolved, loaded into the VFS, renamed
+  void prepareAssets(Node& base) {
+    // asset names, as MuJoCo gives them when only a file is given
+    for (Node& a : assets_) {
+      expand(a, "");
+      if (a.get("name") == nullptr && a.get("file") != nullptr) a.set("name", fs::path(a.value("file")).stem().string());
+    }
+    std::set<std::string> used_meshes, used_materials, used_textures, used_hfields;
+    std::function<void(const Node&)> refs = [&](const Node& n) {
+      if (n.tag == "geom" || n.tag == "site") {
+        if (const auto* m = n.get("mesh")) used_meshes.insert(*m);
+        if (const auto* m = n.get("material")) used_materials.insert(*m);
+        if (const auto* h = n.get("hfield")) used_hfields.insert(*h);
+      }
+      for (const Node& k : n.kids) refs(k);
+    };
+    refs(base);
+    for (const Node& a : assets_) {
+      if (a.tag == "material" && used_materials.count(a.value("name"))) used_textures.insert(a.value("texture"));
+    }
+    std::vector<Node> kept;
+    for (Node& a : assets_) {
+      const std::string name = a.value("name");
+      const bool keep = (a.tag == "mesh" && used_meshes.count(name)) ||
+                        (a.tag == "material" && used_materials.count(name)) ||
+                        (a.tag == "texture" && used_textures.count(name)) ||
+                        (a.tag == "hfield" && used_hfields.count(name));
+      if (keep) kept.push_back(std::move(a));
+    }
+    assets_ = std::move(kept);
+    for (Node& a : assets_) {
+      if (a.tag == "mesh" && a.get("file")) loadMesh(a);
+      if (a.tag == "texture" || a.tag == "hfield") {
+        for (const char* key : {"file", "fileright", "fileleft", "fileup", "filedown", "filefront", "fileback"}) {
+          if (const auto* f = a.get(key)) a.set(key, loadFile(a, *f, a.tag == "texture" ? texturedir_ : assetdir_));
+        }
+      }
+    }
+  }
+
+  std::string resolve(const Node& a, const std::string& file, const std::string& dir) const {
+    fs::path p(file);
+    if (p.is_relative()) {
+      fs::path d(dir.empty() ? assetdir_ : dir);
+      if (d.is_relative()) d = fs::path(file_).parent_path() / d;
+      p = d / p;
+    }
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) fail(a, "file '" + p.lexically_normal().string() + "' not found");
+    return p.lexically_normal().string();
+  }
+
+  std::string loadFile(const Node& a, const std::string& file, const std::string& dir) {
+    const std::string path = resolve(a, file, dir);
+    const std::string bytes = readBytes(path);
+    std::string base = fs::path(path).filename().string();
+    for (char& c : base) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+    }
+    std::ostringstream name;
+    name << prefix_ << std::hex << std::setfill('0') << std::setw(16) << fnv1a64(bytes) << "_" << base;
+    const std::string vfs = name.str();
+    const bool known = std::any_of(other_files_.begin(), other_files_.end(),
+                                   [&](const mujoco::VirtualFile& f) { return f.name == vfs; });
+    if (!known) other_files_.push_back({vfs, bytes});
+    return vfs;
+  }
+
+  void loadMesh(Node& a) {
+    const std::string path = resolve(a, a.value("file"), meshdir_.empty() ? assetdir_ : meshdir_);
+    const std::string ext = lower(fs::path(path).extension().string());
+    if (ext == ".msh") {
+      a.set("file", loadFile(a, a.value("file"), meshdir_.empty() ? assetdir_ : meshdir_));
+      return;
+    }
+    if (!meshFormat(path).readable) fail(a, "mesh '" + path + "' is " + meshFormat(path).name + ", which MuJoCo 2.2.2 cannot read");
+    // the library names and converts the file; its <mesh> line carries the VFS name
+    const std::string asset = meshes_.add(path, {1, 1, 1}, a.value("name"));
+    const std::string& lines = meshes_.assets();
+    const std::string key = "name=\"" + asset + "\" file=\"";
+    const auto at = lines.find(key);
+    if (at == std::string::npos) throw std::logic_error("importMjcfRobot: mesh asset line not found");
+    const auto start = at + key.size();
+    a.set("file", lines.substr(start, lines.find('"', start) - start));
+    MeshBounds b = meshes_.bounds(asset);
+    const std::vector<double> s = numbers(a.value("scale", "1 1 1"));
+    for (std::size_t k = 0; k < 3 && k < s.size(); ++k) {
+      b.lo[k] *= s[k];
+      b.hi[k] *= s[k];
+      if (b.lo[k] > b.hi[k]) std::swap(b.lo[k], b.hi[k]);
+    }
+    mesh_bounds_[a.value("name")] = b;
+  }
+
+  // collision geoms push parts (or squeeze them on a finger), visual geoms only show; masses stay
+  void handleGeoms(Node& body, bool in_finger) {
+    const Finger* finger = nullptr;
+    for (const Finger& f : fingers_) {
+      if (f.body == &body) finger = &f;
+    }
+    in_finger = in_finger || finger != nullptr;
+    for (Node& k : body.kids) {
+      if (k.tag == "body") {
+        handleGeoms(k, in_finger);
+        continue;
+      }
+      if (k.tag != "geom") continue;
+      const int contype = std::stoi(k.value("contype", "1"));
+      const int conaffinity = std::stoi(k.value("conaffinity", "1"));
+      const int group = std::stoi(k.value("group", "0"));
+      const bool visual = (contype == 0 && conaffinity == 0) || group == 1 || group == 2;
+      k.set("conaffinity", "0");
+      if (visual) {
+        k.set("contype", "0");
+        k.set("group", "1");
+      } else if (in_finger) {
+        k.set("contype", std::to_string(contact_bits::kPad));
+        k.set("group", "3");
+        k.set("priority", "1");
+        k.set("condim", "4");
+        k.set("friction", kPadFriction);
+        k.set("solref", kPadSolref);
+        k.set("solimp", kPadSolimp);
+        pads_[&body].push_back(&k);
+      } else {
+        k.set("contype", std::to_string(contact_bits::kArm));
+        k.set("group", "3");
+      }
+    }
+  }
+
+  // a primitive's volume, or nothing for meshes and heightfields
+  std::optional<double> volume(const Node& g) const {
+    const std::string type = g.value("type", "sphere");
+    std::vector<double> s = numbers(g.value("size", "0 0 0"));
+    s.resize(3, 0.0);
+    if (const auto* ft = g.get("fromto")) {
+      const std::vector<double> p = numbers(*ft);
+      if (p.size() == 6) s[1] = 0.5 * std::hypot(p[3] - p[0], p[4] - p[1], p[5] - p[2]);
+    }
+    const double pi = std::numbers::pi;
+    if (type == "sphere") return 4.0 / 3.0 * pi * s[0] * s[0] * s[0];
+    if (type == "box") return 8.0 * s[0] * s[1] * s[2];
+    if (type == "cylinder") return pi * s[0] * s[0] * 2.0 * s[1];
+    if (type == "capsule") return pi * s[0] * s[0] * 2.0 * s[1] + 4.0 / 3.0 * pi * s[0] * s[0] * s[0];
+    if (type == "ellipsoid") return 4.0 / 3.0 * pi * s[0] * s[1] * s[2];
+    return std::nullopt;
+  }
+
+  // the robot's mass: <inertial> masses, else the geoms' masses or density x volume (meshes unknown)
+  void computeMass(const Node& body) {
+    bool has_inertial = false;
+    for (const Node& k : body.kids) {
+      if (k.tag == "inertial") {
+        has_inertial = true;
+        out_.mass += std::stod(k.value("mass", "0"));
+      }
+    }
+    for (const Node& k : body.kids) {
+      if (k.tag == "body") computeMass(k);
+      if (k.tag != "geom" || has_inertial) continue;
+      if (const auto* m = k.get("mass")) {
+        out_.mass += std::stod(*m);
+      } else if (const auto v = volume(k)) {
+        out_.mass += *v * std::stod(k.value("density", std::to_string(kDefaultDensity)));
+      } else if (std::stod(k.value("density", "1")) != 0) {
+        ++unknown_mass_geoms_;
+      }
+    }
+  }
+
+  // joint equalities between listed fingers, and other equalities and excludes whose objects remain
+  void keepEqualitiesAndContacts(const Node& base) {
+    std::set<std::string> finger_names;
+    for (const Finger& f : fingers_) finger_names.insert(f.name);
+    std::set<std::string> bodies;
+    std::function<void(const Node&)> gather = [&](const Node& n) {
+      if (n.tag == "body" && n.get("name")) bodies.insert(n.value("name"));
+      for (const Node& k : n.kids) gather(k);
+    };
+    gather(base);
+    std::vector<Node> kept;
+    for (Node& e : equalities_) {
+      expand(e, "");
+      bool keep = false;
+      if (e.tag == "joint") {
+        keep = finger_names.count(e.value("joint1")) && finger_names.count(e.value("joint2", e.value("joint1")));
+        if (keep) followers_.insert(e.value("joint1"));
+      } else if (e.tag == "connect" || e.tag == "weld") {
+        keep = bodies.count(e.value("body1")) && (e.get("body2") == nullptr || bodies.count(e.value("body2")));
+      }
+      if (keep) {
+        kept.push_back(std::move(e));
+      } else {
+        warn("equality " + e.tag + " '" + e.value("name", "(unnamed)") + "' (line " + std::to_string(e.line) +
+             ") is left out");
+      }
+    }
+    equalities_ = std::move(kept);
+    std::vector<Node> excludes;
+    for (Node& c : excludes_) {
+      if (bodies.count(c.value("body1")) && bodies.count(c.value("body2"))) excludes.push_back(std::move(c));
+    }
+    excludes_ = std::move(excludes);
+  }
+
+  // motors and sensors of the arm joints, servos of the driven fingers
+  void emitArm() {
+    std::vector<std::string> no_effort;
+    for (Node* j : chain_) {
+      const std::string name = j->value("name");
+      const std::string jname = prefix_ + name;
+      double lo = -std::numbers::pi, hi = std::numbers::pi;
+      if (limitedOf(*j, "limited", "range")) {
+        const std::vector<double> r = numbers(j->value("range", "0 0"));
+        if (r.size() != 2 || !(r[0] < r[1])) fail(*j, "has an empty range");
+        lo = r[0];
+        hi = r[1];
+        j->set("limited", "true");
+      } else {
+        j->set("limited", "false");
+      }
+      double effort = kDefaultHingeEffort;
+      if (const auto it = effort_of_.find(name); it != effort_of_.end()) {
+        effort = it->second;
+      } else {
+        no_effort.push_back(name);
+      }
+      actuators_ << "  <motor name=\"" << jname << "\" joint=\"" << jname
+                 << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"" << num(-effort) << " " << num(effort)
+                 << "\"/>\n";
+      sensors_ << "  <jointpos name=\"" << jname << "_pos\" joint=\"" << jname << "\"/>\n";
+      sensors_ << "  <jointvel name=\"" << jname << "_vel\" joint=\"" << jname << "\"/>\n";
+      out_.arm_joints.push_back(jname);
+      out_.arm_actuators.push_back(jname);
+      out_.arm_pos_sensors.push_back(jname + "_pos");
+      out_.arm_vel_sensors.push_back(jname + "_vel");
+      out_.velocity_limits.push_back(kMjcfDefaultHingeVelocity);
+      out_.effort_limits.push_back(effort);
+      out_.lower_limits.push_back(lo);
+      out_.upper_limits.push_back(hi);
+    }
+    warn("MJCF has no velocity limits; the arm joints use " + num(kMjcfDefaultHingeVelocity) + " rad/s");
+    if (!no_effort.empty()) {
+      warn("no actuator gives the effort of joints " + joinNames(no_effort) + "; using " + num(kDefaultHingeEffort) +
+           " N m");
+    }
+    bool warned_velocity = false;
+    for (Finger& f : fingers_) {
+      const bool limited = limitedOf(*f.joint, "limited", "range");
+      f.joint->set("limited", limited ? "true" : "false");
+      if (followers_.count(f.name)) continue;
+      if (!limited) fail(*f.joint, "a finger joint needs a range");
+      const std::vector<double> r = numbers(f.joint->value("range"));
+      if (r.size() != 2 || !(r[0] < r[1])) fail(*f.joint, "has an empty range");
+      double effort = kDefaultSlideEffort;
+      if (const auto it = effort_of_.find(f.name); it != effort_of_.end()) {
+        effort = it->second;
+      } else {
+        warn("no actuator gives the force of finger '" + f.name + "'; using " + num(kDefaultSlideEffort) + " N");
+      }
+      if (!warned_velocity) {
+        warn("MJCF has no velocity limits; the fingers use " + num(kMjcfDefaultSlideVelocity) + " m/s");
+        warned_velocity = true;
+      }
+      const std::string jname = prefix_ + f.name;
+      const std::string aname = prefix_ + stripJointSuffix(f.name);
+      actuators_ << "  <position name=\"" << aname << "\" joint=\"" << jname << "\" kp=\""
+                 << num(effort / kFingerForceTravel) << "\" ctrllimited=\"true\" ctrlrange=\"" << num(r[0]) << " "
+                 << num(r[1]) << "\" forcelimited=\"true\" forcerange=\"" << num(-effort) << " " << num(effort)
+                 << "\"/>\n";
+      out_.finger_joints.push_back(jname);
+      out_.finger_actuators.push_back(aname);
+      out_.finger_velocity_limits.push_back(kMjcfDefaultSlideVelocity);
+      out_.finger_effort_limits.push_back(effort);
+      out_.finger_lower_limits.push_back(r[0]);
+      out_.finger_upper_limits.push_back(r[1]);
+    }
+    if (unknown_mass_geoms_ > 0) {
+      warn("the mass (" + num(out_.mass) + " kg) leaves out " + std::to_string(unknown_mass_geoms_) +
+           " mesh geom(s) whose mass MuJoCo infers when it compiles");
+    }
+  }
+
+  void prefixNames(Node& n) {
+    static const std::set<std::string> refs{"name",   "mesh",   "material", "texture", "hfield", "joint",
+                                            "joint1", "joint2", "body1",    "body2",   "site",   "body",
+                                            "target", "geom1",  "geom2",    "tendon",  "class",  "childclass"};
+    for (auto& [k, v] : n.attrs) {
+      if (refs.count(k) != 0 && !v.empty()) v = prefix_ + v;
+    }
+    for (Node& k : n.kids) prefixNames(k);
+  }
+
+  // touch sites wrapping each driven or following finger's first pad, and the tcp (kOwn, kNone)
+  void addSites(Node& body) {
+    for (Node& k : body.kids) {
+      if (k.tag == "body") addSites(k);
+    }
+    for (const Finger& f : fingers_) {
+      if (f.body != &body) continue;
+      const auto it = pads_.find(&body);
+      if (it == pads_.end() || it->second.empty()) {
+        fail(body, "finger '" + f.name + "' has no collision geom for its pad");
+      }
+      body.kids.push_back(touchSite(*it->second.front(), prefix_ + stripJointSuffix(f.name) + "_touch"));
+      out_.touch_sensors.push_back(body.kids.back().value("name"));
+      touch_sensors_ << "  <touch name=\"" << body.kids.back().value("name") << "\" site=\""
+                     << body.kids.back().value("name") << "\"/>\n";
+    }
+    if (spec_.gripper != GripperMode::kWorkcell && body.value("name") == prefix_ + spec_.tool) {
+      Node site;
+      site.tag = "site";
+      site.attrs = {{"name", prefix_ + "tcp"},
+                    {"pos", vec3(spec_.tcp_offset[0], spec_.tcp_offset[1], spec_.tcp_offset[2])},
+                    {"size", "0.006"},
+                    {"group", "2"},
+                    {"rgba", "1 0 1 0.8"}};
+      body.kids.push_back(std::move(site));
+    }
+  }
+
+  Node touchSite(const Node& pad, const std::string& name) const {
+    Node s;
+    s.tag = "site";
+    s.attrs = {{"name", name}, {"type", "box"}};
+    const double m = kTouchMargin;
+    std::vector<double> size = numbers(pad.value("size", "0 0 0"));
+    size.resize(3, 0.0);
+    const std::string type = pad.value("type", "sphere");
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(), half;
+    if (const auto* ft = pad.get("fromto")) {
+      // a capsule or cylinder between two points: a sphere around it
+      const std::vector<double> p = numbers(*ft);
+      const double r = size[0] + 0.5 * std::hypot(p[3] - p[0], p[4] - p[1], p[5] - p[2]) + m;
+      s.attrs = {{"name", name},
+                 {"type", "sphere"},
+                 {"size", num(r)},
+                 {"pos", vec3(0.5 * (p[0] + p[3]), 0.5 * (p[1] + p[4]), 0.5 * (p[2] + p[5]))}};
+    } else {
+      if (type == "box" || type == "ellipsoid") {
+        half = Eigen::Vector3d(size[0], size[1], size[2]);
+      } else if (type == "cylinder") {
+        half = Eigen::Vector3d(size[0], size[0], size[1]);
+      } else if (type == "capsule") {
+        half = Eigen::Vector3d(size[0], size[0], size[1] + size[0]);
+      } else if (type == "mesh" && mesh_bounds_.count(pad.value("mesh").substr(prefix_.size()))) {
+        const MeshBounds& b = mesh_bounds_.at(pad.value("mesh").substr(prefix_.size()));
+        for (std::size_t k = 0; k < 3; ++k) {
+          centre[static_cast<long>(k)] = 0.5 * (b.lo[k] + b.hi[k]);
+          half[static_cast<long>(k)] = 0.5 * (b.hi[k] - b.lo[k]);
+        }
+      } else {
+        half = Eigen::Vector3d::Constant(std::max(size[0], 0.01));
+      }
+      s.set("size", vec3(half.x() + m, half.y() + m, half.z() + m));
+      // the pad's frame, then the mesh centre within it
+      Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+      if (const auto* qs = pad.get("quat")) {
+        const std::vector<double> v = numbers(*qs);
+        if (v.size() == 4) q = Eigen::Quaterniond(v[0], v[1], v[2], v[3]).normalized();
+      }
+      std::vector<double> p = numbers(pad.value("pos", "0 0 0"));
+      p.resize(3, 0.0);
+      const Eigen::Vector3d pos = Eigen::Vector3d(p[0], p[1], p[2]) + q * centre;
+      s.set("pos", vec3(pos.x(), pos.y(), pos.z()));
+      for (const char* key : {"quat", "axisangle", "xyaxes", "zaxis"}) {
+        if (const auto* v = pad.get(key)) s.set(key, *v);
+      }
+    }
+    s.set("group", "4");
+    s.set("rgba", "0 1 0 0.2");
+    return s;
+  }
+
+  // the workcell gripper hangs from the tool body, moved by the tcp offset
+  void addGripper(Node* tool) {
+    if (spec_.gripper != GripperMode::kWorkcell) return;
+    const std::string path = models_dir_ + "/gripper.urdf";
+    RobotMjcf g;
+    try {
+      g = urdfToMjcf(readBytes(path), prefix_, MountPose{spec_.tcp_offset, 0.0});
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(path + ": " + e.what());
+    }
+    tool->raw = g.body;
+    gripper_actuators_ = g.actuators;
+    gripper_sensors_ = g.sensors;
+    gripper_equalities_ = g.equalities;
+    out_.mass += g.mass;
+    out_.finger_joints = g.finger_joints;
+    out_.finger_actuators = g.finger_actuators;
+    out_.touch_sensors = g.touch_sensors;
+    out_.finger_velocity_limits = g.finger_velocity_limits;
+    out_.finger_effort_limits = g.finger_effort_limits;
+    out_.finger_lower_limits = g.finger_lower_limits;
+    out_.finger_upper_limits = g.finger_upper_limits;
+    for (const auto& b : g.chain_bodies) out_.chain_bodies.push_back(b);
+  }
+
+  struct Finger {
+    std::string name;
+    Node* joint = nullptr;
+    Node* body = nullptr;
+  };
+
+  const RobotModelSpec& spec_;
+  std::string prefix_;
+  std::string models_dir_;
+  std::string file_;
+  MeshLibrary meshes_;
+  RobotMjcf out_;
+  Node root_;
+  bool degrees_ = true;     // MuJoCo's default
+  bool autolimits_ = false;  // MuJoCo 2.2.2's default
+  std::string eulerseq_ = "xyz";
+  std::string meshdir_, texturedir_, assetdir_;
+  std::map<std::string, DefaultClass> classes_;
+  std::string root_class_ = "main";
+  std::string inherited_class_;
+  std::vector<Node> world_, assets_, model_actuators_, equalities_, tendons_, excludes_;
+  std::vector<Node*> chain_;
+  std::vector<Finger> fingers_;
+  std::set<std::string> removed_joints_, followers_;
+  std::map<std::string, double> effort_of_;
+  std::map<std::string, MeshBounds> mesh_bounds_;
+  std::map<const Node*, std::vector<Node*>> pads_;
+  std::vector<mujoco::VirtualFile> other_files_;
+  int unknown_mass_geoms_ = 0;
+  std::ostringstream actuators_, sensors_, touch_sensors_;
+  std::string gripper_actuators_, gripper_sensors_, gripper_equalities_;
+};
+
+}  // namespace
+
+RobotMjcf importMjcfRobot(const RobotModelSpec& spec, const std::string& prefix, const MountPose& mount,
+                          const std::string& models_dir) {
+  return MjcfImporter(spec, prefix, models_dir).run(mount);
+}
+
+}  // namespace workcell::sim::detail
