@@ -1,0 +1,143 @@
+// Robots that are not ours and a cell of our own: third-party-style URDF arms picking and placing in the
+// shipped workcell, jobs/mixed-arms on its own two-table scene, and robot check on every model.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "workcell/episode/run.hpp"
+#include "workcell/sim/physics_executor.hpp"
+#include "workcell/sim/registration.hpp"
+#include "workcell/sim/robot_report.hpp"
+
+namespace workcell::sim {
+namespace {
+
+const episode::ExecutorRegistry& registry() {
+  static const episode::ExecutorRegistry r = [] {
+    episode::ExecutorRegistry out;
+    registerPhysicsExecutor(out);
+    return out;
+  }();
+  return r;
+}
+
+episode::RunResult runJob(const job::Job& job) {
+  episode::RunSpec spec;
+  spec.job = &job;
+  spec.executor = "physics";
+  return episode::run(spec, registry());
+}
+
+std::string eventsOf(const episode::RunResult& r) {
+  std::ostringstream out;
+  r.events.write(out);
+  return out.str();
+}
+
+// who did each task
+std::map<std::string, std::string> workersOf(const episode::RunResult& r) {
+  std::map<std::string, std::string> out;
+  for (const auto& t : r.tasks) out[t.task] = t.worker;
+  return out;
+}
+
+// Tests that a UR5-style URDF with package:// STL meshes and the workcell gripper, and a Panda-style URDF
+// with its own mimic-finger hand, load into the shipped cell and each pick a part and place it in its
+// slot, the same way twice.
+TEST(OwnRobotsTest, ThirdPartyStyleArmsEachPickAndPlace) {
+  const job::Job job = job::loadJob(WORKCELL_FIXTURES_DIR "/robots/byo-job");
+  const auto first = runJob(job);
+  ASSERT_TRUE(first.success) << first.failure();
+  EXPECT_EQ(first.figures.parts_expected, 2);
+  EXPECT_EQ(first.figures.parts_placed, 2);
+  EXPECT_EQ(first.figures.parts_lost, 0);
+  EXPECT_EQ(workersOf(first), (std::map<std::string, std::string>{{"kit_box", "left"}, {"kit_cube", "right"}}));
+  EXPECT_EQ(eventsOf(first), eventsOf(runJob(job)));
+
+  // the Panda's second finger follows the first through an equality, not an actuator of its own
+  PhysicsExecutor executor(job);
+  const mjModel* m = executor.model();
+  const int leader = mj_name2id(m, mjOBJ_JOINT, "right_panda_finger_joint1");
+  const int follower = mj_name2id(m, mjOBJ_JOINT, "right_panda_finger_joint2");
+  ASSERT_GE(leader, 0);
+  ASSERT_GE(follower, 0);
+  bool coupled = false;
+  for (int e = 0; e < m->neq; ++e) {
+    coupled = coupled || (m->eq_type[e] == mjEQ_JOINT && m->eq_obj1id[e] == follower && m->eq_obj2id[e] == leader);
+  }
+  EXPECT_TRUE(coupled);
+  EXPECT_LT(mj_name2id(m, mjOBJ_ACTUATOR, "right_panda_finger_joint2"), 0);
+  // the UR5's meshes came in through the VFS
+  EXPECT_GT(m->nmesh, 5);
+}
+
+// Tests that jobs/mixed-arms, the shipped 6-DoF arm and our 7-DoF arm on a two-table layout of its own
+// with a person walking between the tables, places every part and uses every worker.
+TEST(OwnRobotsTest, MixedArmsPlacesEveryPart) {
+  const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/mixed-arms");
+  ASSERT_FALSE(job.scene.empty());
+  const auto r = runJob(job);
+  ASSERT_TRUE(r.success) << r.failure();
+  EXPECT_GT(r.figures.parts_expected, 0);
+  EXPECT_EQ(r.figures.parts_placed, r.figures.parts_expected);
+  EXPECT_EQ(r.figures.parts_lost, 0);
+  std::set<std::string> workers;
+  for (const auto& t : r.tasks) workers.insert(t.worker);
+  EXPECT_EQ(workers.size(), job.workers.size());
+}
+
+struct ModelCase {
+  const char* name;
+  RobotModelSpec spec;
+  int dofs;
+  double reach_lo, reach_hi;  // plausible farthest tcp from the first joint [m]
+};
+
+// Tests that robot check imports, compiles and samples every model we ship or test with.
+TEST(OwnRobotsTest, RobotCheckOnEveryModel) {
+  const std::string models = WORKCELL_MODELS_DIR_FOR_OWN_ROBOTS;
+  const std::string fixtures = WORKCELL_FIXTURES_DIR "/robots";
+  RobotModelSpec arm6;
+  arm6.urdf = models + "/arm6.urdf";
+  arm6.tool = "tcp";
+  arm6.gripper = GripperMode::kOwn;
+  arm6.fingers = {"finger_left_joint", "finger_right_joint"};
+  RobotModelSpec arm7;
+  arm7.urdf = models + "/arm7.urdf";
+  arm7.tool = "flange";
+  RobotModelSpec ur5;
+  ur5.urdf = fixtures + "/ur_description/urdf/ur5.urdf";
+  ur5.tool = "tool0";
+  ur5.packages = {{"ur_description", fixtures + "/ur_description"}};
+  RobotModelSpec panda;
+  panda.urdf = fixtures + "/franka_description/robots/panda.urdf";
+  panda.tool = "panda_hand";
+  panda.tcp_offset = {0, 0, 0.1034};
+  panda.gripper = GripperMode::kOwn;
+  panda.fingers = {"panda_finger_joint1", "panda_finger_joint2"};
+  panda.packages = {{"franka_description", fixtures + "/franka_description"}};
+  for (const ModelCase& c : {ModelCase{"arm6", arm6, 6, 0.8, 1.2}, ModelCase{"arm7", arm7, 7, 0.7, 1.3},
+                             ModelCase{"ur5", ur5, 6, 0.8, 1.2}, ModelCase{"panda", panda, 7, 0.8, 1.2}}) {
+    SCOPED_TRACE(c.name);
+    const RobotReport r = checkRobot(c.spec, models, 2000);
+    EXPECT_EQ(static_cast<int>(r.robot.arm_joints.size()), c.dofs);
+    EXPECT_GT(r.mass, 1.0);
+    EXPECT_GT(r.reach_max, c.reach_lo);
+    EXPECT_LT(r.reach_max, c.reach_hi);
+    EXPECT_EQ(r.samples, 2000);
+    EXPECT_FALSE(r.robot.finger_joints.empty());
+    const std::string text = formatRobotReport(r);
+    EXPECT_THAT(text, ::testing::HasSubstr("degrees of freedom: " + std::to_string(c.dofs)));
+    // the same model and seed give the same figures
+    EXPECT_EQ(formatRobotReport(checkRobot(c.spec, models, 2000)), text);
+  }
+  // the Panda's links without inertials are reported as repaired
+  const RobotReport p = checkRobot(panda, models, 10);
+  EXPECT_THAT(p.robot.warnings, ::testing::Contains(::testing::HasSubstr("no mass")));
+}
+
+}  // namespace
+}  // namespace workcell::sim
