@@ -222,3 +222,55 @@ TEST(BenchAllocTest, ReducedSweepWritesCsvAndSvg) {
 }
 
 }  // namespace
+
+#ifdef WORKCELL_HAS_SIM
+namespace {
+
+// Tests that robot check prints what a job would get of a model, writes the converted model and its
+// meshes only into new files, and refuses a broken model or bad arguments with exit 2.
+TEST_F(CliTest, RobotCheckPrintsAndWritesTheConvertedModel) {
+  const std::string root = WORKCELL_ROOT_DIR;
+  const Result arm7 = workcell("robot check " + root + "/models/arm7.urdf --tool flange --samples 500");
+  ASSERT_EQ(arm7.code, 0) << arm7.out;
+  EXPECT_THAT(arm7.out, HasSubstr("degrees of freedom: 7"));
+  EXPECT_THAT(arm7.out, HasSubstr("chain: base_link"));
+  EXPECT_THAT(arm7.out, HasSubstr("gripper: workcell (driven fingers"));
+  EXPECT_THAT(arm7.out, HasSubstr("reach (500 sampled joint configurations)"));
+
+  const std::string ur5 = root + "/tests/fixtures/robots/ur_description";
+  const fs::path out = dir_ / "ur5.xml";
+  const std::string cmd = "robot check " + ur5 + "/urdf/ur5.urdf --tool tool0 --package ur_description=" + ur5 +
+                          " --samples 200 --mjcf " + q(out);
+  const Result first = workcell(cmd);
+  ASSERT_EQ(first.code, 0) << first.out;
+  EXPECT_THAT(first.out, HasSubstr("degrees of freedom: 6"));
+  EXPECT_THAT(first.out, HasSubstr("shoulder_pan_joint"));
+  EXPECT_THAT(first.out, HasSubstr("is COLLADA"));  // the .dae visuals fell back, and it says so
+  ASSERT_TRUE(fs::is_regular_file(out));
+  int meshes = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) meshes += e.path().extension() == ".stl" ? 1 : 0;
+  EXPECT_GE(meshes, 6);
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile(out.c_str()), tinyxml2::XML_SUCCESS);
+  EXPECT_NE(doc.FirstChildElement("mujoco"), nullptr);
+  // a second run refuses to write over the first, which stays as it was
+  const std::string before = readFile(out);
+  const Result second = workcell(cmd);
+  EXPECT_EQ(second.code, 2) << second.out;
+  EXPECT_THAT(second.out, HasSubstr("exists"));
+  EXPECT_EQ(readFile(out), before);
+
+  // a mesh package that is not given: the message names the URDF, the link and the URI
+  const Result missing = workcell("robot check " + ur5 + "/urdf/ur5.urdf --tool tool0");
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_THAT(missing.out, HasSubstr("ur5.urdf"));
+  EXPECT_THAT(missing.out, HasSubstr("package://ur_description"));
+  // bad arguments
+  EXPECT_EQ(workcell("robot check " + root + "/models/arm7.urdf --tool nowhere").code, 2);
+  EXPECT_EQ(workcell("robot check " + root + "/models/arm7.urdf --tool flange --gripper claw").code, 2);
+  EXPECT_EQ(workcell("robot check " + root + "/models/arm7.urdf --tool flange --package nonsense").code, 2);
+  EXPECT_EQ(workcell("robot check " + root + "/models/arm7.urdf --tool flange --tcp-offset 0,nan,0").code, 2);
+  EXPECT_EQ(workcell("robot check " + root + "/jobs/kitting/job.yaml --tool flange").code, 2);
+}
+}  // namespace
+#endif
