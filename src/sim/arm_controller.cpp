@@ -38,10 +38,6 @@ Eigen::Vector3d axisError(const Eigen::Quaterniond& target, const Eigen::Quatern
   return cross * (angle / s);
 }
 
-// the shipped arm's link bodies, base to tool, without the prefix
-constexpr const char* kShippedLinks[] = {"base_link",   "shoulder_link", "upper_arm_link", "forearm_link", "wrist1_link",
-                                         "wrist2_link", "wrist3_link",   "gripper_base",   "tcp"};
-
 }  // namespace
 
 void JointPath::sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
@@ -110,26 +106,6 @@ Arm::Arm(const mjModel* model, const RobotMjcf& meta, double acceleration_limit)
   velocity_limits_ = Eigen::Map<const Eigen::VectorXd>(meta.velocity_limits.data(), dofs());
 }
 
-Arm::Arm(const mjModel* model, const std::string& prefix, std::vector<double> velocity_limits,
-         double acceleration_limit)
-    : model_(model), prefix_(prefix), acceleration_limit_(acceleration_limit) {
-  if (velocity_limits.size() != 6) throw std::runtime_error("an arm needs 6 velocity limits");
-  Binding b;
-  for (int k = 0; k < 6; ++k) {
-    b.joints.push_back(prefix + "joint" + std::to_string(k + 1));
-    b.actuators.push_back(b.joints.back());
-  }
-  for (const char* finger : {"finger_left", "finger_right"}) {
-    b.finger_joints.push_back(prefix + finger + "_joint");
-    b.finger_actuators.push_back(prefix + finger);
-  }
-  b.tcp_site = prefix + "tcp";
-  for (const char* link : kShippedLinks) b.chain_bodies.push_back(prefix + link);
-  b.chain_optional = true;
-  bind(b);
-  velocity_limits_ = Eigen::Map<const Eigen::VectorXd>(velocity_limits.data(), 6);
-}
-
 void Arm::bind(const Binding& b) {
   const int n = static_cast<int>(b.joints.size());
   if (n < 4 || n > 7) {
@@ -175,8 +151,8 @@ void Arm::bind(const Binding& b) {
   tcp_site_ = require(model_, mjOBJ_SITE, b.tcp_site, "site", b.source);
   for (const std::string& link : b.chain_bodies) {
     const int body = mj_name2id(model_, mjOBJ_BODY, link.c_str());
-    if (body >= 0) chain_bodies_.push_back(body);
-    else if (!b.chain_optional) throw std::runtime_error("the scene has no body '" + link + "'" + b.source);
+    if (body < 0) throw std::runtime_error("the scene has no body '" + link + "'" + b.source);
+    chain_bodies_.push_back(body);
   }
 }
 

@@ -44,17 +44,6 @@ RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
   return spec;
 }
 
-SceneSpec sceneSpecOf(const job::Job& job, const std::string& models_dir) {
-  SceneSpec spec;
-  spec.models_dir = models_dir;
-  // an empty entry ("default" in job.yaml) is the shipped workcell; the shipped one alone is no list
-  bool only_default = true;
-  for (const auto& f : job.scene) only_default = only_default && f.empty();
-  if (only_default) return spec;
-  const std::string dir = models_dir.empty() ? modelsDir() : models_dir;
-  for (const auto& f : job.scene) spec.fragments.push_back(f.empty() ? dir + "/workcell.xml" : f.string());
-  return spec;
-}
 
 PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     : job_(job), options_(std::move(options)) {

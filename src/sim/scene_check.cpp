@@ -67,8 +67,9 @@ struct Fixtures {
   std::set<std::string> names;                     // every body, geom, site and joint name
 };
 
-// the job's scene as the physics executor builds it: its files in order, an empty entry the shipped one
-SceneSpec sceneOf(const job::Job& job, const std::string& models_dir) {
+}  // namespace
+
+SceneSpec sceneSpecOf(const job::Job& job, const std::string& models_dir) {
   SceneSpec spec;
   spec.models_dir = models_dir;
   const bool only_default = std::all_of(job.scene.begin(), job.scene.end(), [](const auto& f) { return f.empty(); });
@@ -77,6 +78,8 @@ SceneSpec sceneOf(const job::Job& job, const std::string& models_dir) {
   for (const auto& f : job.scene) spec.fragments.push_back(f.empty() ? dir + "/workcell.xml" : f.string());
   return spec;
 }
+
+namespace {
 
 // the surfaces merged by name, then those lying within another one dropped: what messages list
 std::vector<Surface> surfaceGroups(const std::vector<Surface>& surfaces) {
@@ -109,7 +112,7 @@ std::vector<Surface> surfaceGroups(const std::vector<Surface>& surfaces) {
 
 Fixtures fixturesOf(const job::Job& job, const std::string& models_dir, SceneCache& scenes) {
   // the job's scene without workers or parts: compiled once per distinct scene, shared read-only
-  const std::shared_ptr<const SharedScene> scene = scenes.get(sceneOf(job, models_dir));
+  const std::shared_ptr<const SharedScene> scene = scenes.get(sceneSpecOf(job, models_dir));
   const mjModel* m = scene->model();
   DataPtr d = makeData(m);
   mj_forward(m, d.get());

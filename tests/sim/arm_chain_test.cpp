@@ -215,28 +215,6 @@ TEST_F(ArmChainTest, InlineSevenJointIkReachesSampledPoses) {
   EXPECT_EQ(solveSampledPoses(arm, scratch.get(), 60, 1.0), 60);
 }
 
-// Tests that the two constructors bind the shipped arm alike: the same IK answers to the last bit.
-TEST_F(ArmChainTest, BothConstructorsGiveIdenticalShippedArm) {
-  const ArmModel a = shippedArm();
-  const Arm by_meta(a.model.get(), a.meta);
-  const Arm by_prefix(a.model.get(), "left_", a.meta.velocity_limits);
-  DataPtr scratch(mj_makeData(a.model.get()));
-  EXPECT_EQ(by_meta.lowerLimits(), by_prefix.lowerLimits());
-  EXPECT_EQ(by_meta.upperLimits(), by_prefix.upperLimits());
-  EXPECT_EQ(by_meta.velocityLimits(), by_prefix.velocityLimits());
-  EXPECT_DOUBLE_EQ(by_meta.maxOpening(), 0.04);
-  EXPECT_DOUBLE_EQ(by_prefix.maxOpening(), 0.04);
-  std::mt19937 rng(5);
-  for (int n = 0; n < 10; ++n) {
-    const Pose target = by_meta.forwardKinematics(scratch.get(), randomJoints(by_meta, rng));
-    const Eigen::VectorXd seed = randomJoints(by_meta, rng);
-    const IkResult x = by_meta.inverseKinematics(scratch.get(), target, seed);
-    const IkResult y = by_prefix.inverseKinematics(scratch.get(), target, seed);
-    EXPECT_EQ(x.ok, y.ok);
-    EXPECT_EQ(x.q, y.q);
-  }
-}
-
 // Tests that the posture task keeps a 7-joint arm's joints nearer mid-range than IK without it, on the same poses.
 TEST_F(ArmChainTest, PostureTaskKeepsRedundantArmNearMidRange) {
   const ArmModel a = arm7();

@@ -57,11 +57,6 @@ class Arm {
   /// throws std::runtime_error naming what is missing, or when the arm has fewer than 4 or more than 7
   /// joints.
   Arm(const mjModel* model, const RobotMjcf& meta, double acceleration_limit = 4.0);
-  /// The shipped 6-DoF arm by its name prefix: joints "<prefix>joint1".."<prefix>joint6", actuators of the
-  /// same names, site "<prefix>tcp" and fingers "<prefix>finger_left/right"; throws std::runtime_error
-  /// naming what is missing. Deprecated: use the RobotMjcf constructor.
-  Arm(const mjModel* model, const std::string& prefix, std::vector<double> velocity_limits,
-      double acceleration_limit = 4.0);
 
   const std::string& prefix() const { return prefix_; }
   /// The robot's name: the prefix without its trailing '_'.
@@ -125,7 +120,6 @@ class Arm {
     std::vector<std::string> joints, actuators;
     std::string tcp_site;
     std::vector<std::string> chain_bodies;
-    bool chain_optional = false;  // skip chain bodies the model lacks (the old constructor's list)
     std::vector<std::string> finger_joints, finger_actuators;
     std::vector<double> finger_closed, finger_open;  // empty: the joint ranges
     std::vector<double> lower, upper;                // for joints without limits; empty: -pi..pi

@@ -24,10 +24,6 @@ namespace workcell::sim {
 /// The robot a job's worker asks for (job.yaml `model:` and `packages:`); the shipped arm without a model.
 RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker);
 
-/// The scene files of a job (job.yaml `scene:`), without arms, parts or people; no list is the shipped
-/// workcell alone.
-SceneSpec sceneSpecOf(const job::Job& job, const std::string& models_dir);
-
 struct PhysicsOptions {
   double tick_rate = 50;  // Hz of tree ticks, in simulation time
   std::uint64_t seed = 0; // the episode's seed: human paces are drawn from it

@@ -11,6 +11,11 @@
 namespace workcell::sim {
 
 class SceneCache;
+struct SceneSpec;
+
+/// The scene files of a job (job.yaml `scene:`, an empty entry the shipped models/workcell.xml), without
+/// arms, parts or people; no list, or only the shipped file, is the shipped workcell alone.
+SceneSpec sceneSpecOf(const job::Job& job, const std::string& models_dir);
 
 /// Checks what a physics job asks before its scene is built, against the job's own scene (job.scene,
 /// else the shipped workcell) without workers or parts: every worker has a mount and stands sensibly
