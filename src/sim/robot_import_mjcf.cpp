@@ -20,6 +20,7 @@
 #include <tinyxml2.h>
 
 #include "mesh_assets.hpp"
+#include "robot_fragments.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 
 namespace workcell::sim::detail {
@@ -958,19 +959,7 @@ class MjcfImporter {
       } else {
         no_effort.push_back(name);
       }
-      actuators_ << "  <motor name=\"" << jname << "\" joint=\"" << jname
-                 << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"" << num(-effort) << " " << num(effort)
-                 << "\"/>\n";
-      sensors_ << "  <jointpos name=\"" << jname << "_pos\" joint=\"" << jname << "\"/>\n";
-      sensors_ << "  <jointvel name=\"" << jname << "_vel\" joint=\"" << jname << "\"/>\n";
-      out_.arm_joints.push_back(jname);
-      out_.arm_actuators.push_back(jname);
-      out_.arm_pos_sensors.push_back(jname + "_pos");
-      out_.arm_vel_sensors.push_back(jname + "_vel");
-      out_.velocity_limits.push_back(kMjcfDefaultHingeVelocity);
-      out_.effort_limits.push_back(effort);
-      out_.lower_limits.push_back(lo);
-      out_.upper_limits.push_back(hi);
+      detail::addArmJoint(out_, actuators_, sensors_, jname, kMjcfDefaultHingeVelocity, effort, lo, hi);
     }
     warn("MJCF has no velocity limits; the arm joints use " + num(kMjcfDefaultHingeVelocity) + " rad/s");
     if (!no_effort.empty()) {

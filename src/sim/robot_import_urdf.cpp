@@ -16,6 +16,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "mesh_assets.hpp"
+#include "robot_fragments.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 
 namespace workcell::sim::detail {
@@ -771,19 +772,7 @@ class UrdfImporter {
   void emitArmActuator(const urdf::Joint& j) {
     const Limits& l = limits_.at(&j);
     const std::string jname = prefix_ + j.name;
-    actuators_ << "  <motor name=\"" << jname << "\" joint=\"" << jname
-               << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"" << num(-l.effort) << " " << num(l.effort)
-               << "\"/>\n";
-    sensors_ << "  <jointpos name=\"" << jname << "_pos\" joint=\"" << jname << "\"/>\n";
-    sensors_ << "  <jointvel name=\"" << jname << "_vel\" joint=\"" << jname << "\"/>\n";
-    out_.arm_joints.push_back(jname);
-    out_.arm_actuators.push_back(jname);
-    out_.arm_pos_sensors.push_back(jname + "_pos");
-    out_.arm_vel_sensors.push_back(jname + "_vel");
-    out_.velocity_limits.push_back(l.velocity);
-    out_.effort_limits.push_back(l.effort);
-    out_.lower_limits.push_back(l.lower);
-    out_.upper_limits.push_back(l.upper);
+    detail::addArmJoint(out_, actuators_, sensors_, jname, l.velocity, l.effort, l.lower, l.upper);
   }
 
   // finger: force-limited position servo so it squeezes parts by friction; followers only follow

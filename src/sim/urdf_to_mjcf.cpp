@@ -1,3 +1,4 @@
+#include "robot_fragments.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
@@ -248,19 +249,7 @@ class Converter {
       return;
     }
     // arm joint: raw torque motor, the controller does pd + gravity compensation
-    actuators_ << "  <motor name=\"" << jname << "\" joint=\"" << jname
-               << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"" << num(-effort) << " "
-               << num(effort) << "\"/>\n";
-    sensors_ << "  <jointpos name=\"" << jname << "_pos\" joint=\"" << jname << "\"/>\n";
-    sensors_ << "  <jointvel name=\"" << jname << "_vel\" joint=\"" << jname << "\"/>\n";
-    out_.arm_joints.push_back(jname);
-    out_.arm_actuators.push_back(jname);
-    out_.arm_pos_sensors.push_back(jname + "_pos");
-    out_.arm_vel_sensors.push_back(jname + "_vel");
-    out_.velocity_limits.push_back(velocity);
-    out_.effort_limits.push_back(effort);
-    out_.lower_limits.push_back(lower);
-    out_.upper_limits.push_back(upper);
+    detail::addArmJoint(out_, actuators_, sensors_, jname, velocity, effort, lower, upper);
   }
 
   std::string visualRgba(const urdf::Visual& vis) const {

@@ -1,0 +1,32 @@
+#pragma once
+
+// What every robot import (the shipped arm, URDF, MJCF) writes alike for one arm joint (private to sim).
+#include <ostream>
+#include <string>
+
+#include "workcell/mujoco/mjcf_text.hpp"
+#include "workcell/sim/urdf_to_mjcf.hpp"
+
+namespace workcell::sim::detail {
+
+/// Adds an arm joint (its MuJoCo name, already prefixed): a raw torque motor of the same name (the
+/// controller does computed torque with gravity compensation), its position and velocity sensors, and
+/// its limits in out.
+inline void addArmJoint(RobotMjcf& out, std::ostream& actuators, std::ostream& sensors, const std::string& jname,
+                        double velocity, double effort, double lower, double upper) {
+  using mjcf::num;
+  actuators << "  <motor name=\"" << jname << "\" joint=\"" << jname << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\""
+            << num(-effort) << " " << num(effort) << "\"/>\n";
+  sensors << "  <jointpos name=\"" << jname << "_pos\" joint=\"" << jname << "\"/>\n";
+  sensors << "  <jointvel name=\"" << jname << "_vel\" joint=\"" << jname << "\"/>\n";
+  out.arm_joints.push_back(jname);
+  out.arm_actuators.push_back(jname);
+  out.arm_pos_sensors.push_back(jname + "_pos");
+  out.arm_vel_sensors.push_back(jname + "_vel");
+  out.velocity_limits.push_back(velocity);
+  out.effort_limits.push_back(effort);
+  out.lower_limits.push_back(lower);
+  out.upper_limits.push_back(upper);
+}
+
+}  // namespace workcell::sim::detail
