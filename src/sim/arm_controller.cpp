@@ -224,14 +224,17 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
   int converged_at = -1;
   // restarts come from a fixed generator, so IK is deterministic
   std::mt19937 rng(12345);
-  // (the shipped 6-joint arm keeps its 8 attempts: its episodes reproduce byte for byte)
-  const int attempts = n == 6 ? 8 : 16;
+  // (the first 8 attempts are the ones the shipped arm always made, so what they solved is unchanged)
+  const int attempts = 32;
   for (int attempt = 0; attempt < attempts; ++attempt) {
     Eigen::VectorXd q = seed;
     if (attempt > 0) {
       for (int k = 0; k < n; ++k) q[k] = std::uniform_real_distribution<double>(lower_[k], upper_[k])(rng);
     }
-    for (int iter = 0; iter < 300; ++iter) {
+    // the first 8 attempts damp by 0.05 for 300 iterations; later ones, for the poses those miss, damp less
+    // once close (slow convergence near a singularity is what they miss) and iterate longer
+    const bool late = attempt >= 8;
+    for (int iter = 0; iter < (late ? 600 : 300); ++iter) {
       const Pose p = forwardKinematics(scratch, q);
       Eigen::Matrix<double, 6, 1> e;
       e.head<3>() = target.position - p.position;
@@ -275,7 +278,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
         j.template bottomRows<3>() = (Eigen::Matrix3d::Identity() - z * z.transpose()) * j.template bottomRows<3>();
       }
       // damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e, with steps capped for stability
-      const double lambda = 0.05;
+      const double lambda = late ? std::clamp(e.norm(), 0.005, 0.05) : 0.05;
       Eigen::Matrix<double, 6, 6> jjt = j * j.transpose();
       jjt.diagonal().array() += lambda * lambda;
       Eigen::VectorXd dq = j.transpose() * jjt.ldlt().solve(e);

@@ -186,15 +186,14 @@ class ArmChainTest : public workcell::testing::MujocoTest {
   }
 };
 
-// Tests that IK of the shipped 6-joint arm, bound by the importer's names, reaches at least 57 of 60 poses
-// sampled within 90% of its ranges. (Its solver keeps 8 restarts so that episodes reproduce byte for byte;
-// from anywhere in the full ranges it reaches about 92%.)
+// Tests that IK of the shipped 6-joint arm, bound by the importer's names, reaches all of 60 poses sampled
+// anywhere within its ranges (some need the later, less damped restarts: poses near the joint limits).
 TEST_F(ArmChainTest, SixJointIkReachesSampledPoses) {
   const ArmModel a = shippedArm();
   const Arm arm(a.model.get(), a.meta);
   ASSERT_EQ(arm.dofs(), 6);
   DataPtr scratch(mj_makeData(a.model.get()));
-  EXPECT_GE(solveSampledPoses(arm, scratch.get(), 60, 0.9), 57);
+  EXPECT_GE(solveSampledPoses(arm, scratch.get(), 60, 1.0), 60);
 }
 
 // Tests that IK of our 7-joint arm reaches all of 60 poses sampled anywhere within its limits.
