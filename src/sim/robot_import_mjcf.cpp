@@ -550,6 +550,13 @@ class MjcfImporter {
       body.kids.erase(lights, body.kids.end());
       warn("body '" + body.value("name") + "': lights left out");
     }
+    // the workcell places the tool centre point site itself
+    const auto tcp = std::remove_if(body.kids.begin(), body.kids.end(),
+                                    [](const Node& k) { return k.tag == "site" && k.value("name") == "tcp"; });
+    if (tcp != body.kids.end()) {
+      body.kids.erase(tcp, body.kids.end());
+      warn("body '" + body.value("name") + "': site 'tcp' left out; the workcell places its own tool centre point");
+    }
     for (Node& k : body.kids) {
       if (k.tag == "body") checkElements(k);
     }

@@ -74,6 +74,19 @@ TEST(OwnRobotsTest, ThirdPartyStyleArmsEachPickAndPlace) {
   EXPECT_GT(m->nmesh, 5);
 }
 
+// Tests that an arm given as a MuJoCo model file (our 7-DoF arm, converted by robot check --mjcf) loads
+// with the workcell gripper and picks and places its part beside the shipped arm.
+TEST(OwnRobotsTest, MjcfArmPicksAndPlaces) {
+  const job::Job job = job::loadJob(WORKCELL_FIXTURES_DIR "/robots/mjcf-job");
+  const auto r = runJob(job);
+  ASSERT_TRUE(r.success) << r.failure();
+  EXPECT_EQ(r.figures.parts_placed, 2);
+  EXPECT_EQ(workersOf(r), (std::map<std::string, std::string>{{"kit_box", "left"}, {"kit_cube", "right"}}));
+  PhysicsExecutor executor(job);
+  EXPECT_GE(mj_name2id(executor.model(), mjOBJ_JOINT, "left_joint7"), 0);
+  EXPECT_GE(mj_name2id(executor.model(), mjOBJ_SITE, "left_tcp"), 0);
+}
+
 // Tests that jobs/mixed-arms, the shipped 6-DoF arm and our 7-DoF arm on a two-table layout of its own
 // with a person walking between the tables, places every part and uses every worker.
 TEST(OwnRobotsTest, MixedArmsPlacesEveryPart) {
