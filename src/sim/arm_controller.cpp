@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "workcell/sim/arm.hpp"
+#include "workcell/sim/mujoco_handles.hpp"
 
 namespace workcell::sim {
 
@@ -154,6 +155,20 @@ void Arm::bind(const Binding& b) {
     if (body < 0) throw std::runtime_error("the scene has no body '" + link + "'" + b.source);
     chain_bodies_.push_back(body);
   }
+  // how far the tcp can ever be from the first joint's anchor: the distance between consecutive anchors
+  // is fixed (both lie on the rigid body between the joints), and so is the last one's to the tcp, so
+  // their sum bounds the reach whatever the joint angles (triangle inequality)
+  const DataPtr d = makeData(model_);
+  mj_kinematics(model_, d.get());
+  std::vector<Eigen::Vector3d> points;
+  for (const std::string& joint : b.joints) {
+    const int j = mj_name2id(model_, mjOBJ_JOINT, joint.c_str());
+    points.emplace_back(d->xanchor[3 * j], d->xanchor[3 * j + 1], d->xanchor[3 * j + 2]);
+  }
+  points.emplace_back(d->site_xpos[3 * tcp_site_], d->site_xpos[3 * tcp_site_ + 1], d->site_xpos[3 * tcp_site_ + 2]);
+  reach_origin_ = points.front();
+  reach_bound_ = 0;
+  for (std::size_t k = 1; k < points.size(); ++k) reach_bound_ += (points[k] - points[k - 1]).norm();
 }
 
 std::string Arm::name() const {
@@ -192,15 +207,26 @@ Pose Arm::forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const {
 }
 
 IkResult Arm::inverseKinematics(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
-                                bool position_only) const {
+                                bool position_only, int attempts) const {
   if (seed.size() != dofs()) throw std::invalid_argument("inverseKinematics: the seed has the wrong size");
+  // beyond every pose of the arm: no solution, and no time spent looking for one
+  const double distance = (target.position - reach_origin_).norm();
+  if (distance > reach_bound_ + 1e-9) {
+    IkResult out;
+    out.q = seed;
+    out.position_error = distance - reach_bound_;
+    out.reason = "no IK solution: the target is " + std::to_string(distance) + " m from the first joint, beyond the arm's reach of " +
+                 std::to_string(reach_bound_) + " m";
+    return out;
+  }
   // the shipped 6-joint arm runs on fixed-size matrices, exactly as before arms had other sizes
-  if (dofs() == 6) return solveIk<6>(scratch, target, seed, position_only);
-  return solveIk<Eigen::Dynamic>(scratch, target, seed, position_only);
+  if (dofs() == 6) return solveIk<6>(scratch, target, seed, position_only, attempts);
+  return solveIk<Eigen::Dynamic>(scratch, target, seed, position_only, attempts);
 }
 
 template <int Cols>
-IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only) const {
+IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
+                      int attempts) const {
   const int n = dofs();
   const int nv = model_->nv;
   // fewer than 6 joints: the tool axis instead of the full orientation; more: a posture task in the null space
@@ -225,8 +251,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
   // restarts come from a fixed generator, so IK is deterministic
   std::mt19937 rng(12345);
   // (the first 8 attempts are the ones the shipped arm always made, so what they solved is unchanged)
-  const int attempts = 32;
-  for (int attempt = 0; attempt < attempts; ++attempt) {
+  for (int attempt = 0; attempt < std::clamp(attempts, 1, kIkAttempts); ++attempt) {
     Eigen::VectorXd q = seed;
     if (attempt > 0) {
       for (int k = 0; k < n; ++k) q[k] = std::uniform_real_distribution<double>(lower_[k], upper_[k])(rng);
@@ -234,6 +259,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
     // the first 8 attempts damp by 0.05 for 300 iterations; later ones, for the poses those miss, damp less
     // once close (slow convergence near a singularity is what they miss) and iterate longer
     const bool late = attempt >= 8;
+    double checkpoint = 0;  // the error at the last check of progress (later attempts)
     for (int iter = 0; iter < (late ? 600 : 300); ++iter) {
       const Pose p = forwardKinematics(scratch, q);
       Eigen::Matrix<double, 6, 1> e;
@@ -243,6 +269,12 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
       else e.tail<3>() = orientationError(target.orientation, p.orientation);
       const double pe = e.head<3>().norm(), re = e.tail<3>().norm();
       const bool reached = pe < 2e-4 && re < 1e-3;
+      if (late && !reached && iter % 50 == 0) {
+        // a later attempt that stopped getting closer is stuck in a basin that does not reach the target
+        const double err = pe + re;
+        if (iter > 0 && err > 0.99 * checkpoint) break;
+        checkpoint = err;
+      }
       if (redundant && reached) {
         // the latest posture within tolerance wins
         best.q = q;
@@ -366,7 +398,9 @@ std::optional<JointPath> Arm::planLinearMove(mjData* scratch, const Eigen::Vecto
     Pose p;
     p.position = start.position + s * (target.position - start.position);
     p.orientation = start.orientation.slerp(s, target.orientation);
-    const IkResult ik = inverseKinematics(scratch, p, q);
+    // each point of the line from the last one: a point the first attempts miss means the line is blocked,
+    // and a far restart would leave the line anyway
+    const IkResult ik = inverseKinematics(scratch, p, q, false, 8);
     if (!ik.ok) {
       if (reason != nullptr) *reason = "straight line blocked at " + std::to_string(static_cast<int>(s * 100)) + "%: " + ik.reason;
       return std::nullopt;

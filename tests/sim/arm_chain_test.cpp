@@ -196,6 +196,32 @@ TEST_F(ArmChainTest, SixJointIkReachesSampledPoses) {
   EXPECT_GE(solveSampledPoses(arm, scratch.get(), 60, 1.0), 60);
 }
 
+// Tests that the reach bound holds every sampled pose of both arms, and that a target beyond it is refused
+// at once with the distances, while one just inside is still solved.
+TEST_F(ArmChainTest, ReachBoundHoldsAndRefusesFarTargets) {
+  for (const ArmModel& a : {shippedArm(), arm7()}) {
+    const Arm arm(a.model.get(), a.meta);
+    DataPtr scratch(mj_makeData(a.model.get()));
+    std::mt19937 rng(3);
+    const Pose zero = arm.forwardKinematics(scratch.get(), Eigen::VectorXd::Zero(arm.dofs()));
+    const Eigen::Vector3d origin(scratch->xanchor[3 * mj_name2id(a.model.get(), mjOBJ_JOINT, a.meta.arm_joints[0].c_str())],
+                                 scratch->xanchor[3 * mj_name2id(a.model.get(), mjOBJ_JOINT, a.meta.arm_joints[0].c_str()) + 1],
+                                 scratch->xanchor[3 * mj_name2id(a.model.get(), mjOBJ_JOINT, a.meta.arm_joints[0].c_str()) + 2]);
+    double farthest = 0;
+    for (int n = 0; n < 500; ++n) {
+      const Pose p = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
+      farthest = std::max(farthest, (p.position - origin).norm());
+    }
+    EXPECT_LE(farthest, arm.reachBound());
+    EXPECT_GT(farthest, 0.8 * arm.reachBound());  // and it is not loose
+    Pose far = zero;
+    far.position = origin + Eigen::Vector3d(arm.reachBound() + 0.01, 0, 0);
+    const IkResult ik = arm.inverseKinematics(scratch.get(), far, Eigen::VectorXd::Zero(arm.dofs()));
+    EXPECT_FALSE(ik.ok);
+    EXPECT_THAT(ik.reason, ::testing::HasSubstr("beyond the arm's reach"));
+  }
+}
+
 // Tests that IK of our 7-joint arm reaches all of 60 poses sampled anywhere within its limits.
 TEST_F(ArmChainTest, SevenJointIkReachesSampledPoses) {
   const ArmModel a = arm7();

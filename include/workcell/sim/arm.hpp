@@ -78,10 +78,17 @@ class Arm {
   Eigen::VectorXd jointVelocities(const mjData* d) const;
   /// The tool pose for joint angles q (computed on the scratch data, which it overwrites).
   Pose forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const;
-  /// Damped least squares on the site Jacobian, within joint limits, from a seed (then seeded restarts);
-  /// what is solved depends on dofs() (see the class comment). position_only solves the position alone.
+  /// Attempts of inverseKinematics(): from the seed, then seeded restarts. The first 8 damp by 0.05 for
+  /// 300 iterations; later ones damp less near the target for 600, which poses near the joint limits need.
+  static constexpr int kIkAttempts = 32;
+  /// No tool centre point is ever farther than this from the first joint's anchor [m]: the sum of the fixed
+  /// distances along the chain. inverseKinematics() refuses a target beyond it at once.
+  double reachBound() const { return reach_bound_; }
+  /// Damped least squares on the site Jacobian, within joint limits, from a seed (then seeded restarts,
+  /// attempts in all, at most kIkAttempts); what is solved depends on dofs() (see the class comment).
+  /// position_only solves the position alone.
   IkResult inverseKinematics(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
-                             bool position_only = false) const;
+                             bool position_only = false, int attempts = kIkAttempts) const;
 
   /// A joint-space move from q0 to q1 with one synchronised trapezoidal profile within the velocity and
   /// acceleration limits.
@@ -134,7 +141,8 @@ class Arm {
   };
   void bind(const Binding& b);
   template <int Cols>
-  IkResult solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only) const;
+  IkResult solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
+                   int attempts) const;
 
   const mjModel* model_;
   std::string prefix_;
@@ -144,6 +152,8 @@ class Arm {
   std::vector<Finger> fingers_;
   int tcp_site_ = -1;
   std::vector<int> chain_bodies_;
+  Eigen::Vector3d reach_origin_ = Eigen::Vector3d::Zero();  // the first joint's anchor in the world
+  double reach_bound_ = 0;  // no tcp position is farther from reach_origin_ [m]
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd velocity_limits_;
   double acceleration_limit_;
