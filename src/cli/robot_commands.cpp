@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -44,6 +46,9 @@ sim::RobotModelSpec specOf(const RobotOptions& o) {
   spec.base = o.base;
   if (!o.tcp_offset.empty()) {
     if (o.tcp_offset.size() != 3) throw std::invalid_argument("--tcp-offset: expected X,Y,Z in metres");
+    for (double c : o.tcp_offset) {
+      if (std::abs(c) > 1) throw std::invalid_argument("--tcp-offset: expected X,Y,Z within 1 m of the tool frame");
+    }
     spec.tcp_offset = {o.tcp_offset[0], o.tcp_offset[1], o.tcp_offset[2]};
   }
   if (o.gripper == "workcell") spec.gripper = sim::GripperMode::kWorkcell;
@@ -55,6 +60,11 @@ sim::RobotModelSpec specOf(const RobotOptions& o) {
   }
   if (spec.gripper != sim::GripperMode::kOwn && !o.fingers.empty()) {
     throw std::invalid_argument("--fingers: only with --gripper own");
+  }
+  for (std::size_t k = 0; k < o.fingers.size(); ++k) {
+    for (std::size_t j = 0; j < k; ++j) {
+      if (o.fingers[j] == o.fingers[k]) throw std::invalid_argument("--fingers: '" + o.fingers[k] + "' is listed twice");
+    }
   }
   spec.fingers = o.fingers;
   for (const auto& p : o.packages) {
@@ -75,10 +85,15 @@ void writeNew(const fs::path& path, const std::string& bytes) {
   }
   const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".workcell-tmp");
   {
-    std::ofstream out(tmp, std::ios::binary);
-    out << bytes;
-    out.close();
-    if (!out) {
+    // created exclusively: a file or link of that name that workcell did not make is left alone
+    std::FILE* out = std::fopen(tmp.c_str(), "wbx");
+    if (out == nullptr) {
+      throw std::invalid_argument("--mjcf: cannot create '" + tmp.string() + "' (" +
+                                  (fs::exists(fs::symlink_status(tmp, ec)) ? "it exists" : "no permission") +
+                                  "); workcell writes only new files");
+    }
+    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
+    if (std::fclose(out) != 0 || !ok) {
       fs::remove(tmp, ec);
       throw std::runtime_error("cannot write '" + tmp.string() + "'");
     }
@@ -96,6 +111,9 @@ void writeModel(const sim::RobotReport& report, const fs::path& out) {
   if (!fs::is_directory(dir)) throw std::invalid_argument("--mjcf: the folder '" + dir.string() + "' does not exist");
   for (const auto& f : report.robot.files) {
     const fs::path p = dir / f.name;
+    if (p.filename() == out.filename()) {
+      throw std::invalid_argument("--mjcf: '" + out.string() + "' is the name of one of the model's mesh files");
+    }
     std::error_code ec;
     if (fs::exists(fs::symlink_status(p, ec))) {
       throw std::invalid_argument("--mjcf: the mesh file '" + p.string() + "' exists; workcell writes only new files");
@@ -104,8 +122,19 @@ void writeModel(const sim::RobotReport& report, const fs::path& out) {
   if (fs::exists(fs::symlink_status(out))) {
     throw std::invalid_argument("--mjcf: '" + out.string() + "' exists; workcell writes only new files");
   }
-  for (const auto& f : report.robot.files) writeNew(dir / f.name, f.content);
-  writeNew(out, report.mjcf);
+  // all or nothing: what this run wrote goes again when a later file cannot be written
+  std::vector<fs::path> written;
+  try {
+    for (const auto& f : report.robot.files) {
+      writeNew(dir / f.name, f.content);
+      written.push_back(dir / f.name);
+    }
+    writeNew(out, report.mjcf);
+  } catch (...) {
+    std::error_code ec;
+    for (const auto& p : written) fs::remove(p, ec);
+    throw;
+  }
 }
 
 int checkRobotCommand(const RobotOptions& o) {

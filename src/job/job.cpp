@@ -4,6 +4,7 @@
 
 #include "yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -270,7 +271,14 @@ class Reader : public YamlReader {
     if (const YAML::Node fingers = n["fingers"]) {
       if (m.gripper != "own") fail(fingers, path + ".fingers", "fingers are for gripper: own; expected no fingers with gripper: " + m.gripper);
       if (!fingers.IsSequence() || fingers.size() == 0) fail(fingers, path + ".fingers", "expected a list of the model's finger joints");
-      for (std::size_t k = 0; k < fingers.size(); ++k) m.fingers.push_back(text(fingers[k], path + ".fingers[" + std::to_string(k) + "]"));
+      for (std::size_t k = 0; k < fingers.size(); ++k) {
+        const std::string p = path + ".fingers[" + std::to_string(k) + "]";
+        const std::string finger = text(fingers[k], p);
+        if (std::find(m.fingers.begin(), m.fingers.end(), finger) != m.fingers.end()) {
+          fail(fingers[k], p, "finger '" + finger + "' is listed twice");
+        }
+        m.fingers.push_back(finger);
+      }
     } else if (m.gripper == "own") {
       fail(n, path + ".fingers", "missing; gripper: own drives the model's finger joints, expected fingers: [JOINT, ...]");
     }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -109,6 +110,67 @@ MeshBounds objBounds(const std::string& text) {
   return b;
 }
 
+}  // namespace
+
+std::string meshProblem(const std::string& bytes, const std::string& path) {
+  if (bytes.empty()) return "is empty";
+  const std::string ext = lower(fs::path(path).extension().string());
+  if (ext != ".obj") return {};
+  // MuJoCo 2.2.2 trusts an OBJ's face indices (one out of range reads past its vertices): check them all
+  std::istringstream in(bytes);
+  in.imbue(std::locale::classic());
+  std::string line;
+  long vertices = 0, faces = 0;
+  int number = 0;
+  std::vector<long> pending;  // positive indices, checked against the final vertex count
+  std::vector<int> pending_line;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.size() < 2 || (line[1] != ' ' && line[1] != '\t')) continue;
+    std::istringstream ls(line.substr(2));
+    ls.imbue(std::locale::classic());
+    if (line[0] == 'v') {
+      double x = 0, y = 0, z = 0;
+      if (!(ls >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+        return "line " + std::to_string(number) + ": a vertex needs three finite numbers";
+      }
+      ++vertices;
+    } else if (line[0] == 'f') {
+      std::string token;
+      int corners = 0;
+      while (ls >> token) {
+        long index = 0;
+        try {
+          index = std::stol(token.substr(0, token.find('/')));
+        } catch (const std::exception&) {
+          return "line " + std::to_string(number) + ": face index '" + token + "' is not a number";
+        }
+        if (index == 0 || (index < 0 && -index > vertices)) {
+          return "line " + std::to_string(number) + ": face index " + std::to_string(index) + " names no vertex";
+        }
+        if (index > 0) {
+          pending.push_back(index);
+          pending_line.push_back(number);
+        }
+        ++corners;
+      }
+      if (corners < 3) return "line " + std::to_string(number) + ": a face needs at least three vertices";
+      if (++faces > 200000) return "has more than 200000 faces";
+    }
+  }
+  for (std::size_t k = 0; k < pending.size(); ++k) {
+    if (pending[k] > vertices) {
+      return "line " + std::to_string(pending_line[k]) + ": face index " + std::to_string(pending[k]) + " names no vertex (" +
+             std::to_string(vertices) + " vertices)";
+    }
+  }
+  if (vertices < 4 || faces < 1) return "has " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+                                        " faces; expected a solid (at least 4 vertices)";
+  return {};
+}
+
+namespace {
+
 // a VFS name may not hold '/', and MuJoCo picks the reader by the (lower-case) extension
 std::string safeBaseName(const std::string& path) {
   const fs::path p(path);
@@ -193,6 +255,9 @@ std::string MeshLibrary::add(const std::string& path, const std::array<double, 3
   auto vfs = vfs_name_by_path_.find(path);
   if (vfs == vfs_name_by_path_.end()) {
     const std::string bytes = readBytes(path, model_file_, link);
+    if (const std::string problem = meshProblem(bytes, path); !problem.empty()) {
+      throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path + "' " + problem);
+    }
     // the hash of the bytes in the name makes the scene text change whenever a mesh file does
     std::ostringstream name;
     name << prefix_ << std::hex << std::setfill('0') << std::setw(16) << fnv1a64(bytes) << "_" << safeBaseName(path);

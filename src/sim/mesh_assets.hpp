@@ -27,6 +27,10 @@ struct MeshFormat {
   std::string name;  ///< "STL", "OBJ", "COLLADA", or "a '.ext' file"
 };
 
+/// What makes a mesh file's bytes unsafe to hand to MuJoCo 2.2.2 ("is empty", "line 9: face index 2000000000
+/// names no vertex", ...), or empty when nothing does. OBJ files are checked line by line.
+std::string meshProblem(const std::string& bytes, const std::string& path);
+
 /// The format of a mesh file, from its extension.
 MeshFormat meshFormat(const std::string& path);
 

@@ -77,6 +77,17 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     const job::Worker* w = job.findWorker(e.arm());
     job.fail(w != nullptr && w->model ? w->model->source : job.source, std::string(e.what()) +
                                                                         "; expected a model workcell can import");
+  } catch (const std::runtime_error& e) {
+    // MuJoCo refused the assembled scene: the fault is in a robot model when MuJoCo names one of its
+    // elements (they carry the worker's prefix), else in the scene files; either way bad input
+    const std::string what = e.what();
+    for (const auto& w : job.workers) {
+      if (w.kind != job::WorkerKind::kRobot) continue;
+      if (what.find("'" + w.name + "_") != std::string::npos || what.find("= " + w.name + "_") != std::string::npos) {
+        job.fail(w.model ? w.model->source : w.source, what + "; expected a model MuJoCo accepts");
+      }
+    }
+    job.fail(job.scene.empty() ? job.source : job.source.at("scene"), what + "; expected scene files MuJoCo accepts");
   }
   model_ = scene->copyModel();
   const mjModel* m = model_.get();

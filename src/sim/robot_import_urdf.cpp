@@ -2,6 +2,9 @@
 #include "robot_import_urdf.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <functional>
+#include <locale>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -248,6 +251,7 @@ class UrdfImporter {
     }
     tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
     if (robot == nullptr) throw std::runtime_error(path + ": no <robot> element");
+    checkValues(robot, path);
     bool changed = false;
     for (auto* joint = robot->FirstChildElement("joint"); joint != nullptr;
          joint = joint->NextSiblingElement("joint")) {
@@ -264,6 +268,54 @@ class UrdfImporter {
     tinyxml2::XMLPrinter printer;
     doc.Print(&printer);
     return printer.CStr();
+  }
+
+  // what urdfdom lets through or silently drops: names that cannot be MJCF names, numbers that are not
+  // finite (a NaN mass is dropped and the link would pass as massless), negative masses and limits, and
+  // more links than an arm has (the conversion walks the tree recursively)
+  static void checkValues(const tinyxml2::XMLElement* robot, const std::string& path) {
+    constexpr int kMaxLinks = 1000;
+    int links = 0;
+    auto at = [&](const tinyxml2::XMLElement* e) { return path + ":" + std::to_string(e->GetLineNum()) + ": "; };
+    std::function<void(const tinyxml2::XMLElement*)> visit = [&](const tinyxml2::XMLElement* e) {
+      const std::string tag = e->Name();
+      if (tag == "link" && e->Parent() == robot && ++links > kMaxLinks) {
+        throw std::runtime_error(at(e) + "more than " + std::to_string(kMaxLinks) + " links; expected an arm");
+      }
+      if ((tag == "link" || tag == "joint") && e->Parent() == robot) {
+        const char* name = e->Attribute("name");
+        for (const char* c = name; c != nullptr && *c != '\0'; ++c) {
+          if (std::strchr("\"'<>&", *c) != nullptr || static_cast<unsigned char>(*c) < 0x20) {
+            throw std::runtime_error(at(e) + tag + " '" + name + "': a name may not hold quotes, '<', '>', '&' or control characters");
+          }
+        }
+      }
+      for (const auto* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+        const std::string attr = a->Name();
+        static const std::set<std::string> numeric{"xyz", "rpy", "value", "ixx", "ixy", "ixz", "iyy", "iyz", "izz", "size",
+                                                   "radius", "length", "scale", "lower", "upper", "effort", "velocity",
+                                                   "multiplier", "offset", "damping", "friction"};
+        if (numeric.count(attr) == 0 || tag == "color" || tag == "texture") continue;
+        std::istringstream in(a->Value());
+        in.imbue(std::locale::classic());
+        std::string token;
+        while (in >> token) {
+          char* end = nullptr;
+          const double v = std::strtod(token.c_str(), &end);
+          if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) {
+            throw std::runtime_error(at(e) + "<" + tag + " " + attr + "=\"" + a->Value() + "\">: '" + token +
+                                     "' is not a finite number");
+          }
+          const bool non_negative = (tag == "mass" && attr == "value") || (tag == "limit" && (attr == "effort" || attr == "velocity")) ||
+                                    attr == "radius" || attr == "length" || (tag == "box" && attr == "size");
+          if (non_negative && v < 0) {
+            throw std::runtime_error(at(e) + "<" + tag + " " + attr + "=\"" + a->Value() + "\">: expected a value of 0 or more");
+          }
+        }
+      }
+      for (const auto* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) visit(c);
+    };
+    visit(robot);
   }
 
   static urdf::ModelInterfaceSharedPtr parse(const std::string& path) {

@@ -2,6 +2,8 @@
 #include <filesystem>
 #include "workcell/sim/scene.hpp"
 
+#include "mesh_assets.hpp"
+
 #include "workcell/human/human_proxy.hpp"
 #include "workcell/mujoco/compile.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
@@ -163,17 +165,39 @@ void collectFiles(Fragment& f, std::vector<mujoco::VirtualFile>& files) {
     if (file == nullptr || !(name == "mesh" || name == "texture" || name == "hfield" || name == "skin")) return;
     const std::string sub = name == "texture" ? texturedir : meshdir;
     const std::filesystem::path path = folder / sub / file;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      fragmentError(f.path, e, "the " + name + " file '" + path.string() + "' is not a file");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) fragmentError(f.path, e, "cannot read the " + name + " file '" + path.string() + "'");
     std::ostringstream ss;
     ss << in.rdbuf();
     const std::string bytes = ss.str();
+    if (const std::string problem = detail::meshProblem(bytes, path.string()); !problem.empty()) {
+      fragmentError(f.path, e, "the " + name + " file '" + path.string() + "' " + problem);
+    }
     const std::string vfs_name = "scene_" + contentHash(bytes) + "_" + path.filename().string();
     e->SetAttribute("file", vfs_name.c_str());
     bool known = false;
     for (const auto& v : files) known = known || v.name == vfs_name;
     if (!known) files.push_back({vfs_name, bytes});
   });
+}
+
+// drops every comment but the markers where generated content goes, so that no comment can hold a tag
+// the text search for sections would find
+void stripComments(tinyxml2::XMLNode* node) {
+  for (tinyxml2::XMLNode* c = node->FirstChild(); c != nullptr;) {
+    tinyxml2::XMLNode* next = c->NextSibling();
+    if (const tinyxml2::XMLComment* comment = c->ToComment()) {
+      const std::string text = comment->Value();
+      if (text != " ARMS " && text != " PARTS " && text != " ACTUATORS " && text != " SENSORS ") node->DeleteChild(c);
+    } else {
+      stripComments(c);
+    }
+    c = next;
+  }
 }
 
 // the first child <tag> of the root, made when there is none (assets and defaults first, as MJCF reads them
@@ -191,15 +215,11 @@ tinyxml2::XMLElement* section(Fragment& base, const char* tag) {
 // default classes, world bodies, contacts, equalities and tendons
 std::string mergeFragments(const std::vector<std::string>& paths, std::vector<mujoco::VirtualFile>& files) {
   std::vector<Fragment> fragments;
-  bool has_files = false;
-  for (const auto& p : paths) {
-    fragments.push_back(readFragment(p));
-    eachElement(fragments.back().root, [&](tinyxml2::XMLElement* e) {
-      has_files = has_files || e->Attribute("file") != nullptr || std::string(e->Name()) == "include";
-    });
+  for (const auto& p : paths) fragments.push_back(readFragment(p));
+  for (auto& f : fragments) {
+    collectFiles(f, files);
+    stripComments(f.root);
   }
-  if (fragments.size() == 1 && !has_files) return readFile(paths.front(), "scene file");
-  for (auto& f : fragments) collectFiles(f, files);
 
   Fragment& base = fragments.front();
   auto angleOf = [](const Fragment& f) {
@@ -207,6 +227,11 @@ std::string mergeFragments(const std::vector<std::string>& paths, std::vector<mu
     const char* a = c != nullptr ? c->Attribute("angle") : nullptr;
     return std::string(a != nullptr ? a : "degree");
   };
+  if (angleOf(base) != "radian") {
+    fragmentError(base.path, base.root->FirstChildElement("compiler") ? base.root->FirstChildElement("compiler") : base.root,
+                  "the first scene file reads angles in " + angleOf(base) +
+                      "s; expected <compiler angle=\"radian\">, the unit the arms are written in");
+  }
   for (std::size_t k = 1; k < fragments.size(); ++k) {
     Fragment& f = fragments[k];
     for (auto* top = f.root->FirstChildElement(); top != nullptr; top = top->NextSiblingElement()) {

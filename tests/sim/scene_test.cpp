@@ -545,6 +545,33 @@ TEST_F(MujocoTest, SceneFragmentErrorsNameFileAndLine) {
   EXPECT_NE(errorOf("<mujoco>\n<include file=\"x.xml\"/>\n</mujoco>").find(":2: <include> is not supported"), std::string::npos);
   EXPECT_NE(errorOf("<mujoco>\n<worldbody>\n<body>\n</mujoco>").find(extra + ":"), std::string::npos);
   EXPECT_NE(errorOf("<robot/>").find("the root element is not <mujoco>"), std::string::npos);
-  EXPECT_NE(errorOf("<mujoco><asset><mesh name=\"m\" file=\"gone.stl\"/></asset></mujoco>").find("cannot read the mesh file"),
+  EXPECT_NE(errorOf("<mujoco><asset><mesh name=\"m\" file=\"gone.stl\"/></asset></mujoco>").find("is not a file"),
             std::string::npos);
+  // an OBJ whose face names a vertex it does not have never reaches MuJoCo (2.2.2 reads past its vertices)
+  files.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 99\n");
+  EXPECT_NE(errorOf("<mujoco><asset><mesh name=\"m\" file=\"bad.obj\"/></asset></mujoco>").find("line 6: face index 99 names no vertex"),
+            std::string::npos);
+  // the arms are written in radians, so the base document must read radians
+  ws::SceneSpec degrees;
+  degrees.fragments = {files.write("degrees.xml", "<mujoco>\n  <compiler angle=\"degree\"/>\n</mujoco>")};
+  try {
+    (void)ws::generateScene(degrees);
+    ADD_FAILURE() << "a base document in degrees was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("degrees.xml:2: the first scene file reads angles in degrees"), std::string::npos) << e.what();
+  }
+}
+
+// Tests that a comment in a scene file that mentions a closing tag does not capture what is generated.
+TEST_F(MujocoTest, SceneCommentsCannotSwallowGeneratedContent) {
+  const SceneFiles files("comments");
+  std::string cell = ws::generateScene(ws::SceneSpec{}).xml;  // the shipped template, markers replaced
+  const std::string text = "<mujoco model=\"c\">\n  <!-- bodies go before </worldbody>, meshes before </asset> -->\n" +
+                           cell.substr(cell.find('>', cell.find("<mujoco")) + 1);
+  ws::SceneSpec spec = twoArmSpec();
+  spec.fragments = {files.write("cell.xml", text)};
+  spec.parts = {{"cube", "c1", {0.0, 0.25, 0.78}}};
+  const ws::Scene scene = ws::buildScene(spec);
+  EXPECT_GE(id(scene.model.get(), mjOBJ_BODY, "left_base_link"), 0);
+  EXPECT_GE(id(scene.model.get(), mjOBJ_BODY, "c1"), 0);
 }

@@ -1,0 +1,5 @@
+<mujoco>
+  <asset>
+    <mesh name="zero" file="/dev/zero"/>
+  </asset>
+</mujoco>
