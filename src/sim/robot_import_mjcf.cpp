@@ -85,6 +85,25 @@ struct Node {
   throw std::runtime_error(n.where() + ": " + n.label() + ": " + what);
 }
 
+// one finite number of an attribute (or its default), else an error at the element's file and line
+double numberOf(const Node& n, const std::string& key, const std::string& fallback) {
+  const std::string text = n.value(key, fallback);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  while (end != nullptr && (*end == ' ' || *end == '\t')) ++end;
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(v)) {
+    fail(n, key + "=\"" + text + "\" is not a finite number");
+  }
+  return v;
+}
+
+// one whole number of an attribute (or its default), else an error at the element's file and line
+int integerOf(const Node& n, const std::string& key, const std::string& fallback) {
+  const double v = numberOf(n, key, fallback);
+  if (v != std::floor(v) || std::abs(v) > 1e9) fail(n, key + "=\"" + n.value(key, fallback) + "\" is not a whole number");
+  return static_cast<int>(v);
+}
+
 std::vector<double> numbers(const std::string& text) {
   std::istringstream in(text);
   in.imbue(std::locale::classic());
@@ -845,9 +864,9 @@ class MjcfImporter {
         continue;
       }
       if (k.tag != "geom") continue;
-      const int contype = std::stoi(k.value("contype", "1"));
-      const int conaffinity = std::stoi(k.value("conaffinity", "1"));
-      const int group = std::stoi(k.value("group", "0"));
+      const int contype = integerOf(k, "contype", "1");
+      const int conaffinity = integerOf(k, "conaffinity", "1");
+      const int group = integerOf(k, "group", "0");
       const bool visual = (contype == 0 && conaffinity == 0) || group == 1 || group == 2;
       k.set("conaffinity", "0");
       if (visual) {
@@ -893,17 +912,17 @@ class MjcfImporter {
     for (const Node& k : body.kids) {
       if (k.tag == "inertial") {
         has_inertial = true;
-        out_.mass += std::stod(k.value("mass", "0"));
+        out_.mass += numberOf(k, "mass", "0");
       }
     }
     for (const Node& k : body.kids) {
       if (k.tag == "body") computeMass(k);
       if (k.tag != "geom" || has_inertial) continue;
       if (const auto* m = k.get("mass")) {
-        out_.mass += std::stod(*m);
+        out_.mass += numberOf(k, "mass", *m);
       } else if (const auto v = volume(k)) {
-        out_.mass += *v * std::stod(k.value("density", std::to_string(kDefaultDensity)));
-      } else if (std::stod(k.value("density", "1")) != 0) {
+        out_.mass += *v * numberOf(k, "density", std::to_string(kDefaultDensity));
+      } else if (numberOf(k, "density", "1") != 0) {
         ++unknown_mass_geoms_;
       }
     }
