@@ -417,6 +417,27 @@ class UrdfImporter {
         if (role_.count(j.get()) != 0) {
           throw std::runtime_error(arm_.file + ": finger joint '" + name + "' is in the arm's chain");
         }
+        // a finger moves with the hand: its parent link is the tool, lies below it, or is rigidly joined to it
+        // (the links above the tool up to the last moving joint)
+        std::set<std::string> hand;
+        for (const urdf::Link* l = arm_.model->getLink(spec_.tool).get(); l != nullptr;) {
+          hand.insert(l->name);
+          if (!l->parent_joint || l->parent_joint->type != urdf::Joint::FIXED) break;
+          l = arm_.model->getLink(l->parent_joint->parent_link_name).get();
+        }
+        bool on_hand = false;
+        for (const urdf::Link* l = arm_.model->getLink(j->parent_link_name).get(); l != nullptr && !on_hand;
+             l = l->parent_joint ? arm_.model->getLink(l->parent_joint->parent_link_name).get() : nullptr) {
+          on_hand = l->name == spec_.tool || (l->name == j->parent_link_name && hand.count(l->name) != 0);
+        }
+        if (!on_hand) {
+          throw std::runtime_error(arm_.file + ": finger joint '" + name + "' is not on the hand: its link '" +
+                                   j->parent_link_name + "' is neither the tool link '" + spec_.tool +
+                                   "', below it, nor rigidly joined to it");
+        }
+        if (std::find(named.begin(), named.end(), j.get()) != named.end()) {
+          throw std::runtime_error(arm_.file + ": finger joint '" + name + "' is listed twice");
+        }
         named.push_back(j.get());
       }
     } else {
