@@ -41,7 +41,6 @@ sim::RobotModelSpec specOf(const RobotOptions& o) {
   if (ext == ".urdf") spec.urdf = o.model;
   else if (ext == ".xml" || ext == ".mjcf") spec.mjcf = o.model;
   else throw std::invalid_argument("MODEL: '" + o.model + "' is neither a .urdf nor an MJCF .xml file");
-  if (o.tool.empty()) throw std::invalid_argument("--tool: missing; expected the flange or hand link of " + o.model);
   spec.tool = o.tool;
   spec.base = o.base;
   if (!o.tcp_offset.empty()) {
@@ -138,7 +137,17 @@ void writeModel(const sim::RobotReport& report, const fs::path& out) {
 }
 
 int checkRobotCommand(const RobotOptions& o) {
-  const sim::RobotModelSpec spec = specOf(o);
+  sim::RobotModelSpec spec = specOf(o);
+  if (spec.tool.empty()) {
+    // without --tool, the end of the URDF's arm; an MJCF model must name it
+    try {
+      spec.tool = sim::defaultToolLink(spec);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());
+    }
+    if (spec.tool.empty()) throw std::invalid_argument("--tool: missing; expected the body the tool centre point sits on in " + o.model);
+    std::cout << "tool: " << spec.tool << " (the end of the chain; --tool names another)\n";
+  }
   sim::RobotReport report;
   try {
     report = sim::checkRobot(spec, sim::modelsDir(), o.samples);
@@ -167,7 +176,8 @@ void addRobotCommands(CLI::App& app) {
       "check", "Import a robot arm and print its chain, limits, mass, tool frame and reach");
   auto o = std::make_shared<RobotOptions>();
   check->add_option("MODEL", o->model, "a URDF (.urdf) or MJCF (.xml) file")->required()->check(CLI::ExistingFile);
-  check->add_option("--tool", o->tool, "the flange or hand link the tool centre point sits on")->required();
+  check->add_option("--tool", o->tool,
+                    "the flange or hand link the tool centre point sits on (URDF default: the end of the arm's chain)");
   check->add_option("--base", o->base, "the first link of the chain (default: the root link)");
   check->add_option("--tcp-offset", o->tcp_offset, "X,Y,Z of the tool centre point in the tool frame, metres")
       ->delimiter(',')

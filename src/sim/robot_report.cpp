@@ -9,6 +9,10 @@
 
 #include "workcell/mujoco/compile.hpp"
 
+#include <fstream>
+#include <functional>
+#include <urdf_parser/urdf_parser.h>
+
 namespace workcell::sim {
 
 namespace {
@@ -38,6 +42,36 @@ int require(const mjModel* m, mjtObj type, const std::string& name, const char* 
 }
 
 }  // namespace
+
+std::string defaultToolLink(const RobotModelSpec& spec) {
+  if (spec.urdf.empty()) return {};
+  std::ifstream in(spec.urdf, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw std::runtime_error(spec.urdf + ": cannot read the URDF");
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model || !model->getRoot()) throw std::runtime_error(spec.urdf + ": not a valid URDF (urdfdom could not parse it)");
+  std::string best;
+  int best_hinges = -1, best_fixed = -1;
+  std::function<void(const urdf::Link&, int, int)> walk = [&](const urdf::Link& link, int hinges, int fixed) {
+    if (hinges > best_hinges || (hinges == best_hinges && fixed > best_fixed)) {
+      best = link.name;
+      best_hinges = hinges;
+      best_fixed = fixed;
+    }
+    if (hinges + fixed > 1000) return;  // no arm is this deep (the import refuses it)
+    for (const auto& j : link.child_joints) {
+      const auto child = model->getLink(j->child_link_name);
+      if (!child) continue;
+      const bool hinge = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;
+      // a fixed joint after a new hinge starts counting again: fixed links count only below the last hinge
+      if (hinge) walk(*child, hinges + 1, 0);
+      else if (j->type == urdf::Joint::FIXED) walk(*child, hinges, fixed + 1);
+    }
+  };
+  walk(*model->getRoot(), 0, 0);
+  return best;
+}
 
 std::string robotDocument(const RobotMjcf& robot) {
   std::string doc = "<mujoco model=\"robot\">\n"

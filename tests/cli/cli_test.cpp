@@ -236,6 +236,10 @@ TEST_F(CliTest, RobotCheckPrintsAndWritesTheConvertedModel) {
   EXPECT_THAT(arm7.out, HasSubstr("chain: base_link"));
   EXPECT_THAT(arm7.out, HasSubstr("gripper: workcell (driven fingers"));
   EXPECT_THAT(arm7.out, HasSubstr("reach (500 sampled joint configurations)"));
+  // without --tool, the end of the URDF's arm chain: our arm's flange
+  const Result guessed = workcell("robot check " + root + "/models/arm7.urdf --samples 10");
+  ASSERT_EQ(guessed.code, 0) << guessed.out;
+  EXPECT_THAT(guessed.out, HasSubstr("tool: flange (the end of the chain"));
 
   const std::string ur5 = root + "/tests/fixtures/robots/ur_description";
   const fs::path out = dir_ / "ur5.xml";
@@ -267,6 +271,7 @@ TEST_F(CliTest, RobotCheckPrintsAndWritesTheConvertedModel) {
   EXPECT_THAT(missing.out, HasSubstr("package://ur_description"));
   // bad arguments
   EXPECT_EQ(workcell("robot check " + root + "/models/arm7.urdf --tool nowhere").code, 2);
+  EXPECT_EQ(workcell("robot check " + root + "/tests/fixtures/robots/mjcf-job/arm7.xml").code, 2);  // MJCF: --tool needed
   EXPECT_EQ(workcell("robot check " + root + "/models/arm7.urdf --tool flange --gripper claw").code, 2);
   EXPECT_EQ(workcell("robot check " + root + "/models/arm7.urdf --tool flange --package nonsense").code, 2);
   EXPECT_EQ(workcell("robot check " + root + "/models/arm7.urdf --tool flange --tcp-offset 0,nan,0").code, 2);

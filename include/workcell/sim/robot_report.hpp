@@ -26,6 +26,12 @@ struct RobotReport {
   double z_max = 0;
 };
 
+/// The tool link a URDF arm most likely means when none is named: from the root, through revolute,
+/// continuous and fixed joints only (never into fingers), the link with the most revolute joints above it,
+/// then the farthest down through fixed joints (a flange, tool0, a hand). Throws std::runtime_error naming
+/// the file when it cannot be read; empty for an MJCF model.
+std::string defaultToolLink(const RobotModelSpec& spec);
+
 /// The MJCF document of one imported robot alone: the robot's fragments under a world with gravity, the
 /// workcell's timestep and integrator; compiles with robot.files.
 std::string robotDocument(const RobotMjcf& robot);
