@@ -1,4 +1,6 @@
 // The keys of a job that bring robots and a scene of the user's own: packages, scene, workers[].model.
+#include <unistd.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
