@@ -9,20 +9,14 @@
 
 #include "workcell/episode/run.hpp"
 #include "workcell/sim/physics_executor.hpp"
+#include "../support/physics_registry.hpp"
 #include "workcell/sim/registration.hpp"
 #include "workcell/sim/robot_report.hpp"
 
 namespace workcell::sim {
 namespace {
 
-const episode::ExecutorRegistry& registry() {
-  static const episode::ExecutorRegistry r = [] {
-    episode::ExecutorRegistry out;
-    registerPhysicsExecutor(out);
-    return out;
-  }();
-  return r;
-}
+const episode::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
 
 episode::RunResult runJob(const job::Job& job) {
   episode::RunSpec spec;

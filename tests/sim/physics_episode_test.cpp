@@ -9,20 +9,13 @@
 
 #include "workcell/episode/run.hpp"
 #include "workcell/sim/physics_executor.hpp"
+#include "../support/physics_registry.hpp"
 #include "workcell/sim/registration.hpp"
 
 namespace workcell::sim {
 namespace {
 
-// the episode library with the physics executor registered, as the CLI has it
-const episode::ExecutorRegistry& registry() {
-  static const episode::ExecutorRegistry r = [] {
-    episode::ExecutorRegistry out;
-    registerPhysicsExecutor(out);
-    return out;
-  }();
-  return r;
-}
+const episode::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
 
 episode::RunResult runJob(const job::Job& job, const std::string& policy, std::uint64_t seed) {
   episode::RunSpec spec;

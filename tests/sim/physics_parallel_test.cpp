@@ -17,20 +17,14 @@
 
 #include "workcell/episode/run.hpp"
 #include "workcell/sim/physics_executor.hpp"
+#include "../support/physics_registry.hpp"
 #include "workcell/sim/registration.hpp"
 #include "workcell/sim/scene_cache.hpp"
 
 namespace workcell::sim {
 namespace {
 
-const episode::ExecutorRegistry& registry() {
-  static const episode::ExecutorRegistry r = [] {
-    episode::ExecutorRegistry out;
-    registerPhysicsExecutor(out);
-    return out;
-  }();
-  return r;
-}
+const episode::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
 
 const job::Job& kitting() {
   static const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
