@@ -1,4 +1,5 @@
 // Mesh files of an imported robot: lookup, format checks, ASCII STL conversion and VFS naming.
+#include "robot_fragments.hpp"
 #include "mesh_assets.hpp"
 
 #include <algorithm>
@@ -29,10 +30,6 @@ std::string readBytes(const std::string& path, const std::string& model_file, co
   return ss.str();
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 bool isBinaryStl(const std::string& bytes) {
   if (bytes.size() < 84) return false;

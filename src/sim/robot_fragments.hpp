@@ -1,13 +1,42 @@
 #pragma once
 
-// What every robot import (the shipped arm, URDF, MJCF) writes alike for one arm joint (private to sim).
+// What every robot import (the shipped arm, URDF, MJCF) shares: one arm joint's fragments, and the small
+// name helpers of their messages (private to sim).
+#include <algorithm>
+#include <cctype>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "workcell/mujoco/mjcf_text.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
 namespace workcell::sim::detail {
+
+/// A joint name without a trailing "_joint" ("finger_left_joint" -> "finger_left"), for actuator names.
+inline std::string stripJointSuffix(const std::string& name) {
+  const std::string suffix = "_joint";
+  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return name.substr(0, name.size() - suffix.size());
+  }
+  return name;
+}
+
+/// "a, b, c", or "none" for no names.
+inline std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out.empty() ? "none" : out;
+}
+
+/// The text in lower case (ASCII).
+inline std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
 
 /// Adds an arm joint (its MuJoCo name, already prefixed): a raw torque motor of the same name (the
 /// controller does computed torque with gravity compensation), its position and velocity sensors, and

@@ -122,27 +122,8 @@ std::string numList(const std::vector<double>& v) {
   return out;
 }
 
-std::string joinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) {
-    if (!out.empty()) out += ", ";
-    out += n;
-  }
-  return out.empty() ? "none" : out;
-}
 
-std::string stripJointSuffix(const std::string& name) {
-  const std::string suffix = "_joint";
-  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    return name.substr(0, name.size() - suffix.size());
-  }
-  return name;
-}
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 std::string readBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

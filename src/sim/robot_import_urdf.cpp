@@ -82,19 +82,7 @@ std::string poseAttrs(const Isometry3d& t) {
   return "pos=\"" + vec3(p.x(), p.y(), p.z()) + "\" quat=\"" + num(q.w()) + " " + vec3(q.x(), q.y(), q.z()) + "\"";
 }
 
-std::string stripJointSuffix(const std::string& name) {
-  const std::string suffix = "_joint";
-  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    return name.substr(0, name.size() - suffix.size());
-  }
-  return name;
-}
 
-std::string joinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? "none" : out;
-}
 
 std::string readModel(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

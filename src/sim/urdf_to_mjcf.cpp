@@ -25,6 +25,7 @@ constexpr const char* kPadSolref = "0.004 1";
 constexpr const char* kPadSolimp = "0.95 0.99 0.001";
 constexpr const char* kTcpLink = "tcp";
 
+using detail::stripJointSuffix;
 using mjcf::num;
 
 using mjcf::vec3;
@@ -37,14 +38,6 @@ std::string poseAttrs(const urdf::Pose& p) {
          vec3(qx, qy, qz) + "\"";
 }
 
-std::string stripJointSuffix(const std::string& name) {
-  const std::string suffix = "_joint";
-  if (name.size() > suffix.size() &&
-      name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    return name.substr(0, name.size() - suffix.size());
-  }
-  return name;
-}
 
 // size attribute and type of an mjcf geom from a urdf primitive
 std::string geomShape(const urdf::Geometry& g, const std::string& link_name) {
