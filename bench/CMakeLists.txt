@@ -1,6 +1,13 @@
-add_executable(workcell_alloc_bench alloc_solve_bench.cpp)
+# one allocation solve: every cost family at 4x1 ... 1000x1000, our fast path against a textbook
+# reference written for the benchmark (lsap_reference.cpp, not part of the library) and against glpk
+add_executable(workcell_alloc_bench alloc_solve_bench.cpp lsap_reference.cpp)
 target_link_libraries(workcell_alloc_bench PRIVATE workcell::alloc benchmark::benchmark)
 workcell_warnings(workcell_alloc_bench)
+
+# times our fast path on instances written by lsap_vs_scipy.py, so SciPy is measured on the same matrices
+add_executable(workcell_lsap_timer lsap_timer.cpp lsap_reference.cpp)
+target_link_libraries(workcell_lsap_timer PRIVATE workcell::alloc)
+workcell_warnings(workcell_lsap_timer)
 
 add_executable(workcell_bt_bench bt_tick_bench.cpp)
 target_link_libraries(workcell_bt_bench PRIVATE workcell::bt benchmark::benchmark)
@@ -12,4 +19,5 @@ if(TARGET workcell::sim)
   target_link_libraries(workcell_ik_bench PRIVATE workcell::sim benchmark::benchmark)
   target_compile_definitions(workcell_ik_bench PRIVATE WORKCELL_MODELS_DIR_FOR_BENCH="${PROJECT_SOURCE_DIR}/models")
   workcell_warnings(workcell_ik_bench)
+
 endif()
