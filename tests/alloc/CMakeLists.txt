@@ -1,6 +1,7 @@
 add_executable(workcell_alloc_tests
   problem_test.cpp
   solver_test.cpp
+  solver_families_test.cpp
   availability_policy_test.cpp
   makespan_test.cpp)
 # the canonical tests reach the internal header of the library
