@@ -40,6 +40,20 @@ bool augmentFrom(int i, const Problem& problem, std::vector<int>& workerOfTask, 
   return false;
 }
 
+/// The Canonicaliser's arrays, kept per thread between calls so that a call allocates nothing once
+/// the sizes have been met (each is assigned or cleared before use).
+struct Buffers {
+  std::vector<int> tow, tightStart, tightTasks, workersStart, tightWorkers, fill, parent, seen, queue;
+  std::vector<double> pi;
+  std::vector<unsigned char> tightSource, tightSink;
+  std::vector<std::pair<int, int>> arcs;
+};
+
+Buffers& buffers() {
+  thread_local Buffers b;
+  return b;
+}
+
 /// The residual graph of an assignment in S -> worker -> task -> T, with the lexicographic repair on top.
 ///
 /// Nodes: S = 0, worker i = 1 + i, task j = 1 + N + j, T = 1 + N + L. Every arc has capacity 1, so
@@ -52,16 +66,21 @@ class Canonicaliser {
         source_(0),
         sink_(1 + n_ + l_),
         nodes_(2 + n_ + l_),
-        wot_(workerOfTask) {
-    w_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(l_), kInf);
+        wot_(workerOfTask),
+        cost_(problem.costData()),
+        capable_(problem.capableData()),
+        g_(problem.availabilityData()) {
+    exchangeBuffers();
+    // max(1, max c_ij + g_i over capable pairs); costs are >= 0, and max(c) + g = max(c + g) since
+    // rounding is monotone, so each worker's row is one branch-free max
     double largest = 1.0;
     for (int i = 0; i < n_; ++i) {
-      for (int j = 0; j < l_; ++j) {
-        if (!problem.capable(i, j)) continue;
-        const double c = problem.pairCost(i, j);
-        w_[pair(i, j)] = c;
-        largest = std::max(largest, std::abs(c));
+      const std::size_t from = pair(i, 0);
+      double top = -1;
+      for (std::size_t k = from; k < from + static_cast<std::size_t>(l_); ++k) {
+        top = std::max(top, capable_[k] != 0 ? cost_[k] : -1.0);
       }
+      if (top >= 0) largest = std::max(largest, top + g_[static_cast<std::size_t>(i)]);
     }
     tol_ = kRelativeTolerance * largest;
     tow_.assign(static_cast<std::size_t>(n_), -1);
@@ -71,19 +90,47 @@ class Canonicaliser {
     }
   }
 
+  ~Canonicaliser() { exchangeBuffers(); }
+  Canonicaliser(const Canonicaliser&) = delete;
+  Canonicaliser& operator=(const Canonicaliser&) = delete;
+
   void run(const Potentials* hint) {
-    if (!(hint != nullptr && loadHint(*hint) && feasible())) {
+    // the hint's tight graph is built in the pass that checks it is feasible
+    if (!(hint != nullptr && loadHint(*hint) && buildTightGraph(true))) {
       if (!computePotentials()) return;  // could not certify optimality: leave the assignment as it is
+      buildTightGraph(false);
     }
-    buildTightGraph();
     for (int j = 0; j < l_; ++j) improveTask(j);
   }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
+  // takes the thread's buffers on construction and gives them back on destruction
+  void exchangeBuffers() {
+    Buffers& b = buffers();
+    tow_.swap(b.tow);
+    tightStart_.swap(b.tightStart);
+    tightTasks_.swap(b.tightTasks);
+    workersStart_.swap(b.workersStart);
+    tightWorkers_.swap(b.tightWorkers);
+    fill_.swap(b.fill);
+    parent_.swap(b.parent);
+    seen_.swap(b.seen);
+    queue_.swap(b.queue);
+    pi_.swap(b.pi);
+    tightSource_.swap(b.tightSource);
+    tightSink_.swap(b.tightSink);
+    arcs_.swap(b.arcs);
+  }
+
   std::size_t pair(int i, int j) const {
     return static_cast<std::size_t>(i) * static_cast<std::size_t>(l_) + static_cast<std::size_t>(j);
+  }
+  // c_ij + g_i, +inf when incapable
+  double w(int i, int j) const {
+    const std::size_t k = pair(i, j);
+    return capable_[k] != 0 ? cost_[k] + g_[static_cast<std::size_t>(i)] : kInf;
   }
   int workerNode(int i) const { return 1 + i; }
   int taskNode(int j) const { return 1 + n_ + j; }
@@ -100,7 +147,7 @@ class Canonicaliser {
         f(workerNode(i), source_, 0.0);
       }
       for (int j = 0; j < l_; ++j) {
-        const double c = w_[pair(i, j)];
+        const double c = w(i, j);
         if (c == kInf) continue;
         if (tow_[static_cast<std::size_t>(i)] == j) {
           f(taskNode(j), workerNode(i), -c);
@@ -128,15 +175,6 @@ class Canonicaliser {
     for (int i = 0; i < n_; ++i) pi_[static_cast<std::size_t>(workerNode(i))] = hint.worker[static_cast<std::size_t>(i)];
     for (int j = 0; j < l_; ++j) pi_[static_cast<std::size_t>(taskNode(j))] = hint.task[static_cast<std::size_t>(j)];
     return true;
-  }
-
-  // potentials are usable when no residual arc has a reduced cost below -tol
-  bool feasible() const {
-    bool ok = true;
-    forEachArc([&](int u, int v, double c) {
-      if (c + pi_[static_cast<std::size_t>(u)] - pi_[static_cast<std::size_t>(v)] < -tol_) ok = false;
-    });
-    return ok;
   }
 
   // Bellman-Ford from a virtual source at distance 0 to every node; a residual negative cycle
@@ -203,60 +241,107 @@ class Canonicaliser {
 
   bool tight(double reduced) const { return std::abs(reduced) <= tol_; }
 
-  // the tight edges do not change when tight cycles are flipped, so they are found once
-  void buildTightGraph() {
+  // whether pair (i, j) is tight: capable, reduced cost within tol
+  bool tightPair(int i, int j) const {
+    const double c = w(i, j);
+    return c != kInf && tight(c + pi_[static_cast<std::size_t>(workerNode(i))] - pi_[static_cast<std::size_t>(taskNode(j))]);
+  }
+
+  // The tight edges, which do not change when tight cycles are flipped, so they are found once: per
+  // worker its tight tasks, per task its tight workers (ascending). With check, false as soon as a
+  // residual arc's reduced cost is below -tol (the potentials are then no certificate).
+  bool buildTightGraph(bool check) {
     const double piS = pi_[static_cast<std::size_t>(source_)];
     const double piT = pi_[static_cast<std::size_t>(sink_)];
     tightSource_.assign(static_cast<std::size_t>(n_), 0);
     tightSink_.assign(static_cast<std::size_t>(l_), 0);
     tightStart_.assign(static_cast<std::size_t>(n_) + 1, 0);
     tightTasks_.clear();
-    tightPair_.assign(w_.size(), 0);
+    workersStart_.assign(static_cast<std::size_t>(l_) + 1, 0);
     for (int i = 0; i < n_; ++i) {
+      const int own = tow_[static_cast<std::size_t>(i)];
       const double piW = pi_[static_cast<std::size_t>(workerNode(i))];
+      // S -> a free worker, a matched worker -> S, both of cost 0
+      const double sourceArc = own < 0 ? piS - piW : piW - piS;
+      if (check && sourceArc < -tol_) return false;
       tightSource_[static_cast<std::size_t>(i)] = tight(piS - piW) ? 1 : 0;
       for (int j = 0; j < l_; ++j) {
-        const double c = w_[pair(i, j)];
+        const double c = w(i, j);
         if (c == kInf) continue;
-        if (tight(c + piW - pi_[static_cast<std::size_t>(taskNode(j))])) {
-          tightPair_[pair(i, j)] = 1;
+        const double reduced = c + piW - pi_[static_cast<std::size_t>(taskNode(j))];
+        // the matched pair's residual arc runs backwards, with the reduced cost negated
+        if (check && (own == j ? -reduced : reduced) < -tol_) return false;
+        if (tight(reduced)) {
           tightTasks_.push_back(j);
+          ++workersStart_[static_cast<std::size_t>(j) + 1];
         }
       }
       tightStart_[static_cast<std::size_t>(i) + 1] = static_cast<int>(tightTasks_.size());
     }
-    for (int j = 0; j < l_; ++j) tightSink_[static_cast<std::size_t>(j)] = tight(pi_[static_cast<std::size_t>(taskNode(j))] - piT) ? 1 : 0;
+    for (int j = 0; j < l_; ++j) {
+      const double piJ = pi_[static_cast<std::size_t>(taskNode(j))];
+      // a free task -> T, T -> a matched task
+      if (check && (wot_[static_cast<std::size_t>(j)] < 0 ? piJ - piT : piT - piJ) < -tol_) return false;
+      tightSink_[static_cast<std::size_t>(j)] = tight(piJ - piT) ? 1 : 0;
+    }
+    for (int j = 0; j < l_; ++j) workersStart_[static_cast<std::size_t>(j) + 1] += workersStart_[static_cast<std::size_t>(j)];
+    tightWorkers_.resize(tightTasks_.size());
+    fill_.assign(workersStart_.begin(), workersStart_.end() - 1);
+    for (int i = 0; i < n_; ++i) {
+      for (int k = tightStart_[static_cast<std::size_t>(i)]; k < tightStart_[static_cast<std::size_t>(i) + 1]; ++k) {
+        const auto t = static_cast<std::size_t>(tightTasks_[static_cast<std::size_t>(k)]);
+        tightWorkers_[static_cast<std::size_t>(fill_[t]++)] = i;
+      }
+    }
     parent_.assign(static_cast<std::size_t>(nodes_), -1);
     seen_.assign(static_cast<std::size_t>(nodes_), -1);
     queue_.assign(static_cast<std::size_t>(nodes_), 0);
+    return true;
   }
 
   // gives task j the smallest worker it can have without changing tasks < j or the cost
   void improveTask(int j) {
     const int current = wot_[static_cast<std::size_t>(j)];
     const int limit = current < 0 ? n_ : current;
+    // a worker that holds a task fixed earlier (< j) cannot be freed for j
     int smallest = -1;
-    for (int i = 0; i < limit; ++i) {
-      if (tightPair_[pair(i, j)] != 0) {
+    for (int k = workersStart_[static_cast<std::size_t>(j)]; k < workersStart_[static_cast<std::size_t>(j) + 1]; ++k) {
+      const int i = tightWorkers_[static_cast<std::size_t>(k)];
+      if (i >= limit) break;
+      const int own = tow_[static_cast<std::size_t>(i)];
+      if (own < 0 || own > j) {
         smallest = i;
         break;
       }
     }
     if (smallest < 0) return;
+    // the task through which the search reaches smallest, when it holds one
+    const int target = tow_[static_cast<std::size_t>(smallest)];
 
     // bfs over tight residual arcs from task j, never entering a task fixed earlier (< j)
     const int start = taskNode(j);
     std::size_t head = 0;
     std::size_t tail = 0;
     int best = -1;
-    auto visit = [&](int from, int to) {
-      if (seen_[static_cast<std::size_t>(to)] == j) return;
+    auto mark = [&](int from, int to) {
       seen_[static_cast<std::size_t>(to)] = j;
       parent_[static_cast<std::size_t>(to)] = from;
       queue_[tail++] = to;
-      if (isWorkerNode(to)) {
-        const int i = to - 1;
-        if (i < limit && tightPair_[pair(i, j)] != 0 && (best < 0 || i < best)) best = i;
+    };
+    auto visit = [&](int from, int to) {
+      if (seen_[static_cast<std::size_t>(to)] == j) return;
+      mark(from, to);
+      if (!isWorkerNode(to)) return;
+      const int i = to - 1;
+      if (i < limit && (best < 0 || i < best) && tightPair(i, j)) best = i;
+      // shortcut: a worker with a tight arc to smallest's task reaches smallest in two steps, which
+      // breadth-first order would find only after expanding everything queued before; taking it
+      // at once ends the search, since nothing beats smallest
+      if (target > j && best != smallest && tow_[static_cast<std::size_t>(i)] != target && tightPair(i, target) &&
+          seen_[static_cast<std::size_t>(taskNode(target))] != j) {
+        mark(to, taskNode(target));
+        if (seen_[static_cast<std::size_t>(workerNode(smallest))] != j) mark(taskNode(target), workerNode(smallest));
+        best = smallest;
       }
     };
     seen_[static_cast<std::size_t>(start)] = j;
@@ -313,13 +398,17 @@ class Canonicaliser {
   double tol_ = 0;
   std::vector<int>& wot_;
   std::vector<int> tow_;
-  std::vector<double> w_;   // c_ij + g_i, +inf when incapable
+  const double* cost_;           // the problem's c_ij, worker-major
+  const unsigned char* capable_;  // and its capability flags
+  const double* g_;               // and its g_i
   std::vector<double> pi_;  // potentials per node
-  std::vector<unsigned char> tightPair_;
   std::vector<unsigned char> tightSource_;
   std::vector<unsigned char> tightSink_;
   std::vector<int> tightStart_;  // worker i's tight tasks are tightTasks_[tightStart_[i], tightStart_[i + 1])
   std::vector<int> tightTasks_;
+  std::vector<int> workersStart_;  // task j's tight workers are tightWorkers_[workersStart_[j], workersStart_[j + 1])
+  std::vector<int> tightWorkers_;
+  std::vector<int> fill_;
   std::vector<int> parent_;
   std::vector<int> seen_;  // bfs stamp: the task being improved
   std::vector<int> queue_;

@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -14,8 +16,298 @@ namespace workcell::alloc {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kRelativeTolerance = 1e-9;  // the tie tolerance of canonical.cpp
+// above this many pairs a problem with more workers than tasks is transposed into a task-major copy:
+// reading the worker-major matrix down its columns would miss the cache on every read
+constexpr std::size_t kStridedLimit = std::size_t{1} << 16;
 
-/// Min-cost maximum matching of a dense n x m matrix (n <= m), +inf marking forbidden pairs.
+/// The arrays of one solve, kept per thread and reused, so a solve allocates only what it returns.
+struct Workspace {
+  std::vector<double> cost;  // the dense copy, when one is made: rows x cols row-major, c + g, +inf = incapable
+  std::vector<double> u;     // row duals
+  std::vector<double> v;     // column duals
+  std::vector<double> dist;  // shortest path cost per column in one search
+  std::vector<int> path;     // the row before each column on its shortest path
+  std::vector<int> remaining;  // the columns a search has not settled, packed at the front
+  std::vector<int> rowCol;
+  std::vector<int> colRow;
+  std::vector<int> rowsSeen;  // rows reached in one search
+  std::vector<int> colsSeen;  // columns settled in one search
+  std::vector<int> tightFrom;   // the tight residual graph of the uniqueness test
+  std::vector<int> tightTo;
+  std::vector<int> tightStart;  // as adjacency arrays
+  std::vector<int> tightAdj;
+  std::vector<int> next;
+  std::vector<char> state;
+
+  void reset(int rows, int cols) {
+    const auto n = static_cast<std::size_t>(rows);
+    const auto m = static_cast<std::size_t>(cols);
+    u.assign(n, 0.0);
+    v.assign(m, 0.0);
+    dist.resize(m);
+    path.resize(m);
+    remaining.resize(m);
+    rowCol.assign(n, -1);
+    colRow.assign(m, -1);
+  }
+};
+
+Workspace& workspace() {
+  thread_local Workspace ws;
+  return ws;
+}
+
+/// How the search reads entry (r, c): row-major (a dense copy, or the problem itself when workers are
+/// the rows) or column-major (the problem read as it is when tasks are the rows).
+template <bool kColumnMajor>
+struct Matrix {
+  const double* data;
+  std::size_t stride;  // row length when row-major, column length when column-major
+};
+
+/// Shortest augmenting paths from one free row at a time (the Jonker-Volgenant/Crouse scheme), for a
+/// rows x cols matrix with rows <= cols. Each search is a Dijkstra from that row alone over reduced
+/// costs a - u - v and stops at the first free column it settles; a free column wins ties, so
+/// searches stay short when costs tie. The caller sets the starting duals (a row or column constant
+/// folded into them stands for g_i, so the matrix can be the problem's own costs).
+///
+/// Returns false as soon as a row reaches no free column: capability then limits the cardinality, and
+/// the caller solves the problem with the general multi-source method instead (matching row by row is
+/// not min-cost among maximum matchings when some row must stay out).
+///
+/// Invariants: a - u - v >= 0 on every pair and = 0 on matched ones; a free column's v never moves.
+template <bool kColumnMajor>
+bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols) {
+  double* u = ws.u.data();
+  double* v = ws.v.data();
+  double* dist = ws.dist.data();
+  int* path = ws.path.data();
+  int* remaining = ws.remaining.data();
+  int* rowCol = ws.rowCol.data();
+  int* colRow = ws.colRow.data();
+  for (int start = 0; start < rows; ++start) {
+    ws.rowsSeen.clear();
+    ws.colsSeen.clear();
+    int left = 0;
+    double reach = 0;  // distance of the row being scanned
+    int row = start;
+    int sink = -1;
+    while (sink < 0) {
+      ws.rowsSeen.push_back(row);
+      const double base = reach - u[row];
+      // the row's entries, read through locals so the stores below cannot be taken to alias them
+      const double* line = a.data + (kColumnMajor ? static_cast<std::size_t>(row)
+                                                  : static_cast<std::size_t>(row) * a.stride);
+      const std::size_t step = kColumnMajor ? a.stride : 1;
+      double lowest = kInf;
+      int at = -1;
+      if (row == start) {
+        // the first scan of a search reaches every column: it sets the distances rather than
+        // lowering them, so they need no reset between searches
+        for (int c = 0; c < cols; ++c) {
+          const double here = base + line[static_cast<std::size_t>(c) * step] - v[c];
+          dist[c] = here;
+          path[c] = row;
+          if (here < lowest || (here == lowest && colRow[c] < 0)) {
+            lowest = here;
+            at = c;
+          }
+        }
+      } else {
+        // later scans read only the columns not settled yet, kept packed in remaining[0, left)
+        int picked = -1;
+        for (int k = 0; k < left; ++k) {
+          const int c = remaining[k];
+          const double d = base + line[static_cast<std::size_t>(c) * step] - v[c];
+          double here = dist[c];
+          if (d < here) {
+            here = d;
+            dist[c] = d;
+            path[c] = row;
+          }
+          if (here < lowest || (here == lowest && colRow[c] < 0)) {
+            lowest = here;
+            at = c;
+            picked = k;
+          }
+        }
+        if (picked >= 0) remaining[picked] = remaining[--left];
+      }
+      if (at < 0 || lowest == kInf) return false;
+      reach = lowest;
+      ws.colsSeen.push_back(at);
+      if (colRow[at] < 0) {
+        sink = at;
+      } else {
+        if (row == start) {
+          // the search goes on: only now is the list of unsettled columns worth building (most
+          // searches end at their first scan when workers and tasks differ in number or costs tie)
+          left = 0;
+          for (int c = 0; c < cols; ++c) {
+            if (c != at) remaining[left++] = c;
+          }
+        }
+        row = colRow[at];
+      }
+    }
+    // duals: every reached row and settled column moves by how much shorter its path was than reach
+    u[start] += reach;
+    for (std::size_t k = 1; k < ws.rowsSeen.size(); ++k) {
+      const int r = ws.rowsSeen[k];
+      u[r] += reach - dist[rowCol[r]];
+    }
+    for (const int c : ws.colsSeen) v[c] -= reach - dist[c];
+    // flip the path back to the start row
+    for (int c = sink;;) {
+      const int r = path[c];
+      colRow[c] = r;
+      std::swap(rowCol[r], c);
+      if (r == start) break;
+    }
+  }
+  return true;
+}
+
+/// min over k != skip of line[k] - dual[k] (+inf when there is none), in four independent chains so
+/// the comparisons overlap.
+double lowestExcept(const double* line, const double* dual, int count, int skip) {
+  double m[4] = {kInf, kInf, kInf, kInf};
+  auto range = [&](int from, int to) {
+    int k = from;
+    for (; k + 4 <= to; k += 4) {
+      for (int q = 0; q < 4; ++q) m[q] = std::min(m[q], line[k + q] - dual[k + q]);
+    }
+    for (; k < to; ++k) m[0] = std::min(m[0], line[k] - dual[k]);
+  };
+  if (skip < 0) {
+    range(0, count);
+  } else {
+    range(0, skip);
+    range(skip + 1, count);
+  }
+  return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+}
+
+/// Whether the graph of ws.tightFrom -> ws.tightTo arcs on nodes 0..nodes-1 has a directed cycle.
+bool hasCycle(Workspace& ws, std::size_t nodes) {
+  ws.tightStart.assign(nodes + 1, 0);
+  for (const int f : ws.tightFrom) ++ws.tightStart[static_cast<std::size_t>(f) + 1];
+  for (std::size_t k = 0; k < nodes; ++k) ws.tightStart[k + 1] += ws.tightStart[k];
+  ws.tightAdj.resize(ws.tightFrom.size());
+  ws.next.assign(ws.tightStart.begin(), ws.tightStart.end() - 1);
+  for (std::size_t k = 0; k < ws.tightFrom.size(); ++k) {
+    ws.tightAdj[static_cast<std::size_t>(ws.next[static_cast<std::size_t>(ws.tightFrom[k])]++)] = ws.tightTo[k];
+  }
+  // iterative depth-first search: a node met again while still on the stack closes a cycle
+  ws.state.assign(nodes, 0);  // 0 unseen, 1 on the stack, 2 done
+  ws.next.assign(ws.tightStart.begin(), ws.tightStart.end() - 1);
+  std::vector<int>& stack = ws.colsSeen;
+  for (std::size_t root = 0; root < nodes; ++root) {
+    if (ws.state[root] != 0) continue;
+    stack.clear();
+    stack.push_back(static_cast<int>(root));
+    ws.state[root] = 1;
+    while (!stack.empty()) {
+      const auto x = static_cast<std::size_t>(stack.back());
+      if (ws.next[x] == ws.tightStart[x + 1]) {
+        ws.state[x] = 2;
+        stack.pop_back();
+        continue;
+      }
+      const auto y = static_cast<std::size_t>(ws.tightAdj[static_cast<std::size_t>(ws.next[x]++)]);
+      if (ws.state[y] == 1) return true;
+      if (ws.state[y] == 0) {
+        ws.state[y] = 1;
+        stack.push_back(static_cast<int>(y));
+      }
+    }
+  }
+  return false;
+}
+
+/// Whether the row-by-row optimum is the only one within the tie tolerance, so the tie rule has nothing
+/// to choose. Another assignment of the same size and cost differs from this one by cycles of the
+/// residual network whose arcs are all tight (reduced cost within tol), so the optimum is unique when
+/// the tight residual graph has no cycle. Contracted on the rows (each matched column leads back to its
+/// row) plus the sink T: row -> row' for a tight unmatched pair whose column row' holds, row -> T for
+/// one whose column is free (a free column is tight to T), T -> the row of a matched column tight to T.
+/// Every row is matched, so the source has no residual arc out and lies on no cycle. False, too, when
+/// the duals are not within tol of feasible: the canonical step then recomputes them.
+///
+/// Reduced costs are a - u - v with the duals as the search left them, read in memory order;
+/// columnShift, when given, is what was folded into v (the column's true dual is v + columnShift).
+/// A cycle among the arcs found so far is a cycle of the whole graph, so with many ties the scan
+/// stops early: the partial graph is searched each time its arc count doubles.
+template <bool kColumnMajor>
+bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols, double tol,
+                    const double* columnShift) {
+  const int sink = rows;
+  const auto nodes = static_cast<std::size_t>(rows) + 1;
+  const int* rowCol = ws.rowCol.data();
+  const int* colRow = ws.colRow.data();
+  const double* u = ws.u.data();
+  const double* v = ws.v.data();
+  ws.tightFrom.clear();
+  ws.tightTo.clear();
+  // the sink's arcs: to the row of every matched column tight to T (true dual v = 0)
+  for (int c = 0; c < cols; ++c) {
+    const double trueV = columnShift != nullptr ? v[c] + columnShift[c] : v[c];
+    if (colRow[c] >= 0 && std::abs(trueV) <= tol) {
+      ws.tightFrom.push_back(sink);
+      ws.tightTo.push_back(colRow[c]);
+    }
+  }
+  const std::size_t fromSink = ws.tightFrom.size();
+  std::size_t nextCheck = fromSink + 64;
+  auto pair = [&](int r, int c, double reduced) {
+    if (rowCol[r] == c) return std::abs(reduced) <= tol;
+    if (reduced <= tol) {
+      if (reduced < -tol) return false;
+      ws.tightFrom.push_back(r);
+      ws.tightTo.push_back(colRow[c] < 0 ? sink : colRow[c]);
+    }
+    return true;
+  };
+  // after each row or column of the scan: false when the arcs so far already close a cycle
+  auto acyclicSoFar = [&] {
+    if (ws.tightFrom.size() < nextCheck) return true;
+    nextCheck = 2 * ws.tightFrom.size();
+    return !hasCycle(ws, nodes);
+  };
+  // Nearly every line (a row, or a column when read column-major) has no tight pair but its matched
+  // one: the smallest reduced cost over the others, taken without branches, settles that, and only
+  // the other lines are read again pair by pair.
+  if (kColumnMajor) {
+    for (int c = 0; c < cols; ++c) {
+      const double* column = a.data + static_cast<std::size_t>(c) * a.stride;
+      const int own = colRow[c];
+      if (own < 0 ? lowestExcept(column, u, rows, -1) - v[c] > tol
+                  : lowestExcept(column, u, rows, own) - v[c] > tol && std::abs(column[own] - u[own] - v[c]) <= tol) {
+        continue;
+      }
+      for (int r = 0; r < rows; ++r) {
+        if (!pair(r, c, column[r] - u[r] - v[c])) return false;
+      }
+      if (!acyclicSoFar()) return false;
+    }
+  } else {
+    for (int r = 0; r < rows; ++r) {
+      const double* line = a.data + static_cast<std::size_t>(r) * a.stride;
+      const double ur = u[r];
+      const int own = rowCol[r];
+      if (lowestExcept(line, v, cols, own) - ur > tol && std::abs(line[own] - ur - v[own]) <= tol) continue;
+      for (int c = 0; c < cols; ++c) {
+        if (!pair(r, c, line[c] - ur - v[c])) return false;
+      }
+      if (!acyclicSoFar()) return false;
+    }
+  }
+  if (ws.tightFrom.size() == fromSink) return true;
+  return !hasCycle(ws, nodes);
+}
+
+/// The general case: min-cost maximum matching of a dense n x m matrix (n <= m), +inf marking forbidden pairs.
 ///
 /// Successive shortest paths in S -> row -> col -> T: each round one multi-source Dijkstra from
 /// every free row at once (reduced costs with node potentials keep every arc >= 0), augmenting
@@ -27,8 +319,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Dijkstra can start every free row at distance 0 and stop at the first free column it settles.
 class DenseLsap {
  public:
-  DenseLsap(int rows, int cols, std::vector<double> cost)
-      : n_(rows), m_(cols), a_(std::move(cost)) {
+  DenseLsap(int rows, int cols, const double* cost) : n_(rows), m_(cols), a_(cost) {
     const auto n = static_cast<std::size_t>(n_);
     const auto m = static_cast<std::size_t>(m_);
     rowCol_.assign(n, -1);
@@ -109,7 +400,7 @@ class DenseLsap {
       // the matched arc back to the row is tight, so the row sits at the same distance; relax
       // the unsettled columns from it and pick the closest in the same pass
       const double base = best + rowPi_[static_cast<std::size_t>(row)];
-      const double* costs = &a_[static_cast<std::size_t>(row) * static_cast<std::size_t>(m_)];
+      const double* costs = a_ + static_cast<std::size_t>(row) * static_cast<std::size_t>(m_);
       best = kInf;
       bestAt = -1;
       for (int k = 0; k < left; ++k) {
@@ -166,7 +457,7 @@ class DenseLsap {
 
   int n_;
   int m_;
-  std::vector<double> a_;  // row-major n x m, +inf = forbidden
+  const double* a_;  // row-major n x m, +inf = forbidden
   std::vector<int> rowCol_;
   std::vector<int> colRow_;
   std::vector<double> rowPi_;
@@ -190,48 +481,121 @@ Solution LsapSolver::solve(const Problem& problem) const {
   }
   const int n = problem.workers();
   const int l = problem.tasks();
-
   // the smaller side becomes the rows
   const bool transpose = n > l;
   const int rows = transpose ? l : n;
   const int cols = transpose ? n : l;
-  std::vector<double> matrix(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), kInf);
-  for (int i = 0; i < n; ++i) {
-    const double g = problem.availabilityCost(i);
-    for (int j = 0; j < l; ++j) {
-      if (!problem.capable(i, j)) continue;
-      const int r = transpose ? j : i;
-      const int c = transpose ? i : j;
-      matrix[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c)] =
-          problem.cost(i, j) + g;
+  if (rows == 0) return detail::makeSolution(problem, std::vector<int>(static_cast<std::size_t>(l), -1));
+
+  Workspace& ws = workspace();
+  ws.reset(rows, cols);
+  const std::size_t pairs = static_cast<std::size_t>(n) * static_cast<std::size_t>(l);
+  const double* c = problem.costData();
+  const double* g = problem.availabilityData();
+  const bool allCapable = std::memchr(problem.capableData(), 0, pairs) == nullptr;
+  // at least canonical.cpp's tolerance, so the uniqueness test never skips a tie it would see
+  const double tol = kRelativeTolerance * std::max(1.0, problem.pairCostBound());
+  const auto ru = static_cast<std::size_t>(rows);
+  const auto cu = static_cast<std::size_t>(cols);
+
+  bool solved = false;
+  bool unique = false;
+  if (allCapable && !transpose) {
+    // workers are the rows and every worker is matched, so g_i is a row constant folded into u
+    for (std::size_t r = 0; r < ru; ++r) ws.u[r] = -g[r];
+    const Matrix<false> a{c, cu};
+    solved = rowByRow(ws, a, rows, cols);
+    if (solved) unique = provablyUnique(ws, a, rows, cols, tol, nullptr);
+    for (std::size_t r = 0; r < ru; ++r) ws.u[r] += g[r];
+  } else if (allCapable && pairs <= kStridedLimit) {
+    // tasks are the rows, read down the worker-major matrix; g_i is a column constant folded into v
+    for (std::size_t col = 0; col < cu; ++col) ws.v[col] = -g[col];
+    const Matrix<true> a{c, ru};
+    solved = rowByRow(ws, a, rows, cols);
+    if (solved) unique = provablyUnique(ws, a, rows, cols, tol, g);
+    for (std::size_t col = 0; col < cu; ++col) ws.v[col] += g[col];
+  } else {
+    // A dense copy in the search's orientation, c + g, and for an incapable pair a finite penalty
+    // larger than any assignment of capable pairs costs: the searches then never meet +inf (whose
+    // scattered comparisons cost as much as the search), and an answer that avoids every penalty is
+    // the optimum of the problem itself. One that needs a penalty means capability limits the
+    // cardinality: the general method solves that, with +inf back in place.
+    ws.cost.resize(pairs);
+    const unsigned char* capable = problem.capableData();
+    const auto lu = static_cast<std::size_t>(l);
+    const auto nu = static_cast<std::size_t>(n);
+    const double penalty = 2.0 * (static_cast<double>(rows) + 1.0) * std::max(1.0, problem.pairCostBound());
+    for (std::size_t i = 0; i < nu; ++i) {
+      for (std::size_t j = 0; j < lu; ++j) {
+        const std::size_t k = i * lu + j;
+        ws.cost[transpose ? j * nu + i : k] = capable[k] != 0 ? c[k] + g[i] : penalty;
+      }
+    }
+    const Matrix<false> a{ws.cost.data(), cu};
+    solved = rowByRow(ws, a, rows, cols);
+    for (std::size_t r = 0; r < ru && solved; ++r) {
+      solved = ws.cost[r * cu + static_cast<std::size_t>(ws.rowCol[r])] < penalty;
+    }
+    if (solved) {
+      unique = provablyUnique(ws, a, rows, cols, tol, nullptr);
+    } else {
+      std::replace(ws.cost.begin(), ws.cost.end(), penalty, kInf);
     }
   }
-  DenseLsap lsap(rows, cols, std::move(matrix));
-  lsap.solve();
+
+  // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0
+  std::vector<int> rowCol;
+  std::vector<double> rowPi;
+  std::vector<double> colPi;
+  double sinkPi = 0;
+  if (solved) {
+    rowCol.assign(ws.rowCol.begin(), ws.rowCol.end());
+    if (!unique) {
+      // every row is matched: shift so that pi(S) = 0 stays below every row's potential
+      const double top = *std::max_element(ws.u.begin(), ws.u.end());
+      rowPi.resize(ru);
+      colPi.resize(cu);
+      for (std::size_t r = 0; r < ru; ++r) rowPi[r] = top - ws.u[r];
+      for (std::size_t col = 0; col < cu; ++col) colPi[col] = ws.v[col] + top;
+      sinkPi = top;
+    }
+  } else {
+    DenseLsap lsap(rows, cols, ws.cost.data());
+    lsap.solve();
+    rowCol = lsap.rowCol();
+    rowPi = lsap.rowPi();
+    colPi = lsap.colPi();
+    sinkPi = lsap.sinkPi();
+  }
 
   std::vector<int> workerOfTask(static_cast<std::size_t>(l), -1);
-  detail::Potentials potentials;
-  const auto& rowCol = lsap.rowCol();
-  if (transpose) {
-    for (int r = 0; r < rows; ++r) workerOfTask[static_cast<std::size_t>(r)] = rowCol[static_cast<std::size_t>(r)];
-    // reversing every arc of the network negates the potentials and swaps S and T
-    potentials.worker.resize(static_cast<std::size_t>(n));
-    potentials.task.resize(static_cast<std::size_t>(l));
-    for (int i = 0; i < n; ++i) potentials.worker[static_cast<std::size_t>(i)] = -lsap.colPi()[static_cast<std::size_t>(i)];
-    for (int j = 0; j < l; ++j) potentials.task[static_cast<std::size_t>(j)] = -lsap.rowPi()[static_cast<std::size_t>(j)];
-    potentials.source = -lsap.sinkPi();
-    potentials.sink = 0;
-  } else {
-    for (int r = 0; r < rows; ++r) {
-      const int c = rowCol[static_cast<std::size_t>(r)];
-      if (c >= 0) workerOfTask[static_cast<std::size_t>(c)] = r;
+  for (std::size_t r = 0; r < ru; ++r) {
+    const int col = rowCol[r];
+    if (col < 0) continue;
+    if (transpose) {
+      workerOfTask[r] = col;
+    } else {
+      workerOfTask[static_cast<std::size_t>(col)] = static_cast<int>(r);
     }
-    potentials.worker = lsap.rowPi();
-    potentials.task = lsap.colPi();
-    potentials.source = 0;
-    potentials.sink = lsap.sinkPi();
   }
-  detail::canonicalise(problem, workerOfTask, &potentials);
+  if (!unique) {
+    detail::Potentials potentials;
+    if (transpose) {
+      // reversing every arc of the network negates the potentials and swaps S and T
+      potentials.worker.resize(static_cast<std::size_t>(n));
+      potentials.task.resize(static_cast<std::size_t>(l));
+      for (std::size_t i = 0; i < cu; ++i) potentials.worker[i] = -colPi[i];
+      for (std::size_t j = 0; j < ru; ++j) potentials.task[j] = -rowPi[j];
+      potentials.source = -sinkPi;
+      potentials.sink = 0;
+    } else {
+      potentials.worker = std::move(rowPi);
+      potentials.task = std::move(colPi);
+      potentials.source = 0;
+      potentials.sink = sinkPi;
+    }
+    detail::canonicalise(problem, workerOfTask, &potentials);
+  }
   return detail::makeSolution(problem, std::move(workerOfTask));
 }
 

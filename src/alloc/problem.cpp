@@ -38,6 +38,7 @@ void Problem::setCost(int i, int j, double c) {
                                 std::to_string(j) + " must be finite and >= 0, got " + std::to_string(c));
   }
   cost_[k] = c;
+  costBound_ = std::max(costBound_, c);
 }
 
 void Problem::setDuration(int i, int j, double d) {
@@ -59,6 +60,7 @@ void Problem::setAvailabilityCost(int i, double g) {
                                 " must be finite and >= 0, got " + std::to_string(g));
   }
   availability_[k] = g;
+  availabilityBound_ = std::max(availabilityBound_, g);
 }
 
 void Problem::addBudget(Budget b) {

@@ -60,6 +60,17 @@ class Problem {
   /// The max of c_ij over capable pairs, 0 if there are none (g_i not included).
   double maxCapableCost() const;
 
+  /// The N*L costs c_ij, worker-major (c_ij at [i * L + j]), for solvers that read the matrix in bulk.
+  const double* costData() const { return cost_.data(); }
+  /// The N*L capability flags, worker-major, 0 = incapable.
+  const unsigned char* capableData() const { return capable_.data(); }
+  /// The N availability costs g_i.
+  const double* availabilityData() const { return availability_.data(); }
+
+  /// An upper bound of every c_ij + g_i: the largest cost and the largest g_i ever set (O(1); a value
+  /// lowered later leaves the bound where it was).
+  double pairCostBound() const { return costBound_ + availabilityBound_; }
+
   /// c_ij + g_i, what choosing pair (i, j) adds to the objective.
   double pairCost(int i, int j) const { return cost_[index(i, j)] + availability_[worker(i)]; }
 
@@ -82,6 +93,8 @@ class Problem {
   std::vector<double> duration_;        // N*L, worker-major, NaN where none was set; empty until one is
   std::vector<unsigned char> capable_;  // N*L, worker-major
   std::vector<double> availability_;    // N
+  double costBound_ = 0;                // max of every c_ij set
+  double availabilityBound_ = 0;        // max of every g_i set
   std::vector<Budget> budgets_;
 };
 
