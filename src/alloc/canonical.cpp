@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -43,10 +45,12 @@ bool augmentFrom(int i, const Problem& problem, std::vector<int>& workerOfTask, 
 /// The Canonicaliser's arrays, kept per thread between calls so that a call allocates nothing once
 /// the sizes have been met (each is assigned or cleared before use).
 struct Buffers {
-  std::vector<int> tow, tightStart, tightTasks, workersStart, tightWorkers, fill, parent, seen, queue;
+  std::vector<int> tow, scanned, found, parent, seen, queue;
   std::vector<double> pi;
   std::vector<unsigned char> tightSource, tightSink;
   std::vector<std::pair<int, int>> arcs;
+  std::unique_ptr<int[]> lists;  // per worker, room for all its tasks; only what is found is written
+  std::size_t listsCapacity = 0;
 };
 
 Buffers& buffers() {
@@ -74,11 +78,21 @@ class Canonicaliser {
     // max(1, max c_ij + g_i over capable pairs); costs are >= 0, and max(c) + g = max(c + g) since
     // rounding is monotone, so each worker's row is one branch-free max
     double largest = 1.0;
+    const auto l = static_cast<std::size_t>(l_);
     for (int i = 0; i < n_; ++i) {
       const std::size_t from = pair(i, 0);
       double top = -1;
-      for (std::size_t k = from; k < from + static_cast<std::size_t>(l_); ++k) {
-        top = std::max(top, capable_[k] != 0 ? cost_[k] : -1.0);
+      if (l > 0 && std::memchr(capable_ + from, 0, l) == nullptr) {
+        // every pair of the row capable: a plain max, in four independent chains
+        double m[4] = {-1, -1, -1, -1};
+        std::size_t k = 0;
+        for (; k + 4 <= l; k += 4) {
+          for (std::size_t q = 0; q < 4; ++q) m[q] = std::max(m[q], cost_[from + k + q]);
+        }
+        for (; k < l; ++k) m[0] = std::max(m[0], cost_[from + k]);
+        top = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+      } else {
+        for (std::size_t k = from; k < from + l; ++k) top = std::max(top, capable_[k] != 0 ? cost_[k] : -1.0);
       }
       if (top >= 0) largest = std::max(largest, top + g_[static_cast<std::size_t>(i)]);
     }
@@ -95,11 +109,11 @@ class Canonicaliser {
   Canonicaliser& operator=(const Canonicaliser&) = delete;
 
   void run(const Potentials* hint) {
-    // the hint's tight graph is built in the pass that checks it is feasible
-    if (!(hint != nullptr && loadHint(*hint) && buildTightGraph(true))) {
+    // a hint is checked unless its solver guarantees it (feasible by construction, up to rounding)
+    if (!(hint != nullptr && loadHint(*hint) && (hint->exact || feasible()))) {
       if (!computePotentials()) return;  // could not certify optimality: leave the assignment as it is
-      buildTightGraph(false);
     }
+    prepare();
     for (int j = 0; j < l_; ++j) improveTask(j);
   }
 
@@ -110,11 +124,8 @@ class Canonicaliser {
   void exchangeBuffers() {
     Buffers& b = buffers();
     tow_.swap(b.tow);
-    tightStart_.swap(b.tightStart);
-    tightTasks_.swap(b.tightTasks);
-    workersStart_.swap(b.workersStart);
-    tightWorkers_.swap(b.tightWorkers);
-    fill_.swap(b.fill);
+    scanned_.swap(b.scanned);
+    found_.swap(b.found);
     parent_.swap(b.parent);
     seen_.swap(b.seen);
     queue_.swap(b.queue);
@@ -122,6 +133,8 @@ class Canonicaliser {
     tightSource_.swap(b.tightSource);
     tightSink_.swap(b.tightSink);
     arcs_.swap(b.arcs);
+    lists_.swap(b.lists);
+    std::swap(listsCapacity_, b.listsCapacity);
   }
 
   std::size_t pair(int i, int j) const {
@@ -247,56 +260,39 @@ class Canonicaliser {
     return c != kInf && tight(c + pi_[static_cast<std::size_t>(workerNode(i))] - pi_[static_cast<std::size_t>(taskNode(j))]);
   }
 
-  // The tight edges, which do not change when tight cycles are flipped, so they are found once: per
-  // worker its tight tasks, per task its tight workers (ascending). With check, false as soon as a
-  // residual arc's reduced cost is below -tol (the potentials are then no certificate).
-  bool buildTightGraph(bool check) {
+  // whether the potentials are usable: no residual arc has a reduced cost below -tol
+  bool feasible() const {
+    bool ok = true;
+    forEachArc([&](int u, int v, double c) {
+      if (c + pi_[static_cast<std::size_t>(u)] - pi_[static_cast<std::size_t>(v)] < -tol_) ok = false;
+    });
+    return ok;
+  }
+
+  // The tight arcs do not change when tight cycles are flipped, so each worker's tight tasks are found
+  // once, lazily: its row is scanned only as far as a search needs it, and what was found is kept
+  // (in ascending task order) for later searches. Searches with many ties stop after a few pairs.
+  void prepare() {
     const double piS = pi_[static_cast<std::size_t>(source_)];
     const double piT = pi_[static_cast<std::size_t>(sink_)];
     tightSource_.assign(static_cast<std::size_t>(n_), 0);
     tightSink_.assign(static_cast<std::size_t>(l_), 0);
-    tightStart_.assign(static_cast<std::size_t>(n_) + 1, 0);
-    tightTasks_.clear();
-    workersStart_.assign(static_cast<std::size_t>(l_) + 1, 0);
     for (int i = 0; i < n_; ++i) {
-      const int own = tow_[static_cast<std::size_t>(i)];
-      const double piW = pi_[static_cast<std::size_t>(workerNode(i))];
-      // S -> a free worker, a matched worker -> S, both of cost 0
-      const double sourceArc = own < 0 ? piS - piW : piW - piS;
-      if (check && sourceArc < -tol_) return false;
-      tightSource_[static_cast<std::size_t>(i)] = tight(piS - piW) ? 1 : 0;
-      for (int j = 0; j < l_; ++j) {
-        const double c = w(i, j);
-        if (c == kInf) continue;
-        const double reduced = c + piW - pi_[static_cast<std::size_t>(taskNode(j))];
-        // the matched pair's residual arc runs backwards, with the reduced cost negated
-        if (check && (own == j ? -reduced : reduced) < -tol_) return false;
-        if (tight(reduced)) {
-          tightTasks_.push_back(j);
-          ++workersStart_[static_cast<std::size_t>(j) + 1];
-        }
-      }
-      tightStart_[static_cast<std::size_t>(i) + 1] = static_cast<int>(tightTasks_.size());
+      tightSource_[static_cast<std::size_t>(i)] = tight(piS - pi_[static_cast<std::size_t>(workerNode(i))]) ? 1 : 0;
     }
     for (int j = 0; j < l_; ++j) {
-      const double piJ = pi_[static_cast<std::size_t>(taskNode(j))];
-      // a free task -> T, T -> a matched task
-      if (check && (wot_[static_cast<std::size_t>(j)] < 0 ? piJ - piT : piT - piJ) < -tol_) return false;
-      tightSink_[static_cast<std::size_t>(j)] = tight(piJ - piT) ? 1 : 0;
+      tightSink_[static_cast<std::size_t>(j)] = tight(pi_[static_cast<std::size_t>(taskNode(j))] - piT) ? 1 : 0;
     }
-    for (int j = 0; j < l_; ++j) workersStart_[static_cast<std::size_t>(j) + 1] += workersStart_[static_cast<std::size_t>(j)];
-    tightWorkers_.resize(tightTasks_.size());
-    fill_.assign(workersStart_.begin(), workersStart_.end() - 1);
-    for (int i = 0; i < n_; ++i) {
-      for (int k = tightStart_[static_cast<std::size_t>(i)]; k < tightStart_[static_cast<std::size_t>(i) + 1]; ++k) {
-        const auto t = static_cast<std::size_t>(tightTasks_[static_cast<std::size_t>(k)]);
-        tightWorkers_[static_cast<std::size_t>(fill_[t]++)] = i;
-      }
+    scanned_.assign(static_cast<std::size_t>(n_), 0);
+    found_.assign(static_cast<std::size_t>(n_), 0);
+    const std::size_t room = static_cast<std::size_t>(n_) * static_cast<std::size_t>(l_);
+    if (listsCapacity_ < room) {
+      lists_.reset(new int[room]);
+      listsCapacity_ = room;
     }
     parent_.assign(static_cast<std::size_t>(nodes_), -1);
     seen_.assign(static_cast<std::size_t>(nodes_), -1);
     queue_.assign(static_cast<std::size_t>(nodes_), 0);
-    return true;
   }
 
   // gives task j the smallest worker it can have without changing tasks < j or the cost
@@ -305,11 +301,10 @@ class Canonicaliser {
     const int limit = current < 0 ? n_ : current;
     // a worker that holds a task fixed earlier (< j) cannot be freed for j
     int smallest = -1;
-    for (int k = workersStart_[static_cast<std::size_t>(j)]; k < workersStart_[static_cast<std::size_t>(j) + 1]; ++k) {
-      const int i = tightWorkers_[static_cast<std::size_t>(k)];
-      if (i >= limit) break;
+    for (int i = 0; i < limit; ++i) {
       const int own = tow_[static_cast<std::size_t>(i)];
-      if (own < 0 || own > j) {
+      if (own >= 0 && own < j) continue;
+      if (tightPair(i, j)) {
         smallest = i;
         break;
       }
@@ -318,7 +313,9 @@ class Canonicaliser {
     // the task through which the search reaches smallest, when it holds one
     const int target = tow_[static_cast<std::size_t>(smallest)];
 
-    // bfs over tight residual arcs from task j, never entering a task fixed earlier (< j)
+    // search over tight residual arcs from task j, never entering a task fixed earlier (< j); a task
+    // has one arc out (to its worker, or to T when free), so it is followed at once, and the queue
+    // holds workers, S and T
     const int start = taskNode(j);
     std::size_t head = 0;
     std::size_t tail = 0;
@@ -326,60 +323,81 @@ class Canonicaliser {
     auto mark = [&](int from, int to) {
       seen_[static_cast<std::size_t>(to)] = j;
       parent_[static_cast<std::size_t>(to)] = from;
-      queue_[tail++] = to;
     };
-    auto visit = [&](int from, int to) {
-      if (seen_[static_cast<std::size_t>(to)] == j) return;
-      mark(from, to);
-      if (!isWorkerNode(to)) return;
-      const int i = to - 1;
+    auto visitWorker = [&](int from, int i) {
+      const int node = workerNode(i);
+      if (seen_[static_cast<std::size_t>(node)] == j) return;
+      mark(from, node);
+      queue_[tail++] = node;
       if (i < limit && (best < 0 || i < best) && tightPair(i, j)) best = i;
       // shortcut: a worker with a tight arc to smallest's task reaches smallest in two steps, which
-      // breadth-first order would find only after expanding everything queued before; taking it
-      // at once ends the search, since nothing beats smallest
-      if (target > j && best != smallest && tow_[static_cast<std::size_t>(i)] != target && tightPair(i, target) &&
-          seen_[static_cast<std::size_t>(taskNode(target))] != j) {
-        mark(to, taskNode(target));
+      // the queue's order would find only after expanding everything queued before; taking it at
+      // once ends the search, since nothing beats smallest
+      if (target > j && best != smallest && tow_[static_cast<std::size_t>(i)] != target &&
+          seen_[static_cast<std::size_t>(taskNode(target))] != j && tightPair(i, target)) {
+        mark(node, taskNode(target));
         if (seen_[static_cast<std::size_t>(workerNode(smallest))] != j) mark(taskNode(target), workerNode(smallest));
         best = smallest;
       }
     };
+    auto visitTask = [&](int from, int t) {
+      const int node = taskNode(t);
+      if (seen_[static_cast<std::size_t>(node)] == j) return;
+      mark(from, node);
+      const int owner = wot_[static_cast<std::size_t>(t)];
+      if (owner >= 0) {
+        visitWorker(node, owner);
+      } else if (tightSink_[static_cast<std::size_t>(t)] != 0 && seen_[static_cast<std::size_t>(sink_)] != j) {
+        mark(node, sink_);
+        queue_[tail++] = sink_;
+      }
+    };
+    // worker i's tight tasks above j other than its own: those found before, then the rest of its row
+    auto expandWorker = [&](int i) {
+      const int own = tow_[static_cast<std::size_t>(i)];
+      const int from = workerNode(i);
+      int* list = lists_.get() + pair(i, 0);
+      const auto ik = static_cast<std::size_t>(i);
+      for (int k = 0; k < found_[ik] && best != smallest; ++k) {
+        const int t = list[k];
+        if (t > j && t != own) visitTask(from, t);
+      }
+      while (scanned_[ik] < l_ && best != smallest) {
+        const int t = scanned_[ik]++;
+        if (!tightPair(i, t)) continue;
+        list[found_[ik]++] = t;
+        if (t > j && t != own) visitTask(from, t);
+      }
+      if (own >= 0 && tightSource_[ik] != 0 && best != smallest && seen_[static_cast<std::size_t>(source_)] != j) {
+        mark(from, source_);
+        queue_[tail++] = source_;
+      }
+    };
     seen_[static_cast<std::size_t>(start)] = j;
-    queue_[tail++] = start;
+    parent_[static_cast<std::size_t>(start)] = -1;
+    if (current >= 0) {
+      visitWorker(start, current);
+    } else if (tightSink_[static_cast<std::size_t>(j)] != 0) {
+      mark(start, sink_);
+      queue_[tail++] = sink_;
+    }
     while (head < tail && best != smallest) {
       const int u = queue_[head++];
       if (u == source_) {
-        for (int i = 0; i < n_; ++i) {
-          if (tow_[static_cast<std::size_t>(i)] < 0 && tightSource_[static_cast<std::size_t>(i)] != 0) {
-            visit(u, workerNode(i));
-          }
+        for (int i = 0; i < n_ && best != smallest; ++i) {
+          if (tow_[static_cast<std::size_t>(i)] < 0 && tightSource_[static_cast<std::size_t>(i)] != 0) visitWorker(u, i);
         }
       } else if (isWorkerNode(u)) {
-        const int i = u - 1;
-        const int own = tow_[static_cast<std::size_t>(i)];
-        const int end = tightStart_[static_cast<std::size_t>(i) + 1];
-        for (int k = tightStart_[static_cast<std::size_t>(i)]; k < end; ++k) {
-          const int t = tightTasks_[static_cast<std::size_t>(k)];
-          if (t != own && t > j) visit(u, taskNode(t));
-        }
-        if (own >= 0 && tightSource_[static_cast<std::size_t>(i)] != 0) visit(u, source_);
-      } else if (isTaskNode(u)) {
-        const int t = u - 1 - n_;
-        const int owner = wot_[static_cast<std::size_t>(t)];
-        if (owner >= 0) {
-          visit(u, workerNode(owner));
-        } else if (tightSink_[static_cast<std::size_t>(t)] != 0) {
-          visit(u, sink_);
-        }
+        expandWorker(u - 1);
       } else {
-        for (int t = j + 1; t < l_; ++t) {
-          if (wot_[static_cast<std::size_t>(t)] >= 0 && tightSink_[static_cast<std::size_t>(t)] != 0) visit(u, taskNode(t));
+        for (int t = j + 1; t < l_ && best != smallest; ++t) {
+          if (wot_[static_cast<std::size_t>(t)] >= 0 && tightSink_[static_cast<std::size_t>(t)] != 0) visitTask(u, t);
         }
       }
     }
     if (best < 0) return;
 
-    // the cycle: best -> j, then the bfs path j ~> best
+    // the cycle: best -> j, then the search path j ~> best
     arcs_.clear();
     arcs_.emplace_back(workerNode(best), start);
     for (int v = workerNode(best); v != start;) {
@@ -404,13 +422,12 @@ class Canonicaliser {
   std::vector<double> pi_;  // potentials per node
   std::vector<unsigned char> tightSource_;
   std::vector<unsigned char> tightSink_;
-  std::vector<int> tightStart_;  // worker i's tight tasks are tightTasks_[tightStart_[i], tightStart_[i + 1])
-  std::vector<int> tightTasks_;
-  std::vector<int> workersStart_;  // task j's tight workers are tightWorkers_[workersStart_[j], workersStart_[j + 1])
-  std::vector<int> tightWorkers_;
-  std::vector<int> fill_;
+  std::vector<int> scanned_;  // per worker, how far its row has been scanned for tight pairs
+  std::vector<int> found_;    // per worker, how many tight tasks that found
+  std::unique_ptr<int[]> lists_;  // worker i's tight tasks found so far at lists_[i * L, i * L + found_[i])
+  std::size_t listsCapacity_ = 0;
   std::vector<int> parent_;
-  std::vector<int> seen_;  // bfs stamp: the task being improved
+  std::vector<int> seen_;  // search stamp: the task being improved
   std::vector<int> queue_;
   std::vector<std::pair<int, int>> arcs_;
 };

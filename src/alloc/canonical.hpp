@@ -16,6 +16,9 @@ struct Potentials {
   std::vector<double> task;    ///< pi of each task node.
   double source = 0;           ///< pi(S).
   double sink = 0;             ///< pi(T).
+  /// Set by a solver whose potentials are feasible by construction (up to rounding, far inside the tie
+  /// tolerance): the canonical step then uses them without the pass that checks them.
+  bool exact = false;
 };
 
 /// Tasks with no capable worker, ascending.

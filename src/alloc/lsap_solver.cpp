@@ -594,6 +594,8 @@ Solution LsapSolver::solve(const Problem& problem) const {
       potentials.source = 0;
       potentials.sink = sinkPi;
     }
+    // the duals of either search satisfy every reduced cost >= 0 by construction
+    potentials.exact = true;
     detail::canonicalise(problem, workerOfTask, &potentials);
   }
   return detail::makeSolution(problem, std::move(workerOfTask));
