@@ -75,6 +75,32 @@ class Canonicaliser {
         capable_(problem.capableData()),
         g_(problem.availabilityData()) {
     exchangeBuffers();
+    tow_.assign(static_cast<std::size_t>(n_), -1);
+    for (int j = 0; j < l_; ++j) {
+      const int i = wot_[static_cast<std::size_t>(j)];
+      if (i >= 0) tow_[static_cast<std::size_t>(i)] = j;
+    }
+  }
+
+  ~Canonicaliser() { exchangeBuffers(); }
+  Canonicaliser(const Canonicaliser&) = delete;
+  Canonicaliser& operator=(const Canonicaliser&) = delete;
+
+  void run(const Potentials* hint) {
+    tol_ = kRelativeTolerance * (hint != nullptr && hint->largest >= 1 ? hint->largest : largestPairCost());
+    // a hint is checked unless its solver guarantees it (feasible by construction, up to rounding)
+    if (!(hint != nullptr && loadHint(*hint) && (hint->exact || feasible()))) {
+      if (!computePotentials()) return;  // could not certify optimality: leave the assignment as it is
+    }
+    prepare();
+    for (int j = 0; j < l_; ++j) improveTask(j);
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  // max(1, max c_ij + g_i over capable pairs)
+  double largestPairCost() const {
     // max(1, max c_ij + g_i over capable pairs); costs are >= 0, and max(c) + g = max(c + g) since
     // rounding is monotone, so each worker's row is one branch-free max
     double largest = 1.0;
@@ -96,29 +122,8 @@ class Canonicaliser {
       }
       if (top >= 0) largest = std::max(largest, top + g_[static_cast<std::size_t>(i)]);
     }
-    tol_ = kRelativeTolerance * largest;
-    tow_.assign(static_cast<std::size_t>(n_), -1);
-    for (int j = 0; j < l_; ++j) {
-      const int i = wot_[static_cast<std::size_t>(j)];
-      if (i >= 0) tow_[static_cast<std::size_t>(i)] = j;
-    }
+    return largest;
   }
-
-  ~Canonicaliser() { exchangeBuffers(); }
-  Canonicaliser(const Canonicaliser&) = delete;
-  Canonicaliser& operator=(const Canonicaliser&) = delete;
-
-  void run(const Potentials* hint) {
-    // a hint is checked unless its solver guarantees it (feasible by construction, up to rounding)
-    if (!(hint != nullptr && loadHint(*hint) && (hint->exact || feasible()))) {
-      if (!computePotentials()) return;  // could not certify optimality: leave the assignment as it is
-    }
-    prepare();
-    for (int j = 0; j < l_; ++j) improveTask(j);
-  }
-
- private:
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
 
   // takes the thread's buffers on construction and gives them back on destruction
   void exchangeBuffers() {

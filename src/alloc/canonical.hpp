@@ -19,6 +19,9 @@ struct Potentials {
   /// Set by a solver whose potentials are feasible by construction (up to rounding, far inside the tie
   /// tolerance): the canonical step then uses them without the pass that checks them.
   bool exact = false;
+  /// max(1, max c_ij + g_i over capable pairs) when the solver has it exactly (it sets the tie
+  /// tolerance); 0 when the canonical step must compute it.
+  double largest = 0;
 };
 
 /// Tasks with no capable worker, ascending.

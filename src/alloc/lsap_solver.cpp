@@ -29,6 +29,7 @@ struct Workspace {
   std::vector<double> dist;  // shortest path cost per column in one search
   std::vector<int> path;     // the row before each column on its shortest path
   std::vector<int> remaining;  // the columns a search has not settled, packed at the front
+  double largest = 1;          // max(1, max c_ij + g_i over capable pairs), exact
   std::vector<int> rowCol;
   std::vector<int> colRow;
   std::vector<int> rowsSeen;  // rows reached in one search
@@ -78,7 +79,8 @@ struct Matrix {
 ///
 /// Invariants: a - u - v >= 0 on every pair and = 0 on matched ones; a free column's v never moves.
 template <bool kColumnMajor>
-bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols) {
+bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols, const double* shift) {
+  double largest = 1;  // max(1, max a + shift): the first scans read every entry once
   double* u = ws.u.data();
   double* v = ws.v.data();
   double* dist = ws.dist.data();
@@ -105,8 +107,16 @@ bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols) 
       if (row == start) {
         // the first scan of a search reaches every column: it sets the distances rather than
         // lowering them, so they need no reset between searches
+        double top = -kInf;
         for (int c = 0; c < cols; ++c) {
-          const double here = base + line[static_cast<std::size_t>(c) * step] - v[c];
+          const double entry = line[static_cast<std::size_t>(c) * step];
+          // g_i is a column constant when column-major (tasks are the rows), else the row's
+          if (kColumnMajor && shift != nullptr) {
+            top = std::max(top, entry + shift[c]);
+          } else {
+            top = std::max(top, entry);
+          }
+          const double here = base + entry - v[c];
           dist[c] = here;
           path[c] = row;
           if (here < lowest || (here == lowest && colRow[c] < 0)) {
@@ -114,6 +124,8 @@ bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols) 
             at = c;
           }
         }
+        if (!kColumnMajor && shift != nullptr) top += shift[row];
+        largest = std::max(largest, top);
       } else {
         // later scans read only the columns not settled yet, kept packed in remaining[0, left)
         int picked = -1;
@@ -166,6 +178,7 @@ bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols) 
       if (r == start) break;
     }
   }
+  ws.largest = largest;
   return true;
 }
 
@@ -504,14 +517,14 @@ Solution LsapSolver::solve(const Problem& problem) const {
     // workers are the rows and every worker is matched, so g_i is a row constant folded into u
     for (std::size_t r = 0; r < ru; ++r) ws.u[r] = -g[r];
     const Matrix<false> a{c, cu};
-    solved = rowByRow(ws, a, rows, cols);
+    solved = rowByRow(ws, a, rows, cols, g);
     if (solved) unique = provablyUnique(ws, a, rows, cols, tol, nullptr);
     for (std::size_t r = 0; r < ru; ++r) ws.u[r] += g[r];
   } else if (allCapable && pairs <= kStridedLimit) {
     // tasks are the rows, read down the worker-major matrix; g_i is a column constant folded into v
     for (std::size_t col = 0; col < cu; ++col) ws.v[col] = -g[col];
     const Matrix<true> a{c, ru};
-    solved = rowByRow(ws, a, rows, cols);
+    solved = rowByRow(ws, a, rows, cols, g);
     if (solved) unique = provablyUnique(ws, a, rows, cols, tol, g);
     for (std::size_t col = 0; col < cu; ++col) ws.v[col] += g[col];
   } else {
@@ -525,14 +538,18 @@ Solution LsapSolver::solve(const Problem& problem) const {
     const auto lu = static_cast<std::size_t>(l);
     const auto nu = static_cast<std::size_t>(n);
     const double penalty = 2.0 * (static_cast<double>(rows) + 1.0) * std::max(1.0, problem.pairCostBound());
+    double largest = 1;
     for (std::size_t i = 0; i < nu; ++i) {
       for (std::size_t j = 0; j < lu; ++j) {
         const std::size_t k = i * lu + j;
-        ws.cost[transpose ? j * nu + i : k] = capable[k] != 0 ? c[k] + g[i] : penalty;
+        const double value = capable[k] != 0 ? c[k] + g[i] : penalty;
+        if (value < penalty) largest = std::max(largest, value);
+        ws.cost[transpose ? j * nu + i : k] = value;
       }
     }
     const Matrix<false> a{ws.cost.data(), cu};
-    solved = rowByRow(ws, a, rows, cols);
+    solved = rowByRow(ws, a, rows, cols, nullptr);
+    ws.largest = largest;
     for (std::size_t r = 0; r < ru && solved; ++r) {
       solved = ws.cost[r * cu + static_cast<std::size_t>(ws.rowCol[r])] < penalty;
     }
@@ -596,6 +613,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
     }
     // the duals of either search satisfy every reduced cost >= 0 by construction
     potentials.exact = true;
+    potentials.largest = ws.largest;
     detail::canonicalise(problem, workerOfTask, &potentials);
   }
   return detail::makeSolution(problem, std::move(workerOfTask));
