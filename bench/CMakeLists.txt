@@ -20,4 +20,9 @@ if(TARGET workcell::sim)
   target_compile_definitions(workcell_ik_bench PRIVATE WORKCELL_MODELS_DIR_FOR_BENCH="${PROJECT_SOURCE_DIR}/models")
   workcell_warnings(workcell_ik_bench)
 
+  # planning every (task, arm) estimate of a job whose ten arms may all do every task
+  add_executable(workcell_plan_bench plan_bench.cpp)
+  target_link_libraries(workcell_plan_bench PRIVATE workcell::sim workcell::episode benchmark::benchmark)
+  target_compile_definitions(workcell_plan_bench PRIVATE WORKCELL_SOURCE_DIR_FOR_BENCH="${PROJECT_SOURCE_DIR}")
+  workcell_warnings(workcell_plan_bench)
 endif()

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 
@@ -37,6 +38,23 @@ Eigen::Vector3d axisError(const Eigen::Quaterniond& target, const Eigen::Quatern
     return angle * have.unitOrthogonal();
   }
   return cross * (angle / s);
+}
+
+// a solve has reached its target within these (position in metres, orientation or tool axis in radians)
+constexpr double kReachedPosition = 2e-4;
+constexpr double kReachedAngle = 1e-3;
+// an anchor this close to a joint's axis counts as on it (the distance is added to the envelope's slack)
+constexpr double kOnAxis = 1e-6;
+
+double distanceToAxis(const Eigen::Vector3d& point, const Eigen::Vector3d& anchor, const Eigen::Vector3d& axis) {
+  return (point - anchor).cross(axis.normalized()).norm();
+}
+
+// the bits of a number, so that keys compare exactly (-0 and 0 differ, as they may in a solve)
+std::uint64_t bitsOf(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
 }
 
 }  // namespace
@@ -169,6 +187,146 @@ void Arm::bind(const Binding& b) {
   reach_origin_ = points.front();
   reach_bound_ = 0;
   for (std::size_t k = 1; k < points.size(); ++k) reach_bound_ += (points[k] - points[k - 1]).norm();
+  std::vector<int> joints;
+  for (const std::string& joint : b.joints) joints.push_back(mj_name2id(model_, mjOBJ_JOINT, joint.c_str()));
+  bindReachEnvelope(d.get(), joints);
+  // what else of the arm's kinematic tree a solve reads (the fingers move the tree's centre of mass, which
+  // the Jacobian is taken about): the cache keys on it
+  const int root = model_->body_rootid[model_->site_bodyid[tcp_site_]];
+  for (int j = 0; j < model_->njnt; ++j) {
+    if (model_->body_rootid[model_->jnt_bodyid[j]] != root) continue;
+    if (std::find(joints.begin(), joints.end(), j) != joints.end()) continue;
+    const int size = model_->jnt_type[j] == mjJNT_FREE ? 7 : model_->jnt_type[j] == mjJNT_BALL ? 4 : 1;
+    for (int k = 0; k < size; ++k) tree_qpos_.push_back(model_->jnt_qposadr[j] + k);
+  }
+}
+
+void Arm::bindReachEnvelope(const mjData* d, const std::vector<int>& joints) {
+  const mjModel* m = model_;
+  const int n = static_cast<int>(joints.size());
+  // the envelope holds for a chain rigid between its joints: each joint alone on its body, the first
+  // body fixed to the world, each later one below the previous joint's through bodies without joints,
+  // and the tcp rigid on the last joint's body
+  auto jointFree = [m](int body, int ancestor) {
+    for (int b = body; b != ancestor; b = m->body_parentid[b]) {
+      if (b == 0 || m->body_jntnum[b] != 0) return false;
+    }
+    return true;
+  };
+  std::vector<int> bodies;
+  for (int j : joints) bodies.push_back(m->jnt_bodyid[j]);
+  bool rigid = jointFree(m->body_parentid[bodies.front()], 0) && jointFree(m->site_bodyid[tcp_site_], bodies.back());
+  for (int k = 0; k < n && rigid; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k);
+    rigid = m->body_jntnum[bodies[i]] == 1 && (k == 0 || jointFree(m->body_parentid[bodies[i]], bodies[i - 1]));
+  }
+  if (!rigid) return;
+  std::vector<Eigen::Vector3d> anchor, axis;
+  for (int j : joints) {
+    anchor.emplace_back(d->xanchor[3 * j], d->xanchor[3 * j + 1], d->xanchor[3 * j + 2]);
+    axis.emplace_back(d->xaxis[3 * j], d->xaxis[3 * j + 1], d->xaxis[3 * j + 2]);
+  }
+  const Eigen::Vector3d tcp(d->site_xpos[3 * tcp_site_], d->site_xpos[3 * tcp_site_ + 1],
+                            d->site_xpos[3 * tcp_site_ + 2]);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tcp_rot(d->site_xmat + 9 * tcp_site_);
+  // the origin: the last anchor on the axes of all joints before it, which no joint moves (a point on an
+  // axis stays where it is when the joint turns); one a little off an axis moves by at most twice that
+  int origin = 0;
+  double origin_slack = 0;
+  for (int k = 1; k < n; ++k) {
+    double off = 0;
+    bool on = true;
+    for (int j = 0; j < k && on; ++j) {
+      const double dist = distanceToAxis(anchor[k], anchor[j], axis[j]);
+      on = dist <= kOnAxis;
+      off += 2 * dist;
+    }
+    if (on) {
+      origin = k;
+      origin_slack = off;
+    }
+  }
+  // the wrist: the first anchor from the origin on the axes of all joints after it, which therefore sits
+  // at a fixed place in the tool frame (the last joint's anchor always is one)
+  int wrist = n - 1;
+  double wrist_slack = 0;
+  for (int k = n - 1; k >= origin; --k) {
+    double off = 0;
+    bool on = true;
+    for (int j = k + 1; j < n && on; ++j) {
+      const double dist = distanceToAxis(anchor[k], anchor[j], axis[j]);
+      on = dist <= kOnAxis;
+      off += 2 * dist;
+    }
+    if (on) {
+      wrist = k;
+      wrist_slack = off;
+    }
+  }
+  // the sums of the fixed distances between consecutive anchors bound the reach (triangle inequality)
+  auto along = [&](int from, int to) {
+    double sum = 0;
+    for (std::size_t k = static_cast<std::size_t>(from); k < static_cast<std::size_t>(to); ++k) {
+      sum += (anchor[k + 1] - anchor[k]).norm();
+    }
+    return sum;
+  };
+  const std::size_t o = static_cast<std::size_t>(origin), w = static_cast<std::size_t>(wrist);
+  envelope_bound_ = true;
+  envelope_origin_joint_ = mj_id2name(m, mjOBJ_JOINT, joints[o]);
+  envelope_origin_ = anchor[o];
+  envelope_reach_ = along(origin, n - 1) + (tcp - anchor.back()).norm();
+  envelope_slack_ = origin_slack;
+  has_wrist_ = true;
+  wrist_joint_ = mj_id2name(m, mjOBJ_JOINT, joints[w]);
+  wrist_in_tool_ = tcp_rot.transpose() * (anchor[w] - tcp);
+  wrist_reach_ = along(origin, wrist);
+  wrist_slack_ = origin_slack + wrist_slack;
+}
+
+std::optional<Arm::Refusal> Arm::refusal(const Pose& target, bool position_only) const {
+  auto metres = [](double x) { return std::to_string(x) + " m"; };
+  // beyond every pose of the arm, by more than the solver's position tolerance
+  const double distance = (target.position - reach_origin_).norm();
+  if (distance > reach_bound_ + kReachedPosition + 1e-9) {
+    return Refusal{"no IK solution: the target is " + std::to_string(distance) +
+                       " m from the first joint, beyond the arm's reach of " + std::to_string(reach_bound_) + " m",
+                   distance - reach_bound_};
+  }
+  if (!envelope_on_ || !envelope_bound_) return std::nullopt;
+  // the same from the last anchor no joint moves, with the solver's position tolerance
+  const double from_origin = (target.position - envelope_origin_).norm();
+  const double reach = envelope_reach_ + envelope_slack_ + kReachedPosition + 1e-9;
+  if (from_origin > reach) {
+    return Refusal{"no IK solution: the target is " + metres(from_origin) + " from joint '" + envelope_origin_joint_ +
+                       "', beyond the arm's reach of " + metres(envelope_reach_) + " from there",
+                   from_origin - envelope_reach_};
+  }
+  if (position_only || !has_wrist_) return std::nullopt;
+  // where the target pose puts the wrist anchor; with the tool axis alone (fewer than 6 joints) the
+  // anchor turns freely about it, on a circle whose nearest point counts
+  const Eigen::Vector3d& c = wrist_in_tool_;
+  double wrist_distance = 0, tolerance = 0;
+  if (dofs() >= 6) {
+    wrist_distance = (target.position + target.orientation * c - envelope_origin_).norm();
+    tolerance = kReachedPosition + kReachedAngle * c.norm();
+  } else {
+    const Eigen::Vector3d axis = target.orientation * Eigen::Vector3d::UnitZ();
+    wrist_distance = (target.position + c.z() * axis - envelope_origin_).norm() - std::hypot(c.x(), c.y());
+    tolerance = kReachedPosition + kReachedAngle * std::abs(c.z());
+  }
+  if (wrist_distance > wrist_reach_ + wrist_slack_ + tolerance + 1e-9) {
+    return Refusal{"no IK solution: with the tool so oriented, joint '" + wrist_joint_ + "' would be " +
+                       metres(wrist_distance) + " from joint '" + envelope_origin_joint_ +
+                       "', beyond the arm's reach of " + metres(wrist_reach_) + " between them",
+                   wrist_distance - wrist_reach_};
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Arm::outOfReach(const Pose& target, bool position_only) const {
+  if (auto r = refusal(target, position_only)) return r->reason;
+  return std::nullopt;
 }
 
 std::string Arm::name() const {
@@ -209,14 +367,18 @@ Pose Arm::forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const {
 IkResult Arm::inverseKinematics(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
                                 bool position_only, int attempts) const {
   if (seed.size() != dofs()) throw std::invalid_argument("inverseKinematics: the seed has the wrong size");
-  // beyond every pose of the arm: no solution, and no time spent looking for one
-  const double distance = (target.position - reach_origin_).norm();
-  if (distance > reach_bound_ + 1e-9) {
+  if (ik_cache_ != nullptr) return ik_cache_->solve(*this, scratch, target, seed, position_only, attempts);
+  return solve(scratch, target, seed, position_only, attempts);
+}
+
+IkResult Arm::solve(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
+                    int attempts) const {
+  // out of reach: no solution, and no time spent looking for one
+  if (auto refused = refusal(target, position_only)) {
     IkResult out;
     out.q = seed;
-    out.position_error = distance - reach_bound_;
-    out.reason = "no IK solution: the target is " + std::to_string(distance) + " m from the first joint, beyond the arm's reach of " +
-                 std::to_string(reach_bound_) + " m";
+    out.position_error = refused->excess;
+    out.reason = std::move(refused->reason);
     return out;
   }
   // the shipped 6-joint arm runs on fixed-size matrices, exactly as before arms had other sizes
@@ -248,6 +410,11 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
   // singular values of the Jacobian (metres or radians per radian) below which a direction is free
   constexpr double kFreeSingularValue = 1e-3;
   int converged_at = -1;
+  int iterations = 0;
+  auto done = [&]() -> IkResult {
+    best.iterations = iterations;
+    return best;
+  };
   // restarts come from a fixed generator, so IK is deterministic
   std::mt19937 rng(12345);
   // (the first 8 attempts are the ones the shipped arm always made, so what they solved is unchanged)
@@ -261,6 +428,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
     const bool late = attempt >= 8;
     double checkpoint = 0;  // the error at the last check of progress (later attempts)
     for (int iter = 0; iter < (late ? 600 : 300); ++iter) {
+      ++iterations;
       const Pose p = forwardKinematics(scratch, q);
       Eigen::Matrix<double, 6, 1> e;
       e.head<3>() = target.position - p.position;
@@ -268,7 +436,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
       else if (axis_only) e.tail<3>() = axisError(target.orientation, p.orientation);
       else e.tail<3>() = orientationError(target.orientation, p.orientation);
       const double pe = e.head<3>().norm(), re = e.tail<3>().norm();
-      const bool reached = pe < 2e-4 && re < 1e-3;
+      const bool reached = pe < kReachedPosition && re < kReachedAngle;
       if (late && !reached && iter % 50 == 0) {
         // a later attempt that stopped getting closer is stuck in a basin that does not reach the target
         const double err = pe + re;
@@ -291,9 +459,9 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
       }
       if (reached && !redundant) {
         best.ok = true;
-        return best;
+        return done();
       }
-      if (redundant && converged_at >= 0 && iter - converged_at >= kPostureIterations) return best;
+      if (redundant && converged_at >= 0 && iter - converged_at >= kPostureIterations) return done();
       mj_comPos(model_, scratch);
       mj_jacSite(model_, scratch, jacp.data(), jacr.data(), tcp_site_);
       Eigen::Matrix<double, 6, Cols> j(6, n);
@@ -326,19 +494,50 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
           pz -= svd.matrixV().col(c) * svd.matrixV().col(c).dot(z);
         }
         // the posture has settled: nothing left to gain
-        if (converged_at >= 0 && pz.cwiseAbs().maxCoeff() < 1e-5) return best;
+        if (converged_at >= 0 && pz.cwiseAbs().maxCoeff() < 1e-5) return done();
         dq += pz;
       }
       const double step = dq.cwiseAbs().maxCoeff();
       if (step > 0.2) dq *= 0.2 / step;
       q = (q + dq).cwiseMax(lower_).cwiseMin(upper_);
     }
-    if (best.ok) return best;
+    if (best.ok) return done();
   }
   best.ok = false;
   best.reason = "no IK solution within joint limits (closest: " + std::to_string(best.position_error * 1000) +
                 " mm, " + std::to_string(best.orientation_error * 180 / M_PI) + " deg)";
-  return best;
+  return done();
+}
+
+IkResult IkCache::solve(const Arm& arm, mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
+                        bool position_only, int attempts) {
+  ++counts_.requests;
+  auto solved = [&]() {
+    IkResult r = arm.solve(scratch, target, seed, position_only, attempts);
+    if (!r.ok && r.iterations == 0) ++counts_.refused;
+    counts_.iterations += r.iterations;
+    return r;
+  };
+  if (!remember_) return solved();
+  // every input of the solve, bit for bit
+  std::vector<std::uint64_t> key;
+  key.reserve(12 + static_cast<std::size_t>(seed.size()) + arm.tree_qpos_.size());
+  key.push_back(reinterpret_cast<std::uintptr_t>(&arm));
+  key.push_back((position_only ? 1u : 0u) | (arm.envelope_on_ ? 2u : 0u));
+  key.push_back(static_cast<std::uint64_t>(std::clamp(attempts, 1, Arm::kIkAttempts)));
+  key.push_back(bitsOf(arm.posture_gain_));
+  for (int k = 0; k < 3; ++k) key.push_back(bitsOf(target.position[k]));
+  for (int k = 0; k < 4; ++k) key.push_back(bitsOf(target.orientation.coeffs()[k]));
+  for (Eigen::Index k = 0; k < seed.size(); ++k) key.push_back(bitsOf(seed[k]));
+  for (int adr : arm.tree_qpos_) key.push_back(bitsOf(scratch->qpos[adr]));
+  if (auto it = entries_.find(key); it != entries_.end()) {
+    ++counts_.hits;
+    return it->second;
+  }
+  IkResult r = solved();
+  if (entries_.size() >= capacity_) entries_.clear();
+  entries_.emplace(std::move(key), r);
+  return r;
 }
 
 JointPath Arm::planJointMove(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {

@@ -46,7 +46,7 @@ RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
 
 
 PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
-    : job_(job), options_(std::move(options)) {
+    : job_(job), options_(std::move(options)), ik_cache_(options_.ik_cache) {
   // every problem of the job is a job error at its line, found before any scene is built
   try {
     checkJobBeforeScene(job, options_.models_dir, options_.scenes);
@@ -97,6 +97,10 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
     const std::string& name = spec.arms[k].name;
     arms_[name] = std::make_unique<Arm>(m, scene->arms()[k]);
+    // a solve seen before (the same arm, target, seed and fingers: an estimate's pick repeated by another
+    // task, a plan repeated when its task starts) is answered from the cache, bit for bit the same
+    arms_[name]->setIkCache(&ik_cache_);
+    arms_[name]->setReachEnvelope(options_.reach_envelope);
   }
   for (const auto& h : spec.humans) {
     humans_[h.name] = std::make_unique<human::HumanProxy>(m, h.name, job.findWorker(h.name)->walk_speed);

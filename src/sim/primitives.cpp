@@ -35,6 +35,35 @@ struct Step {
   std::string what;     // for messages
 };
 
+// the tool poses of a move, false when it names no target (an unknown name is the caller's to report)
+bool moveTarget(const PrimitiveWorld& w, const job::MovePrimitive& mv, Pose& target) {
+  target.orientation = toolDown(mv.yaw_deg * kDegrees);
+  if (!mv.to.empty()) {
+    const auto at = w.positionOf(mv.to);
+    if (!at) return false;
+    target.position = *at + Eigen::Vector3d(0, 0, mv.height);
+    return true;
+  }
+  if (!mv.position) return false;
+  target.position = toEigen(*mv.position);
+  return true;
+}
+
+// above the part, and where the fingertips take it: a little below the part's centre, so that its centre
+// of mass sits between the pads
+std::pair<Pose, Pose> pickPoses(const Eigen::Vector3d& at, const job::PickPrimitive& pk) {
+  const double yaw = pk.yaw_deg * kDegrees;
+  return {Pose{at + Eigen::Vector3d(0, 0, kApproachHeight), toolDown(yaw)},
+          Pose{at + Eigen::Vector3d(0, 0, pk.grasp_height), toolDown(yaw)}};
+}
+
+// above the slot or position, and where the part is let go
+std::pair<Pose, Pose> placePoses(const Eigen::Vector3d& at, const job::PlacePrimitive& pl) {
+  const double yaw = pl.yaw_deg * kDegrees;
+  return {Pose{at + Eigen::Vector3d(0, 0, kApproachHeight + pl.height), toolDown(yaw)},
+          Pose{at + Eigen::Vector3d(0, 0, pl.height), toolDown(yaw)}};
+}
+
 }  // namespace
 
 std::optional<Eigen::Vector3d> PrimitiveWorld::positionOf(const std::string& name) const {
@@ -70,6 +99,39 @@ struct PrimitiveRunner::Impl {
 
   explicit Impl(const Arm& a, std::vector<job::Primitive> s)
       : arm(a), specs(std::move(s)), open_width(openWidth(a)), last_opening(open_width) {}
+
+  // the first pose of the primitives the arm's reach envelope refuses, as the plan would say it; up to a
+  // step the plan fails for another reason (no gripper, an unknown name), which the plan reports
+  std::optional<std::string> outOfReach(const PrimitiveWorld& w) const {
+    for (const job::Primitive& step : specs) {
+      std::vector<std::pair<Pose, std::string>> poses;
+      if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
+        Pose target;
+        if (!moveTarget(w, *mv, target)) return std::nullopt;
+        poses.emplace_back(target, "move");
+      } else if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) {
+        const auto at = w.positionOf(pk->part);
+        if (!arm.hasGripper() || !at) return std::nullopt;
+        const auto [above, grasp] = pickPoses(*at, *pk);
+        poses.emplace_back(above, "pick: approach " + pk->part);
+        poses.emplace_back(grasp, "pick: descend to " + pk->part);
+      } else if (std::holds_alternative<job::GraspPrimitive>(step)) {
+        if (!arm.hasGripper()) return std::nullopt;
+      } else if (const auto* pl = std::get_if<job::PlacePrimitive>(&step)) {
+        std::optional<Eigen::Vector3d> at;
+        if (!pl->slot.empty()) at = w.positionOf(pl->slot);
+        else if (pl->position) at = toEigen(*pl->position);
+        if (!at) return std::nullopt;
+        const auto [above, down] = placePoses(*at, *pl);
+        poses.emplace_back(above, "place: approach slot");
+        poses.emplace_back(down, "place: descend into slot");
+      }
+      for (const auto& [pose, what] : poses) {
+        if (auto why = arm.outOfReach(pose)) return what + ": " + *why;
+      }
+    }
+    return std::nullopt;
+  }
 
   // expands the primitives into steps from q0; nullopt with a reason when one cannot be planned
   std::optional<std::vector<Step>> plan(const PrimitiveWorld& w, Eigen::VectorXd q, std::string* reason) const {
@@ -117,30 +179,24 @@ struct PrimitiveRunner::Impl {
       s.what = what;
       out.push_back(std::move(s));
     };
+    // every pose the plan goes through must be within the arm's reach envelope: one that is not fails the
+    // plan before any solve (a plan that would have failed at a pose before it fails here instead)
+    if (arm.reachEnvelope()) {
+      if (auto why = outOfReach(w)) return fail(*why);
+    }
     std::string held_part = held;
     const std::string no_gripper = "robot '" + arm.name() + "' has no gripper";
     for (const job::Primitive& step : specs) {
       if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
         Pose target;
-        target.orientation = toolDown(mv->yaw_deg * kDegrees);
-        if (!mv->to.empty()) {
-          const auto at = w.positionOf(mv->to);
-          if (!at) return fail("move: unknown body or site '" + mv->to + "'");
-          target.position = *at + Eigen::Vector3d(0, 0, mv->height);
-        } else if (mv->position) {
-          target.position = toEigen(*mv->position);
-        } else {
-          return fail("move: expected 'to: NAME' or 'position: \"x y z\"'");
-        }
+        if (!mv->to.empty() && !w.positionOf(mv->to)) return fail("move: unknown body or site '" + mv->to + "'");
+        if (!moveTarget(w, *mv, target)) return fail("move: expected 'to: NAME' or 'position: \"x y z\"'");
         if (!jointMoveTo(target, "move")) return std::nullopt;
       } else if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) {
-        const double yaw = pk->yaw_deg * kDegrees;
         if (!arm.hasGripper()) return fail("pick " + pk->part + ": " + no_gripper);
         const auto at = w.positionOf(pk->part);
         if (!at) return fail("pick: unknown part '" + pk->part + "'");
-        Pose above{*at + Eigen::Vector3d(0, 0, kApproachHeight), toolDown(yaw)};
-        // the fingertips a little below the part's centre, so its centre of mass sits between the pads
-        Pose grasp{*at + Eigen::Vector3d(0, 0, pk->grasp_height), toolDown(yaw)};
+        const auto [above, grasp] = pickPoses(*at, *pk);
         gripper(Step::kOpen, "", "open");
         if (!jointMoveTo(above, "pick: approach " + pk->part)) return std::nullopt;
         if (!lineTo(grasp, "pick: descend to " + pk->part)) return std::nullopt;
@@ -148,7 +204,6 @@ struct PrimitiveRunner::Impl {
         if (!lineTo(above, "pick: lift " + pk->part)) return std::nullopt;
         held_part = pk->part;
       } else if (const auto* pl = std::get_if<job::PlacePrimitive>(&step)) {
-        const double yaw = pl->yaw_deg * kDegrees;
         std::optional<Eigen::Vector3d> at;
         if (!pl->slot.empty()) {
           at = w.positionOf(pl->slot);
@@ -157,8 +212,7 @@ struct PrimitiveRunner::Impl {
           at = toEigen(*pl->position);
         }
         if (!at) return fail("place: expected 'slot: NAME' or 'position: \"x y z\"'");
-        Pose above{*at + Eigen::Vector3d(0, 0, kApproachHeight + pl->height), toolDown(yaw)};
-        Pose down{*at + Eigen::Vector3d(0, 0, pl->height), toolDown(yaw)};
+        const auto [above, down] = placePoses(*at, *pl);
         if (!jointMoveTo(above, "place: approach slot")) return std::nullopt;
         if (!lineTo(down, "place: descend into slot")) return std::nullopt;
         gripper(Step::kOpen, "", "release");

@@ -4,6 +4,9 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,7 +28,11 @@ struct IkResult {
   double position_error = 0;     // metres
   double orientation_error = 0;  // radians
   std::string reason;
+  /// Damped least squares iterations run; 0 when the target was refused before solving (the reach envelope).
+  int iterations = 0;
 };
+
+class IkCache;
 
 /// A joint-space path sampled in time; joints move linearly between samples.
 struct JointPath {
@@ -49,8 +56,8 @@ struct JointPath {
 ///    rotation about the tool axis is left free, and IkResult::orientation_error is the angle between the
 ///    tool axes. A 5-joint arm can usually meet both; a 4-joint arm only the axes its structure allows
 ///    (e.g. pointing down for a base yaw and three pitch joints).
-/// Restarts are drawn from a fixed generator: 8 for 6 joints (unchanged, so that episodes reproduce), 16
-/// otherwise. A joint without limits is kept within -pi..pi.
+/// Restarts are drawn from a fixed generator (see kIkAttempts), so a solve is a function of its inputs. A
+/// joint without limits is kept within -pi..pi.
 class Arm {
  public:
   /// Binds to the joints, actuators, tcp site, chain bodies and fingers that meta names (see RobotMjcf);
@@ -82,11 +89,27 @@ class Arm {
   /// 300 iterations; later ones damp less near the target for 600, which poses near the joint limits need.
   static constexpr int kIkAttempts = 32;
   /// No tool centre point is ever farther than this from the first joint's anchor [m]: the sum of the fixed
-  /// distances along the chain. inverseKinematics() refuses a target beyond it at once.
+  /// distances along the chain. inverseKinematics() refuses a target beyond it (by more than the solver's
+  /// 0.2 mm tolerance) at once.
   double reachBound() const { return reach_bound_; }
+  /// Why inverseKinematics() cannot solve target, decided without solving, or nullopt when it may: the reach
+  /// bound, then (unless turned off) the reach envelope, which also bounds the wrist: the anchor of the joint
+  /// nearest the tool that no later joint moves relative to the tool sits where the target pose puts it, so
+  /// it must be within the summed link lengths of the last anchor no joint moves. Conservative: a target
+  /// the solver could reach within its tolerances is never refused.
+  std::optional<std::string> outOfReach(const Pose& target, bool position_only = false) const;
+  /// Turns the reach envelope (the tests of outOfReach() beyond reachBound()) on or off; on by default,
+  /// off only to measure what it saves. Results are the same either way but for the reasons of refusals.
+  void setReachEnvelope(bool on) { envelope_on_ = on; }
+  bool reachEnvelope() const { return envelope_on_; }
+  /// Solves go through cache, which answers a solve it has seen (the same inputs bit for bit) with the
+  /// same result; null (the default): every solve is solved. Not owned; it must outlive its use here.
+  void setIkCache(IkCache* cache) { ik_cache_ = cache; }
+  IkCache* ikCache() const { return ik_cache_; }
   /// Damped least squares on the site Jacobian, within joint limits, from a seed (then seeded restarts,
   /// attempts in all, at most kIkAttempts); what is solved depends on dofs() (see the class comment).
-  /// position_only solves the position alone.
+  /// position_only solves the position alone. A target outOfReach() refuses is not solved, and through
+  /// an IkCache (setIkCache()) a solve seen before is not solved again.
   IkResult inverseKinematics(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
                              bool position_only = false, int attempts = kIkAttempts) const;
 
@@ -122,6 +145,7 @@ class Arm {
   std::vector<Eigen::Vector3d> linkChain(const mjData* d) const;
 
  private:
+  friend class IkCache;
   // the MuJoCo names to bind to
   struct Binding {
     std::vector<std::string> joints, actuators;
@@ -140,6 +164,17 @@ class Arm {
     double direction = 1;  // +1 when opening increases the joint value
   };
   void bind(const Binding& b);
+  // the reach envelope's geometry, from the chain at its reference pose
+  void bindReachEnvelope(const mjData* d, const std::vector<int>& joints);
+  // why target cannot be solved (the reason, and how far beyond reach it is), or nullopt
+  struct Refusal {
+    std::string reason;
+    double excess = 0;  // metres
+  };
+  std::optional<Refusal> refusal(const Pose& target, bool position_only) const;
+  // inverseKinematics() without the cache
+  IkResult solve(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
+                 int attempts) const;
   template <int Cols>
   IkResult solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
                    int attempts) const;
@@ -154,10 +189,57 @@ class Arm {
   std::vector<int> chain_bodies_;
   Eigen::Vector3d reach_origin_ = Eigen::Vector3d::Zero();  // the first joint's anchor in the world
   double reach_bound_ = 0;  // no tcp position is farther from reach_origin_ [m]
+  // the reach envelope (see outOfReach()); without a wrist (a chain it cannot bound) only the ball
+  bool envelope_on_ = true;
+  bool envelope_bound_ = false;        // the chain is one the envelope holds for
+  std::string envelope_origin_joint_;  // the last joint whose anchor no joint moves
+  Eigen::Vector3d envelope_origin_ = Eigen::Vector3d::Zero();
+  double envelope_reach_ = 0;  // of the tcp from envelope_origin_ [m]
+  double envelope_slack_ = 0;  // for anchors almost, but not exactly, on the axes [m]
+  bool has_wrist_ = false;
+  std::string wrist_joint_;
+  Eigen::Vector3d wrist_in_tool_ = Eigen::Vector3d::Zero();  // its anchor in the tcp frame
+  double wrist_reach_ = 0;  // of the wrist anchor from envelope_origin_ [m]
+  double wrist_slack_ = 0;
+  std::vector<int> tree_qpos_;  // the other joints of the arm's kinematic tree (fingers): IK depends on them
+  IkCache* ik_cache_ = nullptr;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd velocity_limits_;
   double acceleration_limit_;
   double posture_gain_ = 0.5;
+};
+
+/// Inverse kinematics solutions by everything a solve depends on: the arm, the target, the seed, the
+/// position_only flag, the attempts, the posture gain, the reach envelope setting and the joints of the
+/// arm's kinematic tree in the scratch data (its fingers); the arm's own joints do not count, a solve
+/// sets them first. A solve seen before, bit for bit, is answered with its result, bit for bit the same
+/// as solving again, so the cache never changes a plan. It also counts solves, for benchmarks. Used by
+/// one thread at a time; the arms it has served must outlive it (or clear() it).
+class IkCache {
+ public:
+  /// What the solves through a cache cost.
+  struct Counts {
+    long requests = 0;    // solves asked for
+    long hits = 0;        // answered from the cache
+    long refused = 0;     // of those solved, refused before solving (outOfReach())
+    long iterations = 0;  // damped least squares iterations run
+  };
+  /// remember false only counts (for benchmarks: what the cache saves); beyond capacity entries the
+  /// cache starts again empty.
+  explicit IkCache(bool remember = true, std::size_t capacity = 20000) : remember_(remember), capacity_(capacity) {}
+  /// arm.inverseKinematics(...) through the cache.
+  IkResult solve(const Arm& arm, mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
+                 int attempts);
+  const Counts& counts() const { return counts_; }
+  std::size_t size() const { return entries_.size(); }
+  /// Forgets every solution; the counts stay.
+  void clear() { entries_.clear(); }
+
+ private:
+  bool remember_;
+  std::size_t capacity_;
+  std::map<std::vector<std::uint64_t>, IkResult> entries_;  // by the bits of the inputs
+  Counts counts_;
 };
 
 }  // namespace workcell::sim

@@ -29,6 +29,10 @@ struct PhysicsOptions {
   std::uint64_t seed = 0; // the episode's seed: human paces are drawn from it
   std::string models_dir;  // empty: modelsDir()
   SceneCache* scenes = nullptr;  // where compiled scenes are shared; null: SceneCache::global()
+  // planning shortcuts, on by default; off only to measure what they save (bench/plan_bench.cpp): the plans
+  // and estimates are the same either way, only the reasons of refused targets differ
+  bool reach_envelope = true;  // refuse targets outside an arm's reach envelope before any solve (Arm::outOfReach)
+  bool ik_cache = true;        // solve each distinct IK problem once per episode (IkCache)
 };
 
 /// Runs robot tasks as motion primitives in MuJoCo: steps the physics at the model's timestep, drives every
@@ -83,6 +87,8 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   long steps() const { return steps_; }
   /// Wall time spent inside mj_step so far (for benchmarks; never part of an episode's results).
   double physicsSeconds() const { return physics_seconds_; }
+  /// What inverse kinematics has cost so far: solves asked for, answered from the cache, refused (for benchmarks).
+  const IkCache::Counts& ikCounts() const { return ik_cache_.counts(); }
 
  private:
   struct Running {
@@ -105,6 +111,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   ModelPtr model_;  // the episode's own copy: MuJoCo 2.2.2 keeps the welds' eq_active and eq_data here
   DataPtr data_;
   DataPtr scratch_;
+  IkCache ik_cache_;  // the arms' solves (with options_.ik_cache off it only counts them)
   std::map<std::string, std::unique_ptr<Arm>> arms_;    // by worker name
   std::map<std::string, std::unique_ptr<human::HumanProxy>> humans_;  // by worker name
   std::map<std::string, double> worked_;                       // seconds each person has worked
