@@ -184,10 +184,14 @@ RunResult Episode::result() {
   }
   r.failures = ctx.failures();
   r.tasks = ctx.records();
-  for (const auto& w : job.workers) {
-    double busy = 0;
-    for (const auto& t : r.tasks) busy += t.worker == w.name ? t.end - t.start : 0.0;
-    r.workers.push_back({w.name, w.kind, busy, std::max(0.0, r.makespan - busy)});
+  // each worker's busy time, its tasks summed in record order, in one pass over the records
+  std::vector<double> busy(job.workers.size(), 0.0);
+  for (const auto& t : r.tasks) {
+    if (const int i = ctx.workerIndex(t.worker); i >= 0) busy[static_cast<std::size_t>(i)] += t.end - t.start;
+  }
+  for (std::size_t i = 0; i < job.workers.size(); ++i) {
+    const auto& w = job.workers[i];
+    r.workers.push_back({w.name, w.kind, busy[i], std::max(0.0, r.makespan - busy[i])});
   }
   r.groups = ctx.groups();
   for (auto& g : r.groups) {

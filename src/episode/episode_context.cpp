@@ -1,16 +1,53 @@
 #include "workcell/episode/episode_context.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "worker_rows.hpp"
+
 namespace workcell::episode {
 
 EpisodeContext::EpisodeContext(const job::Job& job, Executor& executor, const alloc::AvailabilityPolicy& policy,
                                alloc::SolverChoice solver)
     : job_(job), executor_(executor), policy_(policy), solver_(solver), board_(job) {
-  for (const auto& t : job.tasks) task_index_[t.name] = &t;
+  const std::size_t n = job.workers.size();
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& w : job.workers) {
+    estimated_.push_back(job.costs == "estimate" && w.kind == job::WorkerKind::kRobot ? 1 : 0);
+  }
+  const detail::WorkerRows rows(job.workers);
+  cost_table_.assign(job.tasks.size() * n, kNone);
+  planning_table_.assign(job.tasks.size() * n, kNone);
+  std::vector<double> duration(n);
+  for (std::size_t t = 0; t < job.tasks.size(); ++t) {
+    task_index_[job.tasks[t].name] = t;
+    double* cost = &cost_table_[t * n];
+    double* planning = &planning_table_[t * n];
+    rows.fill(job.tasks[t].cost, cost);
+    std::fill(duration.begin(), duration.end(), kNone);
+    rows.fill(job.tasks[t].duration, duration.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isnan(cost[i]) && estimated_[i] == 0 && duration[i] != cost[i]) planning[i] = duration[i];
+    }
+  }
+  for (const auto& b : job.budgets) {
+    std::vector<double>& usage = usage_table_.emplace_back(job.tasks.size() * n, 0.0);
+    for (const auto& [pair, amount] : b.usage) {
+      const int i = workerIndex(pair.first), t = taskIndex(pair.second);
+      if (i >= 0 && t >= 0) usage[static_cast<std::size_t>(t) * n + static_cast<std::size_t>(i)] = amount;
+    }
+  }
 }
 
 const job::Task* EpisodeContext::findTask(const std::string& task) const {
   auto it = task_index_.find(task);
-  return it == task_index_.end() ? nullptr : it->second;
+  return it == task_index_.end() ? nullptr : &job_.tasks[it->second];
+}
+
+int EpisodeContext::taskIndex(const std::string& task) const {
+  auto it = task_index_.find(task);
+  return it == task_index_.end() ? -1 : static_cast<int>(it->second);
 }
 
 std::optional<std::string> EpisodeContext::startTask(const std::string& task, const std::string& worker,
@@ -22,9 +59,11 @@ std::optional<std::string> EpisodeContext::startTask(const std::string& task, co
   board_.occupy(static_cast<std::size_t>(index), task);
   ++changes_;
   const double estimated = executor_.estimate(task, worker);
-  for (const auto& b : job_.budgets) {
-    auto it = b.usage.find({worker, task});
-    if (it != b.usage.end()) consumed_[b.name] += it->second;
+  if (const int t = taskIndex(task); t >= 0) {
+    for (std::size_t b = 0; b < job_.budgets.size(); ++b) {
+      const double amount = usageRow(b, static_cast<std::size_t>(t))[index];
+      if (amount != 0) consumed_[job_.budgets[b].name] += amount;
+    }
   }
   TaskRecord r;
   r.task = task;

@@ -50,6 +50,9 @@ NominalExecutor::NominalExecutor(const job::Job& job, std::uint64_t seed) : Nomi
 
 NominalExecutor::NominalExecutor(const job::Job& job) : job_(job) {
   for (const auto& t : job.tasks) task_index_[t.name] = &t;
+  // the first of a name, as job::Job::findWorker finds it
+  for (std::size_t i = 0; i < job.workers.size(); ++i) worker_index_.emplace(job.workers[i].name, i);
+  worked_.assign(job.workers.size(), 0.0);
 }
 
 double NominalExecutor::estimate(const std::string& task, const std::string& worker) const {
@@ -64,20 +67,27 @@ std::optional<std::string> NominalExecutor::start(const std::string& task, const
   auto found = task_index_.find(task);
   const job::Task* t = found == task_index_.end() ? nullptr : found->second;
   if (t == nullptr) return "unknown task '" + task + "'";
-  if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
+  auto nominal = t->duration.find(worker);
+  if (nominal == t->duration.end()) return "worker '" + worker + "' cannot do task '" + task + "'";
   auto it = tasks_.find(task);
   // a task may run again once it has ended (a Repeat over its group, say), never twice at once
   if (it != tasks_.end() && !it->second.halted && clock_.now() < it->second.start + it->second.duration) {
     return "task '" + task + "' is already running";
   }
-  double duration = t->duration.at(worker);
-  const job::Worker* w = job_.findWorker(worker);
-  if (w != nullptr && w->kind == job::WorkerKind::kHuman && seed_) {
+  double duration = nominal->second;
+  // a worker the job does not list (a hand-made job) works as a robot
+  auto known = worker_index_.find(worker);
+  const std::size_t i = known == worker_index_.end() ? job_.workers.size() : known->second;
+  if (i < job_.workers.size() && job_.workers[i].kind == job::WorkerKind::kHuman && seed_) {
     // a person takes what they take
-    duration *= humanPace(*w, *t, *seed_, worked_[worker], ++repetitions_[{worker, task}]);
+    duration *= humanPace(job_.workers[i], *t, *seed_, worked_[i], ++repetitions_[{worker, task}]);
   }
-  worked_[worker] += duration;
-  tasks_[task] = Running{worker, clock_.now(), duration, false};
+  if (i < job_.workers.size()) worked_[i] += duration;
+  Running& run = tasks_[task];
+  run = Running{worker, clock_.now(), duration, nominal->second, false, ++starts_};
+  // an end that is not after now, or not finite, is no event to come
+  const double end = run.start + run.duration;
+  if (end > clock_.now() && end < bt::kNever) ends_.push(End{end, run.serial, &run});
   return std::nullopt;
 }
 
@@ -87,7 +97,7 @@ TaskProgress NominalExecutor::progress(const std::string& task) const {
   const Running& r = it->second;
   TaskProgress p;
   // the allocator is told the nominal time; the person takes what they take
-  p.expected = estimate(task, r.worker);
+  p.expected = r.nominal;
   p.elapsed = std::min(clock_.now() - r.start, r.duration);
   if (r.halted) {
     p.state = TaskState::kFailed;
@@ -105,12 +115,13 @@ void NominalExecutor::halt(const std::string& task) {
 }
 
 double NominalExecutor::nextEventTime() const {
-  double next = bt::kNever;
-  for (const auto& [name, r] : tasks_) {
-    const double end = r.start + r.duration;
-    if (!r.halted && end > clock_.now() && end < next) next = end;
+  // the earliest end of a start still running; the clock never goes back, so what is past stays past
+  while (!ends_.empty()) {
+    const End& e = ends_.top();
+    if (e.run->serial == e.serial && !e.run->halted && e.t > clock_.now()) return e.t;
+    ends_.pop();
   }
-  return next;
+  return bt::kNever;
 }
 
 void NominalExecutor::advanceTo(double t) { clock_.set(t); }

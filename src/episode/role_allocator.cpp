@@ -53,17 +53,43 @@ void RoleAllocator::resolveTasks() {
                            "' lists " + std::to_string(tasks_.size()) + " tasks for " +
                            std::to_string(children_.size()) + " children");
   }
-  const auto& workers = ctx_->job().workers;
-  costs_.assign(tasks_.size() * workers.size(), std::numeric_limits<double>::quiet_NaN());
+  const job::Job& job = ctx_->job();
+  const std::size_t n = job.workers.size();
+  task_index_.assign(tasks_.size(), 0);
+  cost_rows_.assign(tasks_.size(), nullptr);
   for (std::size_t k = 0; k < tasks_.size(); ++k) {
-    const job::Task* task = ctx_->findTask(tasks_[k]);
-    if (task == nullptr) throw bt::RuntimeError("RoleAllocator '" + name() + "': unknown task '" + tasks_[k] + "'");
-    for (const auto& [w, c] : task->cost) {
-      const auto i = static_cast<std::size_t>(ctx_->workerIndex(w));
-      // with costs: estimate, a robot's c_ij is the executor's planned duration of the task
-      costs_[k * workers.size() + i] = estimated(static_cast<int>(i)) ? ctx_->executor().estimate(tasks_[k], w) : c;
+    const int t = ctx_->taskIndex(tasks_[k]);
+    if (t < 0) throw bt::RuntimeError("RoleAllocator '" + name() + "': unknown task '" + tasks_[k] + "'");
+    task_index_[k] = static_cast<std::size_t>(t);
+    cost_rows_[k] = ctx_->costRow(task_index_[k]);
+  }
+  if (job.costs == "estimate") {
+    // a robot's c_ij is the executor's planned duration of the task, asked for at the group's start (in
+    // the order of the task's cost entries)
+    estimates_.resize(tasks_.size() * n);
+    for (std::size_t k = 0; k < tasks_.size(); ++k) {
+      double* row = estimates_.data() + k * n;
+      std::copy(cost_rows_[k], cost_rows_[k] + n, row);
+      for (const auto& [w, unused] : job.tasks[task_index_[k]].cost) {
+        const int i = ctx_->workerIndex(w);
+        if (i >= 0 && estimated(i)) row[i] = ctx_->executor().estimate(tasks_[k], w);
+      }
+      cost_rows_[k] = row;
     }
   }
+  // a group is a set: neither the problem nor its tie rule may depend on the order the tree lists it in
+  by_name_.resize(tasks_.size());
+  for (std::size_t k = 0; k < tasks_.size(); ++k) by_name_[k] = k;
+  std::stable_sort(by_name_.begin(), by_name_.end(),
+                   [&](std::size_t a, std::size_t b) { return tasks_[a] < tasks_[b]; });
+  problem_.reset();
+  // every worker free: a fresh list, or the last run's with its marked workers reset
+  if (availability_.size() != n) {
+    availability_.assign(n, alloc::WorkerAvailability{});
+  } else {
+    for (std::size_t i : marked_) availability_[i] = alloc::WorkerAvailability{};
+  }
+  marked_.clear();
 }
 
 NodeStatus RoleAllocator::fail(const std::string& reason) {
@@ -83,63 +109,24 @@ bool RoleAllocator::allocate() {
   last_solve_time_ = ctx_->now();
   last_solve_changes_ = ctx_->changes();
   const job::Job& job = ctx_->job();
-  // the tasks not started yet, by name: a group is a set, so neither the problem nor its tie rule may
-  // depend on the order the tree lists them in
+  // the tasks not started yet, by name
   std::vector<int> pending;
-  for (std::size_t k = 0; k < tasks_.size(); ++k) {
+  pending.reserve(tasks_.size());
+  for (std::size_t k : by_name_) {
     if (started_[k] == kNotStarted) pending.push_back(static_cast<int>(k));
   }
-  std::sort(pending.begin(), pending.end(), [&](int a, int b) {
-    return tasks_[static_cast<std::size_t>(a)] < tasks_[static_cast<std::size_t>(b)];
-  });
-  const int n = static_cast<int>(job.workers.size());
   const int l = static_cast<int>(pending.size());
 
-  // c_ij and capability over all workers, busy or not (docs/method.md section 4)
-  alloc::Problem problem(n, l);
-  for (int j = 0; j < l; ++j) {
-    const auto k = static_cast<std::size_t>(pending[j]);
-    const double* row = &costs_[k * static_cast<std::size_t>(n)];
-    const job::Task* task = ctx_->findTask(tasks_[k]);
-    for (int i = 0; i < n; ++i) {
-      if (std::isnan(row[i])) {
-        problem.setCapable(i, j, false);
-        continue;
-      }
-      problem.setCost(i, j, row[i]);
-      // what a scheduling policy plans with: the executor's estimate when it stands for the cost, else
-      // the job's nominal time
-      auto d = task->duration.find(job.workers[i].name);
-      if (!estimated(i) && d != task->duration.end()) problem.setDuration(i, j, d->second);
-    }
-  }
+  // c_ij and capability over all workers, busy or not (docs/method.md section 4): built again only when
+  // the tasks or the budgets left changed since the last solve
+  std::vector<double> limits;
+  limits.reserve(job.budgets.size());
+  for (const auto& b : job.budgets) limits.push_back(std::max(0.0, b.limit - ctx_->consumed(b.name)));
+  if (!problem_ || pending != problem_tasks_ || limits != problem_limits_) buildProblem(pending, limits);
+  alloc::Problem& problem = *problem_;
   // g_i from each worker's blackboard entry and the executor's observed progress
-  std::vector<alloc::WorkerAvailability> availability(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    if (!ctx_->isBusy(static_cast<std::size_t>(i))) continue;
-    const std::string& w = job.workers[i].name;
-    const std::string current = ctx_->currentTask(w);
-    const TaskProgress p = ctx_->executor().progress(current);
-    alloc::WorkerAvailability& a = availability[static_cast<std::size_t>(i)];
-    a = {false, p.elapsed, p.expected, 1.0};
-    // the cost per second of the task at hand, for a policy that prices the wait ("wait")
-    if (const job::Task* t = ctx_->findTask(current); t != nullptr && !estimated(i) && p.expected > 0) {
-      if (auto c = t->cost.find(w); c != t->cost.end()) a.cost_per_second = c->second / p.expected;
-    }
-  }
-  for (const auto& b : job.budgets) {
-    alloc::Budget budget;
-    budget.name = b.name;
-    budget.limit = std::max(0.0, b.limit - ctx_->consumed(b.name));
-    budget.usage.assign(static_cast<std::size_t>(n * l), 0.0);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < l; ++j) {
-        auto it = b.usage.find({job.workers[i].name, tasks_[static_cast<std::size_t>(pending[j])]});
-        if (it != b.usage.end()) budget.usage[static_cast<std::size_t>(i * l + j)] = it->second;
-      }
-    }
-    problem.addBudget(std::move(budget));
-  }
+  updateAvailability();
+  const std::vector<alloc::WorkerAvailability>& availability = availability_;
 
   const auto t0 = std::chrono::steady_clock::now();
   alloc::Solution solution;
@@ -214,10 +201,9 @@ bool RoleAllocator::allocate() {
   // the availability term of every busy worker (a free worker's is 0)
   JsonWriter terms;
   terms.beginObject();
-  for (int i = 0; i < n; ++i) {
-    if (availability[i].available) continue;
+  for (std::size_t i : marked_) {
     terms.key(job.workers[i].name);
-    terms.value(problem.availabilityCost(i));
+    terms.value(problem.availabilityCost(static_cast<int>(i)));
   }
   terms.endObject();
   e["status"] = solution.status == alloc::SolveStatus::kOptimal ? "optimal" : "partial";
@@ -228,6 +214,62 @@ bool RoleAllocator::allocate() {
   e["objective"] = solution.objective;
 
   return true;
+}
+
+void RoleAllocator::buildProblem(const std::vector<int>& tasks, const std::vector<double>& limits) {
+  const int n = static_cast<int>(ctx_->job().workers.size());
+  const int l = static_cast<int>(tasks.size());
+  alloc::Problem& problem = problem_.emplace(n, l);
+  for (int j = 0; j < l; ++j) {
+    const auto k = static_cast<std::size_t>(tasks[static_cast<std::size_t>(j)]);
+    const double* cost = cost_rows_[k];
+    // what a scheduling policy plans with where it is not c_ij: the job's nominal time
+    const double* duration = ctx_->planningDurationRow(task_index_[k]);
+    for (int i = 0; i < n; ++i) {
+      if (std::isnan(cost[i])) {
+        problem.setCapable(i, j, false);
+        continue;
+      }
+      problem.setCost(i, j, cost[i]);
+      if (!std::isnan(duration[i])) problem.setDuration(i, j, duration[i]);
+    }
+  }
+  const auto& budgets = ctx_->job().budgets;
+  for (std::size_t b = 0; b < budgets.size(); ++b) {
+    alloc::Budget budget;
+    budget.name = budgets[b].name;
+    budget.limit = limits[b];
+    budget.usage.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(l), 0.0);
+    for (int j = 0; j < l; ++j) {
+      const auto k = static_cast<std::size_t>(tasks[static_cast<std::size_t>(j)]);
+      const double* usage = ctx_->usageRow(b, task_index_[k]);
+      for (int i = 0; i < n; ++i) budget.usage[static_cast<std::size_t>(i * l + j)] = usage[i];
+    }
+    problem.addBudget(std::move(budget));
+  }
+  problem_tasks_ = tasks;
+  problem_limits_ = limits;
+}
+
+void RoleAllocator::updateAvailability() {
+  // the workers marked busy at the last solve are free again unless still on the board's busy list
+  for (std::size_t i : marked_) availability_[i] = alloc::WorkerAvailability{};
+  const WorkerBoard& board = ctx_->board();
+  marked_ = board.busyWorkers();
+  std::sort(marked_.begin(), marked_.end());
+  for (std::size_t i : marked_) {
+    const std::string& current = board.currentTask(i);
+    const TaskProgress p = ctx_->executor().progress(current);
+    alloc::WorkerAvailability& a = availability_[i];
+    a = {false, p.elapsed, p.expected, 1.0};
+    // the cost per second of the task at hand, for a policy that prices the wait ("wait")
+    const int t = ctx_->taskIndex(current);
+    if (t >= 0 && !estimated(static_cast<int>(i)) && p.expected > 0) {
+      if (const double c = ctx_->costRow(static_cast<std::size_t>(t))[i]; !std::isnan(c)) {
+        a.cost_per_second = c / p.expected;
+      }
+    }
+  }
 }
 
 void RoleAllocator::bindAllocation() {
@@ -279,8 +321,9 @@ NodeStatus RoleAllocator::tick() {
   // 3. start those whose worker is free, in the allocation's order
   for (std::size_t k : start_order_) {
     if (started_[k] != kNotStarted) continue;
-    auto found = allocation_->find(tasks_[k]);
-    if (found == allocation_->end() || ctx_->isBusy(found->second)) continue;  // waits, and is allocated again next tick
+    // a task without a worker, or whose worker is busy, waits and is allocated again next tick
+    const int worker = assigned_[k];
+    if (worker < 0 || ctx_->isBusy(static_cast<std::size_t>(worker))) continue;
     if (auto failed = tickChild(k)) return fail(*failed);
   }
   std::size_t done = 0;
@@ -315,10 +358,7 @@ std::optional<std::string> RoleAllocator::tickChild(std::size_t k) {
   throw bt::LogicError("[" + name() + "]: a child returned IDLE");
 }
 
-bool RoleAllocator::estimated(int worker) const {
-  return ctx_->job().costs == "estimate" &&
-         ctx_->job().workers[static_cast<std::size_t>(worker)].kind == job::WorkerKind::kRobot;
-}
+bool RoleAllocator::estimated(int worker) const { return ctx_->costIsEstimate(static_cast<std::size_t>(worker)); }
 
 void RoleAllocator::halt() {
   started_.assign(children_.size(), kNotStarted);

@@ -8,6 +8,7 @@ WorkerBoard::WorkerBoard(const job::Job& job) {
     index_[job.workers[i].name] = static_cast<int>(i);
   }
   current_.resize(job.workers.size());
+  slot_.resize(job.workers.size());
 }
 
 void WorkerBoard::attach(bt::Blackboard::Ptr root) {
@@ -32,11 +33,24 @@ const std::string& WorkerBoard::currentTask(const std::string& worker) const {
 }
 
 void WorkerBoard::occupy(std::size_t i, const std::string& task) {
+  // busy means "has a task name": an empty one frees the worker
+  if (task.empty()) return release(i);
+  if (current_[i].empty()) {
+    slot_[i] = busy_.size();
+    busy_.push_back(i);
+  }
   current_[i] = task;
   mirror(i);
 }
 
 void WorkerBoard::release(std::size_t i) {
+  if (!current_[i].empty()) {
+    // the last busy worker takes the freed slot
+    const std::size_t last = busy_.back();
+    busy_[slot_[i]] = last;
+    slot_[last] = slot_[i];
+    busy_.pop_back();
+  }
   current_[i].clear();
   mirror(i);
 }

@@ -72,6 +72,22 @@ class EpisodeContext {
   int workerIndex(const std::string& worker) const { return board_.indexOf(worker); }
   /// The task of that name, or nullptr (constant time).
   const job::Task* findTask(const std::string& task) const;
+  /// The index of a task in job order, or -1 (constant time).
+  int taskIndex(const std::string& task) const;
+  /// The job's c_ij of task t (job order) for each worker i (job order), NaN where it lists none.
+  const double* costRow(std::size_t t) const { return cost_table_.data() + t * job_.workers.size(); }
+  /// For each worker, the time a scheduling policy plans task t with where it is not c_ij (the job's
+  /// T_ij), NaN where it is c_ij: where they are equal, where the worker has no cost, or where the cost is
+  /// the executor's estimate.
+  const double* planningDurationRow(std::size_t t) const {
+    return planning_table_.data() + t * job_.workers.size();
+  }
+  /// What task t takes of budget b (job order) on each worker, 0 where the budget lists nothing.
+  const double* usageRow(std::size_t b, std::size_t t) const {
+    return usage_table_[b].data() + t * job_.workers.size();
+  }
+  /// Whether worker i's c_ij is the executor's estimate, not the job's (costs: estimate, a robot).
+  bool costIsEstimate(std::size_t i) const { return estimated_[i] != 0; }
   /// Starts a task through the executor and marks the worker busy; an error message when it cannot.
   std::optional<std::string> startTask(const std::string& task, const std::string& worker, const std::string& node);
   /// Records the end of a task and frees its worker.
@@ -108,7 +124,13 @@ class EpisodeContext {
   alloc::SolverChoice solver_;
   EventLog events_;
   WorkerBoard board_;
-  std::unordered_map<std::string, const job::Task*> task_index_;
+  std::unordered_map<std::string, std::size_t> task_index_;
+  // the job's per-pair maps read once into task-major tables, so that an allocation indexes
+  // instead of looking names up
+  std::vector<double> cost_table_;
+  std::vector<double> planning_table_;
+  std::vector<std::vector<double>> usage_table_;
+  std::vector<char> estimated_;
   std::vector<Failure> failures_;
   std::unordered_map<std::string, std::size_t> record_of_task_;
   std::map<std::string, double> consumed_;

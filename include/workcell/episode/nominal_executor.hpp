@@ -1,10 +1,13 @@
 #pragma once
 
-#include <map>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <optional>
+#include <queue>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "workcell/episode/executor.hpp"
 #include "workcell/job/job.hpp"
@@ -32,6 +35,9 @@ class NominalExecutor final : public Executor {
   explicit NominalExecutor(const job::Job& job);
   /// People take humanPace() of this seed.
   NominalExecutor(const job::Job& job, std::uint64_t seed);
+  // its queue of ends points into its own task table
+  NominalExecutor(const NominalExecutor&) = delete;
+  NominalExecutor& operator=(const NominalExecutor&) = delete;
   std::string_view name() const override { return "nominal"; }
   const bt::Clock& clock() const override { return clock_; }
   double estimate(const std::string& task, const std::string& worker) const override;
@@ -46,14 +52,28 @@ class NominalExecutor final : public Executor {
     std::string worker;
     double start = 0;
     double duration = 0;
+    double nominal = 0;  // the job's time, what the allocator is told
     bool halted = false;
+    std::uint64_t serial = 0;  // which start of the task this is
+  };
+  // the end of one start of a task; stale once the task was halted or started again
+  struct End {
+    double t = 0;
+    std::uint64_t serial = 0;
+    const Running* run = nullptr;
+    bool operator>(const End& other) const { return t > other.t; }
   };
   const job::Job& job_;
   std::unordered_map<std::string, const job::Task*> task_index_;
+  std::unordered_map<std::string, std::size_t> worker_index_;
   bt::ManualClock clock_;
   std::unordered_map<std::string, Running> tasks_;
+  // the ends still to come, earliest on top, so that the next event costs no scan of every task; stale
+  // and past entries are dropped when they reach the top
+  mutable std::priority_queue<End, std::vector<End>, std::greater<End>> ends_;
+  std::uint64_t starts_ = 0;
   std::optional<std::uint64_t> seed_;  // none: people take the nominal time
-  std::unordered_map<std::string, double> worked_;       // seconds each worker has worked so far
+  std::vector<double> worked_;  // seconds each worker (job order) has worked so far
   std::map<std::pair<std::string, std::string>, int> repetitions_;  // (worker, task) -> times done
 };
 

@@ -1,9 +1,13 @@
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "workcell/alloc/availability_policy.hpp"
+#include "workcell/alloc/problem.hpp"
 #include "workcell/alloc/solver.hpp"
 #include "workcell/bt/tree_node.hpp"
 #include "workcell/episode/allocation.hpp"
@@ -37,12 +41,22 @@ class RoleAllocator : public bt::ControlNode {
   std::optional<std::string> tickChild(std::size_t k);
   // whether worker i's cost is the executor's estimate (costs: estimate, a robot)
   bool estimated(int worker) const;
+  // builds problem_ for the children `tasks` with these budget limits
+  void buildProblem(const std::vector<int>& tasks, const std::vector<double>& limits);
+  // sets availability_ from the worker board and the executor's observed progress
+  void updateAvailability();
 
   EpisodeContext* ctx_;
   std::vector<std::string> tasks_;
+  // the job's index of each child's task
+  std::vector<std::size_t> task_index_;
   std::vector<char> started_;
-  // c_ij of each child's task for each worker, NaN where the worker cannot do it (resolved once)
-  std::vector<double> costs_;
+  // c_ij of each child's task for each worker, NaN where the worker cannot do it (resolved once): the
+  // episode's row of the task, or, where an executor's estimate stands for a cost, a row of estimates_
+  std::vector<const double*> cost_rows_;
+  std::vector<double> estimates_;
+  // the children in the order of their task names: a solve's tasks are the not-started ones in this order
+  std::vector<std::size_t> by_name_;
   // the shared allocation map of the output port's blackboard entry, updated in place
   std::shared_ptr<Allocation::Map> allocation_;
   // the worker index each child's task is allocated to (-1: none), mirrored into allocation_ on change
@@ -52,6 +66,15 @@ class RoleAllocator : public bt::ControlNode {
   // the time and the episode's change count at the last solve: with neither changed, the result cannot
   double last_solve_time_ = -1;
   std::uint64_t last_solve_changes_ = 0;
+  // the last solve's problem, its tasks (children) and budget limits: while these stand, only the g_i
+  // differ, and the policy sets every g_i, so the problem is kept
+  std::optional<alloc::Problem> problem_;
+  std::vector<int> problem_tasks_;
+  std::vector<double> problem_limits_;
+  // what the solver knows of each worker; only the entries of the workers in marked_ (ascending) differ
+  // from a free worker's, so a solve updates the busy ones, not all
+  std::vector<alloc::WorkerAvailability> availability_;
+  std::vector<std::size_t> marked_;
 };
 
 }  // namespace workcell::episode

@@ -30,11 +30,16 @@ class WorkerBoard {
   void occupy(std::size_t i, const std::string& task);
   /// Marks worker i free.
   void release(std::size_t i);
+  /// The busy workers' indices, in no particular order: what changes, without a scan of every worker.
+  const std::vector<std::size_t>& busyWorkers() const { return busy_; }
 
  private:
   void mirror(std::size_t i);
   std::vector<std::string> keys_;
   std::vector<std::string> current_;
+  // busy_[slot_[i]] == i while worker i is busy, so occupy and release stay constant time
+  std::vector<std::size_t> busy_;
+  std::vector<std::size_t> slot_;
   std::unordered_map<std::string, int> index_;
   bt::Blackboard::Ptr root_;
 };
