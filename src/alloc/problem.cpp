@@ -51,6 +51,24 @@ void Problem::setDuration(int i, int j, double d) {
   duration_[k] = d;
 }
 
+void Problem::setTask(int j, const double* cost, const double* duration) {
+  if (j < 0 || j >= tasks_) throwPairOutOfRange(0, j);  // the range, once for the whole column
+  const auto l = static_cast<std::size_t>(tasks_);
+  for (int i = 0; i < workers_; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i) * l + static_cast<std::size_t>(j);
+    const double c = cost[i];
+    if (std::isnan(c)) {
+      capable_[k] = 0;
+      continue;
+    }
+    if (!std::isfinite(c) || c < 0) setCost(i, j, c);  // throws with the message setCost gives
+    cost_[k] = c;
+    capable_[k] = 1;
+    costBound_ = std::max(costBound_, c);
+    if (duration != nullptr && !std::isnan(duration[i])) setDuration(i, j, duration[i]);
+  }
+}
+
 void Problem::setCapable(int i, int j, bool capable) { capable_[index(i, j)] = capable ? 1 : 0; }
 
 void Problem::setAvailabilityCost(int i, double g) {

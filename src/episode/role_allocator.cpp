@@ -225,14 +225,7 @@ void RoleAllocator::buildProblem(const std::vector<int>& tasks, const std::vecto
     const double* cost = cost_rows_[k];
     // what a scheduling policy plans with where it is not c_ij: the job's nominal time
     const double* duration = ctx_->planningDurationRow(task_index_[k]);
-    for (int i = 0; i < n; ++i) {
-      if (std::isnan(cost[i])) {
-        problem.setCapable(i, j, false);
-        continue;
-      }
-      problem.setCost(i, j, cost[i]);
-      if (!std::isnan(duration[i])) problem.setDuration(i, j, duration[i]);
-    }
+    problem.setTask(j, cost, duration);
   }
   const auto& budgets = ctx_->job().budgets;
   for (std::size_t b = 0; b < budgets.size(); ++b) {

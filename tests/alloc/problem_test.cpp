@@ -131,3 +131,47 @@ TEST(SolverChoiceTest, AutoDependsOnBudgets) {
 
 }  // namespace
 }  // namespace workcell::alloc
+
+namespace workcell::alloc {
+namespace {
+
+TEST(ProblemTest, SetTaskFillsAColumnAsTheSingleSettersWould) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Problem bulk(3, 2);
+  Problem single(3, 2);
+  const double cost[] = {4.0, nan, 7.5};
+  const double duration[] = {nan, 2.0, 9.0};
+  bulk.setTask(1, cost, duration);
+  single.setCost(0, 1, 4.0);
+  single.setCapable(1, 1, false);
+  single.setCost(2, 1, 7.5);
+  single.setDuration(2, 1, 9.0);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_EQ(bulk.capable(i, j), single.capable(i, j)) << i << "," << j;
+      EXPECT_EQ(bulk.cost(i, j), single.cost(i, j)) << i << "," << j;
+      EXPECT_EQ(bulk.duration(i, j), single.duration(i, j)) << i << "," << j;
+    }
+  }
+  // worker 0 has a NaN duration, which means none: its duration is its cost
+  EXPECT_EQ(bulk.duration(0, 1), 4.0);
+  EXPECT_GE(bulk.pairCostBound(), 7.5);
+  bulk.setTask(0, cost, nullptr);
+  EXPECT_EQ(bulk.duration(2, 0), 7.5);
+}
+
+TEST(ProblemTest, SetTaskRefusesBadValuesAndTasks) {
+  Problem p(2, 1);
+  const double negative[] = {1.0, -1.0};
+  const double infinite[] = {std::numeric_limits<double>::infinity(), 1.0};
+  const double fine[] = {1.0, 2.0};
+  const double badDuration[] = {-3.0, 1.0};
+  EXPECT_THROW(p.setTask(0, negative, nullptr), std::invalid_argument);
+  EXPECT_THROW(p.setTask(0, infinite, nullptr), std::invalid_argument);
+  EXPECT_THROW(p.setTask(0, fine, badDuration), std::invalid_argument);
+  EXPECT_THROW(p.setTask(1, fine, nullptr), std::out_of_range);
+  EXPECT_THROW(p.setTask(-1, fine, nullptr), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace workcell::alloc

@@ -42,6 +42,11 @@ class Problem {
     return duration_.empty() || duration_[k] != duration_[k] ? cost_[k] : duration_[k];
   }
 
+  /// Sets task j for every worker at once: c_ij = cost[i], incapable where cost[i] is NaN; the duration
+  /// where duration (may be null) holds one that is not NaN. Throws std::invalid_argument as setCost
+  /// and setDuration do, or std::out_of_range for j.
+  void setTask(int j, const double* cost, const double* duration);
+
   /// Marks whether worker i is able to do task j (x_ij = 0 when not).
   void setCapable(int i, int j, bool capable);
   /// Whether worker i is able to do task j.
