@@ -53,32 +53,59 @@ void Problem::setDuration(int i, int j, double d) {
 
 void Problem::setTask(int j, const double* cost, const double* duration) {
   if (j < 0 || j >= tasks_) throwPairOutOfRange(0, j);  // the range, once for the whole column
-  const auto l = static_cast<std::size_t>(tasks_);
-  for (int i = 0; i < workers_; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i) * l + static_cast<std::size_t>(j);
-    const double c = cost[i];
-    if (std::isnan(c)) {
-      capable_[k] = 0;
-      continue;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int n = workers_;
+  // one read of the column to check it: a NaN cost is "incapable", a NaN duration "none"; anything
+  // else must be finite and >= 0. min and max skip NaN (a comparison with it is false), so the
+  // column is valid when its smallest value is >= 0 and its largest finite.
+  double lo = kInf, hi = -kInf, durationLo = kInf, durationHi = -kInf;
+  for (int i = 0; i < n; ++i) {
+    lo = std::min(lo, cost[i]);
+    hi = std::max(hi, cost[i]);
+  }
+  if (duration != nullptr) {
+    for (int i = 0; i < n; ++i) {
+      durationLo = std::min(durationLo, duration[i]);
+      durationHi = std::max(durationHi, duration[i]);
     }
-    if (!std::isfinite(c) || c < 0) setCost(i, j, c);  // throws with the message setCost gives
-    cost_[k] = c;
-    capable_[k] = 1;
-    costBound_ = std::max(costBound_, c);
-    if (duration != nullptr && !std::isnan(duration[i])) setDuration(i, j, duration[i]);
+  }
+  // a duration of an incapable pair is never read: a bad one sends the column down the checked path,
+  // which then finds nothing to refuse
+  const bool bad = lo < 0 || hi == kInf || durationLo < 0 || durationHi == kInf;
+  const bool timed = durationLo <= durationHi;
+  const double bound = std::max(costBound_, hi);
+  if (bad) {
+    // the first value refused, with the message its own setter gives
+    for (int i = 0; i < n; ++i) {
+      if (std::isnan(cost[i])) continue;
+      setCost(i, j, cost[i]);
+      if (duration != nullptr && !std::isnan(duration[i])) setDuration(i, j, duration[i]);
+    }
+  }
+  if (timed && duration_.empty()) duration_.assign(cost_.size(), std::numeric_limits<double>::quiet_NaN());
+  costBound_ = bound;
+  // then the writes, down the worker-major column; local pointers, since a store through the flags'
+  // unsigned char may alias anything and would make the compiler reload every member
+  const auto l = static_cast<std::size_t>(tasks_);
+  double* costs = cost_.data();
+  unsigned char* capable = capable_.data();
+  double* durations = timed ? duration_.data() : nullptr;
+  std::size_t k = static_cast<std::size_t>(j);
+  for (int i = 0; i < n; ++i, k += l) {
+    const double c = cost[i];
+    const bool able = c == c;
+    capable[k] = able ? 1 : 0;
+    if (!able) continue;
+    costs[k] = c;
+    if (durations != nullptr && duration[i] == duration[i]) durations[k] = duration[i];
   }
 }
 
 void Problem::setCapable(int i, int j, bool capable) { capable_[index(i, j)] = capable ? 1 : 0; }
 
-void Problem::setAvailabilityCost(int i, double g) {
-  const std::size_t k = worker(i);
-  if (!std::isfinite(g) || g < 0) {
-    throw std::invalid_argument("alloc::Problem: availability cost of worker " + std::to_string(i) +
-                                " must be finite and >= 0, got " + std::to_string(g));
-  }
-  availability_[k] = g;
-  availabilityBound_ = std::max(availabilityBound_, g);
+void Problem::throwBadAvailabilityCost(int i, double g) {
+  throw std::invalid_argument("alloc::Problem: availability cost of worker " + std::to_string(i) +
+                              " must be finite and >= 0, got " + std::to_string(g));
 }
 
 void Problem::addBudget(Budget b) {

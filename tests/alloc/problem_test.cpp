@@ -171,6 +171,27 @@ TEST(ProblemTest, SetTaskRefusesBadValuesAndTasks) {
   EXPECT_THROW(p.setTask(0, fine, badDuration), std::invalid_argument);
   EXPECT_THROW(p.setTask(1, fine, nullptr), std::out_of_range);
   EXPECT_THROW(p.setTask(-1, fine, nullptr), std::out_of_range);
+  const double minusInfinity[] = {-std::numeric_limits<double>::infinity(), 1.0};
+  EXPECT_THROW(p.setTask(0, minusInfinity, nullptr), std::invalid_argument);
+  EXPECT_THROW(p.setTask(0, fine, minusInfinity), std::invalid_argument);
+}
+
+// Tests that setTask reads a duration only where the pair is capable, as the single setters would never
+// see the others, and that a NaN duration leaves the one set before.
+TEST(ProblemTest, SetTaskIgnoresTheDurationsOfIncapablePairs) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Problem p(3, 1);
+  const double first[] = {2.0, 3.0, 4.0};
+  const double firstDuration[] = {20.0, 30.0, 40.0};
+  p.setTask(0, first, firstDuration);
+  const double cost[] = {5.0, nan, 6.0};
+  const double duration[] = {nan, -1.0, 60.0};  // -1 belongs to an incapable pair: never read
+  EXPECT_NO_THROW(p.setTask(0, cost, duration));
+  EXPECT_FALSE(p.capable(1, 0));
+  EXPECT_EQ(p.cost(0, 0), 5.0);
+  EXPECT_EQ(p.duration(0, 0), 20.0);  // NaN: the duration set before stays
+  EXPECT_EQ(p.duration(2, 0), 60.0);
+  EXPECT_GE(p.pairCostBound(), 6.0);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -53,7 +55,12 @@ class Problem {
   bool capable(int i, int j) const { return capable_[index(i, j)] != 0; }
 
   /// Sets g_i; throws std::invalid_argument if g is negative or not finite.
-  void setAvailabilityCost(int i, double g);
+  void setAvailabilityCost(int i, double g) {
+    const std::size_t k = worker(i);
+    if (!(g >= 0 && g <= std::numeric_limits<double>::max())) throwBadAvailabilityCost(i, g);
+    availability_[k] = g;
+    availabilityBound_ = std::max(availabilityBound_, g);
+  }
   /// g_i.
   double availabilityCost(int i) const { return availability_[worker(i)]; }
 
@@ -91,6 +98,7 @@ class Problem {
   }
   [[noreturn]] void throwPairOutOfRange(int i, int j) const;
   [[noreturn]] void throwWorkerOutOfRange(int i) const;
+  [[noreturn]] static void throwBadAvailabilityCost(int i, double g);
 
   int workers_ = 0;
   int tasks_ = 0;
