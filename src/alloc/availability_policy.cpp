@@ -33,10 +33,17 @@ class BinaryPolicy final : public AvailabilityPolicy {
   std::string_view name() const override { return "binary"; }
   void apply(Problem& problem, const std::vector<WorkerAvailability>& workers) const override {
     checkSize(name(), problem, workers);
-    const double largest = problem.maxCapableCost();
-    const double busy = largest > 0 ? 2.0 * largest : 1.0;
+    double busy = -1;  // read from the costs at the first busy worker: a pass over every pair
     for (int i = 0; i < problem.workers(); ++i) {
-      problem.setAvailabilityCost(i, workers[static_cast<std::size_t>(i)].available ? 0.0 : busy);
+      if (workers[static_cast<std::size_t>(i)].available) {
+        problem.setAvailabilityCost(i, 0.0);
+        continue;
+      }
+      if (busy < 0) {
+        const double largest = problem.maxCapableCost();
+        busy = largest > 0 ? 2.0 * largest : 1.0;
+      }
+      problem.setAvailabilityCost(i, busy);
     }
   }
 };
@@ -47,16 +54,21 @@ class RemainingPolicy final : public AvailabilityPolicy {
   std::string_view name() const override { return "remaining"; }
   void apply(Problem& problem, const std::vector<WorkerAvailability>& workers) const override {
     checkSize(name(), problem, workers);
-    const double scale = problem.maxCapableCost();
+    double scale = -1;  // read from the costs at the first busy worker: a pass over every pair
     for (int i = 0; i < problem.workers(); ++i) {
       const WorkerAvailability& w = workers[static_cast<std::size_t>(i)];
+      if (w.available) {
+        problem.setAvailabilityCost(i, 0.0);
+        continue;
+      }
       double ratio = 0.0;
-      if (!w.available && w.nominal > 0) {
+      if (w.nominal > 0) {
         ratio = (w.nominal - w.elapsed) / w.nominal;
         // overrun (t > T) and bad inputs both mean "about to be free"
         ratio = std::isnan(ratio) ? 0.0 : std::clamp(ratio, 0.0, 1.0);
       }
-      problem.setAvailabilityCost(i, w.available ? 0.0 : scale * ratio);
+      if (scale < 0) scale = problem.maxCapableCost();
+      problem.setAvailabilityCost(i, scale * ratio);
     }
   }
 };
@@ -87,6 +99,7 @@ class GreedyPolicy final : public AvailabilityPolicy {
  public:
   std::string_view name() const override { return "greedy"; }
   bool solvesMilp() const override { return false; }
+  bool readsDurations() const override { return true; }
   void apply(Problem& problem, const std::vector<WorkerAvailability>& workers) const override {
     checkSize(name(), problem, workers);
     for (int i = 0; i < problem.workers(); ++i) problem.setAvailabilityCost(i, 0.0);

@@ -220,12 +220,12 @@ void RoleAllocator::buildProblem(const std::vector<int>& tasks, const std::vecto
   const int n = static_cast<int>(ctx_->job().workers.size());
   const int l = static_cast<int>(tasks.size());
   alloc::Problem& problem = problem_.emplace(n, l);
+  // what a scheduling policy plans with where it is not c_ij: the job's nominal time (a policy that
+  // does not read durations gets none)
+  const bool durations = ctx_->policy().readsDurations();
   for (int j = 0; j < l; ++j) {
     const auto k = static_cast<std::size_t>(tasks[static_cast<std::size_t>(j)]);
-    const double* cost = cost_rows_[k];
-    // what a scheduling policy plans with where it is not c_ij: the job's nominal time
-    const double* duration = ctx_->planningDurationRow(task_index_[k]);
-    problem.setTask(j, cost, duration);
+    problem.setTask(j, cost_rows_[k], durations ? ctx_->planningDurationRow(task_index_[k]) : nullptr);
   }
   const auto& budgets = ctx_->job().budgets;
   for (std::size_t b = 0; b < budgets.size(); ++b) {

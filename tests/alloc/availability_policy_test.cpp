@@ -40,6 +40,15 @@ TEST(AvailabilityPolicyTest, FactoryNames) {
   EXPECT_EQ(makeAvailabilityPolicy(""), nullptr);
 }
 
+// Tests that only greedy reads the problem's durations (a caller leaves them out for the others) and
+// only greedy does without the MILP.
+TEST(AvailabilityPolicyTest, OnlyGreedyReadsDurations) {
+  for (const auto& name : availabilityPolicyNames()) {
+    EXPECT_EQ(policy(name)->readsDurations(), name == "greedy") << name;
+    EXPECT_EQ(policy(name)->solvesMilp(), name != "greedy") << name;
+  }
+}
+
 // Tests that none sets every g to 0, overwriting earlier values, busy or not.
 TEST(AvailabilityPolicyTest, NoneIsZero) {
   Problem p = busyCheapVersusFreeSlow();

@@ -43,6 +43,9 @@ class AvailabilityPolicy {
                             SolverChoice solver) const;
   /// Whether allocate() solves the MILP of docs/method.md section 4 (false for greedy).
   virtual bool solvesMilp() const { return true; }
+  /// Whether allocate() reads the problem's durations (Problem::duration): only greedy plans with
+  /// them, so a caller may leave them out of the problem for the others.
+  virtual bool readsDurations() const { return false; }
 };
 
 /// The policy with this name (see availabilityPolicyNames()); nullptr if unknown.
