@@ -45,6 +45,33 @@ TEST(BookkeepingTest, BoardListsTheBusyWorkers) {
   EXPECT_FALSE(board.isBusy(std::size_t{0}));
 }
 
+// Tests that the executor reads a start's nominal time from its table for a worker the job lists, from
+// the task's own entries for one it does not, and refuses a pair with no duration.
+TEST(BookkeepingTest, ExecutorTimesEveryPairAsTheJobLists) {
+  const job::Job& job = threeWorkerJob();
+  NominalExecutor executor(job);
+  EXPECT_EQ(executor.estimate("x", "r1"), 10);
+  EXPECT_EQ(executor.estimate("x", "h"), 12);
+  EXPECT_EQ(executor.estimate("x", "r2"), 0);  // r2 cannot do x
+  EXPECT_EQ(executor.estimate("y", "r2"), 20);
+  EXPECT_EQ(executor.estimate("ghost", "r1"), 0);
+  ASSERT_FALSE(executor.start("y", "r2").has_value());
+  EXPECT_EQ(executor.progress("y").expected, 20);
+  EXPECT_EQ(executor.nextEventTime(), 20);
+  const auto refused = executor.start("x", "r2");
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_EQ(*refused, "worker 'r2' cannot do task 'x'");
+  // a worker the job does not list has no duration of its own for x either
+  EXPECT_EQ(*executor.start("x", "stranger"), "worker 'stranger' cannot do task 'x'");
+  // a hand-made job: the task names a worker missing from the list, who works as a robot
+  job::Job handMade = job;
+  handMade.tasks[0].duration["visitor"] = 7;
+  NominalExecutor other(handMade);
+  EXPECT_EQ(other.estimate("x", "visitor"), 7);
+  ASSERT_FALSE(other.start("x", "visitor").has_value());
+  EXPECT_EQ(other.nextEventTime(), 7);
+}
+
 // Tests that the episode's tables hold the job's costs, the durations that differ from them and the
 // budget usage, by worker index, with NaN or 0 where the job lists nothing.
 TEST(BookkeepingTest, ContextTablesMirrorTheJob) {

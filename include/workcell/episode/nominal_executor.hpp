@@ -64,8 +64,19 @@ class NominalExecutor final : public Executor {
     bool operator>(const End& other) const { return t > other.t; }
   };
   const job::Job& job_;
-  std::unordered_map<std::string, const job::Task*> task_index_;
+  struct TaskEntry {
+    const job::Task* task = nullptr;
+    std::size_t row = 0;  // the task's row of durations_
+  };
+  // the worker's index in the job (the first of its name), or the worker count for one it does not list
+  std::size_t workerIndex(const std::string& worker) const;
+  // the job's duration of the task for worker i (as workerIndex gives it): from the dense table for a
+  // worker the job lists, from the task's own map by name for one it does not; NaN when it has none
+  double nominalDuration(const TaskEntry& task, const std::string& worker, std::size_t i) const;
+
+  std::unordered_map<std::string, TaskEntry> task_index_;
   std::unordered_map<std::string, std::size_t> worker_index_;
+  std::vector<double> durations_;  // task row * workers + worker (job order); NaN where it has none
   bt::ManualClock clock_;
   std::unordered_map<std::string, Running> tasks_;
   // the ends still to come, earliest on top, so that the next event costs no scan of every task; stale
