@@ -48,7 +48,8 @@ struct Buffers {
   std::vector<int> tow, scanned, found, parent, seen, queue;
   std::vector<double> pi;
   std::vector<unsigned char> tightSource, tightSink;
-  std::vector<std::pair<int, int>> arcs;
+  std::vector<std::pair<int, int>> arcs, pairs;
+  std::vector<int> taskStart, taskWorkers, linked;
   std::unique_ptr<int[]> lists;  // per worker, room for all its tasks; only what is found is written
   std::size_t listsCapacity = 0;
 };
@@ -89,11 +90,19 @@ class Canonicaliser {
   void run(const Potentials* hint) {
     tol_ = kRelativeTolerance * (hint != nullptr && hint->largest >= 1 ? hint->largest : largestPairCost());
     // a hint is checked unless its solver guarantees it (feasible by construction, up to rounding)
-    if (!(hint != nullptr && loadHint(*hint) && (hint->exact || feasible()))) {
-      if (!computePotentials()) return;  // could not certify optimality: leave the assignment as it is
+    const unsigned char* onCycle = nullptr;
+    const std::vector<std::pair<int, int>>* tightPairs = nullptr;
+    if (hint != nullptr && loadHint(*hint) && (hint->exact || feasible())) {
+      if (hint->on_cycle.size() == static_cast<std::size_t>(l_)) onCycle = hint->on_cycle.data();
+      if (hint->tight_pairs_complete) tightPairs = &hint->tight_pairs;
+    } else if (!computePotentials()) {
+      return;  // could not certify optimality: leave the assignment as it is
     }
     prepare();
-    for (int j = 0; j < l_; ++j) improveTask(j);
+    if (tightPairs != nullptr) presetTightPairs(*tightPairs);
+    for (int j = 0; j < l_; ++j) {
+      if (onCycle == nullptr || onCycle[j] != 0) improveTask(j);
+    }
   }
 
  private:
@@ -138,6 +147,10 @@ class Canonicaliser {
     tightSource_.swap(b.tightSource);
     tightSink_.swap(b.tightSink);
     arcs_.swap(b.arcs);
+    pairs_.swap(b.pairs);
+    taskStart_.swap(b.taskStart);
+    taskWorkers_.swap(b.taskWorkers);
+    linked_.swap(b.linked);
     lists_.swap(b.lists);
     std::swap(listsCapacity_, b.listsCapacity);
   }
@@ -300,20 +313,66 @@ class Canonicaliser {
     queue_.assign(static_cast<std::size_t>(nodes_), 0);
   }
 
+  // Every tight pair given at once by a solver that found them all (candidates, each checked here, and
+  // the assignment's own pairs): each worker's list is then complete, and each task gets its list of
+  // tight workers, ascending, so no search reads the cost matrix for them.
+  void presetTightPairs(const std::vector<std::pair<int, int>>& candidates) {
+    pairs_.clear();
+    for (const auto& [i, j] : candidates) {
+      if (i >= 0 && i < n_ && j >= 0 && j < l_ && tightPair(i, j)) pairs_.emplace_back(i, j);
+    }
+    for (int j = 0; j < l_; ++j) {
+      const int i = wot_[static_cast<std::size_t>(j)];
+      if (i >= 0 && tightPair(i, j)) pairs_.emplace_back(i, j);
+    }
+    // by task, then worker: each task's workers and each worker's tasks come out ascending
+    std::sort(pairs_.begin(), pairs_.end(), [](const auto& a, const auto& b) {
+      return a.second != b.second ? a.second < b.second : a.first < b.first;
+    });
+    pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
+    taskStart_.assign(static_cast<std::size_t>(l_) + 1, 0);
+    taskWorkers_.resize(pairs_.size());
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const auto [i, j] = pairs_[k];
+      ++taskStart_[static_cast<std::size_t>(j) + 1];
+      taskWorkers_[k] = i;
+      const auto ik = static_cast<std::size_t>(i);
+      lists_[pair(i, 0) + static_cast<std::size_t>(found_[ik]++)] = j;
+    }
+    for (std::size_t j = 0; j < static_cast<std::size_t>(l_); ++j) taskStart_[j + 1] += taskStart_[j];
+    std::fill(scanned_.begin(), scanned_.end(), l_);
+    linked_.clear();
+    for (int i = 0; i < n_; ++i) {
+      if (found_[static_cast<std::size_t>(i)] > 0) linked_.push_back(i);
+    }
+    preset_ = true;
+  }
+
+  // the smallest worker below limit with a tight pair to task j, not holding a task fixed earlier (< j)
+  int smallestTightWorker(int j, int limit) const {
+    if (preset_) {
+      for (int k = taskStart_[static_cast<std::size_t>(j)]; k < taskStart_[static_cast<std::size_t>(j) + 1]; ++k) {
+        const int i = taskWorkers_[static_cast<std::size_t>(k)];
+        if (i >= limit) break;
+        const int own = tow_[static_cast<std::size_t>(i)];
+        if (own < 0 || own >= j) return i;
+      }
+      return -1;
+    }
+    for (int i = 0; i < limit; ++i) {
+      const int own = tow_[static_cast<std::size_t>(i)];
+      if (own >= 0 && own < j) continue;
+      if (tightPair(i, j)) return i;
+    }
+    return -1;
+  }
+
   // gives task j the smallest worker it can have without changing tasks < j or the cost
   void improveTask(int j) {
     const int current = wot_[static_cast<std::size_t>(j)];
     const int limit = current < 0 ? n_ : current;
     // a worker that holds a task fixed earlier (< j) cannot be freed for j
-    int smallest = -1;
-    for (int i = 0; i < limit; ++i) {
-      const int own = tow_[static_cast<std::size_t>(i)];
-      if (own >= 0 && own < j) continue;
-      if (tightPair(i, j)) {
-        smallest = i;
-        break;
-      }
-    }
+    const int smallest = smallestTightWorker(j, limit);
     if (smallest < 0) return;
     // the task through which the search reaches smallest, when it holds one
     const int target = tow_[static_cast<std::size_t>(smallest)];
@@ -389,6 +448,14 @@ class Canonicaliser {
     while (head < tail && best != smallest) {
       const int u = queue_[head++];
       if (u == source_) {
+        // with the tight pairs preset, a free worker that has none leads nowhere and is no candidate
+        if (preset_) {
+          for (const int i : linked_) {
+            if (best == smallest) break;
+            if (tow_[static_cast<std::size_t>(i)] < 0 && tightSource_[static_cast<std::size_t>(i)] != 0) visitWorker(u, i);
+          }
+          continue;
+        }
         for (int i = 0; i < n_ && best != smallest; ++i) {
           if (tow_[static_cast<std::size_t>(i)] < 0 && tightSource_[static_cast<std::size_t>(i)] != 0) visitWorker(u, i);
         }
@@ -435,6 +502,11 @@ class Canonicaliser {
   std::vector<int> seen_;  // search stamp: the task being improved
   std::vector<int> queue_;
   std::vector<std::pair<int, int>> arcs_;
+  std::vector<std::pair<int, int>> pairs_;  // the preset tight pairs, by task then worker
+  std::vector<int> taskStart_;              // task j's tight workers at taskWorkers_[taskStart_[j], taskStart_[j + 1])
+  std::vector<int> taskWorkers_;
+  std::vector<int> linked_;  // the workers with a tight pair, ascending, when preset
+  bool preset_ = false;
 };
 
 }  // namespace

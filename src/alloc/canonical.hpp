@@ -3,6 +3,7 @@
 // internal helpers shared by the solvers; not installed, not part of the public API
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "workcell/alloc/problem.hpp"
@@ -22,6 +23,15 @@ struct Potentials {
   /// max(1, max c_ij + g_i over capable pairs) when the solver has it exactly (it sets the tie
   /// tolerance); 0 when the canonical step must compute it.
   double largest = 0;
+  /// Per task, whether its node may lie on a cycle of tight residual arcs (nonzero), from a solver that
+  /// has the tight graph; empty: every task may. Only such a task can change under the tie rule, since
+  /// flipping a tight cycle leaves the graph's strongly connected components as they were.
+  std::vector<unsigned char> on_cycle = {};
+  /// (worker, task) pairs that hold every unmatched pair within the tie tolerance, when
+  /// tight_pairs_complete: the canonical step then reads its tight arcs from them (each checked with
+  /// its own tolerance) rather than from the cost matrix.
+  std::vector<std::pair<int, int>> tight_pairs = {};
+  bool tight_pairs_complete = false;
 };
 
 /// Tasks with no capable worker, ascending.

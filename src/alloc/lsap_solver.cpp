@@ -8,6 +8,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "canonical.hpp"
 #include "workcell/alloc/solver.hpp"
 
@@ -29,17 +33,27 @@ struct Workspace {
   std::vector<double> dist;  // shortest path cost per column in one search
   std::vector<int> path;     // the row before each column on its shortest path
   std::vector<int> remaining;  // the columns a search has not settled, packed at the front
-  double largest = 1;          // max(1, max c_ij + g_i over capable pairs), exact
+  double largest = 0;          // max(1, max c_ij + g_i over capable pairs) when a copy found it, else 0
   std::vector<int> rowCol;
   std::vector<int> colRow;
   std::vector<int> rowsSeen;  // rows reached in one search
   std::vector<int> colsSeen;  // columns settled in one search
   std::vector<int> tightFrom;   // the tight residual graph of the uniqueness test
   std::vector<int> tightTo;
+  std::vector<int> tightCol;    // the column of each row's arc (the sink's arcs have none)
   std::vector<int> tightStart;  // as adjacency arrays
   std::vector<int> tightAdj;
   std::vector<int> next;
   std::vector<char> state;
+  std::vector<int> order;  // Tarjan's numbering, lowlinks and stack, for onCycle
+  std::vector<int> low;
+  std::vector<int> component;
+  std::vector<unsigned char> onCycle;  // per node of the test's graph: on a tight cycle
+  bool onCycleValid = false;           // whether onCycle holds the whole graph's answer
+  std::vector<int> answer;             // each row's column, as the solve returns it
+  std::vector<double> rowPi;           // the network potentials in the search's orientation
+  std::vector<double> colPi;
+  detail::Potentials potentials;       // and in the network's, for the canonical step
 
   void reset(int rows, int cols) {
     const auto n = static_cast<std::size_t>(rows);
@@ -79,8 +93,7 @@ struct Matrix {
 ///
 /// Invariants: a - u - v >= 0 on every pair and = 0 on matched ones; a free column's v never moves.
 template <bool kColumnMajor>
-bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols, const double* shift) {
-  double largest = 1;  // max(1, max a + shift): the first scans read every entry once
+bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols) {
   double* u = ws.u.data();
   double* v = ws.v.data();
   double* dist = ws.dist.data();
@@ -107,15 +120,8 @@ bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols, 
       if (row == start) {
         // the first scan of a search reaches every column: it sets the distances rather than
         // lowering them, so they need no reset between searches
-        double top = -kInf;
         for (int c = 0; c < cols; ++c) {
           const double entry = line[static_cast<std::size_t>(c) * step];
-          // g_i is a column constant when column-major (tasks are the rows), else the row's
-          if (kColumnMajor && shift != nullptr) {
-            top = std::max(top, entry + shift[c]);
-          } else {
-            top = std::max(top, entry);
-          }
           const double here = base + entry - v[c];
           dist[c] = here;
           path[c] = row;
@@ -124,8 +130,6 @@ bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols, 
             at = c;
           }
         }
-        if (!kColumnMajor && shift != nullptr) top += shift[row];
-        largest = std::max(largest, top);
       } else {
         // later scans read only the columns not settled yet, kept packed in remaining[0, left)
         int picked = -1;
@@ -178,13 +182,47 @@ bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols, 
       if (r == start) break;
     }
   }
-  ws.largest = largest;
   return true;
 }
 
-/// min over k != skip of line[k] - dual[k] (+inf when there is none), in four independent chains so
-/// the comparisons overlap.
+/// max(1, max over pairs of c_ij + g_i) for a worker-major n x l matrix whose pairs are all capable; max(c) + g
+/// per worker equals max(c + g), since rounding is monotone.
+double largestPair(const double* c, const double* g, int n, int l) {
+  double largest = 1;
+  const auto lu = static_cast<std::size_t>(l);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+    const double* row = c + i * lu;
+    double m[4] = {-kInf, -kInf, -kInf, -kInf};
+    std::size_t k = 0;
+    for (; k + 4 <= lu; k += 4) {
+      for (std::size_t q = 0; q < 4; ++q) m[q] = std::max(m[q], row[k + q]);
+    }
+    for (; k < lu; ++k) m[0] = std::max(m[0], row[k]);
+    largest = std::max(largest, std::max(std::max(m[0], m[1]), std::max(m[2], m[3])) + g[i]);
+  }
+  return largest;
+}
+
+/// min over k != skip of line[k] - dual[k] (+inf when there is none). The values are finite, so the
+/// minimum is exact whatever the order: SSE2 takes two at a time where the target has it, else four
+/// independent scalar chains let the comparisons overlap.
 double lowestExcept(const double* line, const double* dual, int count, int skip) {
+#if defined(__SSE2__)
+  __m128d m0 = _mm_set1_pd(kInf);
+  __m128d m1 = m0;
+  auto range = [&](int from, int to) {
+    int k = from;
+    for (; k + 4 <= to; k += 4) {
+      m0 = _mm_min_pd(m0, _mm_sub_pd(_mm_loadu_pd(line + k), _mm_loadu_pd(dual + k)));
+      m1 = _mm_min_pd(m1, _mm_sub_pd(_mm_loadu_pd(line + k + 2), _mm_loadu_pd(dual + k + 2)));
+    }
+    if (k + 2 <= to) {
+      m0 = _mm_min_pd(m0, _mm_sub_pd(_mm_loadu_pd(line + k), _mm_loadu_pd(dual + k)));
+      k += 2;
+    }
+    if (k < to) m1 = _mm_min_sd(m1, _mm_sub_sd(_mm_load_sd(line + k), _mm_load_sd(dual + k)));
+  };
+#else
   double m[4] = {kInf, kInf, kInf, kInf};
   auto range = [&](int from, int to) {
     int k = from;
@@ -193,17 +231,24 @@ double lowestExcept(const double* line, const double* dual, int count, int skip)
     }
     for (; k < to; ++k) m[0] = std::min(m[0], line[k] - dual[k]);
   };
+#endif
   if (skip < 0) {
     range(0, count);
   } else {
     range(0, skip);
     range(skip + 1, count);
   }
+#if defined(__SSE2__)
+  double lowest[2];
+  _mm_storeu_pd(lowest, _mm_min_pd(m0, m1));
+  return std::min(lowest[0], lowest[1]);
+#else
   return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+#endif
 }
 
-/// Whether the graph of ws.tightFrom -> ws.tightTo arcs on nodes 0..nodes-1 has a directed cycle.
-bool hasCycle(Workspace& ws, std::size_t nodes) {
+/// ws.tightFrom -> ws.tightTo as adjacency arrays: node x's arcs at tightAdj[tightStart[x], tightStart[x + 1]).
+void buildAdjacency(Workspace& ws, std::size_t nodes) {
   ws.tightStart.assign(nodes + 1, 0);
   for (const int f : ws.tightFrom) ++ws.tightStart[static_cast<std::size_t>(f) + 1];
   for (std::size_t k = 0; k < nodes; ++k) ws.tightStart[k + 1] += ws.tightStart[k];
@@ -212,6 +257,71 @@ bool hasCycle(Workspace& ws, std::size_t nodes) {
   for (std::size_t k = 0; k < ws.tightFrom.size(); ++k) {
     ws.tightAdj[static_cast<std::size_t>(ws.next[static_cast<std::size_t>(ws.tightFrom[k])]++)] = ws.tightTo[k];
   }
+}
+
+/// Marks in ws.onCycle the nodes of the ws.tightFrom -> ws.tightTo graph that lie on a directed cycle:
+/// those of a strongly connected component of more than one node (the graph has no self-loops).
+/// Returns whether there is any. Tarjan's algorithm, iterative.
+bool markCycles(Workspace& ws, std::size_t nodes) {
+  buildAdjacency(ws, nodes);
+  ws.next.assign(ws.tightStart.begin(), ws.tightStart.end() - 1);  // each node's next arc to follow
+  ws.onCycle.assign(nodes, 0);
+  ws.order.assign(nodes, -1);
+  ws.low.assign(nodes, 0);
+  ws.state.assign(nodes, 0);  // 1 while on the component stack
+  std::vector<int>& call = ws.colsSeen;
+  std::vector<int>& stack = ws.component;
+  stack.clear();
+  int counter = 0;
+  bool any = false;
+  auto enter = [&](std::size_t x) {
+    ws.order[x] = ws.low[x] = counter++;
+    stack.push_back(static_cast<int>(x));
+    ws.state[x] = 1;
+    call.push_back(static_cast<int>(x));
+  };
+  for (std::size_t root = 0; root < nodes; ++root) {
+    if (ws.order[root] >= 0) continue;
+    call.clear();
+    enter(root);
+    while (!call.empty()) {
+      const auto x = static_cast<std::size_t>(call.back());
+      if (ws.next[x] < ws.tightStart[x + 1]) {
+        const auto y = static_cast<std::size_t>(ws.tightAdj[static_cast<std::size_t>(ws.next[x]++)]);
+        if (ws.order[y] < 0) {
+          enter(y);
+        } else if (ws.state[y] != 0) {
+          ws.low[x] = std::min(ws.low[x], ws.order[y]);
+        }
+        continue;
+      }
+      call.pop_back();
+      if (!call.empty()) {
+        const auto parent = static_cast<std::size_t>(call.back());
+        ws.low[parent] = std::min(ws.low[parent], ws.low[x]);
+      }
+      if (ws.low[x] != ws.order[x]) continue;
+      // x roots a component: the stack from x up
+      std::size_t from = stack.size();
+      do {
+        --from;
+      } while (static_cast<std::size_t>(stack[from]) != x);
+      const bool cycle = stack.size() - from > 1;
+      for (std::size_t k = from; k < stack.size(); ++k) {
+        const auto z = static_cast<std::size_t>(stack[k]);
+        ws.state[z] = 0;
+        if (cycle) ws.onCycle[z] = 1;
+      }
+      stack.resize(from);
+      any = any || cycle;
+    }
+  }
+  return any;
+}
+
+/// Whether the graph of ws.tightFrom -> ws.tightTo arcs on nodes 0..nodes-1 has a directed cycle.
+bool hasCycle(Workspace& ws, std::size_t nodes) {
+  buildAdjacency(ws, nodes);
   // iterative depth-first search: a node met again while still on the stack closes a cycle
   ws.state.assign(nodes, 0);  // 0 unseen, 1 on the stack, 2 done
   ws.next.assign(ws.tightStart.begin(), ws.tightStart.end() - 1);
@@ -250,8 +360,10 @@ bool hasCycle(Workspace& ws, std::size_t nodes) {
 ///
 /// Reduced costs are a - u - v with the duals as the search left them, read in memory order;
 /// columnShift, when given, is what was folded into v (the column's true dual is v + columnShift).
-/// A cycle among the arcs found so far is a cycle of the whole graph, so with many ties the scan
-/// stops early: the partial graph is searched each time its arc count doubles.
+/// While the tight arcs are few, the whole graph is built and ws.onCycle marks the nodes that lie on a
+/// tight cycle (ws.onCycleValid): only their tasks can change under the tie rule. With many ties the
+/// scan stops early instead, since a cycle among the arcs found so far is a cycle of the whole graph:
+/// the partial graph is searched each time its arc count doubles.
 template <bool kColumnMajor>
 bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols, double tol,
                     const double* columnShift) {
@@ -261,8 +373,10 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
   const int* colRow = ws.colRow.data();
   const double* u = ws.u.data();
   const double* v = ws.v.data();
+  ws.onCycleValid = false;
   ws.tightFrom.clear();
   ws.tightTo.clear();
+  ws.tightCol.clear();
   // the sink's arcs: to the row of every matched column tight to T (true dual v = 0)
   for (int c = 0; c < cols; ++c) {
     const double trueV = columnShift != nullptr ? v[c] + columnShift[c] : v[c];
@@ -272,6 +386,10 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     }
   }
   const std::size_t fromSink = ws.tightFrom.size();
+  // the whole graph is built while it stays this small; past it, ties are many and most tasks lie on
+  // a cycle anyway, so the scan looks for the first cycle only
+  const std::size_t wholeGraphArcs = fromSink + 4 * nodes + 64;
+  bool whole = true;
   std::size_t nextCheck = fromSink + 64;
   auto pair = [&](int r, int c, double reduced) {
     if (rowCol[r] == c) return std::abs(reduced) <= tol;
@@ -279,11 +397,16 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
       if (reduced < -tol) return false;
       ws.tightFrom.push_back(r);
       ws.tightTo.push_back(colRow[c] < 0 ? sink : colRow[c]);
+      ws.tightCol.push_back(c);
     }
     return true;
   };
   // after each row or column of the scan: false when the arcs so far already close a cycle
   auto acyclicSoFar = [&] {
+    if (whole) {
+      if (ws.tightFrom.size() <= wholeGraphArcs) return true;
+      whole = false;
+    }
     if (ws.tightFrom.size() < nextCheck) return true;
     nextCheck = 2 * ws.tightFrom.size();
     return !hasCycle(ws, nodes);
@@ -317,7 +440,9 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     }
   }
   if (ws.tightFrom.size() == fromSink) return true;
-  return !hasCycle(ws, nodes);
+  if (!whole) return !hasCycle(ws, nodes);
+  ws.onCycleValid = true;
+  return !markCycles(ws, nodes);
 }
 
 /// The general case: min-cost maximum matching of a dense n x m matrix (n <= m), +inf marking forbidden pairs.
@@ -502,6 +627,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
 
   Workspace& ws = workspace();
   ws.reset(rows, cols);
+  ws.largest = 0;  // known where a copy reads every pair; else found only when the tie rule needs it
   const std::size_t pairs = static_cast<std::size_t>(n) * static_cast<std::size_t>(l);
   const double* c = problem.costData();
   const double* g = problem.availabilityData();
@@ -517,14 +643,14 @@ Solution LsapSolver::solve(const Problem& problem) const {
     // workers are the rows and every worker is matched, so g_i is a row constant folded into u
     for (std::size_t r = 0; r < ru; ++r) ws.u[r] = -g[r];
     const Matrix<false> a{c, cu};
-    solved = rowByRow(ws, a, rows, cols, g);
+    solved = rowByRow(ws, a, rows, cols);
     if (solved) unique = provablyUnique(ws, a, rows, cols, tol, nullptr);
     for (std::size_t r = 0; r < ru; ++r) ws.u[r] += g[r];
   } else if (allCapable && pairs <= kStridedLimit) {
     // tasks are the rows, read down the worker-major matrix; g_i is a column constant folded into v
     for (std::size_t col = 0; col < cu; ++col) ws.v[col] = -g[col];
     const Matrix<true> a{c, ru};
-    solved = rowByRow(ws, a, rows, cols, g);
+    solved = rowByRow(ws, a, rows, cols);
     if (solved) unique = provablyUnique(ws, a, rows, cols, tol, g);
     for (std::size_t col = 0; col < cu; ++col) ws.v[col] += g[col];
   } else {
@@ -548,7 +674,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
       }
     }
     const Matrix<false> a{ws.cost.data(), cu};
-    solved = rowByRow(ws, a, rows, cols, nullptr);
+    solved = rowByRow(ws, a, rows, cols);
     ws.largest = largest;
     for (std::size_t r = 0; r < ru && solved; ++r) {
       solved = ws.cost[r * cu + static_cast<std::size_t>(ws.rowCol[r])] < penalty;
@@ -560,10 +686,11 @@ Solution LsapSolver::solve(const Problem& problem) const {
     }
   }
 
-  // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0
-  std::vector<int> rowCol;
-  std::vector<double> rowPi;
-  std::vector<double> colPi;
+  // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0 (the workspace's
+  // arrays, so a solve allocates only the answer it returns)
+  std::vector<int>& rowCol = ws.answer;
+  std::vector<double>& rowPi = ws.rowPi;
+  std::vector<double>& colPi = ws.colPi;
   double sinkPi = 0;
   if (solved) {
     rowCol.assign(ws.rowCol.begin(), ws.rowCol.end());
@@ -596,7 +723,10 @@ Solution LsapSolver::solve(const Problem& problem) const {
     }
   }
   if (!unique) {
-    detail::Potentials potentials;
+    detail::Potentials& potentials = ws.potentials;
+    potentials.on_cycle.clear();
+    potentials.tight_pairs.clear();
+    potentials.tight_pairs_complete = false;
     if (transpose) {
       // reversing every arc of the network negates the potentials and swaps S and T
       potentials.worker.resize(static_cast<std::size_t>(n));
@@ -606,14 +736,33 @@ Solution LsapSolver::solve(const Problem& problem) const {
       potentials.source = -sinkPi;
       potentials.sink = 0;
     } else {
-      potentials.worker = std::move(rowPi);
-      potentials.task = std::move(colPi);
+      potentials.worker.swap(rowPi);
+      potentials.task.swap(colPi);
       potentials.source = 0;
       potentials.sink = sinkPi;
     }
     // the duals of either search satisfy every reduced cost >= 0 by construction
     potentials.exact = true;
-    potentials.largest = ws.largest;
+    // the tie tolerance's scale: read in the copy when one was made, else here, only now that it is needed
+    potentials.largest = solved && ws.largest == 0 ? largestPair(c, g, n, l) : ws.largest;
+    if (solved && ws.onCycleValid) {
+      // a task off every tight cycle keeps its worker under the tie rule: its node is a row of the
+      // test's graph (tasks the rows), or folds into its worker's row, or into T when it is free
+      potentials.on_cycle.resize(static_cast<std::size_t>(l));
+      for (std::size_t j = 0; j < static_cast<std::size_t>(l); ++j) {
+        const int node = transpose ? static_cast<int>(j) : workerOfTask[j] >= 0 ? workerOfTask[j] : rows;
+        potentials.on_cycle[j] = ws.onCycle[static_cast<std::size_t>(node)];
+      }
+      // and the test saw every tight unmatched pair: the canonical step need not look for them
+      const std::size_t rowArcs = ws.tightCol.size();
+      const std::size_t first = ws.tightFrom.size() - rowArcs;
+      potentials.tight_pairs.resize(rowArcs);
+      for (std::size_t k = 0; k < rowArcs; ++k) {
+        const int r = ws.tightFrom[first + k], col = ws.tightCol[k];
+        potentials.tight_pairs[k] = transpose ? std::make_pair(col, r) : std::make_pair(r, col);
+      }
+      potentials.tight_pairs_complete = true;
+    }
     detail::canonicalise(problem, workerOfTask, &potentials);
   }
   return detail::makeSolution(problem, std::move(workerOfTask));
