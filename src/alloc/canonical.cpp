@@ -537,16 +537,26 @@ void canonicalise(const Problem& problem, std::vector<int>& worker_of_task, cons
     throw std::logic_error("alloc canonicalise: assignment has " + std::to_string(worker_of_task.size()) +
                            " entries for " + std::to_string(problem.tasks()) + " tasks");
   }
-  std::vector<unsigned char> used(static_cast<std::size_t>(problem.workers()), 0);
+  // a worker twice: marked in the thread's buffer, which is cleared again at the assigned workers only
+  thread_local std::vector<unsigned char> used;
+  if (used.size() < static_cast<std::size_t>(problem.workers())) used.resize(static_cast<std::size_t>(problem.workers()), 0);
+  auto clear = [&](int upTo) {
+    for (int k = 0; k < upTo; ++k) {
+      const int i = worker_of_task[static_cast<std::size_t>(k)];
+      if (i >= 0 && i < problem.workers()) used[static_cast<std::size_t>(i)] = 0;
+    }
+  };
   for (int j = 0; j < problem.tasks(); ++j) {
     const int i = worker_of_task[static_cast<std::size_t>(j)];
     if (i < 0) continue;
     if (i >= problem.workers() || !problem.capable(i, j) || used[static_cast<std::size_t>(i)] != 0) {
+      clear(j);
       throw std::logic_error("alloc canonicalise: invalid assignment of worker " + std::to_string(i) + " to task " +
                              std::to_string(j));
     }
     used[static_cast<std::size_t>(i)] = 1;
   }
+  clear(problem.tasks());
   Canonicaliser canonicaliser(problem, worker_of_task);
   canonicaliser.run(hint);
 }
