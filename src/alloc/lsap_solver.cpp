@@ -192,13 +192,22 @@ double largestPair(const double* c, const double* g, int n, int l) {
   const auto lu = static_cast<std::size_t>(l);
   for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
     const double* row = c + i * lu;
-    double m[4] = {-kInf, -kInf, -kInf, -kInf};
     std::size_t k = 0;
+    double top = -kInf;
+#if defined(__SSE2__)
+    // the values are finite, so the maximum is exact in any order: two at a time
+    __m128d m0 = _mm_set1_pd(-kInf);
+    __m128d m1 = m0;
     for (; k + 4 <= lu; k += 4) {
-      for (std::size_t q = 0; q < 4; ++q) m[q] = std::max(m[q], row[k + q]);
+      m0 = _mm_max_pd(m0, _mm_loadu_pd(row + k));
+      m1 = _mm_max_pd(m1, _mm_loadu_pd(row + k + 2));
     }
-    for (; k < lu; ++k) m[0] = std::max(m[0], row[k]);
-    largest = std::max(largest, std::max(std::max(m[0], m[1]), std::max(m[2], m[3])) + g[i]);
+    double pair[2];
+    _mm_storeu_pd(pair, _mm_max_pd(m0, m1));
+    top = std::max(pair[0], pair[1]);
+#endif
+    for (; k < lu; ++k) top = std::max(top, row[k]);
+    largest = std::max(largest, top + g[i]);
   }
   return largest;
 }
@@ -402,9 +411,14 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     return true;
   };
   // after each row or column of the scan: false when the arcs so far already close a cycle
-  auto acyclicSoFar = [&] {
+  // after `done` of `lines` lines; the whole graph is given up as soon as the arcs so far, projected
+  // over every line, pass the budget, so that many ties cost no more than before
+  auto acyclicSoFar = [&](int done, int lines) {
     if (whole) {
-      if (ws.tightFrom.size() <= wholeGraphArcs) return true;
+      const std::size_t rowArcs = ws.tightFrom.size() - fromSink;
+      if (rowArcs * static_cast<std::size_t>(lines) <= (wholeGraphArcs - fromSink) * static_cast<std::size_t>(done)) {
+        return true;
+      }
       whole = false;
     }
     if (ws.tightFrom.size() < nextCheck) return true;
@@ -425,7 +439,7 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
       for (int r = 0; r < rows; ++r) {
         if (!pair(r, c, column[r] - u[r] - v[c])) return false;
       }
-      if (!acyclicSoFar()) return false;
+      if (!acyclicSoFar(c + 1, cols)) return false;
     }
   } else {
     for (int r = 0; r < rows; ++r) {
@@ -436,7 +450,7 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
       for (int c = 0; c < cols; ++c) {
         if (!pair(r, c, line[c] - ur - v[c])) return false;
       }
-      if (!acyclicSoFar()) return false;
+      if (!acyclicSoFar(r + 1, rows)) return false;
     }
   }
   if (ws.tightFrom.size() == fromSink) return true;
