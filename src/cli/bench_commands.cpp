@@ -56,10 +56,10 @@ int benchAlloc(const BenchArgs& a) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto t0 = std::chrono::steady_clock::now();
   const auto points = episode::runAllocBenchmark(a.experiments, a.sizes, solvers, a.reps, [&](int done, int total) {
-    if (tty) std::fprintf(stderr, "\rbench alloc: %d/%d points", done, total);
+    if (tty) std::fprintf(stderr, "\rbench alloc: repetition %d/%d of every point", done, total);
   });
   const double sweep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (tty) std::fprintf(stderr, "\r%40s\r", "");
+  if (tty) std::fprintf(stderr, "\r%60s\r", "");
 
   std::ostringstream csv;
   csv << "experiment,n,solver,reps,mean_ms,min_ms,max_ms,solves\n";

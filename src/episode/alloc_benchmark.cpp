@@ -66,54 +66,66 @@ std::vector<AllocBenchPoint> runAllocBenchmark(const std::vector<std::string>& e
                                                const std::vector<int>& sizes,
                                                const std::vector<alloc::SolverChoice>& solvers, int reps,
                                                const std::function<void(int, int)>& progress) {
-  std::vector<AllocBenchPoint> points;
-  const int total = static_cast<int>(experiments.size() * sizes.size() * solvers.size());
+  // every point's job and tree, built once; the XML is parsed once, building the tree from it is timed
+  struct Setup {
+    job::Job job;
+    bt::TreeDocument doc;
+    EpisodeOptions options;
+    AllocBenchPoint point;
+    double sum = 0, build_sum = 0;
+  };
+  std::vector<Setup> setups;
+  setups.reserve(experiments.size() * sizes.size() * solvers.size());
   for (const auto& experiment : experiments) {
     for (alloc::SolverChoice solver : solvers) {
       for (int n : sizes) {
-        const job::Job job = makeAllocBenchJob(experiment, n, 1000u + static_cast<unsigned>(n));
-        // the XML is parsed once; building the tree from it is part of what is timed
-        const bt::TreeDocument doc = standardTree(job);
-        EpisodeOptions options;
-        options.policy = "remaining";
-        options.solver = solver;
-        AllocBenchPoint p;
-        p.experiment = experiment;
-        p.n = n;
-        p.solver = solverName(solver);
-        p.reps = reps;
-        p.min_ms = 1e300;
-        double sum = 0;
-        double build_sum = 0;
-        // one untimed warm-up run, so that the first timed repetition does not pay for cold caches
-        {
-          Episode warm_up(job, doc, options);
-          warm_up.run();
-        }
-        for (int r = 0; r < reps; ++r) {
-          using Clock = std::chrono::steady_clock;
-          const auto t0 = Clock::now();
-          Episode episode(job, doc, options);
-          // the clock runs from the initialised tree until every action has started (and, taking no
-          // time, ended); building the nodes is timed apart
-          const auto t1 = Clock::now();
-          episode.run();
-          const auto t2 = Clock::now();
-          const RunResult result = episode.result();
-          if (!result.success) throw std::runtime_error(job.name + ": the benchmark episode failed: " + result.failure());
-          const double ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
-          build_sum += std::chrono::duration<double, std::milli>(t1 - t0).count();
-          sum += ms;
-          p.min_ms = std::min(p.min_ms, ms);
-          p.max_ms = std::max(p.max_ms, ms);
-          p.solves = result.solves;
-        }
-        p.mean_ms = sum / reps;
-        p.build_ms = build_sum / reps;
-        points.push_back(p);
-        if (progress) progress(static_cast<int>(points.size()), total);
+        Setup& s = setups.emplace_back();
+        s.job = makeAllocBenchJob(experiment, n, 1000u + static_cast<unsigned>(n));
+        s.doc = standardTree(s.job);
+        s.options.policy = "remaining";
+        s.options.solver = solver;
+        s.point.experiment = experiment;
+        s.point.n = n;
+        s.point.solver = solverName(solver);
+        s.point.reps = reps;
+        s.point.min_ms = 1e300;
       }
     }
+  }
+  // one untimed warm-up run of each point, so that no timed repetition pays for code never run
+  for (Setup& s : setups) {
+    Episode warm_up(s.job, s.doc, s.options);
+    warm_up.run();
+  }
+  // Repetitions go round every point in turn: a slow spell of a shared machine then falls on every
+  // point alike, so the ratios between points (the figure's shape) hold even when absolute times drift.
+  for (int r = 0; r < reps; ++r) {
+    for (Setup& s : setups) {
+      using Clock = std::chrono::steady_clock;
+      const auto t0 = Clock::now();
+      Episode episode(s.job, s.doc, s.options);
+      // the clock runs from the initialised tree until every action has started (and, taking no
+      // time, ended); building the nodes is timed apart
+      const auto t1 = Clock::now();
+      episode.run();
+      const auto t2 = Clock::now();
+      const RunResult result = episode.result();
+      if (!result.success) throw std::runtime_error(s.job.name + ": the benchmark episode failed: " + result.failure());
+      const double ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+      s.build_sum += std::chrono::duration<double, std::milli>(t1 - t0).count();
+      s.sum += ms;
+      s.point.min_ms = std::min(s.point.min_ms, ms);
+      s.point.max_ms = std::max(s.point.max_ms, ms);
+      s.point.solves = result.solves;
+    }
+    if (progress) progress(r + 1, reps);
+  }
+  std::vector<AllocBenchPoint> points;
+  points.reserve(setups.size());
+  for (Setup& s : setups) {
+    s.point.mean_ms = s.sum / reps;
+    s.point.build_ms = s.build_sum / reps;
+    points.push_back(s.point);
   }
   return points;
 }
