@@ -92,15 +92,16 @@ std::vector<AllocBenchPoint> runAllocBenchmark(const std::vector<std::string>& e
       }
     }
   }
-  // one untimed warm-up run of each point, so that no timed repetition pays for code never run
-  for (Setup& s : setups) {
-    Episode warm_up(s.job, s.doc, s.options);
-    warm_up.run();
-  }
   // Repetitions go round every point in turn: a slow spell of a shared machine then falls on every
   // point alike, so the ratios between points (the figure's shape) hold even when absolute times drift.
+  // Each timed run follows an untimed one of the same point, so that it finds the caches as a run
+  // repeated back to back would, not as the previous point (a glpk episode, say) left them.
   for (int r = 0; r < reps; ++r) {
     for (Setup& s : setups) {
+      {
+        Episode warm_up(s.job, s.doc, s.options);
+        warm_up.run();
+      }
       using Clock = std::chrono::steady_clock;
       const auto t0 = Clock::now();
       Episode episode(s.job, s.doc, s.options);

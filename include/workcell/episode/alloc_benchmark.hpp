@@ -35,9 +35,10 @@ struct AllocBenchPoint {
 };
 
 /// Runs each experiment at each size with each solver: the wall time from the initialised tree (nodes
-/// built) until every action has started and the tree has finished, repeated reps times after one untimed
-/// warm-up run. The repetitions go round all points in turn, so that drift in the machine's speed falls
-/// on every point alike. progress(done, reps) is called after each round.
+/// built) until every action has started and the tree has finished, repeated reps times. The repetitions
+/// go round all points in turn, so that drift in the machine's speed falls on every point alike, and
+/// each timed run follows an untimed warm-up run of its own point. progress(done, reps) is called after
+/// each round.
 std::vector<AllocBenchPoint> runAllocBenchmark(const std::vector<std::string>& experiments,
                                                const std::vector<int>& sizes,
                                                const std::vector<alloc::SolverChoice>& solvers, int reps,
