@@ -50,10 +50,6 @@ struct Workspace {
   std::vector<int> component;
   std::vector<unsigned char> onCycle;  // per node of the test's graph: on a tight cycle
   bool onCycleValid = false;           // whether onCycle holds the whole graph's answer
-  std::vector<int> answer;             // each row's column, as the solve returns it
-  std::vector<double> rowPi;           // the network potentials in the search's orientation
-  std::vector<double> colPi;
-  detail::Potentials potentials;       // and in the network's, for the canonical step
 
   void reset(int rows, int cols) {
     const auto n = static_cast<std::size_t>(rows);
@@ -700,11 +696,11 @@ Solution LsapSolver::solve(const Problem& problem) const {
     }
   }
 
-  // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0 (the workspace's
-  // arrays, so a solve allocates only the answer it returns)
-  std::vector<int>& rowCol = ws.answer;
-  std::vector<double>& rowPi = ws.rowPi;
-  std::vector<double>& colPi = ws.colPi;
+  // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0. Locals: kept in
+  // the workspace, they made the dense-copy solves 1.4x slower side by side (cause not found).
+  std::vector<int> rowCol;
+  std::vector<double> rowPi;
+  std::vector<double> colPi;
   double sinkPi = 0;
   if (solved) {
     rowCol.assign(ws.rowCol.begin(), ws.rowCol.end());
@@ -737,10 +733,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
     }
   }
   if (!unique) {
-    detail::Potentials& potentials = ws.potentials;
-    potentials.on_cycle.clear();
-    potentials.tight_pairs.clear();
-    potentials.tight_pairs_complete = false;
+    detail::Potentials potentials;
     if (transpose) {
       // reversing every arc of the network negates the potentials and swaps S and T
       potentials.worker.resize(static_cast<std::size_t>(n));
