@@ -266,9 +266,9 @@ void buildAdjacency(Workspace& ws, std::size_t nodes) {
 
 /// Marks in ws.onCycle the nodes of the ws.tightFrom -> ws.tightTo graph that lie on a directed cycle:
 /// those of a strongly connected component of more than one node (the graph has no self-loops).
-/// Returns whether there is any. Tarjan's algorithm, iterative.
+/// Returns whether there is any. Tarjan's algorithm, iterative, on the adjacency arrays buildAdjacency
+/// left.
 bool markCycles(Workspace& ws, std::size_t nodes) {
-  buildAdjacency(ws, nodes);
   ws.next.assign(ws.tightStart.begin(), ws.tightStart.end() - 1);  // each node's next arc to follow
   ws.onCycle.assign(nodes, 0);
   ws.order.assign(nodes, -1);
@@ -450,7 +450,9 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     }
   }
   if (ws.tightFrom.size() == fromSink) return true;
-  if (!whole) return !hasCycle(ws, nodes);
+  // the depth-first search is the cheaper test; only a graph with a cycle is worth Tarjan's marks
+  if (!hasCycle(ws, nodes)) return true;
+  if (!whole) return false;
   ws.onCycleValid = true;
   return !markCycles(ws, nodes);
 }
