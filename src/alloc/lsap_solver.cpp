@@ -69,6 +69,18 @@ Workspace& workspace() {
   return ws;
 }
 
+/// What a solve hands on to the canonical step when the tie rule runs, kept per thread.
+struct AnswerBuffers {
+  std::vector<double> rowPi;
+  std::vector<double> colPi;
+  detail::Potentials potentials;
+};
+
+AnswerBuffers& answerBuffers() {
+  thread_local AnswerBuffers buffers;
+  return buffers;
+}
+
 /// How the search reads entry (r, c): row-major (a dense copy, or the problem itself when workers are
 /// the rows) or column-major (the problem read as it is when tasks are the rows).
 template <bool kColumnMajor>
@@ -698,11 +710,13 @@ Solution LsapSolver::solve(const Problem& problem) const {
     }
   }
 
-  // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0. Locals: kept in
-  // the workspace, they made the dense-copy solves 1.4x slower side by side (cause not found).
+  // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0, in the thread's
+  // buffers. The answer itself stays a local: held per thread too (in the Workspace or apart), it made
+  // the dense-copy solves 1.4x slower side by side with no more instructions; the cause was not found.
+  AnswerBuffers& answer = answerBuffers();
   std::vector<int> rowCol;
-  std::vector<double> rowPi;
-  std::vector<double> colPi;
+  std::vector<double>& rowPi = answer.rowPi;
+  std::vector<double>& colPi = answer.colPi;
   double sinkPi = 0;
   if (solved) {
     rowCol.assign(ws.rowCol.begin(), ws.rowCol.end());
@@ -735,7 +749,10 @@ Solution LsapSolver::solve(const Problem& problem) const {
     }
   }
   if (!unique) {
-    detail::Potentials potentials;
+    detail::Potentials& potentials = answer.potentials;
+    potentials.on_cycle.clear();
+    potentials.tight_pairs.clear();
+    potentials.tight_pairs_complete = false;
     if (transpose) {
       // reversing every arc of the network negates the potentials and swaps S and T
       potentials.worker.resize(static_cast<std::size_t>(n));
