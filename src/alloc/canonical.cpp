@@ -11,6 +11,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace workcell::alloc::detail {
 
 namespace {
@@ -72,6 +76,7 @@ class Canonicaliser {
         sink_(1 + n_ + l_),
         nodes_(2 + n_ + l_),
         wot_(workerOfTask),
+        problem_(problem),
         cost_(problem.costData()),
         capable_(problem.capableData()),
         g_(problem.availabilityData()) {
@@ -88,7 +93,7 @@ class Canonicaliser {
   Canonicaliser& operator=(const Canonicaliser&) = delete;
 
   void run(const Potentials* hint) {
-    tol_ = kRelativeTolerance * (hint != nullptr && hint->largest >= 1 ? hint->largest : largestPairCost());
+    tol_ = kRelativeTolerance * (hint != nullptr && hint->largest >= 1 ? hint->largest : largestPairCost(problem_));
     // a hint is checked unless its solver guarantees it (feasible by construction, up to rounding)
     const unsigned char* onCycle = nullptr;
     const std::vector<std::pair<int, int>>* tightPairs = nullptr;
@@ -107,32 +112,6 @@ class Canonicaliser {
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-
-  // max(1, max c_ij + g_i over capable pairs)
-  double largestPairCost() const {
-    // max(1, max c_ij + g_i over capable pairs); costs are >= 0, and max(c) + g = max(c + g) since
-    // rounding is monotone, so each worker's row is one branch-free max
-    double largest = 1.0;
-    const auto l = static_cast<std::size_t>(l_);
-    for (int i = 0; i < n_; ++i) {
-      const std::size_t from = pair(i, 0);
-      double top = -1;
-      if (l > 0 && std::memchr(capable_ + from, 0, l) == nullptr) {
-        // every pair of the row capable: a plain max, in four independent chains
-        double m[4] = {-1, -1, -1, -1};
-        std::size_t k = 0;
-        for (; k + 4 <= l; k += 4) {
-          for (std::size_t q = 0; q < 4; ++q) m[q] = std::max(m[q], cost_[from + k + q]);
-        }
-        for (; k < l; ++k) m[0] = std::max(m[0], cost_[from + k]);
-        top = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
-      } else {
-        for (std::size_t k = from; k < from + l; ++k) top = std::max(top, capable_[k] != 0 ? cost_[k] : -1.0);
-      }
-      if (top >= 0) largest = std::max(largest, top + g_[static_cast<std::size_t>(i)]);
-    }
-    return largest;
-  }
 
   // takes the thread's buffers on construction and gives them back on destruction
   void exchangeBuffers() {
@@ -487,6 +466,7 @@ class Canonicaliser {
   int nodes_;
   double tol_ = 0;
   std::vector<int>& wot_;
+  const Problem& problem_;
   std::vector<int> tow_;
   const double* cost_;           // the problem's c_ij, worker-major
   const unsigned char* capable_;  // and its capability flags
@@ -510,6 +490,39 @@ class Canonicaliser {
 };
 
 }  // namespace
+
+double largestPairCost(const Problem& problem) {
+  // costs are >= 0, and max(c) + g = max(c + g) since rounding is monotone, so each worker's row is one max
+  const auto l = static_cast<std::size_t>(problem.tasks());
+  const double* cost = problem.costData();
+  const unsigned char* capable = problem.capableData();
+  const double* g = problem.availabilityData();
+  double largest = 1.0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(problem.workers()); ++i) {
+    const double* row = cost + i * l;
+    double top = -1;
+    if (l > 0 && std::memchr(capable + i * l, 0, l) == nullptr) {
+      // every pair of the row capable: a plain max of finite values, exact in any order
+      std::size_t k = 0;
+#if defined(__SSE2__)
+      __m128d m0 = _mm_set1_pd(-1.0);
+      __m128d m1 = m0;
+      for (; k + 4 <= l; k += 4) {
+        m0 = _mm_max_pd(m0, _mm_loadu_pd(row + k));
+        m1 = _mm_max_pd(m1, _mm_loadu_pd(row + k + 2));
+      }
+      double pair[2];
+      _mm_storeu_pd(pair, _mm_max_pd(m0, m1));
+      top = std::max(pair[0], pair[1]);
+#endif
+      for (; k < l; ++k) top = std::max(top, row[k]);
+    } else {
+      for (std::size_t k = 0; k < l; ++k) top = std::max(top, capable[i * l + k] != 0 ? row[k] : -1.0);
+    }
+    if (top >= 0) largest = std::max(largest, top + g[i]);
+  }
+  return largest;
+}
 
 std::vector<int> uncoverableTasks(const Problem& problem) {
   std::vector<int> out;

@@ -34,6 +34,9 @@ struct Potentials {
   bool tight_pairs_complete = false;
 };
 
+/// max(1, max c_ij + g_i over capable pairs): the scale of the tie tolerance.
+double largestPairCost(const Problem& problem);
+
 /// Tasks with no capable worker, ascending.
 std::vector<int> uncoverableTasks(const Problem& problem);
 

@@ -193,33 +193,6 @@ bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols) 
   return true;
 }
 
-/// max(1, max over pairs of c_ij + g_i) for a worker-major n x l matrix whose pairs are all capable; max(c) + g
-/// per worker equals max(c + g), since rounding is monotone.
-double largestPair(const double* c, const double* g, int n, int l) {
-  double largest = 1;
-  const auto lu = static_cast<std::size_t>(l);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
-    const double* row = c + i * lu;
-    std::size_t k = 0;
-    double top = -kInf;
-#if defined(__SSE2__)
-    // the values are finite, so the maximum is exact in any order: two at a time
-    __m128d m0 = _mm_set1_pd(-kInf);
-    __m128d m1 = m0;
-    for (; k + 4 <= lu; k += 4) {
-      m0 = _mm_max_pd(m0, _mm_loadu_pd(row + k));
-      m1 = _mm_max_pd(m1, _mm_loadu_pd(row + k + 2));
-    }
-    double pair[2];
-    _mm_storeu_pd(pair, _mm_max_pd(m0, m1));
-    top = std::max(pair[0], pair[1]);
-#endif
-    for (; k < lu; ++k) top = std::max(top, row[k]);
-    largest = std::max(largest, top + g[i]);
-  }
-  return largest;
-}
-
 /// min over k != skip of line[k] - dual[k] (+inf when there is none). The values are finite, so the
 /// minimum is exact whatever the order: SSE2 takes two at a time where the target has it, else four
 /// independent scalar chains let the comparisons overlap.
@@ -770,7 +743,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
     // the duals of either search satisfy every reduced cost >= 0 by construction
     potentials.exact = true;
     // the tie tolerance's scale: read in the copy when one was made, else here, only now that it is needed
-    potentials.largest = solved && ws.largest == 0 ? largestPair(c, g, n, l) : ws.largest;
+    potentials.largest = solved && ws.largest == 0 ? detail::largestPairCost(problem) : ws.largest;
     if (solved && ws.onCycleValid) {
       // a task off every tight cycle keeps its worker under the tie rule: its node is a row of the
       // test's graph (tasks the rows), or folds into its worker's row, or into T when it is free
