@@ -231,19 +231,23 @@ void Arm::bindReachEnvelope(const mjData* d, const std::vector<int>& joints) {
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tcp_rot(d->site_xmat + 9 * tcp_site_);
   // the origin: the last anchor on the axes of all joints before it, which no joint moves (a point on an
   // axis stays where it is when the joint turns); one a little off an axis moves by at most twice that
+  // anchor k's slack on the axes of joints [from, to): twice the sum of its distances to them, or -1 when
+  // it is off one of them
+  auto slackOnAxes = [&](int k, int from, int to) {
+    double off = 0;
+    for (int j = from; j < to; ++j) {
+      const double dist = distanceToAxis(anchor[k], anchor[j], axis[j]);
+      if (dist > kOnAxis) return -1.0;
+      off += 2 * dist;
+    }
+    return off;
+  };
   int origin = 0;
   double origin_slack = 0;
   for (int k = 1; k < n; ++k) {
-    double off = 0;
-    bool on = true;
-    for (int j = 0; j < k && on; ++j) {
-      const double dist = distanceToAxis(anchor[k], anchor[j], axis[j]);
-      on = dist <= kOnAxis;
-      off += 2 * dist;
-    }
-    if (on) {
+    if (const double slack = slackOnAxes(k, 0, k); slack >= 0) {
       origin = k;
-      origin_slack = off;
+      origin_slack = slack;
     }
   }
   // the wrist: the first anchor from the origin on the axes of all joints after it, which therefore sits
@@ -251,16 +255,9 @@ void Arm::bindReachEnvelope(const mjData* d, const std::vector<int>& joints) {
   int wrist = n - 1;
   double wrist_slack = 0;
   for (int k = n - 1; k >= origin; --k) {
-    double off = 0;
-    bool on = true;
-    for (int j = k + 1; j < n && on; ++j) {
-      const double dist = distanceToAxis(anchor[k], anchor[j], axis[j]);
-      on = dist <= kOnAxis;
-      off += 2 * dist;
-    }
-    if (on) {
+    if (const double slack = slackOnAxes(k, k + 1, n); slack >= 0) {
       wrist = k;
-      wrist_slack = off;
+      wrist_slack = slack;
     }
   }
   // the sums of the fixed distances between consecutive anchors bound the reach (triangle inequality)
