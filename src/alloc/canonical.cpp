@@ -53,7 +53,7 @@ struct Buffers {
   std::vector<double> pi;
   std::vector<unsigned char> tightSource, tightSink;
   std::vector<std::pair<int, int>> arcs, pairs;
-  std::vector<int> taskStart, taskWorkers, linked;
+  std::vector<int> taskStart, taskWorkers, linked, unfixed;
   std::unique_ptr<int[]> lists;  // per worker, room for all its tasks; only what is found is written
   std::size_t listsCapacity = 0;
 };
@@ -79,7 +79,8 @@ class Canonicaliser {
         problem_(problem),
         cost_(problem.costData()),
         capable_(problem.capableData()),
-        g_(problem.availabilityData()) {
+        g_(problem.availabilityData()),
+        allCapable_(std::memchr(capable_, 0, static_cast<std::size_t>(n_) * static_cast<std::size_t>(l_)) == nullptr) {
     exchangeBuffers();
     tow_.assign(static_cast<std::size_t>(n_), -1);
     for (int j = 0; j < l_; ++j) {
@@ -107,6 +108,9 @@ class Canonicaliser {
     if (tightPairs != nullptr) presetTightPairs(*tightPairs);
     for (int j = 0; j < l_; ++j) {
       if (onCycle == nullptr || onCycle[j] != 0) improveTask(j);
+      // task j is final now, and so is its worker for every later task
+      const int i = wot_[static_cast<std::size_t>(j)];
+      if (i >= 0) unfixed_[static_cast<std::size_t>(i)] = i + 1;
     }
   }
 
@@ -130,6 +134,7 @@ class Canonicaliser {
     taskStart_.swap(b.taskStart);
     taskWorkers_.swap(b.taskWorkers);
     linked_.swap(b.linked);
+    unfixed_.swap(b.unfixed);
     lists_.swap(b.lists);
     std::swap(listsCapacity_, b.listsCapacity);
   }
@@ -140,7 +145,7 @@ class Canonicaliser {
   // c_ij + g_i, +inf when incapable
   double w(int i, int j) const {
     const std::size_t k = pair(i, j);
-    return capable_[k] != 0 ? cost_[k] + g_[static_cast<std::size_t>(i)] : kInf;
+    return allCapable_ || capable_[k] != 0 ? cost_[k] + g_[static_cast<std::size_t>(i)] : kInf;
   }
   int workerNode(int i) const { return 1 + i; }
   int taskNode(int j) const { return 1 + n_ + j; }
@@ -257,6 +262,25 @@ class Canonicaliser {
     return c != kInf && tight(c + pi_[static_cast<std::size_t>(workerNode(i))] - pi_[static_cast<std::size_t>(taskNode(j))]);
   }
 
+  // the first task t >= from with a tight pair (i, t), l_ when there is none: tightPair() along worker
+  // i's row, read through locals (the same sums in the same order) so that the loop stays tight
+  int nextTightTask(int i, int from) const {
+    const double* row = cost_ + pair(i, 0);
+    const unsigned char* flags = capable_ + pair(i, 0);
+    const double gi = g_[static_cast<std::size_t>(i)];
+    const double piWorker = pi_[static_cast<std::size_t>(workerNode(i))];
+    const double* piTask = pi_.data() + taskNode(0);
+    const double tol = tol_;
+    const int tasks = l_;
+    int t = from;
+    if (allCapable_) {
+      while (t < tasks && !(std::abs(row[t] + gi + piWorker - piTask[t]) <= tol)) ++t;
+    } else {
+      while (t < tasks && !(flags[t] != 0 && std::abs(row[t] + gi + piWorker - piTask[t]) <= tol)) ++t;
+    }
+    return t;
+  }
+
   // whether the potentials are usable: no residual arc has a reduced cost below -tol
   bool feasible() const {
     bool ok = true;
@@ -290,6 +314,19 @@ class Canonicaliser {
     parent_.assign(static_cast<std::size_t>(nodes_), -1);
     seen_.assign(static_cast<std::size_t>(nodes_), -1);
     queue_.assign(static_cast<std::size_t>(nodes_), 0);
+    unfixed_.resize(static_cast<std::size_t>(n_) + 1);
+    for (int i = 0; i <= n_; ++i) unfixed_[static_cast<std::size_t>(i)] = i;
+  }
+
+  // The smallest worker >= i that holds no task fixed so far (n_ when there is none): workers holding a
+  // fixed task point past themselves in unfixed_, and each walk halves the paths it follows.
+  int firstUnfixed(int i) {
+    auto at = [&](int k) -> int& { return unfixed_[static_cast<std::size_t>(k)]; };
+    while (at(i) != i) {
+      at(i) = at(at(i));
+      i = at(i);
+    }
+    return i;
   }
 
   // Every tight pair given at once by a solver that found them all (candidates, each checked here, and
@@ -304,10 +341,10 @@ class Canonicaliser {
       const int i = wot_[static_cast<std::size_t>(j)];
       if (i >= 0 && tightPair(i, j)) pairs_.emplace_back(i, j);
     }
-    // by task, then worker: each task's workers and each worker's tasks come out ascending
-    std::sort(pairs_.begin(), pairs_.end(), [](const auto& a, const auto& b) {
-      return a.second != b.second ? a.second < b.second : a.first < b.first;
-    });
+    // by task, then worker: each task's workers and each worker's tasks come out ascending. Two stable
+    // counting passes (by worker, then by task) do it in time linear in the pairs.
+    countingSort(pairs_, arcs_, n_, [](const std::pair<int, int>& p) { return p.first; });
+    countingSort(arcs_, pairs_, l_, [](const std::pair<int, int>& p) { return p.second; });
     pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
     taskStart_.assign(static_cast<std::size_t>(l_) + 1, 0);
     taskWorkers_.resize(pairs_.size());
@@ -327,8 +364,20 @@ class Canonicaliser {
     preset_ = true;
   }
 
+  // out = in, stably ordered by key(element) in [0, keys); counts in taskStart_, which it leaves dirty
+  template <typename Key>
+  void countingSort(const std::vector<std::pair<int, int>>& in, std::vector<std::pair<int, int>>& out, int keys,
+                    Key key) {
+    std::vector<int>& start = taskStart_;
+    start.assign(static_cast<std::size_t>(keys) + 1, 0);
+    for (const auto& p : in) ++start[static_cast<std::size_t>(key(p)) + 1];
+    for (std::size_t k = 0; k < static_cast<std::size_t>(keys); ++k) start[k + 1] += start[k];
+    out.resize(in.size());
+    for (const auto& p : in) out[static_cast<std::size_t>(start[static_cast<std::size_t>(key(p))]++)] = p;
+  }
+
   // the smallest worker below limit with a tight pair to task j, not holding a task fixed earlier (< j)
-  int smallestTightWorker(int j, int limit) const {
+  int smallestTightWorker(int j, int limit) {
     if (preset_) {
       for (int k = taskStart_[static_cast<std::size_t>(j)]; k < taskStart_[static_cast<std::size_t>(j) + 1]; ++k) {
         const int i = taskWorkers_[static_cast<std::size_t>(k)];
@@ -338,9 +387,7 @@ class Canonicaliser {
       }
       return -1;
     }
-    for (int i = 0; i < limit; ++i) {
-      const int own = tow_[static_cast<std::size_t>(i)];
-      if (own >= 0 && own < j) continue;
+    for (int i = firstUnfixed(0); i < limit; i = firstUnfixed(i + 1)) {
       if (tightPair(i, j)) return i;
     }
     return -1;
@@ -406,8 +453,9 @@ class Canonicaliser {
         if (t > j && t != own) visitTask(from, t);
       }
       while (scanned_[ik] < l_ && best != smallest) {
-        const int t = scanned_[ik]++;
-        if (!tightPair(i, t)) continue;
+        const int t = nextTightTask(i, scanned_[ik]);
+        scanned_[ik] = t + 1;
+        if (t == l_) break;
         list[found_[ik]++] = t;
         if (t > j && t != own) visitTask(from, t);
       }
@@ -471,6 +519,7 @@ class Canonicaliser {
   const double* cost_;           // the problem's c_ij, worker-major
   const unsigned char* capable_;  // and its capability flags
   const double* g_;               // and its g_i
+  bool allCapable_;               // whether every flag is set (then w() reads none)
   std::vector<double> pi_;  // potentials per node
   std::vector<unsigned char> tightSource_;
   std::vector<unsigned char> tightSink_;
@@ -486,6 +535,7 @@ class Canonicaliser {
   std::vector<int> taskStart_;              // task j's tight workers at taskWorkers_[taskStart_[j], taskStart_[j + 1])
   std::vector<int> taskWorkers_;
   std::vector<int> linked_;  // the workers with a tight pair, ascending, when preset
+  std::vector<int> unfixed_;  // per worker: itself while it holds no fixed task, else a later worker
   bool preset_ = false;
 };
 

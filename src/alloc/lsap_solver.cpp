@@ -24,6 +24,9 @@ constexpr double kRelativeTolerance = 1e-9;  // the tie tolerance of canonical.c
 // above this many pairs a problem with more workers than tasks is transposed into a task-major copy:
 // reading the worker-major matrix down its columns would miss the cache on every read
 constexpr std::size_t kStridedLimit = std::size_t{1} << 16;
+// from this many columns on, a search's first scan along a contiguous row takes two passes (see
+// firstScan); below it, one pass with the choice of column inside costs less than the second pass
+constexpr int kTwoPassColumns = 16;
 
 /// The arrays of one solve, kept per thread and reused, so a solve allocates only what it returns.
 struct Workspace {
@@ -38,9 +41,10 @@ struct Workspace {
   std::vector<int> colRow;
   std::vector<int> rowsSeen;  // rows reached in one search
   std::vector<int> colsSeen;  // columns settled in one search
-  std::vector<int> tightFrom;   // the tight residual graph of the uniqueness test
+  std::vector<int> tightFrom;   // the tight residual graph of the uniqueness test: the rows' arcs
   std::vector<int> tightTo;
-  std::vector<int> tightCol;    // the column of each row's arc (the sink's arcs have none)
+  std::vector<int> tightCol;    // the column of each row's arc
+  std::vector<int> sinkTo;      // and the sink's arcs, when it has any arc in
   std::vector<int> tightStart;  // as adjacency arrays
   std::vector<int> tightAdj;
   std::vector<int> next;
@@ -89,6 +93,52 @@ struct Matrix {
   std::size_t stride;  // row length when row-major, column length when column-major
 };
 
+/// The first scan of a search along a contiguous row: dist[c] = base + line[c] - v[c] for every column
+/// (summed in that order), and the smallest of them. The minimum of finite values is exact in any
+/// order, so SSE2 takes two at a time where the target has it.
+double firstScan(const double* line, double base, const double* v, double* dist, int cols) {
+  int c = 0;
+  double lowest = kInf;
+#if defined(__SSE2__)
+  const __m128d b = _mm_set1_pd(base);
+  __m128d m0 = _mm_set1_pd(kInf);
+  __m128d m1 = m0;
+  for (; c + 4 <= cols; c += 4) {
+    const __m128d h0 = _mm_sub_pd(_mm_add_pd(b, _mm_loadu_pd(line + c)), _mm_loadu_pd(v + c));
+    const __m128d h1 = _mm_sub_pd(_mm_add_pd(b, _mm_loadu_pd(line + c + 2)), _mm_loadu_pd(v + c + 2));
+    _mm_storeu_pd(dist + c, h0);
+    _mm_storeu_pd(dist + c + 2, h1);
+    m0 = _mm_min_pd(m0, h0);
+    m1 = _mm_min_pd(m1, h1);
+  }
+  double pair[2];
+  _mm_storeu_pd(pair, _mm_min_pd(m0, m1));
+  lowest = std::min(pair[0], pair[1]);
+#endif
+  for (; c < cols; ++c) {
+    const double here = base + line[c] - v[c];
+    dist[c] = here;
+    lowest = std::min(lowest, here);
+  }
+  return lowest;
+}
+
+/// Which column a first scan settles among those at distance lowest: the last free one if any is free
+/// (a free column ends the search), else the first.
+int closestColumn(const double* dist, const int* colRow, int cols, double lowest) {
+  int first = -1;
+  int lastFree = -1;
+  for (int c = 0; c < cols; ++c) {
+    if (dist[c] != lowest) continue;
+    if (colRow[c] < 0) {
+      lastFree = c;
+    } else if (first < 0) {
+      first = c;
+    }
+  }
+  return lastFree >= 0 ? lastFree : first;
+}
+
 /// Shortest augmenting paths from one free row at a time (the Jonker-Volgenant/Crouse scheme), for a
 /// rows x cols matrix with rows <= cols. Each search is a Dijkstra from that row alone over reduced
 /// costs a - u - v and stops at the first free column it settles; a free column wins ties, so
@@ -128,15 +178,21 @@ bool rowByRow(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols) 
       if (row == start) {
         // the first scan of a search reaches every column: it sets the distances rather than
         // lowering them, so they need no reset between searches
-        for (int c = 0; c < cols; ++c) {
-          const double entry = line[static_cast<std::size_t>(c) * step];
-          const double here = base + entry - v[c];
-          dist[c] = here;
-          path[c] = row;
-          if (here < lowest || (here == lowest && colRow[c] < 0)) {
-            lowest = here;
-            at = c;
+        if (kColumnMajor || cols < kTwoPassColumns) {
+          for (int c = 0; c < cols; ++c) {
+            const double here = base + line[static_cast<std::size_t>(c) * step] - v[c];
+            dist[c] = here;
+            path[c] = row;
+            if (here < lowest || (here == lowest && colRow[c] < 0)) {
+              lowest = here;
+              at = c;
+            }
           }
+        } else {
+          // in two passes: the distances and their minimum without a branch, then the column
+          lowest = firstScan(line, base, v, dist, cols);
+          std::fill(path, path + cols, row);
+          at = closestColumn(dist, colRow, cols, lowest);
         }
       } else {
         // later scans read only the columns not settled yet, kept packed in remaining[0, left)
@@ -237,19 +293,23 @@ double lowestExcept(const double* line, const double* dual, int count, int skip)
 #endif
 }
 
-/// ws.tightFrom -> ws.tightTo as adjacency arrays: node x's arcs at tightAdj[tightStart[x], tightStart[x + 1]).
+/// The test's graph as adjacency arrays: node x's arcs at tightAdj[tightStart[x], tightStart[x + 1]). Its
+/// arcs are ws.tightFrom -> ws.tightTo, and from the sink to each of ws.sinkTo.
 void buildAdjacency(Workspace& ws, std::size_t nodes) {
+  const auto sink = static_cast<int>(nodes) - 1;
   ws.tightStart.assign(nodes + 1, 0);
   for (const int f : ws.tightFrom) ++ws.tightStart[static_cast<std::size_t>(f) + 1];
+  ws.tightStart[nodes] += static_cast<int>(ws.sinkTo.size());
   for (std::size_t k = 0; k < nodes; ++k) ws.tightStart[k + 1] += ws.tightStart[k];
-  ws.tightAdj.resize(ws.tightFrom.size());
+  ws.tightAdj.resize(ws.tightFrom.size() + ws.sinkTo.size());
   ws.next.assign(ws.tightStart.begin(), ws.tightStart.end() - 1);
   for (std::size_t k = 0; k < ws.tightFrom.size(); ++k) {
     ws.tightAdj[static_cast<std::size_t>(ws.next[static_cast<std::size_t>(ws.tightFrom[k])]++)] = ws.tightTo[k];
   }
+  for (const int to : ws.sinkTo) ws.tightAdj[static_cast<std::size_t>(ws.next[static_cast<std::size_t>(sink)]++)] = to;
 }
 
-/// Marks in ws.onCycle the nodes of the ws.tightFrom -> ws.tightTo graph that lie on a directed cycle:
+/// Marks in ws.onCycle the nodes of the test's graph that lie on a directed cycle:
 /// those of a strongly connected component of more than one node (the graph has no self-loops).
 /// Returns whether there is any. Tarjan's algorithm, iterative, on the adjacency arrays buildAdjacency
 /// left.
@@ -309,7 +369,7 @@ bool markCycles(Workspace& ws, std::size_t nodes) {
   return any;
 }
 
-/// Whether the graph of ws.tightFrom -> ws.tightTo arcs on nodes 0..nodes-1 has a directed cycle.
+/// Whether the test's graph on nodes 0..nodes-1 has a directed cycle.
 bool hasCycle(Workspace& ws, std::size_t nodes) {
   buildAdjacency(ws, nodes);
   // iterative depth-first search: a node met again while still on the stack closes a cycle
@@ -367,20 +427,23 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
   ws.tightFrom.clear();
   ws.tightTo.clear();
   ws.tightCol.clear();
-  // the sink's arcs: to the row of every matched column tight to T (true dual v = 0)
-  for (int c = 0; c < cols; ++c) {
-    const double trueV = columnShift != nullptr ? v[c] + columnShift[c] : v[c];
-    if (colRow[c] >= 0 && std::abs(trueV) <= tol) {
-      ws.tightFrom.push_back(sink);
-      ws.tightTo.push_back(colRow[c]);
+  ws.sinkTo.clear();
+  // The sink's arcs go to the row of every matched column tight to T (true dual v = 0). They can close
+  // a cycle only once the sink has an arc in (a row's tight pair to a free column), so they are found
+  // then, and never when every column is matched.
+  bool sinkReached = false;
+  auto reachSink = [&]() {
+    sinkReached = true;
+    for (int c = 0; c < cols; ++c) {
+      const double trueV = columnShift != nullptr ? v[c] + columnShift[c] : v[c];
+      if (colRow[c] >= 0 && std::abs(trueV) <= tol) ws.sinkTo.push_back(colRow[c]);
     }
-  }
-  const std::size_t fromSink = ws.tightFrom.size();
-  // the whole graph is built while it stays this small; past it, ties are many and most tasks lie on
-  // a cycle anyway, so the scan looks for the first cycle only
-  const std::size_t wholeGraphArcs = fromSink + 4 * nodes + 64;
+  };
+  // the whole graph is built while the rows' arcs stay this few; past it, ties are many and most tasks
+  // lie on a cycle anyway, so the scan looks for the first cycle only
+  const std::size_t wholeGraphArcs = 4 * nodes + 64;
   bool whole = true;
-  std::size_t nextCheck = fromSink + 64;
+  std::size_t nextCheck = 64;
   auto pair = [&](int r, int c, double reduced) {
     if (rowCol[r] == c) return std::abs(reduced) <= tol;
     if (reduced <= tol) {
@@ -388,6 +451,7 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
       ws.tightFrom.push_back(r);
       ws.tightTo.push_back(colRow[c] < 0 ? sink : colRow[c]);
       ws.tightCol.push_back(c);
+      if (colRow[c] < 0 && !sinkReached) reachSink();
     }
     return true;
   };
@@ -396,8 +460,8 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
   // over every line, pass the budget, so that many ties cost no more than before
   auto acyclicSoFar = [&](int done, int lines) {
     if (whole) {
-      const std::size_t rowArcs = ws.tightFrom.size() - fromSink;
-      if (rowArcs * static_cast<std::size_t>(lines) <= (wholeGraphArcs - fromSink) * static_cast<std::size_t>(done)) {
+      const std::size_t rowArcs = ws.tightFrom.size();
+      if (rowArcs * static_cast<std::size_t>(lines) <= wholeGraphArcs * static_cast<std::size_t>(done)) {
         return true;
       }
       whole = false;
@@ -434,7 +498,7 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
       if (!acyclicSoFar(r + 1, rows)) return false;
     }
   }
-  if (ws.tightFrom.size() == fromSink) return true;
+  if (ws.tightFrom.empty()) return true;
   // the depth-first search is the cheaper test; only a graph with a cycle is worth Tarjan's marks
   if (!hasCycle(ws, nodes)) return true;
   if (!whole) return false;
@@ -754,10 +818,9 @@ Solution LsapSolver::solve(const Problem& problem) const {
       }
       // and the test saw every tight unmatched pair: the canonical step need not look for them
       const std::size_t rowArcs = ws.tightCol.size();
-      const std::size_t first = ws.tightFrom.size() - rowArcs;
       potentials.tight_pairs.resize(rowArcs);
       for (std::size_t k = 0; k < rowArcs; ++k) {
-        const int r = ws.tightFrom[first + k], col = ws.tightCol[k];
+        const int r = ws.tightFrom[k], col = ws.tightCol[k];
         potentials.tight_pairs[k] = transpose ? std::make_pair(col, r) : std::make_pair(r, col);
       }
       potentials.tight_pairs_complete = true;
