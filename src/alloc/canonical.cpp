@@ -274,6 +274,19 @@ class Canonicaliser {
     const int tasks = l_;
     int t = from;
     if (allCapable_) {
+#if defined(__SSE2__)
+      // two at a time: the same sums, |x| by clearing the sign bit
+      const __m128d g2 = _mm_set1_pd(gi);
+      const __m128d w2 = _mm_set1_pd(piWorker);
+      const __m128d tol2 = _mm_set1_pd(tol);
+      const __m128d sign = _mm_set1_pd(-0.0);
+      for (; t + 2 <= tasks; t += 2) {
+        const __m128d reduced =
+            _mm_sub_pd(_mm_add_pd(_mm_add_pd(_mm_loadu_pd(row + t), g2), w2), _mm_loadu_pd(piTask + t));
+        const int hits = _mm_movemask_pd(_mm_cmple_pd(_mm_andnot_pd(sign, reduced), tol2));
+        if (hits != 0) return (hits & 1) != 0 ? t : t + 1;
+      }
+#endif
       while (t < tasks && !(std::abs(row[t] + gi + piWorker - piTask[t]) <= tol)) ++t;
     } else {
       while (t < tasks && !(flags[t] != 0 && std::abs(row[t] + gi + piWorker - piTask[t]) <= tol)) ++t;

@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -128,13 +130,27 @@ double firstScan(const double* line, double base, const double* v, double* dist,
 int closestColumn(const double* dist, const int* colRow, int cols, double lowest) {
   int first = -1;
   int lastFree = -1;
-  for (int c = 0; c < cols; ++c) {
-    if (dist[c] != lowest) continue;
+  auto consider = [&](int c) {
     if (colRow[c] < 0) {
       lastFree = c;
     } else if (first < 0) {
       first = c;
     }
+  };
+  int c = 0;
+#if defined(__SSE2__)
+  // four at a time, and only the columns at the minimum one by one
+  const __m128d target = _mm_set1_pd(lowest);
+  for (; c + 4 <= cols; c += 4) {
+    const int hits = _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(dist + c), target)) |
+                     (_mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(dist + c + 2), target)) << 2);
+    for (int k = 0; k < 4; ++k) {
+      if ((hits >> k) & 1) consider(c + k);
+    }
+  }
+#endif
+  for (; c < cols; ++c) {
+    if (dist[c] == lowest) consider(c);
   }
   return lastFree >= 0 ? lastFree : first;
 }
@@ -369,8 +385,32 @@ bool markCycles(Workspace& ws, std::size_t nodes) {
   return any;
 }
 
-/// Whether the test's graph on nodes 0..nodes-1 has a directed cycle.
+/// Whether the test's graph on nodes 0..nodes-1 has a directed cycle; when it has, the adjacency arrays
+/// (buildAdjacency) are left for markCycles.
 bool hasCycle(Workspace& ws, std::size_t nodes) {
+  if (nodes <= 64) {
+    // a small graph as bit sets: peel off the nodes no remaining node has an arc into, until none is
+    // left (no cycle) or none can go (the rest lies on or behind a cycle)
+    std::uint64_t into[64] = {};  // into[x]: the nodes with an arc into x
+    for (std::size_t k = 0; k < ws.tightFrom.size(); ++k) {
+      into[static_cast<std::size_t>(ws.tightTo[k])] |= std::uint64_t{1} << ws.tightFrom[k];
+    }
+    const std::uint64_t fromSink = std::uint64_t{1} << (nodes - 1);
+    for (const int to : ws.sinkTo) into[static_cast<std::size_t>(to)] |= fromSink;
+    std::uint64_t left = nodes == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << nodes) - 1;
+    for (;;) {
+      std::uint64_t sources = 0;
+      for (std::uint64_t rest = left; rest != 0; rest &= rest - 1) {
+        const auto x = static_cast<std::size_t>(std::countr_zero(rest));
+        if ((into[x] & left) == 0) sources |= std::uint64_t{1} << x;
+      }
+      if (sources == 0) break;
+      left &= ~sources;
+    }
+    if (left == 0) return false;
+    buildAdjacency(ws, nodes);  // markCycles reads it
+    return true;
+  }
   buildAdjacency(ws, nodes);
   // iterative depth-first search: a node met again while still on the stack closes a cycle
   ws.state.assign(nodes, 0);  // 0 unseen, 1 on the stack, 2 done
