@@ -391,7 +391,8 @@ bool hasCycle(Workspace& ws, std::size_t nodes) {
   if (nodes <= 64) {
     // a small graph as bit sets: peel off the nodes no remaining node has an arc into, until none is
     // left (no cycle) or none can go (the rest lies on or behind a cycle)
-    std::uint64_t into[64] = {};  // into[x]: the nodes with an arc into x
+    std::uint64_t into[64];  // into[x]: the nodes with an arc into x
+    std::fill(into, into + nodes, std::uint64_t{0});
     for (std::size_t k = 0; k < ws.tightFrom.size(); ++k) {
       into[static_cast<std::size_t>(ws.tightTo[k])] |= std::uint64_t{1} << ws.tightFrom[k];
     }
@@ -544,6 +545,49 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
   if (!whole) return false;
   ws.onCycleValid = true;
   return !markCycles(ws, nodes);
+}
+
+/// The dense copy of a workers x tasks problem in its own orientation: out = c + g for a capable pair,
+/// the penalty for an incapable one, chosen without a branch (the flags are scattered, so a branch
+/// mispredicts on a good share of the pairs); the values are copied bit for bit. Returns max(1, the
+/// largest capable c + g), the tie tolerance's scale.
+double copyWithPenalty(double* out, const double* c, const unsigned char* capable, const double* g,
+                       std::size_t workers, std::size_t tasks, double penalty) {
+  double largest = 1;
+#if defined(__SSE2__)
+  const __m128d penalty2 = _mm_set1_pd(penalty);
+  __m128d top = _mm_set1_pd(1.0);
+#endif
+  for (std::size_t i = 0; i < workers; ++i) {
+    const std::size_t row = i * tasks;
+    const double gi = g[i];
+    std::size_t j = 0;
+#if defined(__SSE2__)
+    const __m128d g2 = _mm_set1_pd(gi);
+    for (; j + 2 <= tasks; j += 2) {
+      const std::size_t k = row + j;
+      // all ones in a lane whose pair is capable
+      const __m128i on = _mm_set_epi64x(-static_cast<long long>(capable[k + 1] != 0),
+                                        -static_cast<long long>(capable[k] != 0));
+      const __m128d mask = _mm_castsi128_pd(on);
+      const __m128d value = _mm_and_pd(mask, _mm_add_pd(_mm_loadu_pd(c + k), g2));
+      _mm_storeu_pd(out + k, _mm_or_pd(value, _mm_andnot_pd(mask, penalty2)));
+      top = _mm_max_pd(top, value);  // an incapable lane reads +0
+    }
+#endif
+    for (; j < tasks; ++j) {
+      const std::size_t k = row + j;
+      const double value = capable[k] != 0 ? c[k] + gi : penalty;
+      if (value < penalty) largest = std::max(largest, value);
+      out[k] = value;
+    }
+  }
+#if defined(__SSE2__)
+  double pair[2];
+  _mm_storeu_pd(pair, top);
+  largest = std::max(largest, std::max(pair[0], pair[1]));
+#endif
+  return largest;
 }
 
 /// The general case: min-cost maximum matching of a dense n x m matrix (n <= m), +inf marking forbidden pairs.
@@ -766,13 +810,17 @@ Solution LsapSolver::solve(const Problem& problem) const {
     const auto nu = static_cast<std::size_t>(n);
     const double penalty = 2.0 * (static_cast<double>(rows) + 1.0) * std::max(1.0, problem.pairCostBound());
     double largest = 1;
-    for (std::size_t i = 0; i < nu; ++i) {
-      for (std::size_t j = 0; j < lu; ++j) {
-        const std::size_t k = i * lu + j;
-        const double value = capable[k] != 0 ? c[k] + g[i] : penalty;
-        if (value < penalty) largest = std::max(largest, value);
-        ws.cost[transpose ? j * nu + i : k] = value;
+    if (transpose) {
+      for (std::size_t i = 0; i < nu; ++i) {
+        for (std::size_t j = 0; j < lu; ++j) {
+          const std::size_t k = i * lu + j;
+          const double value = capable[k] != 0 ? c[k] + g[i] : penalty;
+          if (value < penalty) largest = std::max(largest, value);
+          ws.cost[j * nu + i] = value;
+        }
       }
+    } else {
+      largest = copyWithPenalty(ws.cost.data(), c, capable, g, nu, lu, penalty);
     }
     const Matrix<false> a{ws.cost.data(), cu};
     solved = rowByRow(ws, a, rows, cols);
@@ -791,12 +839,11 @@ Solution LsapSolver::solve(const Problem& problem) const {
   // buffers. The answer itself stays a local: held per thread too (in the Workspace or apart), it made
   // the dense-copy solves 1.4x slower side by side with no more instructions; the cause was not found.
   AnswerBuffers& answer = answerBuffers();
-  std::vector<int> rowCol;
+  std::vector<int> denseRowCol;  // the general method's answer; the search's stays in the workspace
   std::vector<double>& rowPi = answer.rowPi;
   std::vector<double>& colPi = answer.colPi;
   double sinkPi = 0;
   if (solved) {
-    rowCol.assign(ws.rowCol.begin(), ws.rowCol.end());
     if (!unique) {
       // every row is matched: shift so that pi(S) = 0 stays below every row's potential
       const double top = *std::max_element(ws.u.begin(), ws.u.end());
@@ -809,12 +856,13 @@ Solution LsapSolver::solve(const Problem& problem) const {
   } else {
     DenseLsap lsap(rows, cols, ws.cost.data());
     lsap.solve();
-    rowCol = lsap.rowCol();
+    denseRowCol = lsap.rowCol();
     rowPi = lsap.rowPi();
     colPi = lsap.colPi();
     sinkPi = lsap.sinkPi();
   }
 
+  const std::vector<int>& rowCol = solved ? ws.rowCol : denseRowCol;
   std::vector<int> workerOfTask(static_cast<std::size_t>(l), -1);
   for (std::size_t r = 0; r < ru; ++r) {
     const int col = rowCol[r];
