@@ -836,8 +836,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
   }
 
   // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0, in the thread's
-  // buffers. The answer itself stays a local: held per thread too (in the Workspace or apart), it made
-  // the dense-copy solves 1.4x slower side by side with no more instructions; the cause was not found.
+  // buffers
   AnswerBuffers& answer = answerBuffers();
   std::vector<int> denseRowCol;  // the general method's answer; the search's stays in the workspace
   std::vector<double>& rowPi = answer.rowPi;
