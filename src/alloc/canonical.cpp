@@ -554,7 +554,7 @@ class Canonicaliser {
 
 }  // namespace
 
-double largestPairCost(const Problem& problem) {
+double largestPairCost(const Problem& problem, bool allCapable) {
   // costs are >= 0, and max(c) + g = max(c + g) since rounding is monotone, so each worker's row is one max
   const auto l = static_cast<std::size_t>(problem.tasks());
   const double* cost = problem.costData();
@@ -564,18 +564,23 @@ double largestPairCost(const Problem& problem) {
   for (std::size_t i = 0; i < static_cast<std::size_t>(problem.workers()); ++i) {
     const double* row = cost + i * l;
     double top = -1;
-    if (l > 0 && std::memchr(capable + i * l, 0, l) == nullptr) {
+    if (l > 0 && (allCapable || std::memchr(capable + i * l, 0, l) == nullptr)) {
       // every pair of the row capable: a plain max of finite values, exact in any order
       std::size_t k = 0;
 #if defined(__SSE2__)
+      // four independent maxima, so that the comparisons overlap
       __m128d m0 = _mm_set1_pd(-1.0);
       __m128d m1 = m0;
-      for (; k + 4 <= l; k += 4) {
+      __m128d m2 = m0;
+      __m128d m3 = m0;
+      for (; k + 8 <= l; k += 8) {
         m0 = _mm_max_pd(m0, _mm_loadu_pd(row + k));
         m1 = _mm_max_pd(m1, _mm_loadu_pd(row + k + 2));
+        m2 = _mm_max_pd(m2, _mm_loadu_pd(row + k + 4));
+        m3 = _mm_max_pd(m3, _mm_loadu_pd(row + k + 6));
       }
       double pair[2];
-      _mm_storeu_pd(pair, _mm_max_pd(m0, m1));
+      _mm_storeu_pd(pair, _mm_max_pd(_mm_max_pd(m0, m1), _mm_max_pd(m2, m3)));
       top = std::max(pair[0], pair[1]);
 #endif
       for (; k < l; ++k) top = std::max(top, row[k]);

@@ -34,8 +34,9 @@ struct Potentials {
   bool tight_pairs_complete = false;
 };
 
-/// max(1, max c_ij + g_i over capable pairs): the scale of the tie tolerance.
-double largestPairCost(const Problem& problem);
+/// max(1, max c_ij + g_i over capable pairs): the scale of the tie tolerance. allCapable says that
+/// every pair is capable (the caller has checked), so no flag need be read.
+double largestPairCost(const Problem& problem, bool allCapable = false);
 
 /// Tasks with no capable worker, ascending.
 std::vector<int> uncoverableTasks(const Problem& problem);

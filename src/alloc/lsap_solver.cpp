@@ -447,14 +447,14 @@ bool hasCycle(Workspace& ws, std::size_t nodes) {
 /// row) plus the sink T: row -> row' for a tight unmatched pair whose column row' holds, row -> T for
 /// one whose column is free (a free column is tight to T), T -> the row of a matched column tight to T.
 /// Every row is matched, so the source has no residual arc out and lies on no cycle. False, too, when
-/// the duals are not within tol of feasible: the canonical step then recomputes them.
+/// the duals are not within tol of feasible (the canonical step then recomputes them), and when the
+/// tight arcs are many (see below).
 ///
 /// Reduced costs are a - u - v with the duals as the search left them, read in memory order;
 /// columnShift, when given, is what was folded into v (the column's true dual is v + columnShift).
 /// While the tight arcs are few, the whole graph is built and ws.onCycle marks the nodes that lie on a
 /// tight cycle (ws.onCycleValid): only their tasks can change under the tie rule. With many ties the
-/// scan stops early instead, since a cycle among the arcs found so far is a cycle of the whole graph:
-/// the partial graph is searched each time its arc count doubles.
+/// scan stops early and answers false without a proof: the tie rule is exact either way.
 template <bool kColumnMajor>
 bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int cols, double tol,
                     const double* columnShift) {
@@ -481,10 +481,8 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     }
   };
   // the whole graph is built while the rows' arcs stay this few; past it, ties are many and most tasks
-  // lie on a cycle anyway, so the scan looks for the first cycle only
+  // lie on a cycle anyway
   const std::size_t wholeGraphArcs = 4 * nodes + 64;
-  bool whole = true;
-  std::size_t nextCheck = 64;
   auto pair = [&](int r, int c, double reduced) {
     if (rowCol[r] == c) return std::abs(reduced) <= tol;
     if (reduced <= tol) {
@@ -496,20 +494,11 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     }
     return true;
   };
-  // after each row or column of the scan: false when the arcs so far already close a cycle
-  // after `done` of `lines` lines; the whole graph is given up as soon as the arcs so far, projected
-  // over every line, pass the budget, so that many ties cost no more than before
-  auto acyclicSoFar = [&](int done, int lines) {
-    if (whole) {
-      const std::size_t rowArcs = ws.tightFrom.size();
-      if (rowArcs * static_cast<std::size_t>(lines) <= wholeGraphArcs * static_cast<std::size_t>(done)) {
-        return true;
-      }
-      whole = false;
-    }
-    if (ws.tightFrom.size() < nextCheck) return true;
-    nextCheck = 2 * ws.tightFrom.size();
-    return !hasCycle(ws, nodes);
+  // after `done` of `lines` lines: false once the arcs so far, projected over every line, pass the
+  // budget. So many ties make a unique optimum unlikely, and proving either answer would cost more
+  // than the tie rule, which is exact whether or not the optimum is unique: it decides then.
+  auto fewArcsSoFar = [&](int done, int lines) {
+    return ws.tightFrom.size() * static_cast<std::size_t>(lines) <= wholeGraphArcs * static_cast<std::size_t>(done);
   };
   // Nearly every line (a row, or a column when read column-major) has no tight pair but its matched
   // one: the smallest reduced cost over the others, taken without branches, settles that, and only
@@ -525,7 +514,7 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
       for (int r = 0; r < rows; ++r) {
         if (!pair(r, c, column[r] - u[r] - v[c])) return false;
       }
-      if (!acyclicSoFar(c + 1, cols)) return false;
+      if (!fewArcsSoFar(c + 1, cols)) return false;
     }
   } else {
     for (int r = 0; r < rows; ++r) {
@@ -536,13 +525,12 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
       for (int c = 0; c < cols; ++c) {
         if (!pair(r, c, line[c] - ur - v[c])) return false;
       }
-      if (!acyclicSoFar(r + 1, rows)) return false;
+      if (!fewArcsSoFar(r + 1, rows)) return false;
     }
   }
   if (ws.tightFrom.empty()) return true;
   // the depth-first search is the cheaper test; only a graph with a cycle is worth Tarjan's marks
   if (!hasCycle(ws, nodes)) return true;
-  if (!whole) return false;
   ws.onCycleValid = true;
   return !markCycles(ws, nodes);
 }
@@ -894,7 +882,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
     // the duals of either search satisfy every reduced cost >= 0 by construction
     potentials.exact = true;
     // the tie tolerance's scale: read in the copy when one was made, else here, only now that it is needed
-    potentials.largest = solved && ws.largest == 0 ? detail::largestPairCost(problem) : ws.largest;
+    potentials.largest = solved && ws.largest == 0 ? detail::largestPairCost(problem, allCapable) : ws.largest;
     if (solved && ws.onCycleValid) {
       // a task off every tight cycle keeps its worker under the tie rule: its node is a row of the
       // test's graph (tasks the rows), or folds into its worker's row, or into T when it is free
