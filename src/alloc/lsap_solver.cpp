@@ -520,11 +520,29 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     for (int r = 0; r < rows; ++r) {
       const double* line = a.data + static_cast<std::size_t>(r) * a.stride;
       const double ur = u[r];
-      const int own = rowCol[r];
-      if (lowestExcept(line, v, cols, own) - ur > tol && std::abs(line[own] - ur - v[own]) <= tol) continue;
-      for (int c = 0; c < cols; ++c) {
-        if (!pair(r, c, line[c] - ur - v[c])) return false;
+      int c = 0;
+#if defined(__SSE2__)
+      // two pairs at a time, the same differences in the same order: only a pair at or below tol (tight,
+      // or below -tol, which pair() refuses) is looked at one by one
+      const __m128d u2 = _mm_set1_pd(ur);
+      const __m128d tol2 = _mm_set1_pd(tol);
+      for (; c + 4 <= cols; c += 4) {
+        const __m128d r0 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c), u2), _mm_loadu_pd(v + c));
+        const __m128d r1 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c + 2), u2), _mm_loadu_pd(v + c + 2));
+        const int low = _mm_movemask_pd(_mm_cmple_pd(r0, tol2)) | (_mm_movemask_pd(_mm_cmple_pd(r1, tol2)) << 2);
+        if (low == 0) continue;
+        for (int k = 0; k < 4; ++k) {
+          if (((low >> k) & 1) != 0 && !pair(r, c + k, line[c + k] - ur - v[c + k])) return false;
+        }
       }
+#endif
+      for (; c < cols; ++c) {
+        const double reduced = line[c] - ur - v[c];
+        if (reduced <= tol && !pair(r, c, reduced)) return false;
+      }
+      // the row's own pair: above tol it was not looked at, and is not tight either
+      const int own = rowCol[r];
+      if (!(line[own] - ur - v[own] <= tol)) return false;
       if (!fewArcsSoFar(r + 1, rows)) return false;
     }
   }
