@@ -570,15 +570,22 @@ double copyWithPenalty(double* out, const double* c, const unsigned char* capabl
     std::size_t j = 0;
 #if defined(__SSE2__)
     const __m128d g2 = _mm_set1_pd(gi);
-    for (; j + 2 <= tasks; j += 2) {
+    const __m128i zero = _mm_setzero_si128();
+    for (; j + 4 <= tasks; j += 4) {
       const std::size_t k = row + j;
-      // all ones in a lane whose pair is capable
-      const __m128i on = _mm_set_epi64x(-static_cast<long long>(capable[k + 1] != 0),
-                                        -static_cast<long long>(capable[k] != 0));
-      const __m128d mask = _mm_castsi128_pd(on);
-      const __m128d value = _mm_and_pd(mask, _mm_add_pd(_mm_loadu_pd(c + k), g2));
-      _mm_storeu_pd(out + k, _mm_or_pd(value, _mm_andnot_pd(mask, penalty2)));
-      top = _mm_max_pd(top, value);  // an incapable lane reads +0
+      // four flags, each byte spread over a 64-bit lane: all ones where the pair is incapable
+      std::int32_t flags;
+      std::memcpy(&flags, capable + k, sizeof flags);
+      __m128i spread = _mm_cvtsi32_si128(flags);
+      spread = _mm_unpacklo_epi8(spread, spread);
+      spread = _mm_unpacklo_epi16(spread, spread);
+      const __m128d off0 = _mm_castsi128_pd(_mm_cmpeq_epi8(_mm_unpacklo_epi32(spread, spread), zero));
+      const __m128d off1 = _mm_castsi128_pd(_mm_cmpeq_epi8(_mm_unpackhi_epi32(spread, spread), zero));
+      const __m128d value0 = _mm_andnot_pd(off0, _mm_add_pd(_mm_loadu_pd(c + k), g2));
+      const __m128d value1 = _mm_andnot_pd(off1, _mm_add_pd(_mm_loadu_pd(c + k + 2), g2));
+      _mm_storeu_pd(out + k, _mm_or_pd(value0, _mm_and_pd(off0, penalty2)));
+      _mm_storeu_pd(out + k + 2, _mm_or_pd(value1, _mm_and_pd(off1, penalty2)));
+      top = _mm_max_pd(top, _mm_max_pd(value0, value1));  // an incapable lane reads +0
     }
 #endif
     for (; j < tasks; ++j) {
