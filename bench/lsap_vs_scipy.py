@@ -2,14 +2,16 @@
 """Our fast path (LsapSolver) side by side with SciPy's linear_sum_assignment, on the cost families
 of issue #14.
 
-Each instance is generated here (numpy, seeded), written to a temp file, timed with
-scipy.optimize.linear_sum_assignment in this process, then timed by workcell_lsap_timer (our solver
-and the benchmark's textbook reference) on the same file. Both sides time a solve the same way: the
-loop count grows 1, 2, 5, 10, ... until one repeat lasts the minimum repeat time, and the fastest
+Each instance is generated here (numpy, seeded) and written to a temp file. Then, in each of ROUNDS
+rounds, every instance is timed with scipy.optimize.linear_sum_assignment in this process and at once
+by workcell_lsap_timer (our solver and the benchmark's textbook reference) on the same file, and each
+side keeps its fastest time over the rounds. Timing the two sides of a row seconds apart, round after
+round, makes a slow spell of the shared machine fall on both. Both sides time a solve the same way:
+the loop count grows 1, 2, 5, 10, ... until one repeat lasts the minimum repeat time, and the fastest
 repeat divided by the loop count is reported. The objectives of SciPy, ours and the reference must
 agree within 1e-9 relative; the exit status is 1 when they do not, 2 on bad usage.
 
-    /usr/bin/python3 bench/lsap_vs_scipy.py [TIMER] [--quick]
+    /usr/bin/python3 bench/lsap_vs_scipy.py [TIMER] [--quick] [--rounds ROUNDS]
 
 TIMER defaults to build/bench/workcell_lsap_timer under the repository. Needs the Debian packages
 python3-scipy and python3-numpy (hence /usr/bin/python3, not a virtualenv's python).
@@ -106,7 +108,11 @@ def main():
         help="the workcell_lsap_timer executable (default: %(default)s)",
     )
     parser.add_argument("--quick", action="store_true", help="fewer, shorter repeats (a smoke run, noisier)")
+    parser.add_argument("--rounds", type=int, default=3, help="rounds over every instance (default: %(default)s)")
     args = parser.parse_args()
+    if args.rounds < 1:
+        print("lsap_vs_scipy.py: --rounds must be at least 1", file=sys.stderr)
+        return 2
     if not (os.path.isfile(args.timer) and os.access(args.timer, os.X_OK)):
         print(f"lsap_vs_scipy.py: {args.timer}: no such executable; build the target workcell_lsap_timer",
               file=sys.stderr)
@@ -115,38 +121,45 @@ def main():
 
     started = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="lsap_vs_scipy.") as folder:
-        rows = []  # family, workers, tasks, file, scipy objective, scipy seconds
+        rows = []  # family, workers, tasks, file, cost, scipy objective
         for index, (family, kind, share, sizes) in enumerate(FAMILIES):
             for workers, tasks in sizes:
                 cost = make_instance(kind, share, workers, tasks, seed=[14, index, workers, tasks])
                 path = os.path.join(folder, f"{family}_{workers}x{tasks}.bin")
                 write_instance(path, cost)
                 r, c = linear_sum_assignment(cost)
-                objective = float(cost[r, c].sum())
-                seconds = best_seconds_per_call(lambda: linear_sum_assignment(cost), min_repeat_s, repeats)
-                rows.append((family, workers, tasks, path, objective, seconds))
+                rows.append((family, workers, tasks, path, cost, float(cost[r, c].sum())))
 
-        command = [args.timer, "--min-repeat-time", str(min_repeat_s), "--repeats", str(repeats)]
-        command += [row[3] for row in rows]
-        run = subprocess.run(command, capture_output=True, text=True)
-        if run.returncode != 0:
-            print(f"lsap_vs_scipy.py: {args.timer} exited with {run.returncode}:\n{run.stderr}", file=sys.stderr)
-            return 1
-        timed = {}
-        for line in run.stdout.splitlines():
-            fields = line.split("\t")
-            if len(fields) != 8:
-                print(f"lsap_vs_scipy.py: unexpected timer line: {line!r}", file=sys.stderr)
-                return 1
-            timed[fields[0]] = fields
+        scipy_best = {}  # path -> fastest seconds per call
+        timed = {}       # path -> the timer's fields, with the fastest times over the rounds
+        for _ in range(args.rounds):
+            for family, workers, tasks, path, cost, objective in rows:
+                seconds = best_seconds_per_call(lambda: linear_sum_assignment(cost), min_repeat_s, repeats)
+                scipy_best[path] = min(seconds, scipy_best.get(path, seconds))
+                command = [args.timer, "--min-repeat-time", str(min_repeat_s), "--repeats", str(repeats), path]
+                run = subprocess.run(command, capture_output=True, text=True)
+                if run.returncode != 0:
+                    print(f"lsap_vs_scipy.py: {args.timer} exited with {run.returncode}:\n{run.stderr}", file=sys.stderr)
+                    return 1
+                for line in run.stdout.splitlines():
+                    fields = line.split("\t")
+                    if len(fields) != 8:
+                        print(f"lsap_vs_scipy.py: unexpected timer line: {line!r}", file=sys.stderr)
+                        return 1
+                    previous = timed.get(fields[0])
+                    if previous is not None:
+                        fields[5] = str(min(float(fields[5]), float(previous[5])))
+                        fields[7] = str(min(float(fields[7]), float(previous[7])))
+                    timed[fields[0]] = fields
 
     print("ours (lsap) and the textbook reference against scipy.optimize.linear_sum_assignment, "
-          f"fastest of {repeats} repeats of >= {min_repeat_s * 1e3:g} ms")
+          f"fastest of {repeats} repeats of >= {min_repeat_s * 1e3:g} ms in each of {args.rounds} round(s)")
     print(f"{'family':<10} {'size':<10} {'scipy us':>12} {'ours us':>12} {'ours/scipy':>10} {'target':>6} "
           f"{'reference us':>12}")
     failures = []
     misses = 0
-    for family, workers, tasks, path, scipy_objective, scipy_seconds in rows:
+    for family, workers, tasks, path, _, scipy_objective in rows:
+        scipy_seconds = scipy_best[path]
         size = f"{workers}x{tasks}"
         fields = timed.get(path)
         if fields is None:
