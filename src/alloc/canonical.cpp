@@ -644,11 +644,16 @@ void canonicalise(const Problem& problem, std::vector<int>& worker_of_task, cons
 
 Solution makeSolution(const Problem& problem, std::vector<int> worker_of_task) {
   Solution solution;
-  solution.uncoverable_tasks = uncoverableTasks(problem);
   int assigned = 0;
   for (int j = 0; j < problem.tasks(); ++j) {
     const int i = worker_of_task[static_cast<std::size_t>(j)];
-    if (i < 0) continue;
+    if (i < 0) {
+      // a task with a worker is coverable: only the others are looked at
+      bool any = false;
+      for (int w = 0; w < problem.workers() && !any; ++w) any = problem.capable(w, j);
+      if (!any) solution.uncoverable_tasks.push_back(j);
+      continue;
+    }
     ++assigned;
     solution.objective += problem.pairCost(i, j);
   }

@@ -440,6 +440,90 @@ bool hasCycle(Workspace& ws, std::size_t nodes) {
   return false;
 }
 
+/// provablyUnique() for a row-major matrix of at most 63 rows, as bit sets and without lists: true when
+/// the optimum is provably unique. False means only "not shown here" (a cycle, a pair below -tol, an own
+/// pair that is not tight): provablyUnique() then decides, and builds what the tie rule needs.
+bool provablyUniqueSmall(const Workspace& ws, const Matrix<false>& a, int rows, int cols, double tol) {
+  const int sink = rows;
+  const int nodes = rows + 1;
+  const int* rowCol = ws.rowCol.data();
+  const int* colRow = ws.colRow.data();
+  const double* u = ws.u.data();
+  const double* v = ws.v.data();
+  std::uint64_t into[64];  // into[x]: the nodes with a tight arc into x
+  std::uint64_t out[64];   // out[x]: the nodes x has a tight arc into
+  std::fill(into, into + nodes, std::uint64_t{0});
+  std::fill(out, out + nodes, std::uint64_t{0});
+  bool sinkReached = false;
+  auto arc = [&](int from, int to) {
+    into[to] |= std::uint64_t{1} << from;
+    out[from] |= std::uint64_t{1} << to;
+  };
+  for (int r = 0; r < rows; ++r) {
+    const double* line = a.data + static_cast<std::size_t>(r) * a.stride;
+    const double ur = u[r];
+    const int own = rowCol[r];
+    // the same differences as provablyUnique(), in the same order
+    auto look = [&](int c, double reduced) {
+      if (reduced > tol || c == own) return true;
+      if (reduced < -tol) return false;
+      const int to = colRow[c] < 0 ? sink : colRow[c];
+      sinkReached = sinkReached || to == sink;
+      arc(r, to);
+      return true;
+    };
+    int c = 0;
+#if defined(__SSE2__)
+    const __m128d u2 = _mm_set1_pd(ur);
+    const __m128d tol2 = _mm_set1_pd(tol);
+    for (; c + 4 <= cols; c += 4) {
+      const __m128d r0 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c), u2), _mm_loadu_pd(v + c));
+      const __m128d r1 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c + 2), u2), _mm_loadu_pd(v + c + 2));
+      int low = _mm_movemask_pd(_mm_cmple_pd(r0, tol2)) | (_mm_movemask_pd(_mm_cmple_pd(r1, tol2)) << 2);
+      for (; low != 0; low &= low - 1) {
+        const int k = c + std::countr_zero(static_cast<unsigned>(low));
+        if (!look(k, line[k] - ur - v[k])) return false;
+      }
+    }
+    if (c + 2 <= cols) {
+      const __m128d r0 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c), u2), _mm_loadu_pd(v + c));
+      for (int low = _mm_movemask_pd(_mm_cmple_pd(r0, tol2)); low != 0; low &= low - 1) {
+        const int k = c + std::countr_zero(static_cast<unsigned>(low));
+        if (!look(k, line[k] - ur - v[k])) return false;
+      }
+      c += 2;
+    }
+#endif
+    for (; c < cols; ++c) {
+      if (!look(c, line[c] - ur - v[c])) return false;
+    }
+    if (!(std::abs(line[own] - ur - v[own]) <= tol)) return false;
+  }
+  if (sinkReached) {
+    for (int c = 0; c < cols; ++c) {
+      if (colRow[c] >= 0 && std::abs(v[c]) <= tol) arc(sink, colRow[c]);
+    }
+  }
+  // Kahn's order: take the nodes without an arc in, drop their arcs, and so on; every node taken means
+  // no cycle
+  std::uint64_t ready = 0;
+  for (int x = 0; x < nodes; ++x) {
+    if (into[x] == 0) ready |= std::uint64_t{1} << x;
+  }
+  int taken = 0;
+  while (ready != 0) {
+    const int x = std::countr_zero(ready);
+    ready &= ready - 1;
+    ++taken;
+    for (std::uint64_t next = out[x]; next != 0; next &= next - 1) {
+      const int y = std::countr_zero(next);
+      into[y] &= ~(std::uint64_t{1} << x);
+      if (into[y] == 0) ready |= std::uint64_t{1} << y;
+    }
+  }
+  return taken == nodes;
+}
+
 /// Whether the row-by-row optimum is the only one within the tie tolerance, so the tie rule has nothing
 /// to choose. Another assignment of the same size and cost differs from this one by cycles of the
 /// residual network whose arcs are all tight (reduced cost within tol), so the optimum is unique when
@@ -586,6 +670,15 @@ double copyWithPenalty(double* out, const double* c, const unsigned char* capabl
       _mm_storeu_pd(out + k, _mm_or_pd(value0, _mm_and_pd(off0, penalty2)));
       _mm_storeu_pd(out + k + 2, _mm_or_pd(value1, _mm_and_pd(off1, penalty2)));
       top = _mm_max_pd(top, _mm_max_pd(value0, value1));  // an incapable lane reads +0
+    }
+    if (j + 2 <= tasks) {
+      const std::size_t k = row + j;
+      const __m128d on = _mm_castsi128_pd(_mm_set_epi64x(-static_cast<long long>(capable[k + 1] != 0),
+                                                         -static_cast<long long>(capable[k] != 0)));
+      const __m128d value = _mm_and_pd(on, _mm_add_pd(_mm_loadu_pd(c + k), g2));
+      _mm_storeu_pd(out + k, _mm_or_pd(value, _mm_andnot_pd(on, penalty2)));
+      top = _mm_max_pd(top, value);
+      j += 2;
     }
 #endif
     for (; j < tasks; ++j) {
@@ -802,7 +895,10 @@ Solution LsapSolver::solve(const Problem& problem) const {
     for (std::size_t r = 0; r < ru; ++r) ws.u[r] = -g[r];
     const Matrix<false> a{c, cu};
     solved = rowByRow(ws, a, rows, cols);
-    if (solved) unique = provablyUnique(ws, a, rows, cols, tol, nullptr);
+    if (solved) {
+      unique = (rows < 64 && provablyUniqueSmall(ws, a, rows, cols, tol)) ||
+               provablyUnique(ws, a, rows, cols, tol, nullptr);
+    }
     for (std::size_t r = 0; r < ru; ++r) ws.u[r] += g[r];
   } else if (allCapable && pairs <= kStridedLimit) {
     // tasks are the rows, read down the worker-major matrix; g_i is a column constant folded into v
@@ -842,7 +938,8 @@ Solution LsapSolver::solve(const Problem& problem) const {
       solved = ws.cost[r * cu + static_cast<std::size_t>(ws.rowCol[r])] < penalty;
     }
     if (solved) {
-      unique = provablyUnique(ws, a, rows, cols, tol, nullptr);
+      unique = (rows < 64 && provablyUniqueSmall(ws, a, rows, cols, tol)) ||
+               provablyUnique(ws, a, rows, cols, tol, nullptr);
     } else {
       std::replace(ws.cost.begin(), ws.cost.end(), penalty, kInf);
     }
