@@ -6,7 +6,8 @@
 // jobs: tests/fixtures/ten-arms (ten arms that may all do all ten tasks) and jobs/kitting. Counters per
 // pass: estimates, those planned (finite), those refused before any solve (unplanned: out of the reach
 // envelope), and the IK solves asked for, solved, answered from the cache, refused inside IK (by the reach
-// bound, or the envelope) and their iterations; est_sum, the sum of the finite estimates, is the same in
+// bound, or the envelope), those answered under the restart budget (ik_budgeted: a target no restart
+// reached before, from a new seed) and their iterations; est_sum, the sum of the finite estimates, is the same in
 // both modes.
 #include <benchmark/benchmark.h>
 
@@ -38,7 +39,7 @@ void plan(benchmark::State& state, const std::string& folder) {
   options.reach_envelope = state.range(0) != 0;
   options.ik_cache = state.range(0) != 0;
   const bool start = state.range(1) != 0;
-  long estimates = 0, planned = 0, unplanned = 0, requests = 0, hits = 0, refused = 0, iterations = 0;
+  long estimates = 0, planned = 0, unplanned = 0, requests = 0, hits = 0, refused = 0, iterations = 0, skipped = 0;
   double checksum = 0;  // the sum of the finite estimates: the same with and without the shortcuts
   for (auto _ : state) {
     state.PauseTiming();
@@ -77,6 +78,7 @@ void plan(benchmark::State& state, const std::string& folder) {
     hits += after.hits - before.hits;
     refused += after.refused - before.refused;
     iterations += after.iterations - before.iterations;
+    skipped += after.restarts_skipped - before.restarts_skipped;
     state.PauseTiming();
     executor.reset();
     state.ResumeTiming();
@@ -90,6 +92,7 @@ void plan(benchmark::State& state, const std::string& folder) {
   state.counters["ik_cached"] = static_cast<double>(hits) / n;
   state.counters["ik_refused"] = static_cast<double>(refused) / n;
   state.counters["ik_iters"] = static_cast<double>(iterations) / n;
+  state.counters["ik_budgeted"] = static_cast<double>(skipped) / n;
   state.counters["est_sum"] = checksum / n;
 }
 

@@ -368,8 +368,18 @@ IkResult Arm::inverseKinematics(mjData* scratch, const Pose& target, const Eigen
   return solve(scratch, target, seed, position_only, attempts);
 }
 
+namespace {
+
+// why a solve that tried failed, with how close it came
+std::string noSolution(double position_error, double orientation_error) {
+  return "no IK solution within joint limits (closest: " + std::to_string(position_error * 1000) + " mm, " +
+         std::to_string(orientation_error * 180 / M_PI) + " deg)";
+}
+
+}  // namespace
+
 IkResult Arm::solve(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
-                    int attempts) const {
+                    int attempts, IkResult* restarts) const {
   // out of reach: no solution, and no time spent looking for one
   if (auto refused = refusal(target, position_only)) {
     IkResult out;
@@ -379,13 +389,13 @@ IkResult Arm::solve(mjData* scratch, const Pose& target, const Eigen::VectorXd& 
     return out;
   }
   // the shipped 6-joint arm runs on fixed-size matrices, exactly as before arms had other sizes
-  if (dofs() == 6) return solveIk<6>(scratch, target, seed, position_only, attempts);
-  return solveIk<Eigen::Dynamic>(scratch, target, seed, position_only, attempts);
+  if (dofs() == 6) return solveIk<6>(scratch, target, seed, position_only, attempts, restarts);
+  return solveIk<Eigen::Dynamic>(scratch, target, seed, position_only, attempts, restarts);
 }
 
 template <int Cols>
 IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
-                      int attempts) const {
+                      int attempts, IkResult* restarts) const {
   const int n = dofs();
   const int nv = model_->nv;
   // fewer than 6 joints: the tool axis instead of the full orientation; more: a posture task in the null space
@@ -402,6 +412,10 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
   }
   IkResult best;
   best.position_error = 1e9;
+  if (restarts != nullptr) {
+    *restarts = IkResult{};
+    restarts->position_error = 1e9;
+  }
   // a redundant arm keeps improving its posture after reaching the pose, for at most this many iterations
   constexpr int kPostureIterations = 100;
   // singular values of the Jacobian (metres or radians per radian) below which a direction is free
@@ -447,11 +461,20 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
         best.orientation_error = re;
         best.ok = true;
         if (converged_at < 0) converged_at = iter;
-      } else if (pe < best.position_error || (pe < 1e-3 && re < best.orientation_error)) {
-        if (!best.ok) {
-          best.q = q;
-          best.position_error = pe;
-          best.orientation_error = re;
+      } else {
+        if (pe < best.position_error || (pe < 1e-3 && re < best.orientation_error)) {
+          if (!best.ok) {
+            best.q = q;
+            best.position_error = pe;
+            best.orientation_error = re;
+          }
+        }
+        // the same rule for the restarts alone, as if attempt 0 had kept nothing
+        if (restarts != nullptr && attempt > 0 &&
+            (pe < restarts->position_error || (pe < 1e-3 && re < restarts->orientation_error))) {
+          restarts->q = q;
+          restarts->position_error = pe;
+          restarts->orientation_error = re;
         }
       }
       if (reached && !redundant) {
@@ -501,37 +524,66 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
     if (best.ok) return done();
   }
   best.ok = false;
-  best.reason = "no IK solution within joint limits (closest: " + std::to_string(best.position_error * 1000) +
-                " mm, " + std::to_string(best.orientation_error * 180 / M_PI) + " deg)";
+  best.reason = noSolution(best.position_error, best.orientation_error);
   return done();
 }
 
 IkResult IkCache::solve(const Arm& arm, mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
                         bool position_only, int attempts) {
   ++counts_.requests;
-  auto solved = [&]() {
-    IkResult r = arm.solve(scratch, target, seed, position_only, attempts);
+  auto count = [&](const IkResult& r) {
     if (!r.ok && r.iterations == 0) ++counts_.refused;
     counts_.iterations += r.iterations;
-    return r;
   };
-  if (!remember_) return solved();
-  // every input of the solve, bit for bit
+  if (!remember_) {
+    IkResult r = arm.solve(scratch, target, seed, position_only, attempts);
+    count(r);
+    return r;
+  }
+  // every input of the solve, bit for bit: first all but the seed (the target's key), then the seed
+  const int tries = std::clamp(attempts, 1, Arm::kIkAttempts);
   std::vector<std::uint64_t> key;
   key.reserve(12 + static_cast<std::size_t>(seed.size()) + arm.tree_qpos_.size());
   key.push_back(reinterpret_cast<std::uintptr_t>(&arm));
   key.push_back((position_only ? 1u : 0u) | (arm.envelope_on_ ? 2u : 0u));
-  key.push_back(static_cast<std::uint64_t>(std::clamp(attempts, 1, Arm::kIkAttempts)));
+  key.push_back(static_cast<std::uint64_t>(tries));
   key.push_back(bitsOf(arm.posture_gain_));
   for (int k = 0; k < 3; ++k) key.push_back(bitsOf(target.position[k]));
   for (int k = 0; k < 4; ++k) key.push_back(bitsOf(target.orientation.coeffs()[k]));
-  for (Eigen::Index k = 0; k < seed.size(); ++k) key.push_back(bitsOf(seed[k]));
   for (int adr : arm.tree_qpos_) key.push_back(bitsOf(scratch->qpos[adr]));
+  const std::size_t targetKeySize = key.size();
+  for (Eigen::Index k = 0; k < seed.size(); ++k) key.push_back(bitsOf(seed[k]));
   if (auto it = entries_.find(key); it != entries_.end()) {
     ++counts_.hits;
     return it->second;
   }
-  IkResult r = solved();
+  std::vector<std::uint64_t> targetKey(key.begin(), key.begin() + static_cast<std::ptrdiff_t>(targetKeySize));
+  IkResult r;
+  if (auto missed = tries > 1 ? missed_.find(targetKey) : missed_.end(); missed != missed_.end()) {
+    // the budget: no restart reached this target before, and none will now, so only the seed's own
+    // attempt runs
+    ++counts_.restarts_skipped;
+    r = arm.solve(scratch, target, seed, position_only, 1);
+    const IkResult& closest = missed->second;
+    if (!r.ok && r.iterations > 0) {
+      if (closest.position_error < r.position_error ||
+          (closest.position_error < 1e-3 && closest.orientation_error < r.orientation_error)) {
+        r.q = closest.q;
+        r.position_error = closest.position_error;
+        r.orientation_error = closest.orientation_error;
+      }
+      r.reason = noSolution(r.position_error, r.orientation_error);
+    }
+  } else {
+    IkResult restarts;
+    r = arm.solve(scratch, target, seed, position_only, attempts, &restarts);
+    // tried (not refused) and missed after restarts: remembered for other seeds
+    if (!r.ok && r.iterations > 0 && tries > 1 && restarts.q.size() == seed.size()) {
+      if (missed_.size() >= capacity_) missed_.clear();
+      missed_.emplace(std::move(targetKey), std::move(restarts));
+    }
+  }
+  count(r);
   if (entries_.size() >= capacity_) entries_.clear();
   entries_.emplace(std::move(key), r);
   return r;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <optional>
 #include <random>
 
 #include "../support/mujoco_test.hpp"
@@ -319,6 +320,73 @@ TEST_F(ArmReachTest, CountingCacheSolvesEveryTime) {
   remembering.clear();
   arm.inverseKinematics(scratch.get(), target, seed);
   EXPECT_EQ(remembering.counts().hits, 0);
+}
+
+// Tests the restart budget: a target that no restart reached is solved from a new seed by that seed's own
+// attempt alone (a few hundred iterations at most, not thousands), and still fails, as a full solve from
+// that seed does; whether a solve succeeds never depends on the budget.
+TEST_F(ArmReachTest, RestartsArePaidOncePerMissedTarget) {
+  // a 4-joint arm points its tool only along the axes its structure allows: a reached position with a
+  // random tool axis is inside the reach envelope, and most such targets no attempt reaches
+  const ArmModel a = compileChain(chainUrdf(fourJoints(), true));
+  Arm arm(a.model.get(), a.meta);
+  DataPtr scratch(mj_makeData(a.model.get()));
+  std::mt19937 rng(41);
+  std::optional<Pose> missed;
+  for (int n = 0; n < 40 && !missed; ++n) {
+    const Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
+    const Pose turned{reached.position, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), randomUnit(rng))};
+    const IkResult direct = arm.inverseKinematics(scratch.get(), turned, randomJoints(arm, rng));
+    if (!direct.ok && direct.iterations > 0) missed = turned;
+  }
+  IkCache cache;
+  arm.setIkCache(&cache);
+  const IkResult first = arm.inverseKinematics(scratch.get(), *missed, randomJoints(arm, rng));
+  EXPECT_FALSE(first.ok);
+  EXPECT_GT(first.iterations, 300);  // the restarts ran
+  EXPECT_EQ(cache.counts().restarts_skipped, 0);
+  for (int n = 0; n < 5; ++n) {
+    const Eigen::VectorXd seed = randomJoints(arm, rng);
+    const IkResult budgeted = arm.inverseKinematics(scratch.get(), *missed, seed);
+    arm.setIkCache(nullptr);
+    const IkResult full = arm.inverseKinematics(scratch.get(), *missed, seed);
+    arm.setIkCache(&cache);
+    EXPECT_EQ(budgeted.ok, full.ok);
+    EXPECT_FALSE(budgeted.ok);
+    EXPECT_LE(budgeted.iterations, 300);  // the seed's own attempt only
+    EXPECT_THAT(budgeted.reason, HasSubstr("no IK solution within joint limits (closest: "));
+    EXPECT_LE(budgeted.position_error, first.position_error + 1e-12);  // no farther than the restarts came
+  }
+  EXPECT_EQ(cache.counts().restarts_skipped, 5);
+}
+
+// Tests that with the budget, targets that can be reached are reached from every seed, and those that
+// cannot fail from every seed, exactly as full solves decide, over many targets and seeds.
+TEST_F(ArmReachTest, BudgetNeverChangesWhetherASolveSucceeds) {
+  for (const auto& [what, a] : allArms()) {
+    if (what != "shipped 6-joint" && what != "4-joint") continue;
+    Arm arm(a.model.get(), a.meta);
+    DataPtr scratch(mj_makeData(a.model.get()));
+    std::mt19937 rng(43);
+    IkCache cache;
+    for (int n = 0; n < 12; ++n) {
+      const Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
+      const Pose target{reached.position, n % 2 == 0 ? reached.orientation
+                                                     : reached.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(
+                                                                                 M_PI, Eigen::Vector3d::UnitX()))};
+      for (int s = 0; s < 3; ++s) {
+        const Eigen::VectorXd seed = randomJoints(arm, rng);
+        arm.setIkCache(&cache);
+        const IkResult budgeted = arm.inverseKinematics(scratch.get(), target, seed);
+        arm.setIkCache(nullptr);
+        const IkResult full = arm.inverseKinematics(scratch.get(), target, seed);
+        SCOPED_TRACE(what + " target " + std::to_string(n) + " seed " + std::to_string(s));
+        ASSERT_EQ(budgeted.ok, full.ok);
+        // a success is the full solve's, bit for bit
+        if (full.ok) expectSameResult(budgeted, full);
+      }
+    }
+  }
 }
 
 }  // namespace

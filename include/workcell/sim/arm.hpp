@@ -172,12 +172,13 @@ class Arm {
     double excess = 0;  // metres
   };
   std::optional<Refusal> refusal(const Pose& target, bool position_only) const;
-  // inverseKinematics() without the cache
+  // inverseKinematics() without the cache; restarts, when given, receives the closest result of the
+  // restarts alone (attempts 1 on), as a solve that kept no result of attempt 0 would have it
   IkResult solve(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
-                 int attempts) const;
+                 int attempts, IkResult* restarts = nullptr) const;
   template <int Cols>
   IkResult solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
-                   int attempts) const;
+                   int attempts, IkResult* restarts) const;
 
   const mjModel* model_;
   std::string prefix_;
@@ -215,6 +216,12 @@ class Arm {
 /// sets them first. A solve seen before, bit for bit, is answered with its result, bit for bit the same
 /// as solving again, so the cache never changes a plan. It also counts solves, for benchmarks. Used by
 /// one thread at a time; the arms it has served must outlive it (or clear() it).
+///
+/// The restart budget: restarts do not depend on the seed (they come from a fixed generator), so when
+/// no restart reached a target, none will from another seed. Such a target is then solved from a new
+/// seed by the seed's own attempt alone: if that misses too, the answer is a failure as before, with the
+/// closer of that attempt and the restarts seen the first time (the "closest" in its reason may differ
+/// from a full solve's, nothing else). Restarts are thus paid once per target and not once per seed.
 class IkCache {
  public:
   /// What the solves through a cache cost.
@@ -223,6 +230,7 @@ class IkCache {
     long hits = 0;        // answered from the cache
     long refused = 0;     // of those solved, refused before solving (outOfReach())
     long iterations = 0;  // damped least squares iterations run
+    long restarts_skipped = 0;  // solves of a target no restart had reached, from a new seed (the budget)
   };
   /// remember false only counts (for benchmarks: what the cache saves); beyond capacity entries the
   /// cache starts again empty.
@@ -232,13 +240,18 @@ class IkCache {
                  int attempts);
   const Counts& counts() const { return counts_; }
   std::size_t size() const { return entries_.size(); }
-  /// Forgets every solution; the counts stay.
-  void clear() { entries_.clear(); }
+  /// Forgets every solution and every missed target; the counts stay.
+  void clear() {
+    entries_.clear();
+    missed_.clear();
+  }
 
  private:
   bool remember_;
   std::size_t capacity_;
   std::map<std::vector<std::uint64_t>, IkResult> entries_;  // by the bits of the inputs
+  // targets no restart reached, by the bits of every input but the seed: the restarts' closest result
+  std::map<std::vector<std::uint64_t>, IkResult> missed_;
   Counts counts_;
 };
 
