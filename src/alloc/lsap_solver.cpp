@@ -440,6 +440,41 @@ bool hasCycle(Workspace& ws, std::size_t nodes) {
   return false;
 }
 
+/// Calls visit(c, line[c] - ur - v[c]) for every column of a row whose reduced cost (that difference, in
+/// that order) is at or below tol, in ascending order, and stops with false as soon as visit returns
+/// false. Nearly every pair is above tol, so SSE2 tests four, then two, at a time and only the pairs at
+/// or below it are looked at one by one.
+template <typename Visit>
+bool forEachPairWithin(const double* line, const double* v, double ur, int cols, double tol, Visit&& visit) {
+  int c = 0;
+#if defined(__SSE2__)
+  const __m128d u2 = _mm_set1_pd(ur);
+  const __m128d tol2 = _mm_set1_pd(tol);
+  auto within = [&](int at) {
+    return _mm_movemask_pd(_mm_cmple_pd(_mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + at), u2), _mm_loadu_pd(v + at)), tol2));
+  };
+  auto visitAll = [&](int from, int bits) {
+    for (; bits != 0; bits &= bits - 1) {
+      const int k = from + std::countr_zero(static_cast<unsigned>(bits));
+      if (!visit(k, line[k] - ur - v[k])) return false;
+    }
+    return true;
+  };
+  for (; c + 4 <= cols; c += 4) {
+    if (!visitAll(c, within(c) | (within(c + 2) << 2))) return false;
+  }
+  if (c + 2 <= cols) {
+    if (!visitAll(c, within(c))) return false;
+    c += 2;
+  }
+#endif
+  for (; c < cols; ++c) {
+    const double reduced = line[c] - ur - v[c];
+    if (reduced <= tol && !visit(c, reduced)) return false;
+  }
+  return true;
+}
+
 /// provablyUnique() for a row-major matrix of at most 63 rows, as bit sets and without lists: true when
 /// the optimum is provably unique. False means only "not shown here" (a cycle, a pair below -tol, an own
 /// pair that is not tight): provablyUnique() then decides, and builds what the tie rule needs.
@@ -463,40 +498,15 @@ bool provablyUniqueSmall(const Workspace& ws, const Matrix<false>& a, int rows, 
     const double* line = a.data + static_cast<std::size_t>(r) * a.stride;
     const double ur = u[r];
     const int own = rowCol[r];
-    // the same differences as provablyUnique(), in the same order
-    auto look = [&](int c, double reduced) {
-      if (reduced > tol || c == own) return true;
+    const bool judged = forEachPairWithin(line, v, ur, cols, tol, [&](int c, double reduced) {
+      if (c == own) return true;
       if (reduced < -tol) return false;
       const int to = colRow[c] < 0 ? sink : colRow[c];
       sinkReached = sinkReached || to == sink;
       arc(r, to);
       return true;
-    };
-    int c = 0;
-#if defined(__SSE2__)
-    const __m128d u2 = _mm_set1_pd(ur);
-    const __m128d tol2 = _mm_set1_pd(tol);
-    for (; c + 4 <= cols; c += 4) {
-      const __m128d r0 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c), u2), _mm_loadu_pd(v + c));
-      const __m128d r1 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c + 2), u2), _mm_loadu_pd(v + c + 2));
-      int low = _mm_movemask_pd(_mm_cmple_pd(r0, tol2)) | (_mm_movemask_pd(_mm_cmple_pd(r1, tol2)) << 2);
-      for (; low != 0; low &= low - 1) {
-        const int k = c + std::countr_zero(static_cast<unsigned>(low));
-        if (!look(k, line[k] - ur - v[k])) return false;
-      }
-    }
-    if (c + 2 <= cols) {
-      const __m128d r0 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c), u2), _mm_loadu_pd(v + c));
-      for (int low = _mm_movemask_pd(_mm_cmple_pd(r0, tol2)); low != 0; low &= low - 1) {
-        const int k = c + std::countr_zero(static_cast<unsigned>(low));
-        if (!look(k, line[k] - ur - v[k])) return false;
-      }
-      c += 2;
-    }
-#endif
-    for (; c < cols; ++c) {
-      if (!look(c, line[c] - ur - v[c])) return false;
-    }
+    });
+    if (!judged) return false;
     if (!(std::abs(line[own] - ur - v[own]) <= tol)) return false;
   }
   if (sinkReached) {
@@ -604,25 +614,8 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     for (int r = 0; r < rows; ++r) {
       const double* line = a.data + static_cast<std::size_t>(r) * a.stride;
       const double ur = u[r];
-      int c = 0;
-#if defined(__SSE2__)
-      // two pairs at a time, the same differences in the same order: only a pair at or below tol (tight,
-      // or below -tol, which pair() refuses) is looked at one by one
-      const __m128d u2 = _mm_set1_pd(ur);
-      const __m128d tol2 = _mm_set1_pd(tol);
-      for (; c + 4 <= cols; c += 4) {
-        const __m128d r0 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c), u2), _mm_loadu_pd(v + c));
-        const __m128d r1 = _mm_sub_pd(_mm_sub_pd(_mm_loadu_pd(line + c + 2), u2), _mm_loadu_pd(v + c + 2));
-        const int low = _mm_movemask_pd(_mm_cmple_pd(r0, tol2)) | (_mm_movemask_pd(_mm_cmple_pd(r1, tol2)) << 2);
-        if (low == 0) continue;
-        for (int k = 0; k < 4; ++k) {
-          if (((low >> k) & 1) != 0 && !pair(r, c + k, line[c + k] - ur - v[c + k])) return false;
-        }
-      }
-#endif
-      for (; c < cols; ++c) {
-        const double reduced = line[c] - ur - v[c];
-        if (reduced <= tol && !pair(r, c, reduced)) return false;
+      if (!forEachPairWithin(line, v, ur, cols, tol, [&](int c, double reduced) { return pair(r, c, reduced); })) {
+        return false;
       }
       // the row's own pair: above tol it was not looked at, and is not tight either
       const int own = rowCol[r];
