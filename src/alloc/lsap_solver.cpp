@@ -689,6 +689,30 @@ double copyWithPenalty(double* out, const double* c, const unsigned char* capabl
   return largest;
 }
 
+/// The dense copy of a workers x tasks problem whose pairs are all capable, tasks the rows:
+/// out[j * workers + i] = c_ij + g_i. In square tiles, so that the reads and the writes each stay within
+/// a few cache lines at a time. Returns max(1, the largest c + g), the tie tolerance's scale.
+double copyTransposed(double* out, const double* c, const double* g, std::size_t workers, std::size_t tasks) {
+  constexpr std::size_t kTile = 8;
+  double largest = 1;
+  for (std::size_t i0 = 0; i0 < workers; i0 += kTile) {
+    const std::size_t i1 = std::min(workers, i0 + kTile);
+    for (std::size_t j0 = 0; j0 < tasks; j0 += kTile) {
+      const std::size_t j1 = std::min(tasks, j0 + kTile);
+      for (std::size_t i = i0; i < i1; ++i) {
+        const double gi = g[i];
+        const double* row = c + i * tasks;
+        for (std::size_t j = j0; j < j1; ++j) {
+          const double value = row[j] + gi;
+          out[j * workers + i] = value;
+          largest = std::max(largest, value);
+        }
+      }
+    }
+  }
+  return largest;
+}
+
 /// The general case: min-cost maximum matching of a dense n x m matrix (n <= m), +inf marking forbidden pairs.
 ///
 /// Successive shortest paths in S -> row -> col -> T: each round one multi-source Dijkstra from
@@ -912,7 +936,9 @@ Solution LsapSolver::solve(const Problem& problem) const {
     const auto nu = static_cast<std::size_t>(n);
     const double penalty = 2.0 * (static_cast<double>(rows) + 1.0) * std::max(1.0, problem.pairCostBound());
     double largest = 1;
-    if (transpose) {
+    if (transpose && allCapable) {
+      largest = copyTransposed(ws.cost.data(), c, g, nu, lu);
+    } else if (transpose) {
       for (std::size_t i = 0; i < nu; ++i) {
         for (std::size_t j = 0; j < lu; ++j) {
           const std::size_t k = i * lu + j;
