@@ -478,7 +478,8 @@ bool forEachPairWithin(const double* line, const double* v, double ur, int cols,
 /// provablyUnique() for a row-major matrix of at most 63 rows, as bit sets and without lists: true when
 /// the optimum is provably unique. False means only "not shown here" (a cycle, a pair below -tol, an own
 /// pair that is not tight): provablyUnique() then decides, and builds what the tie rule needs.
-bool provablyUniqueSmall(const Workspace& ws, const Matrix<false>& a, int rows, int cols, double tol) {
+bool provablyUniqueSmall(Workspace& ws, const Matrix<false>& a, int rows, int cols, double tol) {
+  ws.onCycleValid = false;  // this test marks no cycles
   const int sink = rows;
   const int nodes = rows + 1;
   const int* rowCol = ws.rowCol.data();
@@ -594,9 +595,9 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
   auto fewArcsSoFar = [&](int done, int lines) {
     return ws.tightFrom.size() * static_cast<std::size_t>(lines) <= wholeGraphArcs * static_cast<std::size_t>(done);
   };
-  // Nearly every line (a row, or a column when read column-major) has no tight pair but its matched
-  // one: the smallest reduced cost over the others, taken without branches, settles that, and only
-  // the other lines are read again pair by pair.
+  // A column read column-major is settled by the smallest reduced cost over its other pairs, taken
+  // without branches, when that is above tol, and read again pair by pair only when not; a row-major
+  // row is read once, two pairs at a time (forEachPairWithin).
   if (kColumnMajor) {
     for (int c = 0; c < cols; ++c) {
       const double* column = a.data + static_cast<std::size_t>(c) * a.stride;
@@ -624,7 +625,8 @@ bool provablyUnique(Workspace& ws, const Matrix<kColumnMajor>& a, int rows, int 
     }
   }
   if (ws.tightFrom.empty()) return true;
-  // the depth-first search is the cheaper test; only a graph with a cycle is worth Tarjan's marks
+  // the cycle search (bit sets up to 64 nodes, else depth-first) is the cheaper test; only a graph with a
+  // cycle is worth Tarjan's marks
   if (!hasCycle(ws, nodes)) return true;
   ws.onCycleValid = true;
   return !markCycles(ws, nodes);

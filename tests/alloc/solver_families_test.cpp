@@ -592,6 +592,14 @@ std::vector<Family> largeFamilies() {
       Family("Decimal60x300", Costs::kDecimal, 1, 1100).sizes(60, 60, 300, 300, O::kMoreTasks).availability(1.0),
       Family("AllEqual1x300", Costs::kAllEqual, 1, 1200).sizes(1, 1, 300, 300).density(0.5, 0.5),
       Family("Costs0to2_300x1", Costs::k0to2, 1, 1300).sizes(300, 300, 1, 1).density(0.5, 0.5).availability(1.0),
+      // the solver's size thresholds: the bit-set uniqueness test up to 63 rows (a 64-node graph at 63),
+      // the two-pass first scan from 16 columns, and the four- and two-wide tails of its row scans
+      Family("Real62to65", Costs::kReal, 6, 1400).sizes(62, 65, 62, 65).availability(1.0),
+      Family("Costs5to9_62to65", Costs::k5to9, 6, 1500).sizes(62, 65, 62, 65).density(0.8, 1.0),
+      Family("Real63xWide", Costs::kReal, 3, 1600).sizes(63, 63, 90, 110, O::kMoreTasks).density(0.8, 1.0),
+      Family("Costs0to2_63xWide", Costs::k0to2, 3, 1700).sizes(63, 63, 64, 80, O::kMoreTasks),
+      Family("Real13to19", Costs::kReal, 30, 1800).sizes(13, 19, 13, 19).density(0.7, 1.0).availability(0.5),
+      Family("Costs5to9_13to19", Costs::k5to9, 30, 1900).sizes(13, 19, 13, 19).density(0.7, 1.0),
   };
 }
 

@@ -339,6 +339,7 @@ TEST_F(ArmReachTest, RestartsArePaidOncePerMissedTarget) {
     const IkResult direct = arm.inverseKinematics(scratch.get(), turned, randomJoints(arm, rng));
     if (!direct.ok && direct.iterations > 0) missed = turned;
   }
+  ASSERT_TRUE(missed.has_value()) << "no target among 40 that the restarts miss";
   IkCache cache;
   arm.setIkCache(&cache);
   const IkResult first = arm.inverseKinematics(scratch.get(), *missed, randomJoints(arm, rng));
@@ -350,21 +351,29 @@ TEST_F(ArmReachTest, RestartsArePaidOncePerMissedTarget) {
     const IkResult budgeted = arm.inverseKinematics(scratch.get(), *missed, seed);
     arm.setIkCache(nullptr);
     const IkResult full = arm.inverseKinematics(scratch.get(), *missed, seed);
+    const IkResult own = arm.inverseKinematics(scratch.get(), *missed, seed, false, 1);  // the seed's attempt
     arm.setIkCache(&cache);
     EXPECT_EQ(budgeted.ok, full.ok);
     EXPECT_FALSE(budgeted.ok);
-    EXPECT_LE(budgeted.iterations, 300);  // the seed's own attempt only
+    EXPECT_GT(full.iterations, 300);
+    EXPECT_EQ(budgeted.iterations, own.iterations);  // the seed's own attempt only
     EXPECT_THAT(budgeted.reason, HasSubstr("no IK solution within joint limits (closest: "));
-    EXPECT_LE(budgeted.position_error, first.position_error + 1e-12);  // no farther than the restarts came
+    // the closer of that attempt and the restarts, by the solver's rule: that attempt's, or one it prefers
+    const bool kept = budgeted.position_error == own.position_error && budgeted.orientation_error == own.orientation_error;
+    const bool closer = budgeted.position_error < own.position_error ||
+                        (budgeted.position_error < 1e-3 && budgeted.orientation_error < own.orientation_error);
+    EXPECT_TRUE(kept || closer);
+    EXPECT_EQ(budgeted.q.size(), arm.dofs());
   }
   EXPECT_EQ(cache.counts().restarts_skipped, 5);
 }
 
 // Tests that with the budget, targets that can be reached are reached from every seed, and those that
-// cannot fail from every seed, exactly as full solves decide, over many targets and seeds.
+// cannot fail from every seed, exactly as full solves decide, over many targets and seeds on three
+// arms (one redundant): it fails if restarts come to depend on the seed.
 TEST_F(ArmReachTest, BudgetNeverChangesWhetherASolveSucceeds) {
   for (const auto& [what, a] : allArms()) {
-    if (what != "shipped 6-joint" && what != "4-joint") continue;
+    if (what != "shipped 6-joint" && what != "7-joint" && what != "4-joint") continue;
     Arm arm(a.model.get(), a.meta);
     DataPtr scratch(mj_makeData(a.model.get()));
     std::mt19937 rng(43);

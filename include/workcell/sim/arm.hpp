@@ -213,15 +213,17 @@ class Arm {
 /// Inverse kinematics solutions by everything a solve depends on: the arm, the target, the seed, the
 /// position_only flag, the attempts, the posture gain, the reach envelope setting and the joints of the
 /// arm's kinematic tree in the scratch data (its fingers); the arm's own joints do not count, a solve
-/// sets them first. A solve seen before, bit for bit, is answered with its result, bit for bit the same
-/// as solving again, so the cache never changes a plan. It also counts solves, for benchmarks. Used by
-/// one thread at a time; the arms it has served must outlive it (or clear() it).
+/// sets them first. A solve seen before, bit for bit, is answered with its result. It also counts
+/// solves, for benchmarks. Used by one thread at a time; the arms it has served must outlive it (or
+/// clear() it).
 ///
 /// The restart budget: restarts do not depend on the seed (they come from a fixed generator), so when
 /// no restart reached a target, none will from another seed. Such a target is then solved from a new
-/// seed by the seed's own attempt alone: if that misses too, the answer is a failure as before, with the
-/// closer of that attempt and the restarts seen the first time (the "closest" in its reason may differ
-/// from a full solve's, nothing else). Restarts are thus paid once per target and not once per seed.
+/// seed by the seed's own attempt alone. Whether a solve succeeds is therefore never changed, and a
+/// success is the full solve's, bit for bit. A failure answered so is the closer (by the solver's own
+/// rule) of that attempt and the restarts' closest result seen the first time: its q, errors, reason
+/// and iterations may differ from a full solve's, and which seed was solved first decides them.
+/// Restarts are thus paid once per target and not once per seed.
 class IkCache {
  public:
   /// What the solves through a cache cost.
