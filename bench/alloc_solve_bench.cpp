@@ -4,8 +4,10 @@
 //
 //   workcell_alloc_bench [--benchmark_filter=REGEX] [--benchmark_min_time=SEC] [--benchmark_repetitions=N]
 //
-// Without --benchmark_min_time each size gets its own short minimum time, so the run takes about a
-// half minute on two cores; with repetitions the table uses the fastest repetition.
+// Without --benchmark_min_time each size gets its own short minimum time. Every benchmark runs three
+// times (--benchmark_repetitions changes that), the runs of all benchmarks in a random order (Google
+// Benchmark's random interleaving; --benchmark_enable_random_interleaving=false turns it off), and the
+// table uses each one's fastest run. The whole run takes about a minute and a half on two cores.
 
 #include <benchmark/benchmark.h>
 
@@ -40,6 +42,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRelativeTolerance = 1e-9;
 // glpk takes milliseconds already at a few hundred pairs
 constexpr long kMaxGlpkPairs = 1000;
+// runs per benchmark when --benchmark_repetitions is not given
+constexpr int kDefaultRepetitions = 3;
 
 enum class CostKind { kReal, kInteger };
 
@@ -301,7 +305,11 @@ void printTable(std::FILE* out, const std::vector<std::unique_ptr<Case>>& cases,
 int main(int argc, char** argv) {
   // a --benchmark_min_time given on the command line applies to every size
   bool userMinTime = false;
-  for (int k = 1; k < argc; ++k) userMinTime = userMinTime || std::strncmp(argv[k], "--benchmark_min_time", 20) == 0;
+  bool userRepetitions = false;
+  for (int k = 1; k < argc; ++k) {
+    userMinTime = userMinTime || std::strncmp(argv[k], "--benchmark_min_time", 20) == 0;
+    userRepetitions = userRepetitions || std::strncmp(argv[k], "--benchmark_repetitions", 23) == 0;
+  }
 
   std::vector<std::unique_ptr<Case>> cases;
   unsigned long long familyIndex = 0;
@@ -325,9 +333,22 @@ int main(int argc, char** argv) {
     for (auto* b : registered) {
       b->Unit(benchmark::kMicrosecond);
       if (!userMinTime) b->MinTime(minTimeFor(*raw));
+      // three runs of every benchmark unless told otherwise; the table keeps each one's fastest
+      if (!userRepetitions) b->Repetitions(kDefaultRepetitions);
     }
   }
 
+  // the runs of all benchmarks in a random order (unless told otherwise), so that a slow spell of the
+  // shared machine falls on ours and the reference's alike rather than on one of them
+  std::vector<char*> args(argv, argv + argc);
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  bool userInterleaving = false;
+  for (int k = 1; k < argc; ++k) {
+    userInterleaving = userInterleaving || std::strncmp(argv[k], "--benchmark_enable_random_interleaving", 38) == 0;
+  }
+  if (!userInterleaving) args.push_back(interleave.data());
+  argc = static_cast<int>(args.size());
+  argv = args.data();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RatioCollector collector(benchmark::CreateDefaultDisplayReporter());
