@@ -7,7 +7,7 @@
 // Without --benchmark_min_time each size gets its own short minimum time. Every benchmark runs three
 // times (--benchmark_repetitions changes that), the runs of all benchmarks in a random order (Google
 // Benchmark's random interleaving; --benchmark_enable_random_interleaving=false turns it off), and the
-// table uses each one's fastest run. The whole run takes about a minute and a half on two cores.
+// table uses each one's fastest run. The whole run takes about half a minute on two cores.
 
 #include <benchmark/benchmark.h>
 
