@@ -80,7 +80,9 @@ class Canonicaliser {
         cost_(problem.costData()),
         capable_(problem.capableData()),
         g_(problem.availabilityData()),
-        allCapable_(std::memchr(capable_, 0, static_cast<std::size_t>(n_) * static_cast<std::size_t>(l_)) == nullptr) {
+        // an empty problem has no flags to read (and memchr must not be given its null pointer)
+        allCapable_(n_ == 0 || l_ == 0 ||
+                    std::memchr(capable_, 0, static_cast<std::size_t>(n_) * static_cast<std::size_t>(l_)) == nullptr) {
     exchangeBuffers();
     tow_.assign(static_cast<std::size_t>(n_), -1);
     for (int j = 0; j < l_; ++j) {
