@@ -32,6 +32,14 @@ std::string joinInts(const std::vector<int>& values) {
   return out;
 }
 
+// whether some worker can do task j
+bool coverable(const Problem& problem, int j) {
+  for (int i = 0; i < problem.workers(); ++i) {
+    if (problem.capable(i, j)) return true;
+  }
+  return false;
+}
+
 // Kuhn's augmenting path step for maxMatchingSize
 bool augmentFrom(int i, const Problem& problem, std::vector<int>& workerOfTask, std::vector<int>& seen, int stamp) {
   for (int j = 0; j < problem.tasks(); ++j) {
@@ -597,9 +605,7 @@ double largestPairCost(const Problem& problem, bool allCapable) {
 std::vector<int> uncoverableTasks(const Problem& problem) {
   std::vector<int> out;
   for (int j = 0; j < problem.tasks(); ++j) {
-    bool any = false;
-    for (int i = 0; i < problem.workers() && !any; ++i) any = problem.capable(i, j);
-    if (!any) out.push_back(j);
+    if (!coverable(problem, j)) out.push_back(j);
   }
   return out;
 }
@@ -651,9 +657,7 @@ Solution makeSolution(const Problem& problem, std::vector<int> worker_of_task) {
     const int i = worker_of_task[static_cast<std::size_t>(j)];
     if (i < 0) {
       // a task with a worker is coverable: only the others are looked at
-      bool any = false;
-      for (int w = 0; w < problem.workers() && !any; ++w) any = problem.capable(w, j);
-      if (!any) solution.uncoverable_tasks.push_back(j);
+      if (!coverable(problem, j)) solution.uncoverable_tasks.push_back(j);
       continue;
     }
     ++assigned;

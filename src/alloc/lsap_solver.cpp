@@ -715,6 +715,12 @@ double copyTransposed(double* out, const double* c, const double* g, std::size_t
   return largest;
 }
 
+/// provablyUnique() for a row-major matrix: the bit-set test first where it applies (at most 63 rows),
+/// the full test when it cannot show uniqueness.
+bool provablyUniqueRows(Workspace& ws, const Matrix<false>& a, int rows, int cols, double tol) {
+  return (rows < 64 && provablyUniqueSmall(ws, a, rows, cols, tol)) || provablyUnique(ws, a, rows, cols, tol, nullptr);
+}
+
 /// The general case: min-cost maximum matching of a dense n x m matrix (n <= m), +inf marking forbidden pairs.
 ///
 /// Successive shortest paths in S -> row -> col -> T: each round one multi-source Dijkstra from
@@ -915,8 +921,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
     const Matrix<false> a{c, cu};
     solved = rowByRow(ws, a, rows, cols);
     if (solved) {
-      unique = (rows < 64 && provablyUniqueSmall(ws, a, rows, cols, tol)) ||
-               provablyUnique(ws, a, rows, cols, tol, nullptr);
+      unique = provablyUniqueRows(ws, a, rows, cols, tol);
     }
     for (std::size_t r = 0; r < ru; ++r) ws.u[r] += g[r];
   } else if (allCapable && pairs <= kStridedLimit) {
@@ -959,8 +964,7 @@ Solution LsapSolver::solve(const Problem& problem) const {
       solved = ws.cost[r * cu + static_cast<std::size_t>(ws.rowCol[r])] < penalty;
     }
     if (solved) {
-      unique = (rows < 64 && provablyUniqueSmall(ws, a, rows, cols, tol)) ||
-               provablyUnique(ws, a, rows, cols, tol, nullptr);
+      unique = provablyUniqueRows(ws, a, rows, cols, tol);
     } else {
       std::replace(ws.cost.begin(), ws.cost.end(), penalty, kInf);
     }
