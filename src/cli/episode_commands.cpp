@@ -317,18 +317,7 @@ int buildTree(const std::string& job_path, bool to_stdout, bool force) {
   if (fs::exists(file, ec) && !force) {
     throw report::OutputRefused("tree build: " + file.string() + " exists; pass --force to replace it, or --stdout");
   }
-  const fs::path tmp = job.dir / (".tree.xml.workcell-" + std::to_string(::getpid()));
-  try {
-    report::writeFileChecked(tmp, xml);
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw report::WriteError("cannot write " + file.string() + ": " + ec.message());
-  }
+  report::replaceFileChecked(file, xml);
   std::cout << "wrote " << file.string() << "\n";
   return 0;
 }

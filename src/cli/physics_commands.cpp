@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "guard.hpp"
 #include "robot_commands.hpp"
@@ -15,6 +17,7 @@
 #include "workcell/render/frame_recorder.hpp"
 #include "workcell/render/recorder_observer.hpp"
 #include "workcell/render/renderer.hpp"
+#include "workcell/report/output_folder.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #include "workcell/sim/registration.hpp"
 
@@ -144,6 +147,48 @@ int benchRender(const std::string& job_path, double fps, const std::string& size
   return 0;
 }
 
+// the job's compiled model as MuJoCo saves it, and the mesh files it names beside it
+int exportSceneCommand(const std::string& job_path, const std::string& out_text, bool force) {
+  namespace fs = std::filesystem;
+  const fs::path out(out_text);
+  if (out.extension() != ".xml") {
+    throw std::invalid_argument("scene export: --out " + out_text + ": expected a file name ending in .xml");
+  }
+  std::error_code ec;
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) {
+    throw report::OutputRefused("scene export: " + dir.string() + " is not a folder; expected --out in an existing folder");
+  }
+  if (fs::exists(out, ec) && (!force || !fs::is_regular_file(out, ec))) {
+    throw report::OutputRefused("scene export: " + out.string() + " exists; pass --force to replace it");
+  }
+  const job::Job job = job::loadJob(job_path);
+  const sim::ExportedScene scene = sim::exportScene(job);
+  // a mesh file beside it is written when absent, kept when it holds the same bytes, else refused:
+  // another file of that name is not ours to replace
+  std::vector<std::pair<fs::path, const std::string*>> meshes;
+  for (const auto& f : scene.files) {
+    const fs::path file = dir / fs::path(f.name).filename();
+    if (fs::exists(file, ec)) {
+      std::ifstream in(file, std::ios::binary);
+      std::ostringstream held;
+      held << in.rdbuf();
+      if (held.str() != f.content) {
+        throw report::OutputRefused("scene export: " + file.string() + " exists and differs from the mesh '" + f.name +
+                                    "' the model names; expected --out in a folder without it");
+      }
+      continue;
+    }
+    meshes.emplace_back(file, &f.content);
+  }
+  for (const auto& [file, content] : meshes) report::replaceFileChecked(file, *content);
+  report::replaceFileChecked(out, scene.xml);
+  std::cout << "wrote " << out.string();
+  if (!meshes.empty()) std::cout << " and " << meshes.size() << (meshes.size() == 1 ? " mesh file" : " mesh files");
+  std::cout << "\n";
+  return 0;
+}
+
 }  // namespace
 
 void addPhysics(CLI::App& app) {
@@ -165,6 +210,20 @@ void addPhysics(CLI::App& app) {
   render_cmd->add_option("--size", *render_size, "frame size")->capture_default_str();
   render_cmd->callback([render_job, render_fps, render_size] {
     guarded([&] { return benchRender(*render_job, *render_fps, *render_size); });
+  });
+
+  auto* scene = app.add_subcommand("scene", "The compiled MuJoCo model of a job's workcell");
+  scene->require_subcommand(1);
+  auto export_job = std::make_shared<std::string>();
+  auto export_out = std::make_shared<std::string>();
+  auto export_force = std::make_shared<bool>(false);
+  auto* export_cmd = scene->add_subcommand(
+      "export", "Write the job's compiled model as MuJoCo saves it (mj_saveLastXML), to open in MuJoCo's own tools");
+  export_cmd->add_option("JOB", *export_job, "job folder with a physics workcell")->required()->check(CLI::ExistingPath);
+  export_cmd->add_option("--out", *export_out, "the model file to write (FILE.xml)")->required();
+  export_cmd->add_flag("--force", *export_force, "replace an existing FILE.xml");
+  export_cmd->callback([export_job, export_out, export_force] {
+    guarded([&] { return exportSceneCommand(*export_job, *export_out, *export_force); });
   });
 }
 

@@ -71,7 +71,7 @@ class Reader : public YamlReader {
     if (!root.IsMap()) fail(root, "(top)", "expected a map with keys job, workers, tasks, groups");
     checkStructure(root, "");
     onlyKeys(root, "", {"job", "description", "workers", "tasks", "groups", "budgets", "parts", "costs", "separation",
-                        "packages", "scene"});
+                        "packages", "scene", "physics"});
     job.source = source(root, "");
     if (!root["job"]) fail(root, "job", "missing; expected the job's name");
     job.name = text(root["job"], "job");
@@ -132,6 +132,20 @@ class Reader : public YamlReader {
       if (job.separation_minimum >= job.separation_protective) {
         fail(sep, "separation", "expected minimum below protective");
       }
+    }
+    if (const YAML::Node physics = root["physics"]) {
+      expectMap(physics, "physics", "a map {integrator: euler|implicit|rk4, timestep: seconds}");
+      onlyKeys(physics, "physics", {"integrator", "timestep"});
+      if (const YAML::Node i = physics["integrator"]) {
+        job.physics.integrator = text(i, "physics.integrator");
+        if (job.physics.integrator != "euler" && job.physics.integrator != "implicit" &&
+            job.physics.integrator != "rk4") {
+          fail(i, "physics.integrator", unknownName("integrator", job.physics.integrator, {"euler", "implicit", "rk4"},
+                                                    "euler, implicit or rk4"));
+        }
+      }
+      // below 0.1 ms an episode takes hours; above 10 ms the finger pads' contacts are unstable
+      if (physics["timestep"]) job.physics.timestep = inRange(physics["timestep"], "physics.timestep", 0.0001, 0.01, "seconds");
     }
     if (const YAML::Node costs = root["costs"]) {
       job.costs = text(costs, "costs");

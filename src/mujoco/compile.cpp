@@ -1,8 +1,14 @@
 #include "workcell/mujoco/compile.hpp"
 
+#include <unistd.h>
+
+#include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <mutex>
+#include <sstream>
 
 #include "workcell/mujoco/messages.hpp"
 
@@ -37,24 +43,68 @@ void addFile(mjVFS* vfs, const std::string& name, const std::string& content, co
 CompileError::CompileError(const std::string& file, const std::string& reason)
     : std::runtime_error("MuJoCo could not compile '" + file + "': " + reason), file_(file), reason_(reason) {}
 
-ModelPtr compileModel(const std::string& xml, const std::string& file, const std::vector<VirtualFile>& extra) {
-  installMessageHandlers();
-  std::string main = baseName(file);
+namespace {
+
+// the parser keeps its last model in a global (for mj_saveLastXML); one compile at a time
+std::mutex& compileMutex() {
+  static std::mutex compile_mutex;
+  return compile_mutex;
+}
+
+using VfsPtr = std::unique_ptr<mjVFS, VfsDeleter>;
+
+// the text as the main file of a new VFS, its extra files beside it; main gets the main file's VFS name
+VfsPtr makeVfs(const std::string& xml, const std::string& file, const std::vector<VirtualFile>& extra, std::string& main) {
+  main = baseName(file);
   if (main.empty()) main = "model.xml";
   if (main.size() >= mjMAXVFSNAME) throw CompileError(file, "the file name is too long for the MuJoCo VFS");
-
   // mjVFS is about 2 MB of fixed arrays: keep it off the stack
-  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  VfsPtr vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   addFile(vfs.get(), main, xml, file);
   for (const auto& f : extra) addFile(vfs.get(), baseName(f.name), f.content, file);
+  return vfs;
+}
 
+}  // namespace
+
+std::string savedModelXml(const std::string& xml, const std::string& file, const std::vector<VirtualFile>& extra,
+                          const std::function<void(mjModel*)>& adjust) {
+  installMessageHandlers();
+  std::string main;
+  const VfsPtr vfs = makeVfs(xml, file, extra, main);
+  // MuJoCo saves to a named file only: a private one in the temporary folder, read back and removed
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
+                                    ("workcell-saved-" + std::to_string(::getpid()) + "-" +
+                                     std::to_string(reinterpret_cast<std::uintptr_t>(vfs.get())) + ".xml");
+  char err[2048] = "";
+  std::string out;
+  {
+    const std::lock_guard lock(compileMutex());
+    ModelPtr m(mj_loadXML(main.c_str(), vfs.get(), err, sizeof(err)));
+    if (!m) throw CompileError(file, err[0] != '\0' ? err : "no reason given");
+    if (adjust) adjust(m.get());
+    err[0] = '\0';
+    const int ok = mj_saveLastXML(tmp.string().c_str(), m.get(), err, sizeof(err));
+    std::ifstream in(tmp, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    out = text.str();
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    if (ok == 0 || out.empty()) throw CompileError(file, std::string("MuJoCo could not save it: ") + (err[0] != '\0' ? err : "no reason given"));
+  }
+  return out;
+}
+
+ModelPtr compileModel(const std::string& xml, const std::string& file, const std::vector<VirtualFile>& extra) {
+  installMessageHandlers();
+  std::string main;
+  const VfsPtr vfs = makeVfs(xml, file, extra, main);
   char err[2048] = "";
   mjModel* m = nullptr;
   {
-    // the parser keeps its last model in a global (for mj_saveLastXML); one compile at a time
-    static std::mutex compile_mutex;
-    const std::lock_guard lock(compile_mutex);
+    const std::lock_guard lock(compileMutex());
     m = mj_loadXML(main.c_str(), vfs.get(), err, sizeof(err));
   }
   if (m == nullptr) throw CompileError(file, err[0] != '\0' ? err : "no reason given");

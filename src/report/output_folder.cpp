@@ -70,6 +70,27 @@ void writeFileChecked(const fs::path& file, std::string_view content) {
   if (err != 0) throw WriteError("cannot write " + file.string() + ": " + std::strerror(err));
 }
 
+void replaceFileChecked(const fs::path& file, std::string_view content) {
+  // built by appending: GCC 12 warns (-Wrestrict, wrongly) on "." + string here
+  std::string name(1, '.');
+  name += file.filename().string();
+  name += ".workcell-";
+  name += std::to_string(::getpid());
+  const fs::path tmp = file.parent_path() / name;
+  std::error_code ec;
+  try {
+    writeFileChecked(tmp, content);
+  } catch (...) {
+    fs::remove(tmp, ec);
+    throw;
+  }
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw WriteError("cannot write " + file.string() + ": " + ec.message());
+  }
+}
+
 std::optional<Manifest> readManifest(const fs::path& dir) {
   std::ifstream in(dir / kManifestName);
   if (!in) return std::nullopt;

@@ -97,6 +97,17 @@ std::string summaryJson(const episode::RunResult& r) {
     s["parts"] = parts;
   }
   if (f.physics_steps) s["physics_steps"] = *f.physics_steps;
+  if (!f.contacts.empty()) {
+    Json contacts = Json::object();
+    for (const auto& c : f.contacts) {
+      Json o;
+      o["max_penetration"] = c.max_penetration;
+      o["steps"] = c.steps;
+      if (c.steps_while_moving) o["steps_while_moving"] = *c.steps_while_moving;
+      contacts[c.pair_class] = o;
+    }
+    s["contacts"] = contacts;
+  }
   if (!f.fault.empty()) s["fault"] = f.fault;
   return s.dump(2) + "\n";
 }

@@ -44,6 +44,36 @@ RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
   return spec;
 }
 
+SceneSpec episodeSceneSpec(const job::Job& job, const std::string& models_dir) {
+  SceneSpec spec = sceneSpecOf(job, models_dir);
+  for (const auto& w : job.workers) {
+    if (w.kind == job::WorkerKind::kHuman) {
+      // a person stands on the floor: the mount's z is ignored
+      spec.humans.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], 0.0}, (*w.mount)[3] * M_PI / 180});
+      continue;
+    }
+    spec.arms.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], (*w.mount)[2]}, (*w.mount)[3] * M_PI / 180,
+                         robotModelSpec(job, w)});
+  }
+  for (const auto& p : job.parts) spec.parts.push_back({p.kind, p.name, p.at});
+  return spec;
+}
+
+ExportedScene exportScene(const job::Job& job, const std::string& models_dir) {
+  PhysicsOptions options;
+  options.models_dir = models_dir;
+  // the episode's own checks and errors, and its compile: what is exported is what an episode simulates
+  const PhysicsExecutor episode(job, options);
+  SceneText text = generateScene(episodeSceneSpec(job, models_dir));
+  ExportedScene out;
+  out.files = text.files;
+  const std::string template_path = text.template_path;
+  // compileScene writes the buffer sizes computed from the scene into the text's <size>
+  const Scene scene = compileScene(std::move(text));
+  out.xml = mujoco::savedModelXml(scene.xml, template_path, out.files,
+                                  [&job](mjModel* m) { applyPhysics(job.physics, m); });
+  return out;
+}
 
 PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     : job_(job), options_(std::move(options)), ik_cache_(options_.ik_cache) {
@@ -56,17 +86,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     // a scene file that cannot be read or merged
     job.fail(job.source.at("scene"), e.what());
   }
-  SceneSpec spec = sceneSpecOf(job, options_.models_dir);
-  for (const auto& w : job.workers) {
-    if (w.kind == job::WorkerKind::kHuman) {
-      // a person stands on the floor: the mount's z is ignored
-      spec.humans.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], 0.0}, (*w.mount)[3] * M_PI / 180});
-      continue;
-    }
-    spec.arms.push_back({w.name, {(*w.mount)[0], (*w.mount)[1], (*w.mount)[2]}, (*w.mount)[3] * M_PI / 180,
-                         robotModelSpec(job, w)});
-  }
-  for (const auto& p : job.parts) spec.parts.push_back({p.kind, p.name, p.at});
+  const SceneSpec spec = episodeSceneSpec(job, options_.models_dir);
   // one compile per distinct scene in the process; this episode simulates a private copy of it
   SceneCache& scenes = options_.scenes != nullptr ? *options_.scenes : SceneCache::global();
   std::shared_ptr<const SharedScene> scene;
@@ -90,6 +110,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     job.fail(job.scene.empty() ? job.source : job.source.at("scene"), what + "; expected scene files MuJoCo accepts");
   }
   model_ = scene->copyModel();
+  applyPhysics(job.physics, model_.get());
   const mjModel* m = model_.get();
   checkJobAgainstScene(job, m);
   data_.reset(mj_makeData(m));
@@ -104,6 +125,20 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   }
   for (const auto& h : spec.humans) {
     humans_[h.name] = std::make_unique<human::HumanProxy>(m, h.name, job.findWorker(h.name)->walk_speed);
+  }
+  // contacts are tallied per class of pair: each arm's tree, each person's bodies, each part
+  {
+    std::vector<int> robots, people, parts;
+    for (std::size_t k = 0; k < spec.arms.size(); ++k) {
+      arm_order_.push_back(spec.arms[k].name);
+      robots.push_back(m->body_rootid[mj_name2id(m, mjOBJ_BODY, scene->arms()[k].base_body.c_str())]);
+    }
+    for (const auto& h : spec.humans) {
+      for (const std::string& body : {h.name, h.name + "_hand"}) people.push_back(mj_name2id(m, mjOBJ_BODY, body.c_str()));
+    }
+    for (const auto& p : job.parts) parts.push_back(mj_name2id(m, mjOBJ_BODY, p.name.c_str()));
+    moving_.assign(arm_order_.size(), false);
+    contacts_ = std::make_unique<ContactMonitor>(m, robots, people, parts);
   }
   monitor_.protective = job.separation_protective;
   monitor_.minimum = job.separation_minimum;
@@ -294,6 +329,9 @@ void PhysicsExecutor::stepOnce() {
     physics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   ++steps_;
+  // the contacts mj_step found at the start of the step, with the arms that were running tasks
+  for (std::size_t k = 0; k < arm_order_.size(); ++k) moving_[k] = busy_.count(arm_order_[k]) != 0;
+  contacts_->observe(d, moving_);
   clock_.set(static_cast<double>(steps_) * m->opt.timestep);
   for (const auto& observer : observers_) observer(d, clock_.now());
   if (!fault) fault = mujoco::checkData(m, d, seen_);
@@ -389,6 +427,13 @@ episode::ExecutorFigures PhysicsExecutor::figures() const {
     f.parts_lost = lost;
   }
   f.physics_steps = steps_;
+  for (int c = 0; c < kContactClasses; ++c) {
+    const ContactClass cls = static_cast<ContactClass>(c);
+    const ContactFigure& figure = contacts_->figure(cls);
+    episode::ExecutorFigures::Contacts out{std::string(toString(cls)), figure.max_penetration, figure.steps, {}};
+    if (cls == ContactClass::kRobotHuman) out.steps_while_moving = figure.steps_while_moving;
+    f.contacts.push_back(out);
+  }
   f.fault = fault_;
   return f;
 }

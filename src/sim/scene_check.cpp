@@ -69,6 +69,13 @@ struct Fixtures {
 
 }  // namespace
 
+void applyPhysics(const job::Physics& physics, mjModel* model) {
+  if (physics.integrator == "euler") model->opt.integrator = mjINT_EULER;
+  if (physics.integrator == "implicit") model->opt.integrator = mjINT_IMPLICIT;
+  if (physics.integrator == "rk4") model->opt.integrator = mjINT_RK4;
+  if (physics.timestep) model->opt.timestep = *physics.timestep;
+}
+
 SceneSpec sceneSpecOf(const job::Job& job, const std::string& models_dir) {
   SceneSpec spec;
   spec.models_dir = models_dir;

@@ -41,6 +41,15 @@ struct ExecutorFigures {
   std::vector<PartOutcome> parts;
   std::optional<long> physics_steps;
   std::string fault;              // the simulation fault that ended the episode, when one did
+  /// Contacts per class of pair ("robot_robot", "robot_fixture", "robot_human", "human_human",
+  /// "part_fixture"): the deepest penetration [m] and the steps with such a contact.
+  struct Contacts {
+    std::string pair_class;
+    double max_penetration = 0;
+    long steps = 0;
+    std::optional<long> steps_while_moving;  // robot_human: steps at which the robot ran a task
+  };
+  std::vector<Contacts> contacts;
 };
 
 /// Runs tasks on workers in simulated time; the BT's action nodes talk to it. Implementations: the

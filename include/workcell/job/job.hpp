@@ -192,6 +192,12 @@ struct Budget {
   std::map<std::pair<std::string, std::string>, double> usage;  // (worker, task) -> amount
 };
 
+/// How the physics workcell steps (`physics:`); an unset field keeps the scene's own <option>.
+struct Physics {
+  std::string integrator;           ///< "euler", "implicit" or "rk4"; empty: the scene's
+  std::optional<double> timestep;   ///< seconds per step; unset: the scene's
+};
+
 /// A job: workers, tasks, the groups of parallel tasks run in sequence, and budgets.
 struct Job {
   std::string name;
@@ -211,6 +217,8 @@ struct Job {
   /// stopped at or within minimum metres.
   double separation_protective = 1.0;
   double separation_minimum = 0.3;
+  /// The integrator and timestep of the physics workcell.
+  Physics physics;
   /// Roots of package://NAME/... mesh and model URIs, by package name (resolved against the job folder).
   std::map<std::string, std::filesystem::path> packages;
   /// The scene's MJCF files in merge order (resolved against the job folder); empty: the shipped

@@ -1,6 +1,7 @@
 #pragma once
 
 // Compiling MJCF from memory through MuJoCo's virtual file system: no temporary files.
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,5 +36,11 @@ class CompileError : public std::runtime_error {
 /// A compiler warning on success goes to the current MessageScope. Thread-safe.
 ModelPtr compileModel(const std::string& xml, const std::string& file,
                       const std::vector<VirtualFile>& extra = {});
+
+/// Compiles as compileModel() does, lets `adjust` change the compiled model's options, and returns the
+/// model as MuJoCo writes it (mj_saveLastXML: the parsed MJCF updated from the model), all under the
+/// parser's lock. Throws CompileError when it does not compile or cannot be saved. Thread-safe.
+std::string savedModelXml(const std::string& xml, const std::string& file, const std::vector<VirtualFile>& extra,
+                          const std::function<void(mjModel*)>& adjust);
 
 }  // namespace workcell::mujoco

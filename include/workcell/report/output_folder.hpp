@@ -89,4 +89,8 @@ class OutputFolder {
 /// Writes content to file, checking every write, the flush and the close; throws WriteError.
 void writeFileChecked(const std::filesystem::path& file, std::string_view content);
 
+/// Writes content to a private file beside file and renames it over file: a failed write leaves file as
+/// it was and nothing beside it; throws WriteError.
+void replaceFileChecked(const std::filesystem::path& file, std::string_view content);
+
 }  // namespace workcell::report

@@ -16,6 +16,7 @@
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"
 #include "workcell/sim/scene_cache.hpp"
+#include "workcell/sim/contact_monitor.hpp"
 #include "workcell/sim/separation.hpp"
 
 namespace workcell::sim {
@@ -23,6 +24,20 @@ namespace workcell::sim {
 /// Settings of the physics executor.
 /// The robot a job's worker asks for (job.yaml `model:` and `packages:`); the shipped arm without a model.
 RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker);
+
+/// The scene an episode of the job simulates: the job's scene files, its robots at their mounts, its
+/// people and its parts.
+SceneSpec episodeSceneSpec(const job::Job& job, const std::string& models_dir = {});
+
+/// A job's compiled model as MuJoCo saves it (mj_saveLastXML), with the job's physics settings, and the
+/// mesh files it names (to sit beside it).
+struct ExportedScene {
+  std::string xml;
+  std::vector<mujoco::VirtualFile> files;
+};
+
+/// Checks the job as an episode does (job::JobError at the job.yaml line) and exports its scene.
+ExportedScene exportScene(const job::Job& job, const std::string& models_dir = {});
 
 struct PhysicsOptions {
   double tick_rate = 50;  // Hz of tree ticks, in simulation time
@@ -126,6 +141,9 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::vector<StepObserver> observers_;
   HumanPoints human_points_;
   SeparationMonitor monitor_;
+  std::vector<std::string> arm_order_;  // the arms in ContactMonitor's order
+  std::vector<bool> moving_;            // per arm of arm_order_: running a task this step
+  std::unique_ptr<ContactMonitor> contacts_;
   // per arm: the speed scale last reported (1 full, 0 stopped), and what is waiting to be logged
   std::map<std::string, double> reported_scale_;
   struct PendingEvent {

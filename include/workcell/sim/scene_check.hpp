@@ -32,4 +32,7 @@ void checkJobBeforeScene(const job::Job& job, const std::string& models_dir = {}
 /// target named by a move, place or goto step is a site or body of the scene; throws job::JobError.
 void checkJobAgainstScene(const job::Job& job, const mjModel* model);
 
+/// Sets the job's `physics:` integrator and timestep in the model; an unset field keeps the model's own.
+void applyPhysics(const job::Physics& physics, mjModel* model);
+
 }  // namespace workcell::sim

@@ -1,0 +1,1 @@
+printf 'physics: {integrator: euler, timestep: 0.05}\n' >> job/job.yaml

@@ -1,0 +1,1 @@
+printf 'physics: {gravity: 0}\n' >> job/job.yaml

@@ -1,0 +1,1 @@
+<mujoco/> the user's own
