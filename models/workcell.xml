@@ -10,10 +10,13 @@
   Contact bits (contype / conaffinity), shared with the URDF converter:
     bit 0 (1): static scene (floor, table, bins, tray)   contype 1, conaffinity 0
     bit 1 (2): parts                                      contype 2, conaffinity 15
-    bit 2 (4): arm links and gripper body                 contype 4, conaffinity 0
-    bit 3 (8): finger pads                                contype 8, conaffinity 0
-  Only parts accept contacts, so parts touch everything, while arm-arm, arm-table
-  and pad-pad pairs never collide.
+    bit 2 (4): arm links and gripper body                 contype 4, conaffinity 29
+    bit 3 (8): finger pads                                contype 8, conaffinity 21
+    bit 4 (16): people                                    contype 16, conaffinity 2
+  Parts touch everything; arm links and pads touch the static scene, every arm (their own
+  too, but for the link pairs an arm's import excludes) and people; pads never touch pads
+  (a gripper's own pads meet only when it closes on nothing). People are mocap bodies:
+  MuJoCo never collides them with the static scene or with each other.
 -->
 <mujoco model="workcell">
   <compiler angle="radian" inertiafromgeom="auto"/>
@@ -98,6 +101,13 @@
       <site name="slot_3" pos="0.045 0 0.01" size="0.005" rgba="1 0 0 0.5"/>
       <site name="slot_4" pos="0.135 0 0.01" size="0.005" rgba="1 0 0 0.5"/>
     </body>
+
+    <!-- shared zones: box sites named zone_NAME. A worker takes a zone before a motion that ends in it
+         and frees it once its tool is out and no motion of its heads back in; another worker's motion
+         into it waits (wait_zone). Each box leaves room for a gripper beside what it covers. -->
+    <site name="zone_tray" type="box" pos="0 0 0.9" size="0.26 0.1 0.15" group="5" rgba="0.2 0.55 0.3 0.15"/>
+    <site name="zone_bin_left" type="box" pos="-0.6 0.15 0.9" size="0.13 0.13 0.15" group="5" rgba="0.15 0.35 0.7 0.15"/>
+    <site name="zone_bin_right" type="box" pos="0.6 0.15 0.9" size="0.13 0.13 0.15" group="5" rgba="0.15 0.35 0.7 0.15"/>
 
     <!-- human station: floor marker 1 m from the +y table edge -->
     <geom name="station_human_mark" class="marker" type="cylinder" size="0.3 0.001" pos="0 1.4 0.001" material="human_mat"/>

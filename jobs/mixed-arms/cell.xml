@@ -137,6 +137,9 @@
       <site name="slot_4" pos="0.135 0 0.01" size="0.005" rgba="1 0 0 0.5"/>
     </body>
 
+    <!-- the kit tray is shared: one arm at a time (a box site named zone_NAME is a shared zone) -->
+    <site name="zone_tray" type="box" pos="0 0 0.9" size="0.26 0.1 0.15" group="5" rgba="0.2 0.55 0.3 0.15"/>
+
     <!-- the aisle between the tables, and the person's station in it -->
     <geom name="aisle_mark" class="marker" type="box" size="0.45 1.0 0.0005" pos="1.075 0 0.0005" material="aisle_mat"/>
     <geom name="station_human_mark" class="marker" type="cylinder" size="0.3 0.001" pos="1.1 0.9 0.001" material="human_mat"/>

@@ -1,5 +1,7 @@
 #include "workcell/sim/physics_executor.hpp"
 
+#include <set>
+
 #include "workcell/episode/nominal_executor.hpp"
 #include "workcell/sim/scene_check.hpp"
 
@@ -13,6 +15,10 @@ namespace workcell::sim {
 namespace {
 
 constexpr double kSlotTolerance = 0.025;  // a part within this horizontal distance of its slot is in it
+constexpr std::string_view kZonePrefix = "zone_";  // box sites of this name are shared zones
+constexpr double kZoneWaitLimit = 60;
+// seconds an arm whose task ends in a shared zone is expected to take to leave it on its way home
+constexpr double kReturnAllowance = 1.0;  // seconds a motion may wait for a shared zone before its task fails
 
 std::size_t armIndex(const SceneSpec& spec, const std::string& name) {
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
@@ -176,16 +182,145 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     home_[name] = ik.q;
   }
   mj_forward(m, data_.get());
+  // shared zones: box sites named zone_NAME, fixed in the world
+  for (int site = 0; site < m->nsite; ++site) {
+    const char* name = mj_id2name(m, mjOBJ_SITE, site);
+    if (name == nullptr || std::string_view(name).rfind(kZonePrefix, 0) != 0 || m->site_type[site] != mjGEOM_BOX) continue;
+    Zone z;
+    z.name = std::string(name).substr(std::string_view(kZonePrefix).size());
+    z.centre = Eigen::Vector3d(data_->site_xpos + 3 * site);
+    z.axes = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * site);
+    z.half = Eigen::Vector3d(m->site_size + 3 * site);
+    zones_.push_back(std::move(z));
+  }
   clock_.set(data_->time);
 }
 
 PhysicsExecutor::~PhysicsExecutor() = default;
+
+int PhysicsExecutor::zoneAt(const Eigen::Vector3d& p, double margin) const {
+  for (std::size_t k = 0; k < zones_.size(); ++k) {
+    const Eigen::Vector3d local = zones_[k].axes.transpose() * (p - zones_[k].centre);
+    if ((local.cwiseAbs() - zones_[k].half).maxCoeff() <= margin) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+bool PhysicsExecutor::passZone(const std::string& worker, const std::string& task, const Eigen::Vector3d& target) {
+  const int k = zoneAt(target);
+  auto waiting = waiting_.find(worker);
+  if (k < 0) {
+    if (waiting != waiting_.end()) waiting_.erase(waiting);
+    return true;
+  }
+  Zone& z = zones_[static_cast<std::size_t>(k)];
+  if (z.holder.empty() || z.holder == worker) {
+    if (z.holder.empty()) {
+      z.holder = worker;
+      z.since = clock_.now();
+      PendingEvent e{clock_.now(), "enter_zone", worker, task};
+      e.zone = z.name;
+      e.waited = waiting != waiting_.end() ? clock_.now() - waiting->second.second : 0.0;
+      pending_.push_back(std::move(e));
+    }
+    if (waiting != waiting_.end()) waiting_.erase(waiting);
+    return true;
+  }
+  if (waiting == waiting_.end() || waiting->second.first != z.name) {
+    waiting_[worker] = {z.name, clock_.now()};
+    PendingEvent e{clock_.now(), "wait_zone", worker, task};
+    e.zone = z.name;
+    e.holder = z.holder;
+    pending_.push_back(std::move(e));
+  }
+  return false;
+}
+
+void PhysicsExecutor::releaseZones(const mjData* d) {
+  for (Zone& z : zones_) {
+    if (z.holder.empty()) continue;
+    auto arm = arms_.find(z.holder);
+    if (arm == arms_.end()) continue;
+    const int k = static_cast<int>(&z - zones_.data());
+    const Eigen::Vector3d tcp(d->site_xpos + 3 * arm->second->tcpSite());
+    if (zoneAt(tcp) == k) continue;
+    // the tool is out; still held while the arm's current motion heads into it
+    auto busy = busy_.find(z.holder);
+    if (busy != busy_.end()) {
+      const Eigen::Vector3d* heading = tasks_.at(busy->second).runner->heading();
+      if (heading != nullptr && zoneAt(*heading) == k) continue;
+    }
+    PendingEvent e{clock_.now(), "leave_zone", z.holder, busy != busy_.end() ? busy->second : std::string()};
+    e.zone = z.name;
+    pending_.push_back(std::move(e));
+    z.holder.clear();
+  }
+}
+
+std::vector<std::pair<double, double>> PhysicsExecutor::zoneIntervals(const std::vector<PlannedStep>& schedule, int k,
+                                                                     bool inside) const {
+  std::vector<std::pair<double, double>> out;
+  double from = 0;
+  for (const PlannedStep& s : schedule) {
+    if (!s.motion) continue;
+    const bool ends_inside = zoneAt(s.target) == k;
+    if (!inside && ends_inside) from = s.start;
+    if (inside && !ends_inside) out.emplace_back(from, s.end);
+    inside = ends_inside;
+  }
+  if (inside) out.emplace_back(from, (schedule.empty() ? 0.0 : schedule.back().end) + kReturnAllowance);
+  return out;
+}
+
+double PhysicsExecutor::expectedZoneWait(const job::Task& task, const std::string& worker) const {
+  if (zones_.empty()) return 0;
+  auto own = schedules_.find({task.name, worker});
+  if (own == schedules_.end()) return 0;
+  // first come, first served: the worker waits when its motion into a zone would start while another
+  // robot's task is in it (as planned, or as it runs now), until that one is out
+  double wait = 0;
+  std::set<int> seen;
+  for (const PlannedStep& s : own->second) {
+    const int k = s.motion ? zoneAt(s.target) : -1;
+    if (k < 0 || !seen.insert(k).second) continue;
+    const double arrive = s.start;
+    for (const auto& [other, running] : busy_) {
+      if (other == worker || arms_.count(other) == 0) continue;
+      const Running& r = tasks_.at(running);
+      std::optional<std::vector<PlannedStep>> rest = r.runner->remaining(clock_.now());
+      if (!rest) {
+        auto planned = schedules_.find({running, other});
+        if (planned == schedules_.end()) continue;
+        rest = planned->second;
+      }
+      const bool holds = zones_[static_cast<std::size_t>(k)].holder == other;
+      for (const auto& [a, b] : zoneIntervals(*rest, k, holds)) {
+        if (a <= arrive && arrive < b) wait = std::max(wait, b - arrive);
+      }
+    }
+    // an idle arm on its way home out of the zone
+    const std::string& holder = zones_[static_cast<std::size_t>(k)].holder;
+    if (!holder.empty() && holder != worker && busy_.count(holder) == 0) {
+      if (auto back = returning_.find(holder); back != returning_.end()) {
+        wait = std::max(wait, back->second.path.duration() - back->second.time - arrive);
+      }
+    }
+  }
+  return wait;
+}
 
 PrimitiveWorld PhysicsExecutor::world() const {
   return PrimitiveWorld{model_.get(), data_.get(), scratch_.get()};
 }
 
 double PhysicsExecutor::estimate(const std::string& task, const std::string& worker) const {
+  // the planned duration, and for a robot the wait for a shared zone another worker holds now
+  const double planned = plannedDuration(task, worker);
+  if (arms_.count(worker) == 0 || !std::isfinite(planned)) return planned;
+  return planned + expectedZoneWait(*job_.findTask(task), worker);
+}
+
+double PhysicsExecutor::plannedDuration(const std::string& task, const std::string& worker) const {
   const auto key = std::make_pair(task, worker);
   if (auto it = estimates_.find(key); it != estimates_.end()) return it->second;
   const job::Task* t = job_.findTask(task);
@@ -195,7 +330,9 @@ double PhysicsExecutor::estimate(const std::string& task, const std::string& wor
     // planned from the arm's ready pose with the scene as it is now
     PrimitiveRunner runner(*arm->second, t->primitives);
     try {
-      if (auto e = runner.estimate(world(), home_.at(worker))) value = *e;
+      std::vector<PlannedStep> schedule;
+      if (auto e = runner.estimate(world(), home_.at(worker), nullptr, &schedule)) value = *e;
+      schedules_[key] = std::move(schedule);
     } catch (const mujoco::Error& e) {
       // planning hit a MuJoCo error: the arm cannot be given the task, and the episode ends on it
       const_cast<PhysicsExecutor*>(this)->fail(e.what());
@@ -236,6 +373,9 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
   r.start = clock_.now();
   r.expected = estimate(task, worker);
   r.runner = std::make_unique<PrimitiveRunner>(*arm->second, t->primitives);
+  // each motion into a shared zone waits until the zone is free, then holds it
+  r.runner->setGate([this, worker, task](const Eigen::Vector3d& target) { return passZone(worker, task, target); });
+  returning_.erase(worker);
   tasks_[task] = std::move(r);
   busy_[worker] = task;
   return std::nullopt;
@@ -259,6 +399,12 @@ void PhysicsExecutor::halt(const std::string& task) {
   it->second.reason = "halted";
   it->second.end = clock_.now();
   busy_.erase(it->second.worker);
+  waiting_.erase(it->second.worker);
+  // a halted arm goes back to its ready pose from where it stopped
+  if (auto arm = arms_.find(it->second.worker); arm != arms_.end()) {
+    returning_[arm->first] =
+        Return{arm->second->planJointMove(arm->second->jointPositions(data_.get()), home_[arm->first]), 0.0};
+  }
 }
 
 double PhysicsExecutor::nextEventTime() const {
@@ -276,10 +422,33 @@ void PhysicsExecutor::stepOnce() {
   for (auto& [name, arm] : arms_) {
     auto busy = busy_.find(name);
     if (busy == busy_.end()) {
-      holdArm(*arm, w, home_[name], heldOpening(*arm, d));
+      // an idle arm goes back to its ready pose, clear of the shared zones, and holds it there
+      auto back = returning_.find(name);
+      if (back == returning_.end()) {
+        holdArm(*arm, w, home_[name], heldOpening(*arm, d));
+        continue;
+      }
+      const double speed = people.empty() ? 1.0 : monitor_.scale(separation(people, arm->linkChain(d)));
+      Eigen::VectorXd q(arm->dofs()), qd(arm->dofs());
+      back->second.path.sample(back->second.time, q, qd);
+      back->second.time += m->opt.timestep * speed;
+      arm->control(m, d, q, qd * speed);
+      arm->commandGripper(d, heldOpening(*arm, d));
+      if (back->second.time > back->second.path.duration()) returning_.erase(back);
       continue;
     }
     Running& r = tasks_.at(busy->second);
+    // a motion that has waited too long for a shared zone fails: the holder may itself be waiting
+    if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
+      r.state = episode::TaskState::kFailed;
+      r.reason = "waited " + std::to_string(static_cast<int>(kZoneWaitLimit)) + " s for zone '" + wait->second.first +
+                 "'";
+      r.end = clock_.now();
+      waiting_.erase(wait);
+      busy_.erase(busy);
+      returning_[name] = Return{arm->planJointMove(arm->jointPositions(d), home_[name]), 0.0};
+      continue;
+    }
     // speed and separation monitoring: slow down near a person, stop close to one
     double speed = 1.0;
     if (!people.empty()) {
@@ -289,7 +458,10 @@ void PhysicsExecutor::stepOnce() {
       // log a change of state (full, slowed, stopped), or a change of more than a quarter while slowed
       const auto state = [](double s) { return s >= 1 ? 2 : (s <= 0 ? 0 : 1); };
       if (state(speed) != state(reported) || std::abs(speed - reported) > 0.25) {
-        pending_.push_back({clock_.now(), name, busy->second, speed, distance});
+        PendingEvent e{clock_.now(), speed >= 1 ? "resume" : (speed <= 0 ? "stop" : "slowdown"), name, busy->second};
+        e.scale = speed;
+        e.distance = distance;
+        pending_.push_back(std::move(e));
         reported = speed;
       }
     }
@@ -297,11 +469,13 @@ void PhysicsExecutor::stepOnce() {
       r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
       r.reason = outcome->reason;
       r.end = clock_.now();
-      home_[name] = arm->jointPositions(d);
       busy_.erase(busy);
-      holdArm(*arm, w, home_[name], heldOpening(*arm, d));
+      // back to the ready pose, out of the shared zones
+      returning_[name] = Return{arm->planJointMove(arm->jointPositions(d), home_[name]), 0.0};
+      holdArm(*arm, w, arm->jointPositions(d), heldOpening(*arm, d));
     }
   }
+  releaseZones(d);
   // people: their skills move the mocap bodies
   for (auto& [name, proxy] : humans_) {
     auto busy = busy_.find(name);
@@ -378,9 +552,15 @@ void PhysicsExecutor::takeEvents(episode::EventLog& log) {
   }
   warnings_.clear();
   for (const auto& p : pending_) {
-    auto e = log.add(p.t, p.scale >= 1 ? "resume" : (p.scale <= 0 ? "stop" : "slowdown"));
+    auto e = log.add(p.t, p.type);
     e["worker"] = p.worker;
-    e["task"] = p.task;
+    if (!p.task.empty()) e["task"] = p.task;
+    if (!p.zone.empty()) {
+      e["zone"] = p.zone;
+      if (p.type == "wait_zone") e["holder"] = p.holder;
+      if (p.type == "enter_zone") e["waited"] = p.waited;
+      continue;
+    }
     e["speed"] = p.scale;
     e["separation"] = p.distance;
   }

@@ -33,6 +33,8 @@ struct Step {
   double force = 0;     // kPress: newtons, pushing down
   std::string part;     // kClose: the part to hold
   std::string what;     // for messages
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // kPath: where the tool centre point ends
+  bool gate_passed = false;                          // kPath: the gate let it go
 };
 
 // the tool poses of a move, false when it names no target (an unknown name is the caller's to report)
@@ -96,6 +98,8 @@ struct PrimitiveRunner::Impl {
   double previous_opening = -1;
   double open_from = -1;
   double path_time = 0;  // time along the current path, advanced by dt x speed
+  MotionGate gate;       // asked before each motion
+  double waited = 0;     // seconds held at the gate
 
   explicit Impl(const Arm& a, std::vector<job::Primitive> s)
       : arm(a), specs(std::move(s)), open_width(openWidth(a)), last_opening(open_width) {}
@@ -151,6 +155,7 @@ struct PrimitiveRunner::Impl {
       s.path = arm.planJointMove(q, ik.q);
       s.duration = s.path.duration();
       s.what = what;
+      s.target = target.position;
       out.push_back(std::move(s));
       q = ik.q;
       return true;
@@ -167,6 +172,7 @@ struct PrimitiveRunner::Impl {
       s.path = std::move(*path);
       s.duration = s.path.duration();
       s.what = what;
+      s.target = target.position;
       q = s.path.points.back();
       out.push_back(std::move(s));
       return true;
@@ -252,18 +258,47 @@ PrimitiveRunner::PrimitiveRunner(PrimitiveRunner&&) noexcept = default;
 PrimitiveRunner& PrimitiveRunner::operator=(PrimitiveRunner&&) noexcept = default;
 
 std::optional<double> PrimitiveRunner::estimate(const PrimitiveWorld& world, const Eigen::VectorXd& q0,
-                                                std::string* reason) const {
+                                                std::string* reason, std::vector<PlannedStep>* schedule) const {
   mj_copyData(world.scratch, world.model, world.data);
   auto steps = impl_->plan(world, q0, reason);
   if (!steps) return std::nullopt;
   double total = 0;
-  for (const Step& s : *steps) total += s.duration;
+  for (const Step& s : *steps) {
+    if (schedule != nullptr) schedule->push_back({total, total + s.duration, s.kind == Step::kPath, s.target});
+    total += s.duration;
+  }
   return total;
+}
+
+std::optional<std::vector<PlannedStep>> PrimitiveRunner::remaining(double now) const {
+  const Impl& m = *impl_;
+  if (m.sequence_start < 0) return std::nullopt;
+  std::vector<PlannedStep> out;
+  double t = 0;
+  for (std::size_t k = m.current; k < m.steps.size(); ++k) {
+    const Step& s = m.steps[k];
+    double left = s.duration;
+    if (k == m.current) left = std::max(0.0, s.duration - (s.kind == Step::kPath ? m.path_time : now - m.step_start));
+    out.push_back({t, t + left, s.kind == Step::kPath, s.target});
+    t += left;
+  }
+  return out;
 }
 
 void holdArm(const Arm& arm, const PrimitiveWorld& world, const Eigen::VectorXd& q, double opening) {
   arm.control(world.model, world.data, q, Eigen::VectorXd::Zero(arm.dofs()));
   arm.commandGripper(world.data, opening);
+}
+
+void PrimitiveRunner::setGate(MotionGate gate) { impl_->gate = std::move(gate); }
+
+double PrimitiveRunner::waited() const { return impl_->waited; }
+
+const Eigen::Vector3d* PrimitiveRunner::heading() const {
+  const Impl& m = *impl_;
+  if (m.current >= m.steps.size()) return nullptr;
+  const Step& s = m.steps[m.current];
+  return s.kind == Step::kPath && s.gate_passed ? &s.target : nullptr;
 }
 
 void PrimitiveRunner::hold(const PrimitiveWorld& world) const {
@@ -294,7 +329,9 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
     m.current = 0;
     m.step_start = now;
   }
-  if (now - m.sequence_start > m.timeout) return failed("timeout after " + std::to_string(m.timeout) + " s of simulation time");
+  if (now - m.sequence_start - m.waited > m.timeout) {
+    return failed("timeout after " + std::to_string(m.timeout) + " s of simulation time");
+  }
 
   // a carried part must stay where it was grasped, in the tool frame
   if (!m.held.empty()) {
@@ -312,6 +349,15 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
     bool done = false;
     switch (s.kind) {
       case Step::kPath: {
+        // a motion starts when its gate lets it (a shared zone is free); until then the arm holds
+        if (!s.gate_passed && m.gate && !m.gate(s.target)) {
+          m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
+          m.arm.commandGripper(world.data, m.last_opening);
+          m.waited += dt;
+          m.step_start = now;
+          return std::nullopt;
+        }
+        s.gate_passed = true;
         // a path runs on its own clock, which slows and stops with the speed scale
         Eigen::VectorXd q(m.arm.dofs()), qd(m.arm.dofs());
         const double path_t = m.path_time;

@@ -849,12 +849,13 @@ class MjcfImporter {
       const int conaffinity = integerOf(k, "conaffinity", "1");
       const int group = integerOf(k, "group", "0");
       const bool visual = (contype == 0 && conaffinity == 0) || group == 1 || group == 2;
-      k.set("conaffinity", "0");
       if (visual) {
+        k.set("conaffinity", "0");
         k.set("contype", "0");
         k.set("group", "1");
       } else if (in_finger) {
         k.set("contype", std::to_string(contact_bits::kPad));
+        k.set("conaffinity", std::to_string(contact_bits::kPadAffinity));
         k.set("group", "3");
         k.set("priority", "1");
         k.set("condim", "4");
@@ -864,6 +865,7 @@ class MjcfImporter {
         pads_[&body].push_back(&k);
       } else {
         k.set("contype", std::to_string(contact_bits::kArm));
+        k.set("conaffinity", std::to_string(contact_bits::kArmAffinity));
         k.set("group", "3");
       }
     }

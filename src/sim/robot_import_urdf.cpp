@@ -799,7 +799,7 @@ class UrdfImporter {
       const std::string gname = body.name + "_collision" + std::to_string(idx++);
       if (body.finger) {
         os << in2 << "<geom name=\"" << gname << "\" " << g.shape << " " << poseAttrs(g.pose) << " contype=\""
-           << contact_bits::kPad << "\" conaffinity=\"0\" group=\"3\" mass=\"0\" priority=\"1\" condim=\"4\" friction=\""
+           << contact_bits::kPad << "\" conaffinity=\"" << contact_bits::kPadAffinity << "\" group=\"3\" mass=\"0\" priority=\"1\" condim=\"4\" friction=\""
            << kPadFriction << "\" solref=\"" << kPadSolref << "\" solimp=\"" << kPadSolimp
            << "\" rgba=\"0.9 0.2 0.2 0.4\"/>\n";
         // the touch site wraps the first pad so that its contacts fall inside the site volume
@@ -810,7 +810,7 @@ class UrdfImporter {
         }
       } else {
         os << in2 << "<geom name=\"" << gname << "\" " << g.shape << " " << poseAttrs(g.pose) << " contype=\""
-           << contact_bits::kArm << "\" conaffinity=\"0\" group=\"3\" mass=\"0\" condim=\"3\" rgba=\"0.5 0.5 0.5 0.3\"/>\n";
+           << contact_bits::kArm << "\" conaffinity=\"" << contact_bits::kArmAffinity << "\" group=\"3\" mass=\"0\" condim=\"3\" rgba=\"0.5 0.5 0.5 0.3\"/>\n";
       }
     }
     if (body.finger) {

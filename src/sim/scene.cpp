@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <set>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -324,18 +325,20 @@ std::string partToMjcf(const PartKind& kind, const std::string& name,
 }
 
 BufferSizes sceneBufferSizes(const mjModel* m) {
-  // contacts: only geoms with a conaffinity accept them (here the parts and the people); one such
-  // geom rests on a few points (a box on the table on 4, each foot sphere of a cylinder on 1),
-  // so 2 per geom plus a fixed reserve covers piles, grasps and pushes with margin
+  // contacts: only geoms with a conaffinity accept them (the parts, the people and the arms' links and
+  // pads); a part or a person's geom rests on a few points (a box on the table on 4, each foot sphere
+  // of a cylinder on 1), so 2 per geom plus a fixed reserve covers piles, grasps and pushes with margin.
+  // An arm's link touches something only by accident (the planner keeps them clear): 1 per link geom
   int receivers = 0;
   int rich_pads = 0;  // extra rows of geoms whose condim exceeds 3 (the finger pads)
   for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_conaffinity[g] != 0 && m->geom_bodyid[g] != 0) ++receivers;
+    const bool robot = m->geom_contype[g] == contact_bits::kArm || m->geom_contype[g] == contact_bits::kPad;
+    if (m->geom_conaffinity[g] != 0 && m->geom_bodyid[g] != 0) receivers += robot ? 1 : 2;
     if (m->geom_condim[g] > 3 && (m->geom_contype[g] | m->geom_conaffinity[g]) != 0) {
       rich_pads += 4 * (m->geom_condim[g] - 3);
     }
   }
-  const int contacts = 2 * receivers + 32;
+  const int contacts = receivers + 32;
 
   // rows: condim 3 contacts take 3 (elliptic cone) or 4 (pyramidal), one per limit and friction
   // loss, an active equality all of its rows; inactive welds that share body1 (a hand) carry one
@@ -463,14 +466,22 @@ SceneText generateScene(const SceneSpec& spec) {
   return scene;
 }
 
-Scene compileScene(SceneText text) {
-  Scene scene;
+namespace {
+
+ModelPtr compileText(const SceneText& text) {
   try {
-    scene.model = mujoco::compileModel(text.xml, text.template_path, text.files);
+    return mujoco::compileModel(text.xml, text.template_path, text.files);
   } catch (const mujoco::CompileError& e) {
     throw std::runtime_error("buildScene: MuJoCo failed to compile the scene built from '" + text.template_path +
                              "': " + e.reason());
   }
+}
+
+}  // namespace
+
+Scene compileScene(SceneText text) {
+  Scene scene;
+  scene.model = compileText(text);
   // the template's <size> fits no particular scene: size the buffers from what was built
   const BufferSizes sizes = sceneBufferSizes(scene.model.get());
   scene.model->nconmax = sizes.nconmax;

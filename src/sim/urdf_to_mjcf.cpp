@@ -150,7 +150,7 @@ class Converter {
       if (is_pad_link) {
         body_ << in2 << "<geom name=\"" << gname << "\" " << geomShape(*col->geometry, link.name)
               << " " << poseAttrs(col->origin) << " contype=\"" << contact_bits::kPad
-              << "\" conaffinity=\"0\" group=\"3\" mass=\"0\" priority=\"1\" condim=\"4\" friction=\""
+              << "\" conaffinity=\"" << contact_bits::kPadAffinity << "\" group=\"3\" mass=\"0\" priority=\"1\" condim=\"4\" friction=\""
               << kPadFriction << "\" solref=\"" << kPadSolref << "\" solimp=\"" << kPadSolimp
               << "\" rgba=\"0.9 0.2 0.2 0.4\"/>\n";
         // the touch site wraps the pad so that its contacts fall inside the site volume
@@ -163,7 +163,7 @@ class Converter {
       } else {
         body_ << in2 << "<geom name=\"" << gname << "\" " << geomShape(*col->geometry, link.name)
               << " " << poseAttrs(col->origin) << " contype=\"" << contact_bits::kArm
-              << "\" conaffinity=\"0\" group=\"3\" mass=\"0\" condim=\"3\" rgba=\"0.5 0.5 0.5 0.3\"/>\n";
+              << "\" conaffinity=\"" << contact_bits::kArmAffinity << "\" group=\"3\" mass=\"0\" condim=\"3\" rgba=\"0.5 0.5 0.5 0.3\"/>\n";
       }
     }
     if (is_pad_link) {

@@ -289,7 +289,8 @@ TEST_F(ArmChainTest, SevenJointArmPicksAndPlaces) {
   model.urdf = modelsDir() + "/arm7.urdf";
   model.tool = "flange";
   spec.arms.push_back({"seven", {-0.45, -0.3, 0.75}, M_PI / 2, model});
-  spec.parts.push_back({"cube", "part_cube", {-0.45, 0.12, 0.75 + partKind("cube").half_height}});
+  // beside the bin (the open fingers reach 5 cm to either side of the cube)
+  spec.parts.push_back({"cube", "part_cube", {-0.35, 0.12, 0.75 + partKind("cube").half_height}});
   Scene scene = buildScene(spec);
   const mjModel* m = scene.model.get();
   const Arm arm(m, scene.arms[0]);

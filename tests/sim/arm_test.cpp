@@ -21,9 +21,10 @@ class ArmTest : public workcell::testing::MujocoTest {
     SceneSpec spec;
     spec.arms.push_back({"left", {-0.45, -0.3, 0.75}, M_PI / 2});
     for (const auto& kind : partKinds()) spec.parts.push_back({kind, "part_" + kind, {0, 0, 0}});
-    // the parts in a row on the table, in front of the arm
+    // the parts in a row on the table, in front of the arm, clear of the bin and the tray (the open
+    // fingers reach 5 cm to either side of a part)
     for (std::size_t k = 0; k < spec.parts.size(); ++k) {
-      spec.parts[k].pos = {-0.65 + 0.1 * static_cast<double>(k), 0.12, 0.75 + partKind(spec.parts[k].kind).half_height};
+      spec.parts[k].pos = {-0.42 + 0.1 * static_cast<double>(k), 0.15, 0.75 + partKind(spec.parts[k].kind).half_height};
     }
     scene_ = buildScene(spec);
     data_.reset(mj_makeData(scene_.model.get()));
@@ -148,7 +149,7 @@ class GraspTest : public ArmTest, public ::testing::WithParamInterface<int> {
 };
 
 // Tests that each part kind is grasped by friction, stays within 1 cm of its grasp pose while carried
-// 0.5 m, and lies in the slot after release.
+// 0.5 m (0.25 m along the table and back), and lies in the slot after release.
 TEST_P(GraspTest, PickCarryPlace) {
   const std::string kind = partKinds()[static_cast<std::size_t>(GetParam())];
   const std::string part = "part_" + kind;
@@ -163,7 +164,9 @@ TEST_P(GraspTest, PickCarryPlace) {
   double worst = 0, travelled = 0;
   Eigen::Vector3d last = start;
   const mjModel* m = scene_.model.get();
-  for (const Eigen::Vector3d& to : {Eigen::Vector3d(start + Eigen::Vector3d(0.25, 0, 0)), start}) {
+  // (towards the middle of the arm's reach)
+  const double along = start.x() < -0.3 ? 0.25 : -0.25;
+  for (const Eigen::Vector3d& to : {Eigen::Vector3d(start + Eigen::Vector3d(along, 0, 0)), start}) {
     PrimitiveRunner carry(*arm_, {job::MovePrimitive{.position = job::Vec3{to.x(), to.y(), to.z()}}});
     std::optional<PrimitiveOutcome> out;
     for (int n = 0; n < 20000 && !out; ++n) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -47,12 +48,34 @@ TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
   EXPECT_EQ(first.figures.parts_lost, 0);
   EXPECT_EQ(first.executor, "physics");
   EXPECT_TRUE(first.figures.fault.empty()) << first.figures.fault;
+  // the shared zones: one holder at a time, and the seconds each task waited for one
+  std::map<std::string, double> waited;
+  std::map<std::string, std::string> holder;
+  int turns = 0;
+  for (const auto& e : first.events.parsed()) {
+    const std::string type = e["type"];
+    if (type == "enter_zone") {
+      EXPECT_EQ(holder[e["zone"]], "") << "two workers in zone " << e["zone"] << " at t=" << e["t"];
+      holder[e["zone"]] = e["worker"];
+      waited[e["task"]] += e["waited"].get<double>();
+      turns += e["waited"].get<double>() > 0 ? 1 : 0;
+    } else if (type == "leave_zone") {
+      EXPECT_EQ(holder[e["zone"]], e["worker"].get<std::string>());
+      holder[e["zone"]] = "";
+    }
+  }
+  // the kit tasks go two at a time to slots 9 and 27 cm apart, too close for two grippers: they took turns
+  EXPECT_GE(turns, 1);
   std::set<std::string> workers;
   for (const auto& t : first.tasks) {
     workers.insert(t.worker);
-    // a robot's estimate is its planned duration; a person's time varies by design
+    // a robot's estimate is its planned duration (and the wait it expects); a person's time varies by design
     if (t.worker == "ana") continue;
-    EXPECT_NEAR(t.measured, t.estimated, 0.2 * t.estimated) << t.task;
+    EXPECT_NEAR(t.measured - waited[t.task], t.estimated, 0.2 * t.estimated) << t.task << " waited " << waited[t.task];
+  }
+  // full collisions: no robot went into another or into a fixture by 2 mm or more
+  for (const auto& c : first.figures.contacts) {
+    if (c.pair_class == "robot_robot" || c.pair_class == "robot_fixture") EXPECT_LT(c.max_penetration, 0.002) << c.pair_class;
   }
   // both arms work, the allocation following who is closer, and the person does the human tasks
   EXPECT_EQ(workers, (std::set<std::string>{"left", "right", "ana"}));
@@ -150,7 +173,10 @@ TEST(SeparationTest, ArmSlowsStopsAndResumes) {
   episode::EventLog log;
   shared.takeEvents(log);
   std::vector<std::string> types;
-  for (const auto& e : log.parsed()) types.push_back(e["type"]);
+  for (const auto& e : log.parsed()) {
+    // the speed changes; the shared zones the arm went through log events of their own
+    if (e.contains("speed")) types.push_back(e["type"]);
+  }
   ASSERT_FALSE(types.empty());
   EXPECT_NE(std::find(types.begin(), types.end(), "stop"), types.end());
   EXPECT_EQ(types.back(), "resume");

@@ -719,7 +719,7 @@ TEST_F(MjcfImportTest, OwnFingersFromDegreeModel) {
   const int col = mj_name2id(m.get(), mjOBJ_GEOM, "p_link3_collision");
   EXPECT_EQ(m->geom_type[col], mjGEOM_CAPSULE);
   EXPECT_EQ(m->geom_contype[col], contact_bits::kArm);
-  EXPECT_EQ(m->geom_conaffinity[col], 0);
+  EXPECT_EQ(m->geom_conaffinity[col], contact_bits::kArmAffinity);
   EXPECT_EQ(m->geom_group[col], 3);
   const int pad = mj_name2id(m.get(), mjOBJ_GEOM, "p_finger_b_pad");
   EXPECT_EQ(m->geom_contype[pad], contact_bits::kPad);

@@ -117,6 +117,9 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
     std::string reason;
   };
   PrimitiveWorld world() const;
+  // the planned duration of the task's primitives from the ready pose (cached), NaN when it cannot be
+  // planned; a person's nominal time
+  double plannedDuration(const std::string& task, const std::string& worker) const;
   void stepOnce();
   // ends the episode: the running tasks fail with why, and nothing more is simulated
   void fail(const std::string& why);
@@ -135,6 +138,12 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::map<std::string, std::string> busy_;             // worker -> running task
   std::map<std::string, Running> tasks_;
   mutable std::map<std::pair<std::string, std::string>, double> estimates_;
+  // the planned steps behind each robot estimate, for the expected waits at shared zones
+  mutable std::map<std::pair<std::string, std::string>, std::vector<PlannedStep>> schedules_;
+  // when a schedule's tool is in zone k: [from, to) intervals, the exit motion included; a schedule
+  // that ends inside adds the way home; `inside` says whether it starts inside
+  std::vector<std::pair<double, double>> zoneIntervals(const std::vector<PlannedStep>& schedule, int k,
+                                                       bool inside) const;
   bt::ManualClock clock_;
   long steps_ = 0;
   double physics_seconds_ = 0;
@@ -146,12 +155,42 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::unique_ptr<ContactMonitor> contacts_;
   // per arm: the speed scale last reported (1 full, 0 stopped), and what is waiting to be logged
   std::map<std::string, double> reported_scale_;
+  // what happened since the last takeEvents, in time order: speed changes near a person ("slowdown",
+  // "stop", "resume") and the shared zones' "wait_zone", "enter_zone" and "leave_zone"
   struct PendingEvent {
     double t;
-    std::string worker, task;
-    double scale, distance;
+    std::string type, worker, task;
+    double scale = 0, distance = 0;  // speed changes
+    std::string zone, holder;        // zones: the zone, and who holds it (wait_zone)
+    double waited = 0;               // enter_zone: seconds waited for it
   };
   std::vector<PendingEvent> pending_;
+
+  // a shared zone: a box site "zone_NAME" of the scene, held by one worker at a time
+  struct Zone {
+    std::string name;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: the box's axes in the world
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();
+    std::string holder;   // the worker holding it, or empty
+    double since = 0;     // when it was taken
+  };
+  std::vector<Zone> zones_;
+  std::map<std::string, std::pair<std::string, double>> waiting_;  // worker -> (zone waited for, since)
+  // the first zone holding p (grown by margin on every side), or -1
+  int zoneAt(const Eigen::Vector3d& p, double margin = 0) const;
+  // lets worker's motion to target go when its zone is free or the worker's; else logs the wait
+  bool passZone(const std::string& worker, const std::string& task, const Eigen::Vector3d& target);
+  // frees the zones each arm has left (its tool outside, its motion not heading in)
+  void releaseZones(const mjData* d);
+  // the task's expected wait for the shared zones its motions go into, held by other workers now
+  double expectedZoneWait(const job::Task& task, const std::string& worker) const;
+  // the path of an idle arm back to its ready pose (home_) after a task
+  struct Return {
+    JointPath path;
+    double time = 0;
+  };
+  std::map<std::string, Return> returning_;
   // MuJoCo's warnings since the last takeEvents, and the first fault (the episode ends on it)
   std::vector<std::pair<double, std::string>> warnings_;
   mujoco::WarningCounts seen_{};

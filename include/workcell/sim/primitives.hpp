@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -23,6 +24,15 @@ struct PrimitiveWorld {
   int partBody(const std::string& name) const;
 };
 
+/// One step of a planned sequence: when it starts and ends (seconds from the sequence's start, or from
+/// now for what remains of a running one) and, for a motion, where it takes the tool centre point.
+struct PlannedStep {
+  double start = 0;
+  double end = 0;
+  bool motion = false;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+};
+
 /// The outcome of a primitive that ended.
 struct PrimitiveOutcome {
   bool ok = true;
@@ -43,13 +53,25 @@ class PrimitiveRunner {
   /// The planned duration of the whole sequence from joint angles q0 with the gripper at opening0;
   /// nullopt (with the reason) when some primitive cannot be planned.
   std::optional<double> estimate(const PrimitiveWorld& world, const Eigen::VectorXd& q0,
-                                 std::string* reason = nullptr) const;
+                                 std::string* reason = nullptr, std::vector<PlannedStep>* schedule = nullptr) const;
+  /// What remains of the running sequence, its times from now; nullopt before its first step (nothing
+  /// planned yet).
+  std::optional<std::vector<PlannedStep>> remaining(double now) const;
   /// Advances by one physics step of dt at time now: writes the arm's controls. speed scales the motion
   /// along planned paths (1 full, 0 stopped: speed and separation monitoring). Returns the outcome when
   /// the sequence ended (all done, or one failed), nullopt while it runs.
   std::optional<PrimitiveOutcome> step(const PrimitiveWorld& world, double now, double dt, double speed = 1.0);
   /// Holds the arm still at its last command (used while no task runs).
   void hold(const PrimitiveWorld& world) const;
+  /// Asked before each motion of the sequence starts, with where it takes the tool centre point: true
+  /// lets it go, false holds the arm where it is and asks again at the next step (a shared zone that
+  /// another worker holds). No gate: every motion goes.
+  using MotionGate = std::function<bool(const Eigen::Vector3d& target)>;
+  void setGate(MotionGate gate);
+  /// Seconds of simulation time the sequence has waited at its gate; they do not count to its timeout.
+  double waited() const;
+  /// Where the current motion takes the tool, once it has passed the gate; null between motions.
+  const Eigen::Vector3d* heading() const;
   /// The estimate made when the sequence started.
   double startEstimate() const { return start_estimate_; }
 

@@ -5,7 +5,10 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include <mujoco/mujoco.h>
 
 #include "workcell/mujoco/compile.hpp"
 
@@ -23,7 +26,15 @@ inline constexpr int kStatic = 1;  ///< floor, table, bins, tray
 inline constexpr int kPart = 2;    ///< free parts (the only geoms with conaffinity)
 inline constexpr int kArm = 4;     ///< arm links and gripper body
 inline constexpr int kPad = 8;     ///< finger pads
+inline constexpr int kHuman = 16;  ///< the people's bodies (human_contact_bits::kHuman)
 inline constexpr int kPartAffinity = kStatic | kPart | kArm | kPad;  ///< parts touch everything
+/// Arm links touch fixtures, arm links and pads (their own arm's and the others') and people; parts
+/// touch them through kPartAffinity. Within an arm, pairs of links that always touch are excluded
+/// (selfCollisionExclusions).
+inline constexpr int kArmAffinity = kStatic | kArm | kPad | kHuman;
+/// Finger pads touch what arm links touch except other pads: a gripper's own pads meet only when it
+/// closes on nothing, and their touch sensors must feel parts alone.
+inline constexpr int kPadAffinity = kStatic | kArm | kHuman;
 }  // namespace contact_bits
 
 /// How an arm holds parts.
@@ -100,8 +111,22 @@ using UrdfArmMjcf = RobotMjcf;
 /// models_dir/gripper.urdf for GripperMode::kWorkcell), resolves package:// and relative mesh paths,
 /// and converts it with every name prefixed. Throws std::runtime_error naming the model file and the
 /// link or joint.
+/// Self-collision is on, as an SRDF sets it: the arm compiled alone gives the pairs that never collide
+/// (selfCollisionExclusions), written as <exclude> elements into RobotMjcf::contacts.
 RobotMjcf importRobot(const RobotModelSpec& spec, const std::string& prefix, const MountPose& mount,
                       const std::string& models_dir);
+
+/// importRobot() without the self-collision exclusions.
+RobotMjcf importRobotModel(const RobotModelSpec& spec, const std::string& prefix, const MountPose& mount,
+                           const std::string& models_dir);
+
+/// The body pairs of each arm of a compiled model that never collide with each other, as an SRDF's
+/// disabled collisions: links adjacent through bodies without collision geometry, links in contact in
+/// the reference pose or in every one of 32 poses drawn across the joint ranges (a fixed generator).
+/// (Finger pads never collide with pads: kPadAffinity.) Parent and child are left out where MuJoCo never collides them (the
+/// parent moves). By body name; sorted by body id.
+std::vector<std::pair<std::string, std::string>> selfCollisionExclusions(const mjModel* m,
+                                                                         const std::vector<RobotMjcf>& arms);
 
 /// Converts a URDF arm (text) into MJCF fragments with every name prefixed, the shipped arm's way: the
 /// link "tcp" is the tool and the prismatic joints are the fingers; throws std::runtime_error.
