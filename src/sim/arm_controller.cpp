@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "workcell/sim/arm.hpp"
+#include <iomanip>
+#include <sstream>
 #include "workcell/sim/mujoco_handles.hpp"
 
 namespace workcell::sim {
@@ -587,6 +589,44 @@ IkResult IkCache::solve(const Arm& arm, mjData* scratch, const Pose& target, con
   if (entries_.size() >= capacity_) entries_.clear();
   entries_.emplace(std::move(key), r);
   return r;
+}
+
+std::optional<std::string> Arm::pathCollision(mjData* scratch, const JointPath& path, double step) const {
+  if (path.points.empty()) return std::nullopt;
+  const int root = model_->body_rootid[model_->site_bodyid[tcp_site_]];
+  auto obstacle = [this, root](int geom) {
+    const int other = model_->body_rootid[model_->geom_bodyid[geom]];
+    if (other == root) return false;
+    // parts (free bodies) and people (mocap bodies) are not obstacles
+    if (other != 0 && model_->body_mocapid[other] >= 0) return false;
+    if (other != 0 && model_->body_jntnum[other] > 0 && model_->jnt_type[model_->body_jntadr[other]] == mjJNT_FREE) {
+      return false;
+    }
+    return true;
+  };
+  const double duration = path.duration();
+  Eigen::VectorXd q(dofs()), qd(dofs());
+  for (double t = 0;; t = std::min(duration, t + step)) {
+    path.sample(t, q, qd);
+    for (int k = 0; k < dofs(); ++k) scratch->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
+    mj_kinematics(model_, scratch);
+    mj_collision(model_, scratch);
+    for (int c = 0; c < scratch->ncon; ++c) {
+      const mjContact& con = scratch->contact[c];
+      if (con.dist >= 0) continue;
+      const bool mine1 = model_->body_rootid[model_->geom_bodyid[con.geom1]] == root;
+      const bool mine2 = model_->body_rootid[model_->geom_bodyid[con.geom2]] == root;
+      if (mine1 == mine2 || !obstacle(mine1 ? con.geom2 : con.geom1)) continue;
+      const char* a = mj_id2name(model_, mjOBJ_GEOM, mine1 ? con.geom1 : con.geom2);
+      const char* b = mj_id2name(model_, mjOBJ_GEOM, mine1 ? con.geom2 : con.geom1);
+      std::ostringstream os;
+      os << (a != nullptr ? a : "a link") << " into " << (b != nullptr ? b : "a fixture") << " at " << std::fixed
+         << std::setprecision(2) << t << " s";
+      return os.str();
+    }
+    if (t >= duration) break;
+  }
+  return std::nullopt;
 }
 
 JointPath Arm::planJointMove(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {

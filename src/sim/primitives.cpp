@@ -12,6 +12,7 @@ constexpr double kApproachHeight = 0.12;  // metres above a part or slot before 
 constexpr double kOpenWidth = 0.04;       // finger opening when open, unless the fingers open less wide
 constexpr double kLinearSpeed = 0.15;     // m/s for straight-line approach and retreat
 constexpr double kLostDistance = 0.02;    // a carried part that drifts this far from its grasp has slipped
+constexpr double kClearance = 0.15;       // metres the tool rises above both ends to go round a collision
 
 // the tool pointing straight down, turned by yaw about the vertical
 Eigen::Quaterniond toolDown(double yaw) {
@@ -144,27 +145,67 @@ struct PrimitiveRunner::Impl {
       if (reason != nullptr) *reason = why;
       return std::nullopt;
     };
+    auto motion = [&](JointPath path, const Eigen::Vector3d& target, const std::string& what) {
+      Step s;
+      s.kind = Step::kPath;
+      s.path = std::move(path);
+      s.duration = s.path.duration();
+      s.what = what;
+      s.target = target;
+      out.push_back(std::move(s));
+    };
     auto jointMoveTo = [&](const Pose& target, const std::string& what) -> bool {
-      const IkResult ik = arm.inverseKinematics(w.scratch, target, q);
+      IkResult ik = arm.inverseKinematics(w.scratch, target, q);
       if (!ik.ok) {
         if (reason != nullptr) *reason = what + ": " + ik.reason;
         return false;
       }
-      Step s;
-      s.kind = Step::kPath;
-      s.path = arm.planJointMove(q, ik.q);
-      s.duration = s.path.duration();
-      s.what = what;
-      s.target = target.position;
-      out.push_back(std::move(s));
-      q = ik.q;
-      return true;
+      JointPath path = arm.planJointMove(q, ik.q);
+      const std::optional<std::string> hit = arm.pathCollision(w.scratch, path);
+      if (!hit) {
+        motion(std::move(path), target.position, what);
+        q = ik.q;
+        return true;
+      }
+      // the direct path collides: go round above, the tool raised clear of both ends: over to above the
+      // target and straight down onto it, else first straight up from where it is
+      const Pose from = arm.forwardKinematics(w.scratch, q);
+      const double clear = std::max(from.position.z(), target.position.z()) + kClearance;
+      Pose over = target, up = from;
+      over.position.z() = clear;
+      up.position.z() = clear;
+      for (const std::vector<Pose>& route : {std::vector<Pose>{over, target}, std::vector<Pose>{up, over, target}}) {
+        std::vector<std::pair<JointPath, Eigen::Vector3d>> legs;
+        Eigen::VectorXd at = q;
+        bool ok = true;
+        for (const Pose& via : route) {
+          const IkResult leg = arm.inverseKinematics(w.scratch, via, at);
+          if (!leg.ok) { ok = false; break; }
+          JointPath p = arm.planJointMove(at, leg.q);
+          if (arm.pathCollision(w.scratch, p)) { ok = false; break; }
+          legs.emplace_back(std::move(p), via.position);
+          at = leg.q;
+        }
+        if (!ok) continue;
+        for (std::size_t k = 0; k < legs.size(); ++k) {
+          motion(std::move(legs[k].first), legs[k].second, k + 1 < legs.size() ? what + " (round a collision)" : what);
+        }
+        q = at;
+        return true;
+      }
+      if (reason != nullptr) *reason = what + ": the path collides (" + *hit + ") and no way round above it is clear";
+      return false;
     };
     auto lineTo = [&](const Pose& target, const std::string& what) -> bool {
       std::string why;
       auto path = arm.planLinearMove(w.scratch, q, target, kLinearSpeed, &why);
       if (!path) {
         if (reason != nullptr) *reason = what + ": " + why;
+        return false;
+      }
+      // a straight approach or retreat has no way round: one that collides fails
+      if (const auto hit = arm.pathCollision(w.scratch, *path)) {
+        if (reason != nullptr) *reason = what + ": the path collides (" + *hit + ")";
         return false;
       }
       Step s;

@@ -1,5 +1,6 @@
 // Contacts and physics settings: the contact report's classes, a job's `physics:` settings, and the
 // exported model.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -8,15 +9,20 @@
 #include "workcell/mujoco/compile.hpp"
 #include "workcell/sim/contact_monitor.hpp"
 #include "workcell/sim/physics_executor.hpp"
+#include "workcell/sim/primitives.hpp"
+#include "workcell/sim/scene.hpp"
 
 namespace workcell::sim {
 namespace {
 
+// the shipped kitting job without its physics settings
 std::string kittingText() {
   std::ifstream in(WORKCELL_JOBS_DIR "/kitting/job.yaml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("physics:", 0) != 0) text += line + "\n";
+  }
+  return text;
 }
 
 job::Job kittingWith(const std::string& extra) {
@@ -87,9 +93,7 @@ TEST(PhysicsSettingsTest, TheJobsIntegratorAndTimestepAreSimulated) {
   const PhysicsExecutor b(kittingWith("physics: {integrator: rk4}\n"));
   EXPECT_EQ(b.model()->opt.integrator, mjINT_RK4);
   EXPECT_DOUBLE_EQ(b.model()->opt.timestep, 0.002);
-  std::string plain = kittingText();
-  plain = plain.substr(0, plain.find("\nphysics:"));
-  const job::Job none = job::parseJob(plain + "\n", WORKCELL_JOBS_DIR "/kitting/job.yaml");
+  const job::Job none = job::parseJob(kittingText(), WORKCELL_JOBS_DIR "/kitting/job.yaml");
   EXPECT_TRUE(none.physics.integrator.empty());
   EXPECT_FALSE(none.physics.timestep);
   const PhysicsExecutor c(none);
@@ -117,6 +121,159 @@ TEST(SceneExportTest, TheExportedModelCompilesToTheEpisodesModel) {
   for (int g = 0; g < m->ngeom; ++g) {
     EXPECT_EQ(back->geom_contype[g], m->geom_contype[g]) << mj_id2name(m, mjOBJ_GEOM, g);
     EXPECT_EQ(back->geom_conaffinity[g], m->geom_conaffinity[g]) << mj_id2name(m, mjOBJ_GEOM, g);
+  }
+}
+
+// Two shipped arms on the -y edge of the table, each in its ready pose, for planning tests.
+class TwoArmsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SceneSpec spec;
+    spec.arms.push_back({"left", {-0.45, -0.3, 0.75}, M_PI / 2});
+    spec.arms.push_back({"right", {0.45, -0.3, 0.75}, M_PI / 2});
+    scene_ = buildScene(spec);
+    data_.reset(mj_makeData(scene_.model.get()));
+    scratch_.reset(mj_makeData(scene_.model.get()));
+    mj_forward(scene_.model.get(), data_.get());
+    left_ = std::make_unique<Arm>(scene_.model.get(), scene_.arms[0]);
+    right_ = std::make_unique<Arm>(scene_.model.get(), scene_.arms[1]);
+    pose(*left_, 0, {-0.45, 0.1, 1.1});
+    pose(*right_, 1, {0.45, 0.1, 1.1});
+  }
+
+  // puts an arm's tool at `at`, pointing down
+  void pose(const Arm& arm, std::size_t index, const Eigen::Vector3d& at) {
+    Pose p;
+    p.position = at;
+    p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+    mj_copyData(scratch_.get(), scene_.model.get(), data_.get());
+    const IkResult ik = arm.inverseKinematics(scratch_.get(), p, arm.jointPositions(data_.get()));
+    ASSERT_TRUE(ik.ok) << ik.reason;
+    for (int k = 0; k < arm.dofs(); ++k) {
+      const std::string& joint = scene_.arms[index].arm_joints[static_cast<std::size_t>(k)];
+      data_->qpos[scene_.model->jnt_qposadr[mj_name2id(scene_.model.get(), mjOBJ_JOINT, joint.c_str())]] = ik.q[k];
+    }
+    mj_forward(scene_.model.get(), data_.get());
+  }
+
+  // plans a move of the left tool to `to`: its motions, or the reason it cannot be planned
+  std::optional<std::vector<PlannedStep>> planMove(const Eigen::Vector3d& to, std::string& reason) {
+    PrimitiveRunner runner(*left_, {job::MovePrimitive{.position = job::Vec3{to.x(), to.y(), to.z()}}});
+    std::vector<PlannedStep> schedule;
+    const PrimitiveWorld world{scene_.model.get(), data_.get(), scratch_.get()};
+    if (!runner.estimate(world, left_->jointPositions(data_.get()), &reason, &schedule)) return std::nullopt;
+    return schedule;
+  }
+
+  Scene scene_;
+  DataPtr data_, scratch_;
+  std::unique_ptr<Arm> left_, right_;
+};
+
+// Tests that a move that would take the tool into the table fails before it runs, with a reason that
+// names the table, and that a move above it is one straight motion.
+TEST_F(TwoArmsTest, AMoveThroughTheTableFailsWithAReason) {
+  std::string reason;
+  EXPECT_FALSE(planMove({-0.3, 0.1, 0.7}, reason).has_value());
+  EXPECT_THAT(reason, ::testing::HasSubstr("the path collides"));
+  EXPECT_THAT(reason, ::testing::HasSubstr("into table_top"));
+  const auto clear = planMove({-0.3, 0.1, 0.9}, reason);
+  ASSERT_TRUE(clear.has_value()) << reason;
+  EXPECT_EQ(clear->size(), 1u);
+}
+
+// Tests that a move whose direct path goes through the other arm goes round above it: over to above
+// the target, then down, while the direct path does collide with the other arm.
+TEST_F(TwoArmsTest, AMoveThroughTheOtherArmGoesRoundIt) {
+  // the right arm reaches across, its gripper low over the middle of the table
+  pose(*right_, 1, {-0.1, 0.0, 0.86});
+  std::string reason;
+  // the left tool from its ready pose to just past the right gripper, nearer the arms' edge
+  const auto plan = planMove({-0.1, -0.15, 0.9}, reason);
+  ASSERT_TRUE(plan.has_value()) << reason;
+  ASSERT_EQ(plan->size(), 2u) << "expected the move to be re-planned through a waypoint above";
+  EXPECT_GT((*plan)[0].target.z(), 1.1 + 0.1);  // above the higher end (the ready pose, 1.1 m)
+  // the direct joint path does collide with the right arm
+  Pose target;
+  target.position = {-0.1, -0.15, 0.9};
+  target.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  mj_copyData(scratch_.get(), scene_.model.get(), data_.get());
+  const Eigen::VectorXd q0 = left_->jointPositions(data_.get());
+  const IkResult ik = left_->inverseKinematics(scratch_.get(), target, q0);
+  ASSERT_TRUE(ik.ok);
+  const auto hit = left_->pathCollision(scratch_.get(), left_->planJointMove(q0, ik.q));
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_THAT(*hit, ::testing::HasSubstr("into right_"));
+}
+
+// Tests that the exported model shows the arms colliding with the table: a link geom's contact bits
+// meet the table top's.
+TEST(SceneExportTest, TheExportedArmsCollideWithTheTable) {
+  const ModelPtr m = mujoco::compileModel(exportScene(job::loadJob(WORKCELL_JOBS_DIR "/kitting")).xml, "exported.xml");
+  const int table = mj_name2id(m.get(), mjOBJ_GEOM, "table_top");
+  ASSERT_GE(table, 0);
+  int colliding = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = mj_id2name(m.get(), mjOBJ_GEOM, g);
+    if (name == nullptr || std::string_view(name).rfind("left_", 0) != 0) continue;
+    const bool meets = (m->geom_contype[g] & m->geom_conaffinity[table]) != 0 ||
+                       (m->geom_contype[table] & m->geom_conaffinity[g]) != 0;
+    colliding += meets ? 1 : 0;
+  }
+  EXPECT_GE(colliding, 9);  // every link, the gripper body and both pads of the left arm
+}
+
+// Tests that two arms sent into one shared zone at once take turns: one waits (wait_zone, naming the
+// holder), enters only after the other has left, and the arms never touch.
+TEST(ZonesTest, TwoArmsReachingIntoOneZoneTakeTurns) {
+  const std::string yaml = R"(job: turns
+costs: estimate
+workers:
+  - {name: left, kind: robot, mount: [-0.45, -0.3, 0.75, 90]}
+  - {name: right, kind: robot, mount: [0.45, -0.3, 0.75, 90]}
+parts:
+  - {name: cube, kind: cube, at: [0.6, 0.2, 0.785]}
+tasks:
+  - name: reach_left
+    duration: {left: 5}
+    primitives:
+      - {type: move, position: "-0.03 0.0 0.86"}
+  - name: reach_right
+    duration: {right: 5}
+    primitives:
+      - {type: move, position: "0.03 0.0 0.86"}
+groups:
+  - [reach_left, reach_right]
+)";
+  const job::Job job = job::parseJob(yaml, WORKCELL_JOBS_DIR "/kitting/turns.yaml");
+  PhysicsExecutor ex(job);
+  ASSERT_FALSE(ex.start("reach_left", "left").has_value());
+  ASSERT_FALSE(ex.start("reach_right", "right").has_value());
+  for (int k = 0; k < 2000 && (ex.progress("reach_left").state == episode::TaskState::kRunning ||
+                               ex.progress("reach_right").state == episode::TaskState::kRunning);
+       ++k) {
+    ex.advanceTo(ex.nextEventTime());
+  }
+  EXPECT_EQ(ex.progress("reach_left").state, episode::TaskState::kSucceeded) << ex.progress("reach_left").reason;
+  EXPECT_EQ(ex.progress("reach_right").state, episode::TaskState::kSucceeded) << ex.progress("reach_right").reason;
+  ex.advanceTo(ex.clock().now() + 3);  // both back home, out of the zone
+  episode::EventLog log;
+  ex.takeEvents(log);
+  std::vector<std::string> zone_events;
+  for (const auto& e : log.parsed()) {
+    if (!e.contains("zone")) continue;
+    EXPECT_EQ(e["zone"], "tray");
+    zone_events.push_back(e["type"].get<std::string>() + " " + e["worker"].get<std::string>());
+  }
+  // who came first may differ; the order of what follows may not
+  ASSERT_EQ(zone_events.size(), 5u) << ::testing::PrintToString(zone_events);
+  const std::string first = zone_events[0].substr(zone_events[0].find(' ') + 1);
+  const std::string second = first == "left" ? "right" : "left";
+  EXPECT_EQ(zone_events, (std::vector<std::string>{"enter_zone " + first, "wait_zone " + second, "leave_zone " + first,
+                                                   "enter_zone " + second, "leave_zone " + second}));
+  const episode::ExecutorFigures f = ex.figures();
+  for (const auto& c : f.contacts) {
+    if (c.pair_class == "robot_robot") EXPECT_EQ(c.steps, 0);
   }
 }
 

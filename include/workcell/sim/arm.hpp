@@ -116,6 +116,11 @@ class Arm {
   /// A joint-space move from q0 to q1 with one synchronised trapezoidal profile within the velocity and
   /// acceleration limits.
   JointPath planJointMove(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
+  /// Where the arm's collision geometry, moved along the path (sampled every `step` seconds and at its
+  /// end), first goes into a fixture or another arm as scratch holds them: "GEOM into OTHER at T s";
+  /// nullopt when the path is clear. Parts and people are not obstacles here (parts are what the arm
+  /// handles; people are kept clear by speed and separation monitoring). Writes the arm's joints of scratch.
+  std::optional<std::string> pathCollision(mjData* scratch, const JointPath& path, double step = 0.04) const;
   /// A straight-line move of the tool from the pose at q0 to target at a tool speed (m/s), solved by IK
   /// along the line and slowed down wherever a joint would exceed its velocity limit. Empty on IK failure.
   std::optional<JointPath> planLinearMove(mjData* scratch, const Eigen::VectorXd& q0, const Pose& target,

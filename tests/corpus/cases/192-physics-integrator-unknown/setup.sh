@@ -1,1 +1,1 @@
-printf 'physics: {integrator: verlet, timestep: 0.002}\n' >> job/job.yaml
+sed -i 's/^physics: .*/physics: {integrator: verlet, timestep: 0.002}/' job/job.yaml

@@ -1,1 +1,1 @@
-printf 'physics: {integrator: euler, timestep: 0.05}\n' >> job/job.yaml
+sed -i 's/^physics: .*/physics: {integrator: euler, timestep: 0.05}/' job/job.yaml

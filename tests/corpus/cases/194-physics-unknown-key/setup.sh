@@ -1,1 +1,1 @@
-printf 'physics: {gravity: 0}\n' >> job/job.yaml
+sed -i 's/^physics: .*/physics: {gravity: 0}/' job/job.yaml
