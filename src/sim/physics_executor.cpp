@@ -18,7 +18,9 @@ constexpr double kSlotTolerance = 0.025;  // a part within this horizontal dista
 constexpr std::string_view kZonePrefix = "zone_";  // box sites of this name are shared zones
 constexpr double kZoneWaitLimit = 60;
 // seconds an arm whose task ends in a shared zone is expected to take to leave it on its way home
-constexpr double kReturnAllowance = 1.0;  // seconds a motion may wait for a shared zone before its task fails
+constexpr double kReturnAllowance = 1.0;
+constexpr double kAtStation = 0.05;  // metres: a person this close to their mount is at their station
+constexpr double kReachRadius = 0.04;  // metres: the person's reaching arm, shoulder to hand  // seconds a motion may wait for a shared zone before its task fails
 
 std::size_t armIndex(const SceneSpec& spec, const std::string& name) {
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
@@ -34,6 +36,16 @@ double heldOpening(const Arm& arm, const mjData* d) {
 }
 
 }  // namespace
+
+PhysicsExecutor::PendingEvent PhysicsExecutor::pendingEvent(double t, std::string type, std::string worker,
+                                                            std::string task) {
+  PendingEvent e;
+  e.t = t;
+  e.type = std::move(type);
+  e.worker = std::move(worker);
+  e.task = std::move(task);
+  return e;
+}
 
 RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
   RobotModelSpec spec;
@@ -148,16 +160,11 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   }
   monitor_.protective = job.separation_protective;
   monitor_.minimum = job.separation_minimum;
-  if (!humans_.empty()) {
-    // the robots keep their distance from every person's body
-    human_points_ = [this](const mjData* d) {
-      std::vector<Eigen::Vector3d> points;
-      for (const auto& [name, proxy] : humans_) {
-        auto p = proxy->bodyPoints(d);
-        points.insert(points.end(), p.begin(), p.end());
-      }
-      return points;
-    };
+  // separation is measured on geometry: every collision geom of the people and of each arm
+  for (int g = 0; g < m->ngeom; ++g) {
+    if ((m->geom_contype[g] | m->geom_conaffinity[g]) == 0) continue;
+    if (contacts_->role(g) == ContactMonitor::Role::kHuman) human_geoms_.push_back(g);
+    if (contacts_->role(g) == ContactMonitor::Role::kRobot) arm_geoms_[arm_order_[static_cast<std::size_t>(contacts_->armOf(g))]].push_back(g);
   }
   // each arm starts in a ready pose: the tool 0.35 m above the table, 0.4 m in front of its base
   mj_forward(m, data_.get());
@@ -198,6 +205,55 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
 
 PhysicsExecutor::~PhysicsExecutor() = default;
 
+void PhysicsExecutor::stepBack(const std::string& person, const std::string& task) {
+  const job::Worker& w = *job_.findWorker(person);
+  human::HumanProxy& proxy = *humans_.at(person);
+  const Eigen::Vector3d at = proxy.rootPosition(data_.get());
+  if (std::hypot(at.x() - (*w.mount)[0], at.y() - (*w.mount)[1]) < kAtStation) return;
+  job::GotoSkill home;
+  home.position = job::Vec3{(*w.mount)[0], (*w.mount)[1], 0.0};
+  stepping_back_[person] = std::make_unique<human::HumanSkillRunner>(proxy, std::vector<job::Skill>{home});
+  pending_.push_back(pendingEvent(clock_.now(), "step_back", person, task));
+}
+
+std::string PhysicsExecutor::geomName(int geom) const {
+  if (geom < 0) return "point";
+  const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, geom);
+  return name != nullptr ? name : "geom " + std::to_string(geom);
+}
+
+std::vector<Capsule> PhysicsExecutor::peopleCapsules(const mjData* d) const {
+  std::vector<Capsule> out;
+  if (human_points_) {
+    // points given in place of the people (tests, other proxies): spheres of no size
+    for (const Eigen::Vector3d& p : human_points_(d)) out.push_back({p, p, 0.0, -1});
+    return out;
+  }
+  for (int g : human_geoms_) out.push_back(boundingCapsule(model_.get(), d, g));
+  // the arm that reaches: from the shoulder to wherever the hand is (the body's own arm geoms hang still)
+  for (const auto& [name, proxy] : humans_) {
+    const human::HumanPose pose = proxy->pose(d);
+    out.push_back({human::HumanProxy::shoulder(pose), pose.hand, kReachRadius, mj_name2id(model_.get(), mjOBJ_GEOM, (name + "_hand").c_str())});
+  }
+  return out;
+}
+
+std::vector<Capsule> PhysicsExecutor::armCapsules(const std::string& arm, const mjData* d, const std::string& held) const {
+  std::vector<Capsule> out;
+  auto geoms = arm_geoms_.find(arm);
+  if (geoms != arm_geoms_.end()) {
+    for (int g : geoms->second) out.push_back(boundingCapsule(model_.get(), d, g));
+  }
+  // what it carries is part of it
+  if (!held.empty()) {
+    const int body = mj_name2id(model_.get(), mjOBJ_BODY, held.c_str());
+    for (int g = 0; body >= 0 && g < model_->ngeom; ++g) {
+      if (model_->geom_bodyid[g] == body && model_->geom_type[g] != mjGEOM_SPHERE) out.push_back(boundingCapsule(model_.get(), d, g));
+    }
+  }
+  return out;
+}
+
 int PhysicsExecutor::zoneAt(const Eigen::Vector3d& p, double margin) const {
   for (std::size_t k = 0; k < zones_.size(); ++k) {
     const Eigen::Vector3d local = zones_[k].axes.transpose() * (p - zones_[k].centre);
@@ -218,7 +274,7 @@ bool PhysicsExecutor::passZone(const std::string& worker, const std::string& tas
     if (z.holder.empty()) {
       z.holder = worker;
       z.since = clock_.now();
-      PendingEvent e{clock_.now(), "enter_zone", worker, task};
+      PendingEvent e = pendingEvent(clock_.now(), "enter_zone", worker, task);
       e.zone = z.name;
       e.waited = waiting != waiting_.end() ? clock_.now() - waiting->second.second : 0.0;
       pending_.push_back(std::move(e));
@@ -228,7 +284,7 @@ bool PhysicsExecutor::passZone(const std::string& worker, const std::string& tas
   }
   if (waiting == waiting_.end() || waiting->second.first != z.name) {
     waiting_[worker] = {z.name, clock_.now()};
-    PendingEvent e{clock_.now(), "wait_zone", worker, task};
+    PendingEvent e = pendingEvent(clock_.now(), "wait_zone", worker, task);
     e.zone = z.name;
     e.holder = z.holder;
     pending_.push_back(std::move(e));
@@ -250,7 +306,7 @@ void PhysicsExecutor::releaseZones(const mjData* d) {
       const Eigen::Vector3d* heading = tasks_.at(busy->second).runner->heading();
       if (heading != nullptr && zoneAt(*heading) == k) continue;
     }
-    PendingEvent e{clock_.now(), "leave_zone", z.holder, busy != busy_.end() ? busy->second : std::string()};
+    PendingEvent e = pendingEvent(clock_.now(), "leave_zone", z.holder, busy != busy_.end() ? busy->second : std::string());
     e.zone = z.name;
     pending_.push_back(std::move(e));
     z.holder.clear();
@@ -362,6 +418,7 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
     r.start = clock_.now();
     r.expected = t->duration.at(worker);
     r.human = std::make_unique<human::HumanSkillRunner>(*human->second, std::move(skills), pace);
+    stepping_back_.erase(worker);
     tasks_[task] = std::move(r);
     busy_[worker] = task;
     return std::nullopt;
@@ -418,7 +475,7 @@ void PhysicsExecutor::stepOnce() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   const PrimitiveWorld w = world();
-  const std::vector<Eigen::Vector3d> people = human_points_ ? human_points_(d) : std::vector<Eigen::Vector3d>{};
+  const std::vector<Capsule> people = peopleCapsules(d);
   for (auto& [name, arm] : arms_) {
     auto busy = busy_.find(name);
     if (busy == busy_.end()) {
@@ -428,7 +485,7 @@ void PhysicsExecutor::stepOnce() {
         holdArm(*arm, w, home_[name], heldOpening(*arm, d));
         continue;
       }
-      const double speed = people.empty() ? 1.0 : monitor_.scale(separation(people, arm->linkChain(d)));
+      const double speed = people.empty() ? 1.0 : monitor_.scale(closestPair(people, armCapsules(name, d)).distance);
       Eigen::VectorXd q(arm->dofs()), qd(arm->dofs());
       back->second.path.sample(back->second.time, q, qd);
       back->second.time += m->opt.timestep * speed;
@@ -452,15 +509,19 @@ void PhysicsExecutor::stepOnce() {
     // speed and separation monitoring: slow down near a person, stop close to one
     double speed = 1.0;
     if (!people.empty()) {
-      const double distance = separation(people, arm->linkChain(d));
+      const std::vector<Capsule> robot = armCapsules(name, d, r.runner->held());
+      const ClosestPair near = closestPair(people, robot);
+      const double distance = near.distance;
       speed = monitor_.scale(distance);
       double& reported = reported_scale_.try_emplace(name, 1.0).first->second;
       // log a change of state (full, slowed, stopped), or a change of more than a quarter while slowed
       const auto state = [](double s) { return s >= 1 ? 2 : (s <= 0 ? 0 : 1); };
       if (state(speed) != state(reported) || std::abs(speed - reported) > 0.25) {
-        PendingEvent e{clock_.now(), speed >= 1 ? "resume" : (speed <= 0 ? "stop" : "slowdown"), name, busy->second};
+        PendingEvent e = pendingEvent(clock_.now(), speed >= 1 ? "resume" : (speed <= 0 ? "stop" : "slowdown"), name, busy->second);
         e.scale = speed;
         e.distance = distance;
+        e.human_geom = geomName(people[static_cast<std::size_t>(near.first)].geom);
+        e.robot_geom = geomName(robot[static_cast<std::size_t>(near.second)].geom);
         pending_.push_back(std::move(e));
         reported = speed;
       }
@@ -479,14 +540,23 @@ void PhysicsExecutor::stepOnce() {
   // people: their skills move the mocap bodies
   for (auto& [name, proxy] : humans_) {
     auto busy = busy_.find(name);
-    if (busy == busy_.end()) continue;
+    if (busy == busy_.end()) {
+      // a person without a task walks back to their station, out of the arms' way
+      auto back = stepping_back_.find(name);
+      if (back != stepping_back_.end() && back->second->step(model_.get(), d, clock_.now(), m->opt.timestep)) {
+        stepping_back_.erase(back);
+      }
+      continue;
+    }
     Running& r = tasks_.at(busy->second);
     if (auto outcome = r.human->step(model_.get(), d, clock_.now(), m->opt.timestep)) {
       r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
       r.reason = outcome->reason;
       r.end = clock_.now();
       worked_[name] += r.end - r.start;
+      const std::string task = busy->second;
       busy_.erase(busy);
+      stepBack(name, task);
     }
   }
   // a full buffer or an unstable state ends the episode instead of going on from what MuJoCo silently
@@ -555,7 +625,8 @@ void PhysicsExecutor::takeEvents(episode::EventLog& log) {
     auto e = log.add(p.t, p.type);
     e["worker"] = p.worker;
     if (!p.task.empty()) e["task"] = p.task;
-    if (!p.zone.empty()) {
+    if (p.type == "step_back") continue;
+    if (p.type == "wait_zone" || p.type == "enter_zone" || p.type == "leave_zone") {
       e["zone"] = p.zone;
       if (p.type == "wait_zone") e["holder"] = p.holder;
       if (p.type == "enter_zone") e["waited"] = p.waited;
@@ -563,6 +634,9 @@ void PhysicsExecutor::takeEvents(episode::EventLog& log) {
     }
     e["speed"] = p.scale;
     e["separation"] = p.distance;
+    // the closest pair of geoms: the person's and the robot's
+    e["human_geom"] = p.human_geom;
+    e["robot_geom"] = p.robot_geom;
   }
   pending_.clear();
 }

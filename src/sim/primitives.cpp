@@ -100,7 +100,7 @@ struct PrimitiveRunner::Impl {
   double open_from = -1;
   double path_time = 0;  // time along the current path, advanced by dt x speed
   MotionGate gate;       // asked before each motion
-  double waited = 0;     // seconds held at the gate
+  double waited = 0;     // seconds held back: at the gate, or slowed and stopped near a person
 
   explicit Impl(const Arm& a, std::vector<job::Primitive> s)
       : arm(a), specs(std::move(s)), open_width(openWidth(a)), last_opening(open_width) {}
@@ -335,6 +335,8 @@ void PrimitiveRunner::setGate(MotionGate gate) { impl_->gate = std::move(gate); 
 
 double PrimitiveRunner::waited() const { return impl_->waited; }
 
+const std::string& PrimitiveRunner::held() const { return impl_->held; }
+
 const Eigen::Vector3d* PrimitiveRunner::heading() const {
   const Impl& m = *impl_;
   if (m.current >= m.steps.size()) return nullptr;
@@ -403,6 +405,7 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
         Eigen::VectorXd q(m.arm.dofs()), qd(m.arm.dofs());
         const double path_t = m.path_time;
         m.path_time += dt * speed;
+        m.waited += dt * (1 - speed);  // held back by a person nearby: not the sequence's own time
         s.path.sample(path_t, q, qd);
         m.arm.control(world.model, world.data, q, qd * speed);
         m.arm.commandGripper(world.data, m.last_opening);

@@ -273,8 +273,119 @@ groups:
                                                    "enter_zone " + second, "leave_zone " + second}));
   const episode::ExecutorFigures f = ex.figures();
   for (const auto& c : f.contacts) {
-    if (c.pair_class == "robot_robot") EXPECT_EQ(c.steps, 0);
+    if (c.pair_class == "robot_robot") {
+      EXPECT_EQ(c.steps, 0);
+    }
   }
+}
+
+}  // namespace
+}  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+// Tests the distances separation monitoring uses against hand-computed cases: segments crossing,
+// parallel, skew and end to end; a capsule, sphere and box geom as MuJoCo poses them; the closest
+// pair's gap between surfaces.
+TEST(SeparationGeometryTest, DistancesMatchHandComputedCases) {
+  using V = Eigen::Vector3d;
+  // crossing at right angles, 0.3 apart in z
+  EXPECT_NEAR(segmentDistance(V(-1, 0, 0), V(1, 0, 0), V(0, -1, 0.3), V(0, 1, 0.3)), 0.3, 1e-12);
+  // parallel, offset 0.5 in y and overlapping in x
+  EXPECT_NEAR(segmentDistance(V(0, 0, 0), V(2, 0, 0), V(1, 0.5, 0), V(3, 0.5, 0)), 0.5, 1e-12);
+  // end to end along x, a gap of 1
+  EXPECT_NEAR(segmentDistance(V(0, 0, 0), V(1, 0, 0), V(2, 0, 0), V(3, 0, 0)), 1.0, 1e-12);
+  // skew: the closest points are an end of one and the inside of the other: (1,0,0) to (1,1,1)-(1,1,-1)
+  EXPECT_NEAR(segmentDistance(V(0, 0, 0), V(1, 0, 0), V(1, 1, 1), V(1, 1, -1)), 1.0, 1e-12);
+  // a point and a segment
+  EXPECT_NEAR(segmentDistance(V(0.5, 2, 0), V(0.5, 2, 0), V(0, 0, 0), V(1, 0, 0)), 2.0, 1e-12);
+
+  const ModelPtr m = mujoco::compileModel(R"(
+<mujoco>
+  <worldbody>
+    <geom name="arm" type="capsule" fromto="0 0 1 0 0 1.4" size="0.05"/>
+    <geom name="hand" type="sphere" pos="0.3 0 1.2" size="0.04"/>
+    <geom name="gripper" type="box" pos="0 0.5 1" size="0.06 0.02 0.03"/>
+  </worldbody>
+</mujoco>)", "geoms.xml");
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  const Capsule arm = boundingCapsule(m.get(), d.get(), 0);
+  // its axis, either way round
+  EXPECT_NEAR(std::min((arm.a - V(0, 0, 1)).norm() + (arm.b - V(0, 0, 1.4)).norm(),
+                       (arm.b - V(0, 0, 1)).norm() + (arm.a - V(0, 0, 1.4)).norm()),
+              0.0, 1e-9)
+      << arm.a.transpose() << " " << arm.b.transpose();
+  EXPECT_DOUBLE_EQ(arm.radius, 0.05);
+  const Capsule hand = boundingCapsule(m.get(), d.get(), 1);
+  EXPECT_NEAR((hand.a - V(0.3, 0, 1.2)).norm(), 0.0, 1e-12);
+  const Capsule gripper = boundingCapsule(m.get(), d.get(), 2);
+  // the box's longest axis is x (0.06): the radius is its y-z corner, sqrt(0.02^2 + 0.03^2)
+  EXPECT_NEAR((gripper.b - gripper.a).norm(), 0.12, 1e-9);
+  EXPECT_NEAR(gripper.radius, std::hypot(0.02, 0.03), 1e-12);
+  // hand to arm: 0.3 between axis and centre, less both radii
+  const ClosestPair near = closestPair({hand}, {arm, gripper});
+  EXPECT_NEAR(near.distance, 0.3 - 0.04 - 0.05, 1e-12);
+  EXPECT_EQ(near.first, 0);
+  EXPECT_EQ(near.second, 0);
+  // overlapping surfaces are a gap of 0, not negative
+  EXPECT_DOUBLE_EQ(closestPair({Capsule{V(0, 0, 1.2), V(0, 0, 1.2), 0.1, -1}}, {arm}).distance, 0.0);
+  EXPECT_EQ(closestPair({}, {arm}).first, -1);
+}
+
+// Tests that a person who has finished a task walks back to their station (step_back) and that an
+// arm working near where they stood then runs at full speed again.
+TEST(SeparationGeometryTest, APersonWhoFinishedStepsBackAndTheArmResumes) {
+  const std::string yaml = R"(job: step-back
+costs: estimate
+workers:
+  - {name: left, kind: robot, mount: [-0.45, -0.3, 0.75, 90]}
+  - {name: ana, kind: human, mount: [0.0, 1.4, 0.0, -90]}
+parts:
+  - {name: cube, kind: cube, at: [0.6, 0.2, 0.785]}
+tasks:
+  - name: lean_in
+    duration: {ana: 3}
+    skills:
+      - {type: goto, position: "-0.3 0.6"}
+      - {type: work, duration: 1}
+  - name: reach
+    duration: {left: 8}
+    primitives:
+      - {type: move, position: "-0.3 0.15 0.95"}
+      - {type: hold, duration: 6}
+      - {type: move, position: "-0.35 0.1 1.0"}
+groups:
+  - [lean_in, reach]
+)";
+  const job::Job job = job::parseJob(yaml, WORKCELL_JOBS_DIR "/kitting/step-back.yaml");
+  PhysicsExecutor ex(job);
+  ASSERT_FALSE(ex.start("lean_in", "ana").has_value());
+  ASSERT_FALSE(ex.start("reach", "left").has_value());
+  for (int k = 0; k < 5000 && ex.progress("reach").state == episode::TaskState::kRunning; ++k) ex.advanceTo(ex.nextEventTime());
+  ASSERT_EQ(ex.progress("lean_in").state, episode::TaskState::kSucceeded) << ex.progress("lean_in").reason;
+  ASSERT_EQ(ex.progress("reach").state, episode::TaskState::kSucceeded) << ex.progress("reach").reason;
+  episode::EventLog log;
+  ex.takeEvents(log);
+  double stepped_back = -1, stopped = -1, resumed = -1;
+  for (const auto& e : log.parsed()) {
+    const std::string type = e["type"];
+    if (type == "step_back" && e["worker"] == "ana") stepped_back = e["t"];
+    if (type == "stop" && stopped < 0) stopped = e["t"];
+    if (type == "resume" && stepped_back >= 0 && resumed < 0) resumed = e["t"];
+    if (type == "stop" || type == "slowdown") {
+      EXPECT_EQ(e["human_geom"].get<std::string>().rfind("ana_", 0), 0u);
+    }
+  }
+  // the person came within the minimum distance (the arm stopped), left when done, and it resumed
+  EXPECT_GE(stopped, 0.0);
+  EXPECT_GT(stepped_back, stopped);
+  EXPECT_GT(resumed, stepped_back);
+  // and stands at the station again
+  ex.advanceTo(ex.clock().now() + 4);
+  const Eigen::Vector3d at(ex.data()->mocap_pos[0], ex.data()->mocap_pos[1], 0);
+  EXPECT_NEAR(std::hypot(at.x(), at.y() - 1.4), 0.0, 0.05);
 }
 
 }  // namespace

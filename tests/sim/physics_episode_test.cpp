@@ -75,7 +75,9 @@ TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
   }
   // full collisions: no robot went into another or into a fixture by 2 mm or more
   for (const auto& c : first.figures.contacts) {
-    if (c.pair_class == "robot_robot" || c.pair_class == "robot_fixture") EXPECT_LT(c.max_penetration, 0.002) << c.pair_class;
+    if (c.pair_class == "robot_robot" || c.pair_class == "robot_fixture") {
+      EXPECT_LT(c.max_penetration, 0.002) << c.pair_class;
+    }
   }
   // both arms work, the allocation following who is closer, and the person does the human tasks
   EXPECT_EQ(workers, (std::set<std::string>{"left", "right", "ana"}));

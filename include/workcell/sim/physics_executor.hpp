@@ -85,8 +85,8 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   const mjModel* sceneModel() const override { return model(); }
   const mjData* sceneData() const override { return data(); }
   double sceneTime() const override { return clock_.now(); }
-  /// Where the people in the workcell are: world points of their bodies, for speed and separation
-  /// monitoring (the human proxy provides them).
+  /// Points standing for the people in speed and separation monitoring, in place of their geometry
+  /// (by default the separation is measured between the people's and the arms' collision geoms).
   using HumanPoints = std::function<std::vector<Eigen::Vector3d>(const mjData*)>;
   void setHumanPoints(HumanPoints points) { human_points_ = std::move(points); }
   /// The distances of speed and separation monitoring.
@@ -148,7 +148,17 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   long steps_ = 0;
   double physics_seconds_ = 0;
   std::vector<StepObserver> observers_;
-  HumanPoints human_points_;
+  HumanPoints human_points_;  // in place of the people's geometry, when set
+  std::vector<int> human_geoms_;                       // every collision geom of the people
+  std::map<std::string, std::vector<int>> arm_geoms_;  // each arm's collision geoms
+  // the people as capsules (their geoms and reaching arms, or the points given in their place)
+  std::vector<Capsule> peopleCapsules(const mjData* d) const;
+  // an arm's collision geoms as capsules, and the part it holds
+  std::vector<Capsule> armCapsules(const std::string& arm, const mjData* d, const std::string& held = {}) const;
+  std::string geomName(int geom) const;
+  // a person who finished a task walks back to their station (step_back), so the arms near them resume
+  void stepBack(const std::string& person, const std::string& task);
+  std::map<std::string, std::unique_ptr<human::HumanSkillRunner>> stepping_back_;
   SeparationMonitor monitor_;
   std::vector<std::string> arm_order_;  // the arms in ContactMonitor's order
   std::vector<bool> moving_;            // per arm of arm_order_: running a task this step
@@ -158,12 +168,14 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   // what happened since the last takeEvents, in time order: speed changes near a person ("slowdown",
   // "stop", "resume") and the shared zones' "wait_zone", "enter_zone" and "leave_zone"
   struct PendingEvent {
-    double t;
+    double t = 0;
     std::string type, worker, task;
     double scale = 0, distance = 0;  // speed changes
+    std::string human_geom, robot_geom;  // speed changes: the closest pair
     std::string zone, holder;        // zones: the zone, and who holds it (wait_zone)
     double waited = 0;               // enter_zone: seconds waited for it
   };
+  static PendingEvent pendingEvent(double t, std::string type, std::string worker, std::string task);
   std::vector<PendingEvent> pending_;
 
   // a shared zone: a box site "zone_NAME" of the scene, held by one worker at a time

@@ -68,8 +68,11 @@ class PrimitiveRunner {
   /// another worker holds). No gate: every motion goes.
   using MotionGate = std::function<bool(const Eigen::Vector3d& target)>;
   void setGate(MotionGate gate);
-  /// Seconds of simulation time the sequence has waited at its gate; they do not count to its timeout.
+  /// Seconds of simulation time the sequence was held back (waiting at its gate, or slowed and stopped
+  /// by speed and separation monitoring); they do not count to its timeout.
   double waited() const;
+  /// The part the gripper holds now, or empty.
+  const std::string& held() const;
   /// Where the current motion takes the tool, once it has passed the gate; null between motions.
   const Eigen::Vector3d* heading() const;
   /// The estimate made when the sequence started.
