@@ -98,6 +98,8 @@ struct HumanSkillRunner::Impl {
   size_t phase = 0;
   double phase_start = 0;
   PlanState state;
+  HumanSkillRunner::ReachGate gate;  // asked before each reach
+  bool gate_passed = false;          // the current phase's reach was let go
 
   const mjModel* m() const { return proxy->model(); }
 
@@ -260,6 +262,8 @@ struct HumanSkillRunner::Impl {
       st.held_offset = rotZ(-st.pose.yaw, *p - st.pose.hand);
       st.moved.erase(part);
       addReach(out, st, grasp + Eigen::Vector3d(0, 0, kLift));
+      // and in to the body: a part is carried in front of the person, not at arm's length
+      addReach(out, st, st.pose.root + rotZ(st.pose.yaw, kHandRest));
       return std::nullopt;
     }
     if (const auto* s = std::get_if<job::PlaceSkill>(&skill)) {
@@ -395,6 +399,15 @@ std::optional<double> HumanSkillRunner::estimate(const mjData* d, std::string* r
   return total;
 }
 
+void HumanSkillRunner::setGate(ReachGate gate) { impl_->gate = std::move(gate); }
+
+const Eigen::Vector3d* HumanSkillRunner::heading() const {
+  const Impl& im = *impl_;
+  if (im.finished || im.phase >= im.phases.size()) return nullptr;
+  const Phase& ph = im.phases[im.phase];
+  return ph.kind == Phase::Kind::Reach && im.gate_passed ? &ph.to_hand : nullptr;
+}
+
 std::optional<SkillOutcome> HumanSkillRunner::step(mjModel* m, mjData* d, double now, double /*dt*/) {
   Impl& im = *impl_;
   if (im.finished) return SkillOutcome{};
@@ -413,6 +426,7 @@ std::optional<SkillOutcome> HumanSkillRunner::step(mjModel* m, mjData* d, double
       PlanState st = im.liveState(d);
       im.phases.clear();
       im.phase = 0;
+      im.gate_passed = false;
       if (auto err = im.expand(im.skills[im.next_skill++], d, st, im.phases)) {
         im.finished = true;
         return SkillOutcome{false, *err};
@@ -431,12 +445,21 @@ std::optional<SkillOutcome> HumanSkillRunner::step(mjModel* m, mjData* d, double
       ++im.phase;
       continue;
     }
+    // a reach into a shared zone waits, the person still, until the zone is theirs
+    if (ph.kind == Phase::Kind::Reach && !im.gate_passed && im.gate) {
+      if (!im.gate(ph.to_hand)) {
+        im.phase_start = now;
+        return std::nullopt;
+      }
+      im.gate_passed = true;
+    }
     const double t = now - im.phase_start;
     if (t >= dur - eps) {
       // finished phases leave the pose at their exact end so events see it
       im.proxy->setPose(d, endPose(ph, im.proxy->walkSpeed()));
       im.phase_start += dur;
       ++im.phase;
+      im.gate_passed = false;
       continue;
     }
     im.proxy->setPose(d, evaluate(ph, t / im.pace, im.proxy->walkSpeed()));

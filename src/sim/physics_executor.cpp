@@ -163,7 +163,16 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   // separation is measured on geometry: every collision geom of the people and of each arm
   for (int g = 0; g < m->ngeom; ++g) {
     if ((m->geom_contype[g] | m->geom_conaffinity[g]) == 0) continue;
-    if (contacts_->role(g) == ContactMonitor::Role::kHuman) human_geoms_.push_back(g);
+    if (contacts_->role(g) == ContactMonitor::Role::kHuman) {
+      human_geoms_.push_back(g);
+      const int root = m->body_rootid[m->geom_bodyid[g]];
+      for (const auto& h : spec.humans) {
+        if (root == mj_name2id(m, mjOBJ_BODY, h.name.c_str()) ||
+            root == mj_name2id(m, mjOBJ_BODY, (h.name + "_hand").c_str())) {
+          person_geoms_[h.name].push_back(g);
+        }
+      }
+    }
     if (contacts_->role(g) == ContactMonitor::Role::kRobot) arm_geoms_[arm_order_[static_cast<std::size_t>(contacts_->armOf(g))]].push_back(g);
   }
   // each arm starts in a ready pose: the tool 0.35 m above the table, 0.4 m in front of its base
@@ -295,15 +304,18 @@ bool PhysicsExecutor::passZone(const std::string& worker, const std::string& tas
 void PhysicsExecutor::releaseZones(const mjData* d) {
   for (Zone& z : zones_) {
     if (z.holder.empty()) continue;
-    auto arm = arms_.find(z.holder);
-    if (arm == arms_.end()) continue;
     const int k = static_cast<int>(&z - zones_.data());
-    const Eigen::Vector3d tcp(d->site_xpos + 3 * arm->second->tcpSite());
-    if (zoneAt(tcp) == k) continue;
-    // the tool is out; still held while the arm's current motion heads into it
+    // where the holder's tool (an arm) or hand (a person) is, and where its current motion goes
+    auto arm = arms_.find(z.holder);
+    auto person = humans_.find(z.holder);
+    const Eigen::Vector3d at = arm != arms_.end() ? Eigen::Vector3d(d->site_xpos + 3 * arm->second->tcpSite())
+                                                  : person->second->pose(d).hand;
+    if (zoneAt(at) == k) continue;
+    // the tool or hand is out; still held while the current motion heads into it
     auto busy = busy_.find(z.holder);
     if (busy != busy_.end()) {
-      const Eigen::Vector3d* heading = tasks_.at(busy->second).runner->heading();
+      const Running& r = tasks_.at(busy->second);
+      const Eigen::Vector3d* heading = r.runner ? r.runner->heading() : r.human->heading();
       if (heading != nullptr && zoneAt(*heading) == k) continue;
     }
     PendingEvent e = pendingEvent(clock_.now(), "leave_zone", z.holder, busy != busy_.end() ? busy->second : std::string());
@@ -418,6 +430,8 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
     r.start = clock_.now();
     r.expected = t->duration.at(worker);
     r.human = std::make_unique<human::HumanSkillRunner>(*human->second, std::move(skills), pace);
+    // a person's reach into a shared zone waits for it too
+    r.human->setGate([this, worker, task](const Eigen::Vector3d& hand) { return passZone(worker, task, hand); });
     stepping_back_.erase(worker);
     tasks_[task] = std::move(r);
     busy_[worker] = task;
@@ -573,8 +587,24 @@ void PhysicsExecutor::stepOnce() {
     physics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   ++steps_;
-  // the contacts mj_step found at the start of the step, with the arms that were running tasks
+  // the contacts mj_step found at the start of the step, with the arms that were running tasks; people
+  // are mocap bodies, which MuJoCo never collides with each other: their overlap is measured here
   for (std::size_t k = 0; k < arm_order_.size(); ++k) moving_[k] = busy_.count(arm_order_[k]) != 0;
+  if (person_geoms_.size() > 1) {
+    for (auto a = person_geoms_.begin(); a != person_geoms_.end(); ++a) {
+      for (auto b = std::next(a); b != person_geoms_.end(); ++b) {
+        double deepest = 0;
+        for (int ga : a->second) {
+          const Capsule ca = boundingCapsule(m, d, ga);
+          for (int gb : b->second) {
+            const Capsule cb = boundingCapsule(m, d, gb);
+            deepest = std::max(deepest, ca.radius + cb.radius - segmentDistance(ca.a, ca.b, cb.a, cb.b));
+          }
+        }
+        if (deepest > 0) contacts_->addHumanHuman(deepest);
+      }
+    }
+  }
   contacts_->observe(d, moving_);
   clock_.set(static_cast<double>(steps_) * m->opt.timestep);
   for (const auto& observer : observers_) observer(d, clock_.now());

@@ -91,6 +91,35 @@ TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
   EXPECT_EQ(eventsOf(first), eventsOf(second));
 }
 
+// Tests the two-person kitting job: every part placed, the arms and people taking turns at the tray,
+// no penetration of 2 mm between robots or into fixtures, no contact between a person and an arm,
+// the two people never overlapping, and each person stepping back after their task.
+TEST(PhysicsEpisodeTest, TwoPeopleAndTwoArmsShareTheTray) {
+  const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting-2p");
+  const auto r = runJob(job, "remaining", 0);
+  ASSERT_TRUE(r.success) << r.failure();
+  EXPECT_EQ(r.figures.parts_placed, 4);
+  EXPECT_EQ(r.figures.parts_lost, 0);
+  for (const auto& c : r.figures.contacts) {
+    if (c.pair_class == "robot_robot" || c.pair_class == "robot_fixture") {
+      EXPECT_LT(c.max_penetration, 0.002) << c.pair_class;
+    }
+    if (c.pair_class == "robot_human" || c.pair_class == "human_human") {
+      EXPECT_EQ(c.steps, 0) << c.pair_class;
+    }
+  }
+  std::set<std::string> stepped_back, workers;
+  int waits = 0;
+  for (const auto& e : r.events.parsed()) {
+    if (e["type"] == "step_back") stepped_back.insert(e["worker"].get<std::string>());
+    if (e["type"] == "wait_zone") ++waits;
+  }
+  for (const auto& t : r.tasks) workers.insert(t.worker);
+  EXPECT_EQ(workers, (std::set<std::string>{"left", "right", "ana", "ben"}));
+  EXPECT_EQ(stepped_back, (std::set<std::string>{"ana", "ben"}));
+  EXPECT_GE(waits, 1);
+}
+
 // Tests that MuJoCo's silent reset on bad state is caught: the running task fails with a clear message.
 TEST(PhysicsEpisodeTest, InstabilityFailsTheRunningTask) {
   const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");

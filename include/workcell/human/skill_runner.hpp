@@ -1,6 +1,7 @@
 #pragma once
 
 // Runs a human task's skills on the proxy: plans walks, reaches and weld events, then plays them in time.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,12 @@ class HumanSkillRunner {
   /// Sets the mocap targets for time now (call once per physics step of dt, before mj_step);
   /// returns the outcome when all skills are done or one failed, nullopt while running.
   std::optional<SkillOutcome> step(mjModel* m, mjData* d, double now, double dt);
+  /// Asked before each reach starts, with where it takes the hand: true lets it go, false keeps the
+  /// person still and asks again at the next step (a shared zone another worker holds).
+  using ReachGate = std::function<bool(const Eigen::Vector3d& hand)>;
+  void setGate(ReachGate gate);
+  /// Where the current reach takes the hand, once its gate let it go; null otherwise.
+  const Eigen::Vector3d* heading() const;
 
  private:
   struct Impl;

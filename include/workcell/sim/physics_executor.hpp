@@ -150,6 +150,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::vector<StepObserver> observers_;
   HumanPoints human_points_;  // in place of the people's geometry, when set
   std::vector<int> human_geoms_;                       // every collision geom of the people
+  std::map<std::string, std::vector<int>> person_geoms_;  // the same, by person
   std::map<std::string, std::vector<int>> arm_geoms_;  // each arm's collision geoms
   // the people as capsules (their geoms and reaching arms, or the points given in their place)
   std::vector<Capsule> peopleCapsules(const mjData* d) const;
