@@ -1,5 +1,9 @@
 #include "workcell/human/body.hpp"
 
+#include <tuple>
+
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -46,10 +50,19 @@ std::string humanToMjcf(const std::string& name, const std::array<double, 3>& st
      << capsule("leg_right", {0, -0.09, -0.05}, {0, -0.09, -0.9}, 0.065, trousers)
      << capsule("upper_arm_left", {0, kShoulderY, kShoulderZ}, {0, 0.22, 0.14}, 0.045, shirt)
      << capsule("lower_arm_left", {0, 0.22, 0.14}, {0.05, 0.22, -0.12}, 0.04, skin)
-     << capsule("upper_arm_right", {0, -kShoulderY, kShoulderZ}, {0, -0.22, 0.14}, 0.045, shirt)
-     << capsule("lower_arm_right", {0, -0.22, 0.14}, {kHandRest.x() - 0.05, kHandRest.y(), kHandRest.z()},
-                0.04, skin)
      << "    </body>\n";
+  // the working (right) arm: upper arm and forearm are mocap bodies of their own, posed each step from
+  // the shoulder to wherever the hand is (HumanProxy::setPose), each a capsule along its local z
+  const Eigen::Vector3d origin(start[0], start[1], pz);
+  for (const auto& [segment, length, radius, rgba] :
+       {std::tuple<std::string, double, double, std::string>{"upper_arm_right", HumanProxy::kUpperArm, 0.045, shirt},
+        std::tuple<std::string, double, double, std::string>{"lower_arm_right", HumanProxy::kForearm, 0.04, skin}}) {
+    os << "    <body name=\"" << name << "_" << segment << "\" mocap=\"true\" pos=\""
+       << vec(origin.x(), origin.y(), origin.z()) << "\">\n"
+       << "      <geom name=\"" << name << "_" << segment << "\" type=\"capsule\" fromto=\"0 0 0 0 0 " << num(length)
+       << "\" size=\"" << num(radius) << "\" " << bits << " rgba=\"" << rgba << "\"/>\n"
+       << "    </body>\n";
+  }
   const Eigen::Vector3d hand = Eigen::Vector3d(start[0], start[1], pz) + rotZ(yaw, kHandRest);
   os << "    <body name=\"" << name << "_hand\" mocap=\"true\" pos=\"" << vec(hand.x(), hand.y(), hand.z())
      << "\" quat=\"" << quat << "\">\n"
@@ -84,6 +97,12 @@ HumanProxy::HumanProxy(const mjModel* m, const std::string& name, double walk_sp
   if (hand_body_ < 0) throw std::runtime_error("HumanProxy: model has no body '" + name + "_hand'");
   root_mocap_ = m->body_mocapid[root_body_];
   hand_mocap_ = m->body_mocapid[hand_body_];
+  // the working arm's segments (a model without them keeps the hand alone)
+  for (auto [segment, id] : {std::pair<const char*, int*>{"_upper_arm_right", &upper_mocap_},
+                             std::pair<const char*, int*>{"_lower_arm_right", &forearm_mocap_}}) {
+    const int body = mj_name2id(m, mjOBJ_BODY, (name + segment).c_str());
+    *id = body >= 0 ? m->body_mocapid[body] : -1;
+  }
   if (root_mocap_ < 0) throw std::runtime_error("HumanProxy: body '" + name + "' is not a mocap body");
   if (hand_mocap_ < 0) throw std::runtime_error("HumanProxy: body '" + name + "_hand' is not a mocap body");
   // welds named "<name>_holds_<part>" from the hand to a part
@@ -127,6 +146,47 @@ void HumanProxy::setPose(mjData* d, const HumanPose& p) const {
   const mjtNum quat[4] = {std::cos(p.yaw / 2), 0, 0, std::sin(p.yaw / 2)};
   std::memcpy(d->mocap_quat + 4 * root_mocap_, quat, sizeof(quat));
   std::memcpy(d->mocap_quat + 4 * hand_mocap_, quat, sizeof(quat));
+  if (upper_mocap_ < 0 || forearm_mocap_ < 0) return;
+  const ArmPose arm = armPose(p);
+  auto place = [d](int mocap, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+    const Eigen::Vector3d dir = to - from;
+    const Eigen::Quaterniond q = dir.norm() > 1e-9 ? Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), dir)
+                                                   : Eigen::Quaterniond::Identity();
+    for (int i = 0; i < 3; ++i) d->mocap_pos[3 * mocap + i] = from[i];
+    const mjtNum wxyz[4] = {q.w(), q.x(), q.y(), q.z()};
+    std::memcpy(d->mocap_quat + 4 * mocap, wxyz, sizeof(wxyz));
+  };
+  place(upper_mocap_, arm.shoulder, arm.elbow);
+  place(forearm_mocap_, arm.elbow_end, arm.wrist);
+}
+
+HumanProxy::ArmPose HumanProxy::armPose(const HumanPose& p) {
+  // two segments from the shoulder to the hand, the elbow on the circle where they meet, bent down and
+  // out (away from the body): the analytic solution of a two-link arm
+  ArmPose a;
+  a.shoulder = shoulder(p);
+  a.wrist = p.hand;
+  const Eigen::Vector3d reach = a.wrist - a.shoulder;
+  const double d = reach.norm();
+  const Eigen::Vector3d n = d > 1e-9 ? Eigen::Vector3d(reach / d) : Eigen::Vector3d(0, 0, -1);
+  const Eigen::Vector3d out = rotZ(p.yaw, Eigen::Vector3d(0, -1, 0));
+  Eigen::Vector3d pole = Eigen::Vector3d(0, 0, -1) + 0.5 * out;
+  pole -= pole.dot(n) * n;
+  if (pole.norm() < 1e-6) pole = out - out.dot(n) * n;
+  pole.normalize();
+  const double lo = std::abs(kUpperArm - kForearm) + 1e-6, hi = kUpperArm + kForearm;
+  if (d >= hi) {
+    // out of the arm's length (a leaning reach): straight, the forearm ending at the hand
+    a.elbow = a.shoulder + kUpperArm * n;
+    a.elbow_end = a.wrist - kForearm * n;
+    return a;
+  }
+  const double dc = std::max(d, lo);
+  const double along = (kUpperArm * kUpperArm - kForearm * kForearm + dc * dc) / (2 * dc);
+  const double up = std::sqrt(std::max(0.0, kUpperArm * kUpperArm - along * along));
+  a.elbow = a.shoulder + along * n + up * pole;
+  a.elbow_end = a.elbow;
+  return a;
 }
 
 Eigen::Vector3d HumanProxy::shoulder(const HumanPose& p) {

@@ -239,10 +239,13 @@ std::vector<Capsule> PhysicsExecutor::peopleCapsules(const mjData* d) const {
     return out;
   }
   for (int g : human_geoms_) out.push_back(boundingCapsule(model_.get(), d, g));
-  // the arm that reaches: from the shoulder to wherever the hand is (the body's own arm geoms hang still)
+  // a reach beyond the working arm's length leaves a gap at the elbow: the reach from the shoulder to
+  // the hand stands for the leaning body
   for (const auto& [name, proxy] : humans_) {
     const human::HumanPose pose = proxy->pose(d);
-    out.push_back({human::HumanProxy::shoulder(pose), pose.hand, kReachRadius, mj_name2id(model_.get(), mjOBJ_GEOM, (name + "_hand").c_str())});
+    const Eigen::Vector3d shoulder = human::HumanProxy::shoulder(pose);
+    if ((pose.hand - shoulder).norm() <= human::HumanProxy::kUpperArm + human::HumanProxy::kForearm) continue;
+    out.push_back({shoulder, pose.hand, kReachRadius, mj_name2id(model_.get(), mjOBJ_GEOM, (name + "_hand").c_str())});
   }
   return out;
 }

@@ -427,6 +427,49 @@ TEST_F(HumanTest, PlacesOnTheSurfaceUnderThePoint) {
   }
 }
 
+// Tests that the working arm follows the hand: the upper arm starts at the shoulder, the forearm ends at
+// the hand, they meet at an elbow bent down (the segments keep their lengths) for a reach within the
+// arm's length, and lie straight along the reach beyond it.
+TEST_F(HumanTest, TheWorkingArmFollowsTheHand) {
+  build();
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  const int upper = mj_name2id(model_.get(), mjOBJ_GEOM, (std::string(kHuman) + "_upper_arm_right").c_str());
+  const int fore = mj_name2id(model_.get(), mjOBJ_GEOM, (std::string(kHuman) + "_lower_arm_right").c_str());
+  ASSERT_GE(upper, 0);
+  ASSERT_GE(fore, 0);
+  // a capsule's two axis ends in the world, the one nearer `first` first (MuJoCo may turn the axis)
+  auto ends = [&](int g, const Eigen::Vector3d& first) {
+    const Eigen::Vector3d c(data_->geom_xpos + 3 * g);
+    const Eigen::Vector3d z(data_->geom_xmat[9 * g + 2], data_->geom_xmat[9 * g + 5], data_->geom_xmat[9 * g + 8]);
+    const double half = model_->geom_size[3 * g + 1];
+    const Eigen::Vector3d a = c - half * z, b = c + half * z;
+    return (a - first).norm() <= (b - first).norm() ? std::pair{a, b} : std::pair{b, a};
+  };
+  wh::HumanPose pose = proxy.pose(data_.get());
+  const Eigen::Vector3d shoulder = wh::HumanProxy::shoulder(pose);
+  for (const Eigen::Vector3d& offset : {Eigen::Vector3d(0.3, 0.3, -0.4), Eigen::Vector3d(-0.2, 0.5, -0.2)}) {
+    pose.hand = shoulder + offset;  // 0.58 and 0.57 m: within the 0.9 m arm
+    proxy.setPose(data_.get(), pose);
+    mj_forward(model_.get(), data_.get());
+    const auto [u0, u1] = ends(upper, shoulder);
+    const auto [f0, f1] = ends(fore, u1);
+    EXPECT_LT((u0 - shoulder).norm(), 1e-6);
+    EXPECT_LT((f1 - pose.hand).norm(), 1e-6);
+    EXPECT_LT((u1 - f0).norm(), 1e-6) << "the elbow is one point";
+    EXPECT_NEAR((u1 - u0).norm(), wh::HumanProxy::kUpperArm, 1e-6);
+    EXPECT_LT(u1.z(), (shoulder.z() + pose.hand.z()) / 2) << "the elbow bends down";
+  }
+  pose.hand = shoulder + Eigen::Vector3d(0.0, 1.0, -0.3);  // 1.04 m: a leaning reach
+  proxy.setPose(data_.get(), pose);
+  mj_forward(model_.get(), data_.get());
+  const auto [u0, u1] = ends(upper, shoulder);
+  const auto [f0, f1] = ends(fore, shoulder);
+  EXPECT_LT((f1 - pose.hand).norm(), 1e-6);
+  const Eigen::Vector3d along = (pose.hand - shoulder).normalized();
+  EXPECT_NEAR((u1 - u0).normalized().dot(along), 1.0, 1e-9);
+  EXPECT_NEAR((f1 - f0).normalized().dot(along), 1.0, 1e-9);
+}
+
 TEST_F(HumanTest, BodyPointsFollowTheRoot) {
   build();
   wh::HumanProxy proxy(model_.get(), kHuman);

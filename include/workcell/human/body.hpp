@@ -21,7 +21,9 @@ inline constexpr int kHumanAffinity = 2;  ///< conaffinity: collides with parts 
 }  // namespace human_contact_bits
 
 /// Returns the MJCF <body> elements of a kinematic humanoid: mocap root "<name>" (pelvis at
-/// start[2] + 1.0 above start, facing yaw) with torso, head, arms and legs, and mocap hand "<name>_hand".
+/// start[2] + 1.0 above start, facing yaw) with torso, head, legs and the left arm, mocap hand
+/// "<name>_hand", and the working arm's mocap segments "<name>_upper_arm_right" and
+/// "<name>_lower_arm_right", which setPose() poses from the shoulder to the hand.
 std::string humanToMjcf(const std::string& name, const std::array<double, 3>& start, double yaw);
 
 /// Returns one inactive weld "<name>_holds_<part>" (body1 "<name>_hand", body2 part) per part.
@@ -62,6 +64,15 @@ class HumanProxy {
   void setPose(mjData* d, const HumanPose& p) const;
   /// The right shoulder in the world for a pose.
   static Eigen::Vector3d shoulder(const HumanPose& p);
+  /// The working (right) arm for a pose: the upper arm from the shoulder to the elbow, the forearm from
+  /// elbow_end (the elbow, but for a reach beyond the arm's length) to the wrist at the hand.
+  struct ArmPose {
+    Eigen::Vector3d shoulder, elbow, elbow_end, wrist;
+  };
+  static ArmPose armPose(const HumanPose& p);
+  /// Lengths of the working arm's segments [m]: long enough for the arm and the lean that extends it.
+  static constexpr double kUpperArm = 0.45;
+  static constexpr double kForearm = 0.45;
   /// The floor the person walks on: the footprints of the model's static fixtures.
   const FloorMap& floorMap() const { return floor_; }
   /// Replaces the floor map (a planner's own layout, or one with another clearance).
@@ -81,6 +92,8 @@ class HumanProxy {
   int hand_body_ = -1;
   int root_mocap_ = -1;
   int hand_mocap_ = -1;
+  int upper_mocap_ = -1;    // the working arm's segments, -1 when the model has none
+  int forearm_mocap_ = -1;
   std::map<std::string, int> welds_;  // part body name -> weld id
   FloorMap floor_;
 };
