@@ -20,7 +20,11 @@ constexpr double kMinTurn = 0.3;
 constexpr double kHandSpeed = 0.5;
 constexpr double kMinReach = 0.4;
 constexpr double kNearDistance = 0.6;
-constexpr double kGraspGap = 0.004;
+// the hand rests this far into the part's top when it takes it: in contact, as the hold requires,
+// and too little to push a part on a surface
+constexpr double kGraspGap = -0.0005;
+constexpr double kTouchSpeed = 0.05;   // m/s: the hand going on down to a part it has not touched yet
+constexpr double kTouchTravel = 0.01;  // m: how far it goes before the pick fails
 constexpr double kPlaceGap = 0.002;
 constexpr double kLift = 0.1;
 constexpr double kWorkRadius = 0.05;
@@ -100,6 +104,7 @@ struct HumanSkillRunner::Impl {
   PlanState state;
   HumanSkillRunner::ReachGate gate;  // asked before each reach
   bool gate_passed = false;          // the current phase's reach was let go
+  double lowered = 0;                // how far the hand went on down to touch a part it takes
 
   const mjModel* m() const { return proxy->model(); }
 
@@ -334,6 +339,19 @@ struct HumanSkillRunner::Impl {
     return st;
   }
 
+  // whether the hand's geom is in contact with the part (the contacts of the last step)
+  bool touching(const mjModel* mm, const mjData* d, const std::string& part) const {
+    const int b = mj_name2id(mm, mjOBJ_BODY, part.c_str());
+    const int hand = proxy->handBody();
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      if (con.dist > 0) continue;
+      const int b1 = mm->geom_bodyid[con.geom1], b2 = mm->geom_bodyid[con.geom2];
+      if ((b1 == hand && b2 == b) || (b1 == b && b2 == hand)) return true;
+    }
+    return false;
+  }
+
   void attach(mjModel* mm, const mjData* d, const std::string& part) {
     const int w = proxy->weldFor(part);
     const int b = mj_name2id(mm, mjOBJ_BODY, part.c_str());
@@ -408,7 +426,7 @@ const Eigen::Vector3d* HumanSkillRunner::heading() const {
   return ph.kind == Phase::Kind::Reach && im.gate_passed ? &ph.to_hand : nullptr;
 }
 
-std::optional<SkillOutcome> HumanSkillRunner::step(mjModel* m, mjData* d, double now, double /*dt*/) {
+std::optional<SkillOutcome> HumanSkillRunner::step(mjModel* m, mjData* d, double now, double dt) {
   Impl& im = *impl_;
   if (im.finished) return SkillOutcome{};
   if (!im.started) {
@@ -436,6 +454,22 @@ std::optional<SkillOutcome> HumanSkillRunner::step(mjModel* m, mjData* d, double
     const Phase& ph = im.phases[im.phase];
     const double dur = ph.nominal * im.pace;
     if (ph.kind == Phase::Kind::Attach) {
+      // the hold starts only when the hand touches the part: short of it (the part settled lower than
+      // planned), the hand goes on down slowly, up to 1 cm
+      if (!im.touching(m, d, ph.part)) {
+        if (im.lowered >= kTouchTravel) {
+          im.finished = true;
+          return SkillOutcome{false, "pick: the hand did not touch '" + ph.part + "' within 1 cm below where it was planned"};
+        }
+        HumanPose lower = im.proxy->pose(d);
+        const double step = std::min(kTouchSpeed * dt, kTouchTravel - im.lowered);
+        lower.hand.z() -= step;
+        im.lowered += step;
+        im.proxy->setPose(d, lower);
+        im.phase_start = now;
+        return std::nullopt;
+      }
+      im.lowered = 0;
       im.attach(m, d, ph.part);
       ++im.phase;
       continue;

@@ -427,6 +427,35 @@ TEST_F(HumanTest, PlacesOnTheSurfaceUnderThePoint) {
   }
 }
 
+// Tests that the hold starts only with the hand in contact: at the step the weld turns on, MuJoCo has
+// a contact between the hand and the part, and the hand is no more than 1 mm into it.
+TEST_F(HumanTest, TheHandTouchesThePartWhenTheHoldStarts) {
+  build();
+  wh::HumanProxy proxy(model_.get(), kHuman);
+  const int weld = proxy.weldFor("cube");
+  const int cube = mj_name2id(model_.get(), mjOBJ_BODY, "cube");
+  ASSERT_GE(weld, 0);
+  wh::HumanSkillRunner runner(proxy, {job::PickSkill{.part = "cube"}});
+  bool was_active = false, checked = false;
+  const auto out = run(runner, 30.0, [&] {
+    const bool active = model_->eq_active[weld] != 0;
+    if (active && !was_active) {
+      checked = true;
+      double depth = -1;
+      for (int c = 0; c < data_->ncon; ++c) {
+        const mjContact& con = data_->contact[c];
+        const int b1 = model_->geom_bodyid[con.geom1], b2 = model_->geom_bodyid[con.geom2];
+        if ((b1 == proxy.handBody() && b2 == cube) || (b1 == cube && b2 == proxy.handBody())) depth = std::max(depth, -con.dist);
+      }
+      EXPECT_GE(depth, 0.0) << "no contact between the hand and the part when the hold started";
+      EXPECT_LT(depth, 0.001);
+    }
+    was_active = active;
+  });
+  ASSERT_TRUE(out.ok) << out.reason;
+  EXPECT_TRUE(checked) << "the hold never started";
+}
+
 // Tests that the working arm follows the hand: the upper arm starts at the shoulder, the forearm ends at
 // the hand, they meet at an elbow bent down (the segments keep their lengths) for a reach within the
 // arm's length, and lie straight along the reach beyond it.
