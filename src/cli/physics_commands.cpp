@@ -181,8 +181,19 @@ int exportSceneCommand(const std::string& job_path, const std::string& out_text,
     }
     meshes.emplace_back(file, &f.content);
   }
-  for (const auto& [file, content] : meshes) report::replaceFileChecked(file, *content);
-  report::replaceFileChecked(out, scene.xml);
+  // the model first, then its meshes; a failed write removes what this run wrote
+  std::vector<fs::path> written;
+  try {
+    report::replaceFileChecked(out, scene.xml);
+    written.push_back(out);
+    for (const auto& [file, content] : meshes) {
+      report::replaceFileChecked(file, *content);
+      written.push_back(file);
+    }
+  } catch (...) {
+    for (const auto& f : written) fs::remove(f, ec);
+    throw;
+  }
   std::cout << "wrote " << out.string();
   if (!meshes.empty()) std::cout << " and " << meshes.size() << (meshes.size() == 1 ? " mesh file" : " mesh files");
   std::cout << "\n";

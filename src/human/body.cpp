@@ -119,6 +119,15 @@ HumanProxy::HumanProxy(const mjModel* m, const std::string& name, double walk_sp
   floor_ = floorMapOf(m);
 }
 
+std::vector<int> HumanProxy::bodies() const {
+  std::vector<int> out{root_body_, hand_body_};
+  for (const char* segment : {"_upper_arm_right", "_lower_arm_right"}) {
+    const int b = mj_name2id(model_, mjOBJ_BODY, (name_ + segment).c_str());
+    if (b >= 0) out.push_back(b);
+  }
+  return out;
+}
+
 int HumanProxy::weldFor(const std::string& part) const {
   const auto it = welds_.find(part);
   return it == welds_.end() ? -1 : it->second;
@@ -161,8 +170,8 @@ void HumanProxy::setPose(mjData* d, const HumanPose& p) const {
 }
 
 HumanProxy::ArmPose HumanProxy::armPose(const HumanPose& p) {
-  // two segments from the shoulder to the hand, the elbow on the circle where they meet, bent down and
-  // out (away from the body): the analytic solution of a two-link arm
+  // two segments from the shoulder to the hand, the elbow on the circle where they meet, bent down and a
+  // little out (away from the body): the analytic solution of a two-link arm
   ArmPose a;
   a.shoulder = shoulder(p);
   a.wrist = p.hand;
@@ -170,7 +179,7 @@ HumanProxy::ArmPose HumanProxy::armPose(const HumanPose& p) {
   const double d = reach.norm();
   const Eigen::Vector3d n = d > 1e-9 ? Eigen::Vector3d(reach / d) : Eigen::Vector3d(0, 0, -1);
   const Eigen::Vector3d out = rotZ(p.yaw, Eigen::Vector3d(0, -1, 0));
-  Eigen::Vector3d pole = Eigen::Vector3d(0, 0, -1) + 0.5 * out;
+  Eigen::Vector3d pole = Eigen::Vector3d(0, 0, -1) + 0.3 * out;
   pole -= pole.dot(n) * n;
   if (pole.norm() < 1e-6) pole = out - out.dot(n) * n;
   pole.normalize();

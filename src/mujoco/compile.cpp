@@ -2,7 +2,7 @@
 
 #include <unistd.h>
 
-#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -73,10 +73,18 @@ std::string savedModelXml(const std::string& xml, const std::string& file, const
   installMessageHandlers();
   std::string main;
   const VfsPtr vfs = makeVfs(xml, file, extra, main);
-  // MuJoCo saves to a named file only: a private one in the temporary folder, read back and removed
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
-                                    ("workcell-saved-" + std::to_string(::getpid()) + "-" +
-                                     std::to_string(reinterpret_cast<std::uintptr_t>(vfs.get())) + ".xml");
+  // MuJoCo saves to a named file only: one in a private folder of the temporary folder (mkdtemp: no one
+  // else's file or link can be there), read back and removed however this ends
+  std::string pattern = (std::filesystem::temp_directory_path() / "workcell-saved-XXXXXX").string();
+  if (::mkdtemp(pattern.data()) == nullptr) throw CompileError(file, "cannot make a private temporary folder to save it");
+  struct Remove {
+    std::filesystem::path folder;
+    ~Remove() {
+      std::error_code ec;
+      std::filesystem::remove_all(folder, ec);
+    }
+  } const remove{pattern};
+  const std::filesystem::path tmp = remove.folder / "model.xml";
   char err[2048] = "";
   std::string out;
   {
@@ -90,9 +98,9 @@ std::string savedModelXml(const std::string& xml, const std::string& file, const
     std::ostringstream text;
     text << in.rdbuf();
     out = text.str();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    if (ok == 0 || out.empty()) throw CompileError(file, std::string("MuJoCo could not save it: ") + (err[0] != '\0' ? err : "no reason given"));
+    if (ok == 0 || out.empty()) {
+      throw CompileError(file, std::string("MuJoCo could not save it: ") + (err[0] != '\0' ? err : "no reason given"));
+    }
   }
   return out;
 }

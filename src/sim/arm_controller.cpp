@@ -346,6 +346,10 @@ Eigen::VectorXd Arm::jointPositions(const mjData* d) const {
   return q;
 }
 
+void Arm::setJointPositions(mjData* d, const Eigen::VectorXd& q) const {
+  for (int k = 0; k < dofs(); ++k) d->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
+}
+
 Eigen::VectorXd Arm::jointVelocities(const mjData* d) const {
   Eigen::VectorXd qd(dofs());
   for (int k = 0; k < dofs(); ++k) qd[k] = d->qvel[dof_[static_cast<std::size_t>(k)]];

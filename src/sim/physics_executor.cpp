@@ -17,6 +17,8 @@ namespace {
 constexpr double kSlotTolerance = 0.025;  // a part within this horizontal distance of its slot is in it
 constexpr std::string_view kZonePrefix = "zone_";  // box sites of this name are shared zones
 constexpr double kZoneWaitLimit = 60;
+constexpr double kStopLimit = 60;
+constexpr double kHomeClearance = 0.15;  // metres an arm rises first when its direct way home collides  // seconds an arm may be held stopped by a person before its task fails
 // seconds an arm whose task ends in a shared zone is expected to take to leave it on its way home
 constexpr double kReturnAllowance = 1.0;
 constexpr double kAtStation = 0.05;  // metres: a person this close to their mount is at their station
@@ -133,6 +135,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   checkJobAgainstScene(job, m);
   data_.reset(mj_makeData(m));
   scratch_.reset(mj_makeData(m));
+  planning_.reset(mj_makeData(m));
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
     const std::string& name = spec.arms[k].name;
     arms_[name] = std::make_unique<Arm>(m, scene->arms()[k]);
@@ -151,8 +154,8 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
       arm_order_.push_back(spec.arms[k].name);
       robots.push_back(m->body_rootid[mj_name2id(m, mjOBJ_BODY, scene->arms()[k].base_body.c_str())]);
     }
-    for (const auto& h : spec.humans) {
-      for (const std::string& body : {h.name, h.name + "_hand"}) people.push_back(mj_name2id(m, mjOBJ_BODY, body.c_str()));
+    for (const auto& [name, proxy] : humans_) {
+      for (int body : proxy->bodies()) people.push_back(body);
     }
     for (const auto& p : job.parts) parts.push_back(mj_name2id(m, mjOBJ_BODY, p.name.c_str()));
     moving_.assign(arm_order_.size(), false);
@@ -166,11 +169,9 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     if (contacts_->role(g) == ContactMonitor::Role::kHuman) {
       human_geoms_.push_back(g);
       const int root = m->body_rootid[m->geom_bodyid[g]];
-      for (const auto& h : spec.humans) {
-        if (root == mj_name2id(m, mjOBJ_BODY, h.name.c_str()) ||
-            root == mj_name2id(m, mjOBJ_BODY, (h.name + "_hand").c_str())) {
-          person_geoms_[h.name].push_back(g);
-        }
+      for (const auto& [name, proxy] : humans_) {
+        const std::vector<int> own = proxy->bodies();
+        if (std::find(own.begin(), own.end(), root) != own.end()) person_geoms_[name].push_back(g);
       }
     }
     if (contacts_->role(g) == ContactMonitor::Role::kRobot) arm_geoms_[arm_order_[static_cast<std::size_t>(contacts_->armOf(g))]].push_back(g);
@@ -225,6 +226,28 @@ void PhysicsExecutor::stepBack(const std::string& person, const std::string& tas
   pending_.push_back(pendingEvent(clock_.now(), "step_back", person, task));
 }
 
+JointPath PhysicsExecutor::pathHome(const std::string& name) {
+  const Arm& arm = *arms_.at(name);
+  const Eigen::VectorXd q = arm.jointPositions(data_.get());
+  mj_copyData(scratch_.get(), model_.get(), data_.get());
+  JointPath direct = arm.planJointMove(q, home_.at(name));
+  if (!arm.pathCollision(scratch_.get(), direct)) return direct;
+  // the way home would go through a fixture or another arm: straight up first, then home
+  Pose up = arm.forwardKinematics(scratch_.get(), q);
+  up.position.z() += kHomeClearance;
+  const IkResult lift = arm.inverseKinematics(scratch_.get(), up, q);
+  if (!lift.ok) return direct;
+  JointPath first = arm.planJointMove(q, lift.q);
+  const JointPath second = arm.planJointMove(lift.q, home_.at(name));
+  if (arm.pathCollision(scratch_.get(), first) || arm.pathCollision(scratch_.get(), second)) return direct;
+  const double offset = first.duration();
+  for (std::size_t k = 1; k < second.points.size(); ++k) {
+    first.times.push_back(offset + second.times[k]);
+    first.points.push_back(second.points[k]);
+  }
+  return first;
+}
+
 std::string PhysicsExecutor::geomName(int geom) const {
   if (geom < 0) return "point";
   const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, geom);
@@ -255,6 +278,10 @@ std::vector<Capsule> PhysicsExecutor::armCapsules(const std::string& arm, const 
   auto geoms = arm_geoms_.find(arm);
   if (geoms != arm_geoms_.end()) {
     for (int g : geoms->second) out.push_back(boundingCapsule(model_.get(), d, g));
+  } else {
+    // a model without collision geometry: the line through its links' origins
+    const std::vector<Eigen::Vector3d> chain = arms_.at(arm)->linkChain(d);
+    for (std::size_t k = 1; k < chain.size(); ++k) out.push_back({chain[k - 1], chain[k], 0.0, -1});
   }
   // what it carries is part of it
   if (!held.empty()) {
@@ -313,7 +340,9 @@ void PhysicsExecutor::releaseZones(const mjData* d) {
     auto person = humans_.find(z.holder);
     const Eigen::Vector3d at = arm != arms_.end() ? Eigen::Vector3d(d->site_xpos + 3 * arm->second->tcpSite())
                                                   : person->second->pose(d).hand;
-    if (zoneAt(at) == k) continue;
+    // a person with nothing to do (no task, not walking back) holds no zone, wherever the hand rests
+    const bool idle_person = person != humans_.end() && busy_.count(z.holder) == 0 && stepping_back_.count(z.holder) == 0;
+    if (zoneAt(at) == k && !idle_person) continue;
     // the tool or hand is out; still held while the current motion heads into it
     auto busy = busy_.find(z.holder);
     if (busy != busy_.end()) {
@@ -398,11 +427,21 @@ double PhysicsExecutor::plannedDuration(const std::string& task, const std::stri
   double value = std::numeric_limits<double>::quiet_NaN();
   auto arm = arms_.find(worker);
   if (t != nullptr && arm != arms_.end()) {
-    // planned from the arm's ready pose with the scene as it is now
+    // planned from the arm's ready pose with the parts as they are now and every other arm at its ready
+    // pose: the estimate is cached for the episode, so it must not depend on where another arm happens
+    // to be passing
     PrimitiveRunner runner(*arm->second, t->primitives);
     try {
+      const mjModel* m = model_.get();
+      mjData* at_home = planning_.get();
+      mj_copyData(at_home, m, data_.get());
+      for (const auto& [other, other_arm] : arms_) {
+        if (other != worker) other_arm->setJointPositions(at_home, home_.at(other));
+      }
+      mj_kinematics(m, at_home);
       std::vector<PlannedStep> schedule;
-      if (auto e = runner.estimate(world(), home_.at(worker), nullptr, &schedule)) value = *e;
+      const PrimitiveWorld planning{m, at_home, scratch_.get()};
+      if (auto e = runner.estimate(planning, home_.at(worker), nullptr, &schedule)) value = *e;
       schedules_[key] = std::move(schedule);
     } catch (const mujoco::Error& e) {
       // planning hit a MuJoCo error: the arm cannot be given the task, and the episode ends on it
@@ -421,6 +460,8 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
   if (t == nullptr) return "unknown task '" + task + "'";
   if (busy_.count(worker) != 0) return "worker '" + worker + "' is busy";
   if (!fault_.empty()) return fault_;
+  waiting_.erase(worker);
+  stopped_since_.erase(worker);
   if (auto human = humans_.find(worker); human != humans_.end()) {
     if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
     const job::Worker& w = *job_.findWorker(worker);
@@ -476,8 +517,7 @@ void PhysicsExecutor::halt(const std::string& task) {
   waiting_.erase(it->second.worker);
   // a halted arm goes back to its ready pose from where it stopped
   if (auto arm = arms_.find(it->second.worker); arm != arms_.end()) {
-    returning_[arm->first] =
-        Return{arm->second->planJointMove(arm->second->jointPositions(data_.get()), home_[arm->first]), 0.0};
+    returning_[arm->first] = Return{pathHome(arm->first), 0.0};
   }
 }
 
@@ -520,7 +560,7 @@ void PhysicsExecutor::stepOnce() {
       r.end = clock_.now();
       waiting_.erase(wait);
       busy_.erase(busy);
-      returning_[name] = Return{arm->planJointMove(arm->jointPositions(d), home_[name]), 0.0};
+      returning_[name] = Return{pathHome(name), 0.0};
       continue;
     }
     // speed and separation monitoring: slow down near a person, stop close to one
@@ -543,13 +583,31 @@ void PhysicsExecutor::stepOnce() {
         reported = speed;
       }
     }
+    // an arm kept stopped by a person for too long fails its task (the person may stay for good)
+    if (speed <= 0) {
+      const double since = stopped_since_.try_emplace(name, clock_.now()).first->second;
+      if (clock_.now() - since > kStopLimit) {
+        r.state = episode::TaskState::kFailed;
+        r.reason = "stopped " + std::to_string(static_cast<int>(kStopLimit)) + " s by a person within " +
+                   std::to_string(monitor_.minimum) + " m";
+        r.end = clock_.now();
+        stopped_since_.erase(name);
+        waiting_.erase(name);
+        busy_.erase(busy);
+        returning_[name] = Return{pathHome(name), 0.0};
+        continue;
+      }
+    } else {
+      stopped_since_.erase(name);
+    }
     if (auto outcome = r.runner->step(w, clock_.now(), m->opt.timestep, speed)) {
       r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
       r.reason = outcome->reason;
       r.end = clock_.now();
       busy_.erase(busy);
+      waiting_.erase(name);
       // back to the ready pose, out of the shared zones
-      returning_[name] = Return{arm->planJointMove(arm->jointPositions(d), home_[name]), 0.0};
+      returning_[name] = Return{pathHome(name), 0.0};
       holdArm(*arm, w, arm->jointPositions(d), heldOpening(*arm, d));
     }
   }
@@ -566,6 +624,17 @@ void PhysicsExecutor::stepOnce() {
       continue;
     }
     Running& r = tasks_.at(busy->second);
+    if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
+      r.state = episode::TaskState::kFailed;
+      r.reason = "waited " + std::to_string(static_cast<int>(kZoneWaitLimit)) + " s for zone '" + wait->second.first + "'";
+      r.end = clock_.now();
+      worked_[name] += r.end - r.start;
+      waiting_.erase(wait);
+      const std::string task = busy->second;
+      busy_.erase(busy);
+      stepBack(name, task);
+      continue;
+    }
     if (auto outcome = r.human->step(model_.get(), d, clock_.now(), m->opt.timestep)) {
       r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
       r.reason = outcome->reason;

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -106,17 +107,36 @@ std::vector<std::pair<std::string, std::string>> selfCollisionExclusions(const m
 
 namespace {
 
-// adds the arm's self-collision exclusions, found on the arm compiled alone, to its <contact> fragment
+// adds the arm's self-collision exclusions, found on the arm compiled alone, to its <contact> fragment;
+// each distinct arm (its whole document: model, prefix and mount) is compiled for this once per process,
+// since every episode imports its arms again
 void excludeSelfCollisions(RobotMjcf& robot) {
-  mujoco::ModelPtr m;
+  static std::mutex mutex;
+  static std::map<std::string, std::string> known;  // robot document -> its <exclude> elements
+  const std::string doc = robotDocument(robot);
+  {
+    const std::lock_guard lock(mutex);
+    if (auto it = known.find(doc); it != known.end()) {
+      robot.contacts += it->second;
+      return;
+    }
+  }
+  std::string excludes;
   try {
-    m = mujoco::compileModel(robotDocument(robot), "robot.xml", robot.files);
-  } catch (const mujoco::CompileError&) {
-    return;  // the scene's compile reports what MuJoCo refuses, with the scene's file names
+    const mujoco::ModelPtr m = mujoco::compileModel(doc, "robot.xml", robot.files);
+    for (const auto& [a, b] : selfCollisionExclusions(m.get(), {robot})) {
+      excludes += "    <exclude body1=\"" + a + "\" body2=\"" + b + "\"/>\n";
+    }
+  } catch (const mujoco::CompileError& e) {
+    // the scene's compile reports what MuJoCo refuses, with the scene's file names
+    robot.warnings.push_back(robot.source + ": compiled alone, MuJoCo refused it (" + e.reason() +
+                             "); self-collision is on for every pair of its links");
   }
-  for (const auto& [a, b] : selfCollisionExclusions(m.get(), {robot})) {
-    robot.contacts += "    <exclude body1=\"" + a + "\" body2=\"" + b + "\"/>\n";
+  {
+    const std::lock_guard lock(mutex);
+    known.emplace(doc, excludes);
   }
+  robot.contacts += excludes;
 }
 
 }  // namespace

@@ -81,7 +81,8 @@ double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, con
     s = std::clamp(-dd / a, 0.0, 1.0);
   } else {
     const double denom = a * c - b * b;
-    s = denom > kTiny ? std::clamp((b * e - c * dd) / denom, 0.0, 1.0) : 0.0;
+    // parallel (to rounding, relative to the lengths): any s will do
+    s = denom > kTiny * a * c ? std::clamp((b * e - c * dd) / denom, 0.0, 1.0) : 0.0;
     t = (b * s + e) / c;
     if (t < 0) {
       t = 0;

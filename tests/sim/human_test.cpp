@@ -477,7 +477,7 @@ TEST_F(HumanTest, TheWorkingArmFollowsTheHand) {
   wh::HumanPose pose = proxy.pose(data_.get());
   const Eigen::Vector3d shoulder = wh::HumanProxy::shoulder(pose);
   for (const Eigen::Vector3d& offset : {Eigen::Vector3d(0.3, 0.3, -0.4), Eigen::Vector3d(-0.2, 0.5, -0.2)}) {
-    pose.hand = shoulder + offset;  // 0.58 and 0.57 m: within the 0.9 m arm
+    pose.hand = shoulder + offset;  // 0.58 and 0.57 m: within the 0.62 m arm
     proxy.setPose(data_.get(), pose);
     mj_forward(model_.get(), data_.get());
     const auto [u0, u1] = ends(upper, shoulder);

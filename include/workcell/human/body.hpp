@@ -70,13 +70,15 @@ class HumanProxy {
     Eigen::Vector3d shoulder, elbow, elbow_end, wrist;
   };
   static ArmPose armPose(const HumanPose& p);
-  /// Lengths of the working arm's segments [m]: long enough for the arm and the lean that extends it.
-  static constexpr double kUpperArm = 0.45;
-  static constexpr double kForearm = 0.45;
+  /// Lengths of the working arm's segments [m] (shoulder to elbow, elbow to the hand's centre).
+  static constexpr double kUpperArm = 0.32;
+  static constexpr double kForearm = 0.30;
   /// The floor the person walks on: the footprints of the model's static fixtures.
   const FloorMap& floorMap() const { return floor_; }
   /// Replaces the floor map (a planner's own layout, or one with another clearance).
   void setFloorMap(FloorMap floor) { floor_ = std::move(floor); }
+  /// Every body of the person: root, hand and the working arm's segments (those the model has).
+  std::vector<int> bodies() const;
   /// The model the proxy was bound to.
   const mjModel* model() const { return model_; }
   /// Root (pelvis) position in the world.

@@ -81,6 +81,8 @@ class Arm {
 
   /// The arm's joint angles in d.
   Eigen::VectorXd jointPositions(const mjData* d) const;
+  /// Writes the arm joints' positions into d (the rest of d is left as it is; no kinematics is run).
+  void setJointPositions(mjData* d, const Eigen::VectorXd& q) const;
   /// The arm's joint velocities in d.
   Eigen::VectorXd jointVelocities(const mjData* d) const;
   /// The tool pose for joint angles q (computed on the scratch data, which it overwrites).

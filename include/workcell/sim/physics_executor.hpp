@@ -129,6 +129,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   ModelPtr model_;  // the episode's own copy: MuJoCo 2.2.2 keeps the welds' eq_active and eq_data here
   DataPtr data_;
   DataPtr scratch_;
+  DataPtr planning_;  // the scene as estimates see it: the parts as they are, the other arms at home
   IkCache ik_cache_;  // the arms' solves (with options_.ik_cache off it only counts them)
   std::map<std::string, std::unique_ptr<Arm>> arms_;    // by worker name
   std::map<std::string, std::unique_ptr<human::HumanProxy>> humans_;  // by worker name
@@ -190,6 +191,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   };
   std::vector<Zone> zones_;
   std::map<std::string, std::pair<std::string, double>> waiting_;  // worker -> (zone waited for, since)
+  std::map<std::string, double> stopped_since_;  // arm -> when a person stopped it (while stopped)
   // the first zone holding p (grown by margin on every side), or -1
   int zoneAt(const Eigen::Vector3d& p, double margin = 0) const;
   // lets worker's motion to target go when its zone is free or the worker's; else logs the wait
@@ -204,6 +206,9 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
     double time = 0;
   };
   std::map<std::string, Return> returning_;
+  // the path of an arm from where it is to its ready pose: direct, or up first when the direct one
+  // collides (checked as motions are; when neither is clear, the direct one)
+  JointPath pathHome(const std::string& name);
   // MuJoCo's warnings since the last takeEvents, and the first fault (the episode ends on it)
   std::vector<std::pair<double, std::string>> warnings_;
   mujoco::WarningCounts seen_{};
