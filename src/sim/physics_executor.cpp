@@ -21,7 +21,10 @@ constexpr double kStopLimit = 60;
 constexpr double kHomeClearance = 0.15;  // metres an arm rises first when its direct way home collides  // seconds an arm may be held stopped by a person before its task fails
 // seconds an arm whose task ends in a shared zone is expected to take to leave it on its way home
 constexpr double kReturnAllowance = 1.0;
-constexpr double kAtStation = 0.05;  // metres: a person this close to their mount is at their station
+constexpr double kAtStation = 0.05;
+// metres: another person on the floor map, a square this half size that the map's clearance (0.35 m)
+// grows: 0.6 m from their root, room for both bodies and a hand carried in front
+constexpr double kPersonHalf = 0.25;  // metres: a person this close to their mount is at their station
 constexpr double kReachRadius = 0.04;  // metres: the person's reaching arm, shoulder to hand  // seconds a motion may wait for a shared zone before its task fails
 
 std::size_t armIndex(const SceneSpec& spec, const std::string& name) {
@@ -163,6 +166,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   }
   monitor_.protective = job.separation_protective;
   monitor_.minimum = job.separation_minimum;
+  if (!humans_.empty()) fixture_footprints_ = humans_.begin()->second->floorMap().footprints();
   // separation is measured on geometry: every collision geom of the people and of each arm
   for (int g = 0; g < m->ngeom; ++g) {
     if ((m->geom_contype[g] | m->geom_conaffinity[g]) == 0) continue;
@@ -215,9 +219,26 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
 
 PhysicsExecutor::~PhysicsExecutor() = default;
 
+void PhysicsExecutor::planAroundOthers(const std::string& person) {
+  if (humans_.size() < 2) return;
+  std::vector<human::Footprint> floor = fixture_footprints_;
+  for (const auto& [other, proxy] : humans_) {
+    if (other == person) continue;
+    // where the other person stands, a square the floor map's clearance keeps this one's root away from
+    const Eigen::Vector3d at = proxy->rootPosition(data_.get());
+    human::Footprint f;
+    f.corners = human::convexHull({{at.x() + kPersonHalf, at.y() - kPersonHalf}, {at.x() + kPersonHalf, at.y() + kPersonHalf},
+                                   {at.x() - kPersonHalf, at.y() + kPersonHalf}, {at.x() - kPersonHalf, at.y() - kPersonHalf}});
+    f.name = "person '" + other + "'";
+    floor.push_back(std::move(f));
+  }
+  humans_.at(person)->setFloorMap(human::FloorMap(std::move(floor)));
+}
+
 void PhysicsExecutor::stepBack(const std::string& person, const std::string& task) {
   const job::Worker& w = *job_.findWorker(person);
   human::HumanProxy& proxy = *humans_.at(person);
+  planAroundOthers(person);
   const Eigen::Vector3d at = proxy.rootPosition(data_.get());
   if (std::hypot(at.x() - (*w.mount)[0], at.y() - (*w.mount)[1]) < kAtStation) return;
   job::GotoSkill home;
@@ -473,6 +494,8 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
     r.worker = worker;
     r.start = clock_.now();
     r.expected = t->duration.at(worker);
+    // the walks of this task go round the other people where they stand now
+    planAroundOthers(worker);
     r.human = std::make_unique<human::HumanSkillRunner>(*human->second, std::move(skills), pace);
     // a person's reach into a shared zone waits for it too
     r.human->setGate([this, worker, task](const Eigen::Vector3d& hand) { return passZone(worker, task, hand); });

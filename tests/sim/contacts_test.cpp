@@ -390,3 +390,55 @@ groups:
 
 }  // namespace
 }  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+// Tests that a person walks round another who stands in the way: the straight line from ana's station
+// to her goal passes 0.2 m from ben, her walk keeps 0.6 m from him (his square on the floor map and its
+// clearance), and their bodies never overlap.
+TEST(PeopleTest, APersonWalksRoundAnotherInTheWay) {
+  const std::string yaml = R"(job: two-people
+costs: estimate
+workers:
+  - {name: left, kind: robot, mount: [-0.45, -0.3, 0.75, 90]}
+  - {name: ana, kind: human, mount: [-0.6, 1.4, 0.0, -90]}
+  - {name: ben, kind: human, mount: [0.0, 1.0, 0.0, -90]}
+parts:
+  - {name: cube, kind: cube, at: [0.6, 0.2, 0.785]}
+tasks:
+  - name: cross
+    duration: {ana: 3}
+    skills:
+      - {type: goto, position: "0.6 0.6"}
+  - name: park
+    duration: {left: 1}
+    primitives:
+      - {type: hold, duration: 1}
+groups:
+  - [cross, park]
+)";
+  const job::Job job = job::parseJob(yaml, WORKCELL_JOBS_DIR "/kitting/two-people.yaml");
+  PhysicsExecutor ex(job);
+  const mjModel* m = ex.model();
+  const int ana = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "ana")];
+  const int ben = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "ben")];
+  ASSERT_FALSE(ex.start("cross", "ana").has_value());
+  double closest = 1e9;
+  for (int k = 0; k < 20000 && ex.progress("cross").state == episode::TaskState::kRunning; ++k) {
+    ex.advanceTo(ex.clock().now() + 0.002);
+    const mjtNum* a = ex.data()->mocap_pos + 3 * ana;
+    const mjtNum* b = ex.data()->mocap_pos + 3 * ben;
+    closest = std::min(closest, std::hypot(a[0] - b[0], a[1] - b[1]));
+  }
+  ASSERT_EQ(ex.progress("cross").state, episode::TaskState::kSucceeded) << ex.progress("cross").reason;
+  EXPECT_GE(closest, 0.59);
+  for (const auto& c : ex.figures().contacts) {
+    if (c.pair_class == "human_human") {
+      EXPECT_EQ(c.steps, 0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace workcell::sim

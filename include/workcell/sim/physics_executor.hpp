@@ -161,6 +161,9 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   // a person who finished a task walks back to their station (step_back), so the arms near them resume
   void stepBack(const std::string& person, const std::string& task);
   std::map<std::string, std::unique_ptr<human::HumanSkillRunner>> stepping_back_;
+  // a person's walks go round the fixtures and, from where they stand when a task starts, the others
+  void planAroundOthers(const std::string& person);
+  std::vector<human::Footprint> fixture_footprints_;
   SeparationMonitor monitor_;
   std::vector<std::string> arm_order_;  // the arms in ContactMonitor's order
   std::vector<bool> moving_;            // per arm of arm_order_: running a task this step
