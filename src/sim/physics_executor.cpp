@@ -167,6 +167,13 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   monitor_.protective = job.separation_protective;
   monitor_.minimum = job.separation_minimum;
   if (!humans_.empty()) fixture_footprints_ = humans_.begin()->second->floorMap().footprints();
+  // a carried part's geoms, but for a cylinder's rim spheres (its cylinder covers them)
+  for (const auto& p : job.parts) {
+    const int body = mj_name2id(m, mjOBJ_BODY, p.name.c_str());
+    for (int g = 0; body >= 0 && g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] == body && m->geom_type[g] != mjGEOM_SPHERE) part_geoms_[p.name].push_back(g);
+    }
+  }
   // separation is measured on geometry: every collision geom of the people and of each arm
   for (int g = 0; g < m->ngeom; ++g) {
     if ((m->geom_contype[g] | m->geom_conaffinity[g]) == 0) continue;
@@ -306,9 +313,8 @@ std::vector<Capsule> PhysicsExecutor::armCapsules(const std::string& arm, const 
   }
   // what it carries is part of it
   if (!held.empty()) {
-    const int body = mj_name2id(model_.get(), mjOBJ_BODY, held.c_str());
-    for (int g = 0; body >= 0 && g < model_->ngeom; ++g) {
-      if (model_->geom_bodyid[g] == body && model_->geom_type[g] != mjGEOM_SPHERE) out.push_back(boundingCapsule(model_.get(), d, g));
+    if (auto payload = part_geoms_.find(held); payload != part_geoms_.end()) {
+      for (int g : payload->second) out.push_back(boundingCapsule(model_.get(), d, g));
     }
   }
   return out;
@@ -686,13 +692,17 @@ void PhysicsExecutor::stepOnce() {
   // are mocap bodies, which MuJoCo never collides with each other: their overlap is measured here
   for (std::size_t k = 0; k < arm_order_.size(); ++k) moving_[k] = busy_.count(arm_order_[k]) != 0;
   if (person_geoms_.size() > 1) {
-    for (auto a = person_geoms_.begin(); a != person_geoms_.end(); ++a) {
-      for (auto b = std::next(a); b != person_geoms_.end(); ++b) {
+    // each person's capsules once, then every pair of people
+    std::vector<std::vector<Capsule>> bodies;
+    for (const auto& [name, geoms] : person_geoms_) {
+      bodies.emplace_back();
+      for (int g : geoms) bodies.back().push_back(boundingCapsule(m, d, g));
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      for (std::size_t k = i + 1; k < bodies.size(); ++k) {
         double deepest = 0;
-        for (int ga : a->second) {
-          const Capsule ca = boundingCapsule(m, d, ga);
-          for (int gb : b->second) {
-            const Capsule cb = boundingCapsule(m, d, gb);
+        for (const Capsule& ca : bodies[i]) {
+          for (const Capsule& cb : bodies[k]) {
             deepest = std::max(deepest, ca.radius + cb.radius - segmentDistance(ca.a, ca.b, cb.a, cb.b));
           }
         }

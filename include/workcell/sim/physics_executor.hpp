@@ -153,6 +153,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::vector<int> human_geoms_;                       // every collision geom of the people
   std::map<std::string, std::vector<int>> person_geoms_;  // the same, by person
   std::map<std::string, std::vector<int>> arm_geoms_;  // each arm's collision geoms
+  std::map<std::string, std::vector<int>> part_geoms_;  // each part's geoms that bound it when carried
   // the people as capsules (their geoms and reaching arms, or the points given in their place)
   std::vector<Capsule> peopleCapsules(const mjData* d) const;
   // an arm's collision geoms as capsules, and the part it holds
