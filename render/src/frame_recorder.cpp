@@ -201,7 +201,9 @@ struct FrameRecorder::Impl {
     d->time = slot.time;
     mj_forward(model, d);
     renderer.render(d, rgb, slot.overlay);
-    writePng(framePath(opt.dir, slot.frame), opt.width, opt.height, rgb);
+    const std::string path = framePath(opt.dir, slot.frame);
+    writePng(path, opt.width, opt.height, rgb);
+    if (opt.on_frame) opt.on_frame(path);
     if (video && std::fwrite(rgb.data(), 1, rgb.size(), video.get()) != rgb.size())
       throw std::runtime_error("ffmpeg stopped accepting frames for " + opt.video);
     written.fetch_add(1);

@@ -23,6 +23,7 @@ class RecorderObserver final : public episode::EpisodeObserver {
     ro.fps = spec.fps;
     ro.dir = spec.dir.string();
     ro.video = spec.video;
+    if (spec.on_frame) ro.on_frame = [hook = spec.on_frame](const std::string& path) { hook(path); };
     if (spec.camera.rfind("free:", 0) == 0) {
       double v[6];
       char tail = 0;

@@ -227,9 +227,6 @@ void checkRoleAllocators(const bt::TreeDocument& doc) { checkAllocators(nullptr,
 // ---------------------------------------------------------------------------------------------------
 // one episode
 
-namespace {
-
-// ten times the longest way through the job at nominal durations, plus a minute
 double defaultTimeLimit(const job::Job& job) {
   double total = 0;
   for (const auto& t : job.tasks) {
@@ -239,8 +236,6 @@ double defaultTimeLimit(const job::Job& job) {
   }
   return 10 * total + 60;
 }
-
-}  // namespace
 
 RunResult run(const RunSpec& spec, const ExecutorRegistry& registry) {
   if (spec.job == nullptr) throw std::invalid_argument("run: the spec names no job");
@@ -266,14 +261,17 @@ RunResult run(const RunSpec& spec, const ExecutorRegistry& registry) {
   bt::TreeDocument tree = spec.tree ? *spec.tree : jobTree(job);
   checkTreeCoversJob(job, tree);
   std::unique_ptr<Executor> executor = registry.make(executor_name, {job, spec.seed});
+  // the recorder renders the scene of the executor the registry made, whatever wraps it
+  std::vector<std::unique_ptr<EpisodeObserver>> observers;
+  if (spec.recorder) observers.push_back(registry.makeRecorder(*executor, *spec.recorder));
   if (spec.human) {
     auto channel = std::make_unique<TextChannelExecutor>(job, std::move(executor), *spec.human->in, *spec.human->out);
     channel->setInputName(spec.human->in_name, spec.human->interactive);
     executor = std::move(channel);
   }
+  if (spec.wrap) executor = spec.wrap(std::move(executor));
+  if (!executor) throw std::invalid_argument("run: the spec's wrap returned no executor");
   Executor& ex = *executor;
-  std::vector<std::unique_ptr<EpisodeObserver>> observers;
-  if (spec.recorder) observers.push_back(registry.makeRecorder(ex, *spec.recorder));
 
   EpisodeOptions options;
   options.policy = spec.policy;

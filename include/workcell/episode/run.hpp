@@ -31,6 +31,8 @@ struct RecorderSpec {
   int height = 480;
   std::string camera = "overview";  ///< a scene camera, or free:x,y,z:tx,ty,tz
   std::string video;             ///< also encode this .mp4 with ffmpeg when not empty
+  /// Called on the recorder's thread with each frame's file once it is written (a live view reads it).
+  std::function<void(const std::filesystem::path&)> on_frame;
 };
 
 /// A person or a program playing the human workers over JSON lines (see TextChannelExecutor).
@@ -64,6 +66,9 @@ struct RunSpec {
   /// More observers, owned by the caller (a benchmark's probe, say). They start before the recorder and
   /// end after it, in the reverse order of their start.
   std::vector<class EpisodeObserver*> observers;
+  /// Wraps the executor before the episode starts (`workcell serve`: its pace, and a person at a
+  /// browser). The recorder renders the executor the registry made, not the wrapper.
+  std::function<std::unique_ptr<Executor>(std::unique_ptr<Executor>)> wrap;
 };
 
 /// A worker's share of an episode.
@@ -157,6 +162,10 @@ class ExecutorRegistry {
   std::vector<Entry> entries_;
   RecorderFactory recorder_;
 };
+
+/// The time limit of an episode whose spec gives none: ten times the job's longest way through at
+/// nominal durations (each task on its slowest worker), plus a minute.
+double defaultTimeLimit(const job::Job& job);
 
 /// Runs one episode to its end: builds the executor, the observers and the tree (every input problem is
 /// thrown here, before any simulation: job::JobError, bt::ParseError, std::invalid_argument), ticks the

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -19,6 +20,8 @@ struct RecorderOptions {
   CameraSpec camera;        ///< camera of every frame
   std::string video;        ///< .mp4 path encoded by ffmpeg (libx264), or empty for PNGs only
   std::size_t queue = 8;    ///< frames in flight between simulation and render thread, >= 1
+  /// Called on the render thread with each frame's path once the file is complete.
+  std::function<void(const std::string&)> on_frame;
 };
 
 /// Records simulation frames as PNGs (and optionally an mp4) on its own render thread.
