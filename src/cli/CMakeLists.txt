@@ -1,4 +1,4 @@
-add_executable(workcell main.cpp guard.cpp tree_commands.cpp episode_commands.cpp bench_commands.cpp node_registry.cpp
+add_executable(workcell main.cpp guard.cpp tree_commands.cpp episode_commands.cpp run_support.cpp bench_commands.cpp node_registry.cpp
   optimum_command.cpp sweep_commands.cpp mpi_world.cpp arguments.cpp)
 target_link_libraries(workcell PRIVATE workcell::bt workcell::episode workcell::report CLI11::CLI11)
 workcell_warnings(workcell)
@@ -15,4 +15,9 @@ if(MPI_C_FOUND)
   message(STATUS "workcell: MPI found, sweeps run under mpirun")
 else()
   message(STATUS "workcell: no MPI (libopenmpi-dev), sweeps run in one process")
+endif()
+if(TARGET workcell_serve)
+  target_sources(workcell PRIVATE serve_command.cpp)
+  target_link_libraries(workcell PRIVATE workcell::serve)
+  target_compile_definitions(workcell PRIVATE WORKCELL_HAS_SERVE)
 endif()

@@ -17,6 +17,7 @@
 
 #include "arguments.hpp"
 #include "guard.hpp"
+#include "run_support.hpp"
 #include "workcell/alloc/availability_policy.hpp"
 #include "workcell/bt/xml_writer.hpp"
 #include "workcell/episode/episode.hpp"
@@ -52,58 +53,6 @@ struct RunArgs {
   double time_limit = 0;
 };
 
-// a seed is a whole number from 0 to 2^64 - 1, written in decimal; anything else is an error
-std::uint64_t parseSeed(const std::string& text) {
-  const std::string expected = "--seed: expected a whole number from 0 to 18446744073709551615, found '" + text + "'";
-  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos) {
-    throw std::invalid_argument(expected);
-  }
-  std::uint64_t v = 0;
-  for (char c : text) {
-    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
-    if (v > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) throw std::invalid_argument(expected);
-    v = v * 10 + digit;
-  }
-  return v;
-}
-
-report::OutputRequest outputRequest(const job::Job& job, const std::string& option, const std::string& given,
-                                    const fs::path& fallback, bool force) {
-  report::OutputRequest r;
-  r.dir = given.empty() ? fallback : fs::path(given);
-  r.option = option;
-  r.force = force;
-  r.command = commandLine();
-  r.protected_paths = {job.dir, job.file};
-  return r;
-}
-
-// shows simulated time and the real-time factor on a terminal, a few times a second; silent otherwise
-class Progress {
- public:
-  explicit Progress(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
-  ~Progress() {
-    if (shown_) std::fprintf(stderr, "\r%70s\r", "");
-  }
-  void operator()(double sim_time) {
-    if (!tty_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(200)) return;
-    last_ = now;
-    const double wall = std::chrono::duration<double>(now - start_).count();
-    std::fprintf(stderr, "\r%s: %.1f s simulated, %.1fx real time   ", label_.c_str(), sim_time,
-                 wall > 0 ? sim_time / wall : 0.0);
-    shown_ = true;
-  }
-
- private:
-  std::string label_;
-  bool tty_;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point last_ = start_;
-};
-
 episode::RunSpec specOf(const RunArgs& a, const job::Job& job, const std::string& policy) {
   episode::RunSpec spec;
   spec.job = &job;
@@ -125,19 +74,6 @@ void checkChannelOutput(const std::string& path, bool force) {
                                 "replace it, or name a new file");
   }
   if (fs::is_directory(st)) throw report::OutputRefused("--human-out '" + path + "': is a folder; expected a file");
-}
-
-// WIDTHxHEIGHT, each from 16 to 4096
-std::pair<int, int> parseFrameSize(const std::string& text) {
-  const std::string expected = "--size: expected WIDTHxHEIGHT, each from 16 to 4096, found '" + text + "'";
-  const auto x = text.find('x');
-  if (x == std::string::npos || x == 0 || x + 1 >= text.size() || x > 4 || text.size() - x - 1 > 4 ||
-      text.find_first_not_of("0123456789x") != std::string::npos || text.find('x', x + 1) != std::string::npos) {
-    throw std::invalid_argument(expected);
-  }
-  const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
-  if (w < 16 || w > 4096 || h < 16 || h > 4096) throw std::invalid_argument(expected);
-  return {w, h};
 }
 
 // a file the text channel reads: an existing file, a pipe or a device, not a folder

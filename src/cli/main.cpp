@@ -10,6 +10,9 @@
 #include "guard.hpp"
 #include "tree_commands.hpp"
 #include "physics_commands.hpp"
+#ifdef WORKCELL_HAS_SERVE
+#include "serve_command.hpp"
+#endif
 #include "workcell/version.hpp"
 
 namespace {
@@ -51,6 +54,9 @@ int main(int argc, char** argv) {
   workcell::cli::addOptimumCommand(app);
   workcell::cli::addSweepCommands(app);
   workcell::cli::addBenchCommands(app);
+#ifdef WORKCELL_HAS_SERVE
+  workcell::cli::addServeCommand(app);
+#endif
 #ifdef WORKCELL_HAS_SIM
   // the physics executor, the frame recorder, and the benchmarks that need them
   workcell::cli::addPhysics(app);

@@ -154,6 +154,40 @@ TEST_F(CliTest, TreeReferencingUnknownTask) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
+#ifdef WORKCELL_HAS_SERVE
+// Tests that serve checks its arguments before it listens: a bind beyond loopback without a token, a
+// worker who is not a human, a bad speed; each a usage error naming the flag, with nothing written.
+TEST_F(CliTest, ServeRejectsBadArgumentsBeforeListening) {
+  const std::string job = q(dir_ / "job");
+  const std::string out = " --out " + q(dir_ / "out") + " --port 0 --linger 0";
+  auto open = workcell("serve " + job + " --bind 0.0.0.0" + out);
+  EXPECT_EQ(open.code, 2);
+  EXPECT_THAT(open.out, HasSubstr("--token"));
+  auto robot = workcell("serve " + job + " --human r1" + out);
+  EXPECT_EQ(robot.code, 2);
+  EXPECT_THAT(robot.out, HasSubstr("--human: 'r1' is not a human worker"));
+  EXPECT_THAT(robot.out, HasSubstr("h1"));
+  auto twice = workcell("serve " + job + " --human h1,h1" + out);
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_THAT(twice.out, HasSubstr("named twice"));
+  EXPECT_EQ(workcell("serve " + job + " --speed 0" + out).code, 2);
+  EXPECT_EQ(workcell("serve " + job + " --speed nan" + out).code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// Tests that serve without a person at the page runs the episode at its pace and writes what run writes.
+TEST_F(CliTest, ServeWritesTheOutputsOfRun) {
+  auto r = workcell("serve " + q(dir_ / "job") + " --out " + q(dir_ / "out") + " --port 0 --speed 500 --linger 0");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("serving small at http://127.0.0.1:"));
+  auto plain = workcell("run " + q(dir_ / "job") + " --out " + q(dir_ / "run"));
+  ASSERT_EQ(plain.code, 0);
+  for (const char* f : {"events.jsonl", "summary.json", "gantt.svg"}) EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+  // paced or not, the same episode: the tree is ticked at the same times
+  EXPECT_EQ(readFile(dir_ / "out" / "events.jsonl"), readFile(dir_ / "run" / "events.jsonl"));
+}
+#endif
+
 // Tests that bad arguments exit 2 with CLI11's message.
 TEST_F(CliTest, BadArguments) {
   auto r = workcell("run " + q(dir_ / "job") + " --policy sometimes");

@@ -1,0 +1,235 @@
+#include "serve_command.hpp"
+
+#include <stdlib.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "arguments.hpp"
+#include "workcell/alloc/availability_policy.hpp"
+#include "workcell/alloc/solver.hpp"
+#include "guard.hpp"
+#include "run_support.hpp"
+#include "workcell/episode/run.hpp"
+#include "workcell/job/job.hpp"
+#include "workcell/report/output_folder.hpp"
+#include "workcell/report/run_report.hpp"
+#include "workcell/serve/live_board.hpp"
+#include "workcell/serve/live_executor.hpp"
+#include "workcell/serve/server.hpp"
+
+namespace workcell::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ServeArgs {
+  std::string job;
+  std::string executor = "auto";
+  std::string policy = "remaining";
+  std::string solver = "auto";
+  std::string seed = "0";
+  double time_limit = 0;
+  std::string out;
+  bool out_given = false;
+  bool force = false;
+  int port = 8765;
+  std::string bind = "127.0.0.1";
+  std::string token;
+  double speed = 1.0;
+  std::string humans;
+  std::string render_dir;
+  double fps = 5;
+  std::string size = "480x360";
+  std::string camera = "auto";
+  double linger = -1;  // seconds to go on serving after the episode; < 0: until interrupted
+};
+
+// the human workers a person at the browser plays: each a human worker of the job, named once
+std::set<std::string> browserPeople(const job::Job& job, const std::string& list) {
+  std::set<std::string> people;
+  if (list.empty()) return people;
+  std::string humans;
+  for (const auto& w : job.workers) {
+    if (w.kind == job::WorkerKind::kHuman) humans += (humans.empty() ? "" : ", ") + w.name;
+  }
+  std::stringstream ss(list);
+  for (std::string name; std::getline(ss, name, ',');) {
+    const job::Worker* w = job.findWorker(name);
+    if (w == nullptr || w->kind != job::WorkerKind::kHuman) {
+      throw std::invalid_argument("--human: '" + name + "' is not a human worker of " + job.file.string() +
+                                  "; expected a comma-separated list of: " + (humans.empty() ? "(none)" : humans));
+    }
+    if (!people.insert(name).second) throw std::invalid_argument("--human: '" + name + "' is named twice");
+  }
+  if (!list.empty() && list.back() == ',') throw std::invalid_argument("--human: the list ends with a comma");
+  return people;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// a private folder for the live view's frames when they are not kept (--render not given)
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    std::string tmpl = (fs::temp_directory_path() / "workcell-serve-XXXXXX").string();
+    if (::mkdtemp(tmpl.data()) == nullptr) throw report::WriteError("cannot make a folder for the live view's frames");
+    path_ = tmpl;
+  }
+  ~ScratchFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+int serve(const ServeArgs& a) {
+  if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
+  const job::Job job = job::loadJob(a.job);
+  const std::set<std::string> people = browserPeople(job, a.humans);
+  const std::string executor = episode::ExecutorRegistry::global().resolve(a.executor, job);
+  if (!people.empty() && executor != "nominal") {
+    throw std::invalid_argument("--human: a person at the browser plays human workers of the nominal executor; in the "
+                                "physics workcell the people are simulated (use --executor nominal)");
+  }
+  episode::RunSpec spec;
+  spec.job = &job;
+  spec.policy = a.policy;
+  spec.solver = *alloc::parseSolverChoice(a.solver);
+  spec.executor = a.executor;
+  spec.seed = parseSeed(a.seed);
+  // the live executor needs the limit, so it is set here rather than by run()
+  spec.time_limit = a.time_limit > 0 ? a.time_limit : episode::defaultTimeLimit(job);
+  spec.cancel = &cancelFlag();
+
+  const std::string name = folderName(job);
+  report::OutputFolder out(outputRequest(job, "--out", a.out, fs::path("out") / name, a.force));
+  serve::LiveBoard board(job, people);
+  std::optional<report::OutputFolder> frames;
+  std::unique_ptr<ScratchFolder> scratch;
+  if (executor == "physics") {
+    const auto [width, height] = parseFrameSize(a.size);
+    episode::RecorderSpec rec;
+    if (!a.render_dir.empty()) {
+      frames.emplace(outputRequest(job, "--render", a.render_dir, fs::path("out") / (name + "-frames"), a.force));
+      rec.dir = frames->path();
+    } else {
+      scratch = std::make_unique<ScratchFolder>();
+      rec.dir = scratch->path();
+    }
+    rec.fps = a.fps;
+    rec.width = width;
+    rec.height = height;
+    rec.camera = a.camera;
+    rec.on_frame = [&board](const fs::path& frame) { board.setFrame(readFile(frame)); };
+    spec.recorder = rec;
+  } else if (!a.render_dir.empty()) {
+    throw std::invalid_argument("--render: rendering needs the physics executor (a job with a physics workcell)");
+  }
+  const double speed = a.speed;
+  spec.wrap = [&](std::unique_ptr<episode::Executor> inner) -> std::unique_ptr<episode::Executor> {
+    return std::make_unique<serve::LiveExecutor>(job, std::move(inner), board, speed, spec.time_limit, &cancelFlag());
+  };
+
+  serve::ServerOptions so;
+  so.bind = a.bind;
+  so.port = a.port;
+  so.token = a.token;
+  serve::Server server(board, so);
+  server.start();
+  std::string url = "http://" + (a.bind.find(':') != std::string::npos ? "[" + a.bind + "]" : a.bind) + ":" +
+                    std::to_string(server.port()) + "/";
+  if (!a.token.empty()) url += "?token=" + a.token;
+  std::cout << "serving " << job.name << " at " << url << " (" << speed << "x real time";
+  if (!people.empty()) {
+    std::cout << "; at the page you play";
+    for (const auto& p : people) std::cout << " " << p;
+  }
+  std::cout << ")" << std::endl;
+
+  Progress progress(job.name + " (serve)");
+  spec.on_advance = [&progress](double t) { progress(t); };
+  const episode::RunResult r = episode::run(spec);
+  if (cancelFlag().load()) throw episode::Interrupted();
+  board.absorb(r.events.lines());
+  board.setTime(r.makespan);
+  board.finish(r.success ? "success" : "failure", r.makespan, r.failure());
+  report::writeRunOutputs(r, out);
+  out.commit();
+  if (frames) frames->commit();
+  report::printRun(std::cout, r);
+  std::cout << "wrote " << (out.destination() / "events.jsonl").string() << ", summary.json, gantt.svg";
+  if (frames) std::cout << "; frames in " << frames->destination().string();
+  std::cout << std::endl;
+  // the page goes on showing the end until the person is done looking
+  if (a.linger != 0) {
+    if (a.linger < 0) std::cout << "the episode has ended; the page stays up until Ctrl-C" << std::endl;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.linger < 0 ? 1e9 : a.linger);
+    while (!cancelFlag().load() && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  server.stop();
+  return r.success ? 0 : 1;
+}
+
+}  // namespace
+
+void addServeCommand(CLI::App& app) {
+  auto a = std::make_shared<ServeArgs>();
+  auto* cmd = app.add_subcommand(
+      "serve", "Run one episode at a chosen pace and serve a page: the live view, the Gantt, the events, and a panel "
+               "per person");
+  cmd->add_option("JOB", a->job, "job folder (holding job.yaml and tree.xml)")->required()->check(CLI::ExistingPath);
+  cmd->add_option("--port", a->port, "TCP port (0: any free one, printed)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  cmd->add_option("--bind", a->bind, "address to listen on; other than loopback needs --token")->capture_default_str();
+  cmd->add_option("--token", a->token, "a secret every request must carry (Authorization: Bearer T, or ?token=T)");
+  cmd->add_option("--executor", a->executor,
+                  "how tasks are executed (auto: physics when the job has a physics workcell, else nominal)")
+      ->check(CLI::IsMember({"auto", "nominal", "physics"}))
+      ->capture_default_str();
+  cmd->add_option("--speed", a->speed, "simulated seconds per real second")
+      ->check(finiteNumber() & CLI::Range(0.01, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--human", a->humans, "human workers a person plays at the page, NAME[,NAME] (nominal executor)");
+  cmd->add_option("--policy", a->policy, "availability policy")
+      ->check(CLI::IsMember(alloc::availabilityPolicyNames()))
+      ->capture_default_str();
+  cmd->add_option("--solver", a->solver, "allocation solver")
+      ->check(CLI::IsMember({"auto", "glpk", "lsap"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "seed of the episode's random generator (0 to 2^64-1)")->capture_default_str();
+  cmd->add_option("--time-limit", a->time_limit, "simulated seconds after which the episode fails")
+      ->check(finiteNumber() & CLI::Range(0.0, 1e9));
+  cmd->add_option("--out", a->out, "output folder (default out/FOLDER), written as `run` writes it")
+      ->each([a](const std::string&) { a->out_given = true; });
+  cmd->add_flag("--force", a->force, "replace an earlier workcell output of the same name");
+  cmd->add_option("--render", a->render_dir, "also keep the live view's frames in DIR (physics)");
+  cmd->add_option("--fps", a->fps, "frames of the live view per simulated second")
+      ->check(finiteNumber() & CLI::Range(0.1, 60.0))
+      ->capture_default_str();
+  cmd->add_option("--size", a->size, "size of the live view, WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--camera", a->camera, "camera of the live view (as for run)")->capture_default_str();
+  cmd->add_option("--linger", a->linger, "seconds to go on serving once the episode ended (default: until Ctrl-C)")
+      ->check(finiteNumber() & CLI::Range(-1.0, 1e6));
+  cmd->callback([a] { guarded([&] { return serve(*a); }); });
+}
+
+}  // namespace workcell::cli

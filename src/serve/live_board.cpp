@@ -1,0 +1,207 @@
+#include "workcell/serve/live_board.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace workcell::serve {
+
+using Json = nlohmann::json;
+
+LiveBoard::LiveBoard(const job::Job& job, std::set<std::string> people) : job_(job), people_(std::move(people)) {
+  for (const auto& t : job.tasks) {
+    task_order_.push_back(t.name);
+    rows_[t.name] = Row{};
+  }
+}
+
+void LiveBoard::setTime(double t) {
+  std::lock_guard lock(mutex_);
+  t_ = t;
+}
+
+void LiveBoard::absorb(const std::vector<std::string>& lines) {
+  std::lock_guard lock(mutex_);
+  for (std::size_t k = events_.size(); k < lines.size(); ++k) {
+    events_.push_back(lines[k]);
+    absorbLine(lines[k]);
+  }
+}
+
+// the task table follows the log: a start, then a finish or a fail; a line it cannot read changes nothing
+void LiveBoard::absorbLine(const std::string& line) {
+  const Json e = Json::parse(line, nullptr, false);
+  if (!e.is_object()) return;
+  const std::string type = e.value("type", "");
+  const double t = e.value("t", 0.0);
+  if (type == "group_start") {
+    group_starts_.push_back(t);
+    return;
+  }
+  if (type != "start" && type != "finish" && type != "fail") return;
+  const std::string task = e.value("task", "");
+  auto it = rows_.find(task);
+  if (it == rows_.end()) return;
+  Row& r = it->second;
+  if (type == "start") {
+    r.worker = e.value("worker", "");
+    r.state = "running";
+    r.start = t;
+    r.end = -1;
+    r.estimated = e.value("estimated", 0.0);
+    return;
+  }
+  // a task refused at its start has a fail line and no start line
+  if (r.start < 0) r.start = t;
+  if (r.worker.empty()) r.worker = e.value("worker", "");
+  r.end = t;
+  r.measured = e.value("measured", t - r.start);
+  r.state = type == "finish" ? "done" : "failed";
+  r.reason = e.value("reason", "");
+}
+
+void LiveBoard::noteStart(const std::string& task, const std::string& worker, double t, double estimated) {
+  std::lock_guard lock(mutex_);
+  auto it = rows_.find(task);
+  if (it == rows_.end()) return;
+  it->second.worker = worker;
+  it->second.state = "running";
+  it->second.start = t;
+  it->second.end = -1;
+  it->second.estimated = estimated;
+}
+
+bool LiveBoard::hasReport() const {
+  std::lock_guard lock(mutex_);
+  return std::any_of(waiting_.begin(), waiting_.end(), [](const auto& kv) { return kv.second.report.has_value(); });
+}
+
+void LiveBoard::waitForPerson(const std::string& task, const std::string& worker, double since, double nominal) {
+  std::lock_guard lock(mutex_);
+  waiting_[task] = Waiting{worker, since, nominal, std::nullopt};
+}
+
+std::optional<HumanReport> LiveBoard::takeReport(const std::string& task) {
+  std::lock_guard lock(mutex_);
+  auto it = waiting_.find(task);
+  if (it == waiting_.end() || !it->second.report) return std::nullopt;
+  HumanReport r = *it->second.report;
+  waiting_.erase(it);
+  return r;
+}
+
+void LiveBoard::finish(const std::string& status, double makespan, const std::string& reason) {
+  std::lock_guard lock(mutex_);
+  status_ = status;
+  makespan_ = makespan;
+  reason_ = reason;
+  waiting_.clear();
+}
+
+void LiveBoard::setFrame(std::string png) {
+  std::lock_guard lock(mutex_);
+  frame_ = std::move(png);
+}
+
+bool LiveBoard::finished() const {
+  std::lock_guard lock(mutex_);
+  return status_ != "running";
+}
+
+std::string LiveBoard::stateJson() const {
+  std::lock_guard lock(mutex_);
+  Json s;
+  s["job"] = job_.name;
+  s["t"] = t_;
+  s["status"] = status_;
+  s["makespan"] = makespan_;
+  if (!reason_.empty()) s["reason"] = reason_;
+  s["events"] = events_.size();
+  Json tasks = Json::array();
+  for (const auto& name : task_order_) {
+    const Row& r = rows_.at(name);
+    Json o;
+    o["task"] = name;
+    o["worker"] = r.worker.empty() ? Json(nullptr) : Json(r.worker);
+    o["state"] = r.state;
+    o["start"] = r.start < 0 ? Json(nullptr) : Json(r.start);
+    o["end"] = r.end < 0 ? Json(nullptr) : Json(r.end);
+    o["estimated"] = r.state == "pending" ? Json(nullptr) : Json(r.estimated);
+    if (!r.reason.empty()) o["reason"] = r.reason;
+    tasks.push_back(std::move(o));
+  }
+  s["tasks"] = std::move(tasks);
+  Json waiting = Json::array();
+  for (const auto& [task, w] : waiting_) {
+    if (w.report) continue;  // reported, about to be taken by the episode
+    const job::Task* t = job_.findTask(task);
+    Json o;
+    o["task"] = task;
+    o["worker"] = w.worker;
+    o["what"] = t == nullptr || t->description.empty() ? "do task " + task : t->description;
+    o["since"] = w.since;
+    o["nominal"] = w.nominal;
+    waiting.push_back(std::move(o));
+  }
+  s["waiting"] = std::move(waiting);
+  Json workers = Json::array();
+  for (const auto& w : job_.workers) {
+    Json o;
+    o["worker"] = w.name;
+    o["kind"] = std::string(job::toString(w.kind));
+    o["browser"] = people_.count(w.name) != 0;
+    workers.push_back(std::move(o));
+  }
+  s["workers"] = std::move(workers);
+  s["frame"] = !frame_.empty();
+  return s.dump();
+}
+
+std::vector<std::string> LiveBoard::eventsFrom(std::size_t from) const {
+  std::lock_guard lock(mutex_);
+  if (from >= events_.size()) return {};
+  return {events_.begin() + static_cast<std::ptrdiff_t>(from), events_.end()};
+}
+
+report::GanttPanel LiveBoard::gantt() const {
+  std::lock_guard lock(mutex_);
+  report::GanttPanel p;
+  p.title = "job " + job_.name;
+  for (const auto& w : job_.workers) p.workers.push_back(w.name);
+  for (const auto& name : task_order_) {
+    const Row& r = rows_.at(name);
+    if (r.start < 0) continue;
+    report::GanttBar b;
+    b.worker = r.worker;
+    b.task = name;
+    b.start = r.start;
+    b.end = r.end < 0 ? std::max(t_, r.start) : r.end;
+    b.failed = r.state == "failed";
+    p.bars.push_back(std::move(b));
+  }
+  p.group_starts = group_starts_;
+  if (status_ != "running") p.makespan = makespan_;
+  return p;
+}
+
+std::string LiveBoard::frame() const {
+  std::lock_guard lock(mutex_);
+  return frame_;
+}
+
+std::optional<ReportRefusal> LiveBoard::report(const std::string& task, const HumanReport& r) {
+  std::lock_guard lock(mutex_);
+  if (status_ != "running") return ReportRefusal{409, "the episode has ended"};
+  if (rows_.count(task) == 0) return ReportRefusal{404, "the job has no task named '" + task + "'"};
+  auto it = waiting_.find(task);
+  if (it == waiting_.end()) {
+    return ReportRefusal{409, "task '" + task + "' is not waiting for a report from a person at the browser"};
+  }
+  if (it->second.report) return ReportRefusal{409, "task '" + task + "' has been reported already"};
+  it->second.report = r;
+  return std::nullopt;
+}
+
+}  // namespace workcell::serve
