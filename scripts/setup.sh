@@ -10,6 +10,7 @@ packages=(
   libmujoco-dev libeigen3-dev liburdfdom-dev libosmesa6-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
+  libcpp-httplib-dev
 )
 
 # shellcheck source=scripts/packages.sh
