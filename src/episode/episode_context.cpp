@@ -82,6 +82,27 @@ std::optional<std::string> EpisodeContext::startTask(const std::string& task, co
   return std::nullopt;
 }
 
+std::string_view toString(TaskOutcome outcome) {
+  switch (outcome) {
+    case TaskOutcome::kSucceeded: return "succeeded";
+    case TaskOutcome::kFailed: return "failed";
+    case TaskOutcome::kHalted: return "halted";
+    case TaskOutcome::kTimedOut: return "timed_out";
+  }
+  return "failed";
+}
+
+TaskOutcome EpisodeContext::outcomeOf(const TaskProgress& progress) const {
+  if (progress.state == TaskState::kSucceeded) return TaskOutcome::kSucceeded;
+  if (progress.timed_out) return TaskOutcome::kTimedOut;
+  if (progress.reason != "halted") return TaskOutcome::kFailed;
+  // the episode records its time limit before it halts the tree, so a halt after it is the limit's doing
+  for (const auto& f : failures_) {
+    if (f.kind == "time_limit") return TaskOutcome::kTimedOut;
+  }
+  return TaskOutcome::kHalted;
+}
+
 void EpisodeContext::endTask(const std::string& task, const TaskProgress& progress) {
   auto it = record_of_task_.find(task);
   if (it == record_of_task_.end()) return;
@@ -89,6 +110,7 @@ void EpisodeContext::endTask(const std::string& task, const TaskProgress& progre
   r.end = now();
   r.measured = progress.state == TaskState::kSucceeded ? progress.measured : now() - r.start;
   r.failed = progress.state != TaskState::kSucceeded;
+  r.outcome = outcomeOf(progress);
   r.reason = progress.reason;
   board_.release(static_cast<std::size_t>(workerIndex(r.worker)));
   ++changes_;

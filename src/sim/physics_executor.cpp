@@ -533,6 +533,7 @@ episode::TaskProgress PhysicsExecutor::progress(const std::string& task) const {
   p.elapsed = (r.state == episode::TaskState::kRunning ? clock_.now() : r.end) - r.start;
   p.measured = p.elapsed;
   p.reason = r.reason;
+  p.timed_out = r.timed_out;
   return p;
 }
 
@@ -584,6 +585,7 @@ void PhysicsExecutor::stepOnce() {
     // a motion that has waited too long for a shared zone fails: the holder may itself be waiting
     if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
       r.state = episode::TaskState::kFailed;
+      r.timed_out = true;
       r.reason = "waited " + std::to_string(static_cast<int>(kZoneWaitLimit)) + " s for zone '" + wait->second.first +
                  "'";
       r.end = clock_.now();
@@ -617,6 +619,7 @@ void PhysicsExecutor::stepOnce() {
       const double since = stopped_since_.try_emplace(name, clock_.now()).first->second;
       if (clock_.now() - since > kStopLimit) {
         r.state = episode::TaskState::kFailed;
+        r.timed_out = true;
         r.reason = "stopped " + std::to_string(static_cast<int>(kStopLimit)) + " s by a person within " +
                    std::to_string(monitor_.minimum) + " m";
         r.end = clock_.now();
@@ -632,6 +635,7 @@ void PhysicsExecutor::stepOnce() {
     if (auto outcome = r.runner->step(w, clock_.now(), m->opt.timestep, speed)) {
       r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
       r.reason = outcome->reason;
+      r.timed_out = outcome->timed_out;
       r.end = clock_.now();
       busy_.erase(busy);
       waiting_.erase(name);
@@ -655,6 +659,7 @@ void PhysicsExecutor::stepOnce() {
     Running& r = tasks_.at(busy->second);
     if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
       r.state = episode::TaskState::kFailed;
+      r.timed_out = true;
       r.reason = "waited " + std::to_string(static_cast<int>(kZoneWaitLimit)) + " s for zone '" + wait->second.first + "'";
       r.end = clock_.now();
       worked_[name] += r.end - r.start;

@@ -373,7 +373,7 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
     m.step_start = now;
   }
   if (now - m.sequence_start - m.waited > m.timeout) {
-    return failed("timeout after " + std::to_string(m.timeout) + " s of simulation time");
+    return PrimitiveOutcome{false, "timeout after " + std::to_string(m.timeout) + " s of simulation time", true};
   }
 
   // a carried part must stay where it was grasped, in the tool frame

@@ -266,6 +266,54 @@ TEST(EpisodeTest, TimeLimitEndsTheEpisode) {
   EXPECT_DOUBLE_EQ(r.makespan, 5);
 }
 
+// Tests that tasks the time limit halts are recorded as timed out, still failed.
+TEST(TaskOutcomeTest, TimeLimitHaltIsTimedOut) {
+  const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/paper-table2");
+  RunSpec spec;
+  spec.job = &job;
+  spec.executor = "nominal";
+  spec.time_limit = 12;
+  const RunResult r = run(spec);
+  ASSERT_FALSE(r.success);
+  int timed_out = 0;
+  for (const auto& t : r.tasks) {
+    if (t.end < 12) {
+      EXPECT_EQ(t.outcome, TaskOutcome::kSucceeded) << t.task;
+      EXPECT_FALSE(t.failed);
+    } else {
+      EXPECT_EQ(t.outcome, TaskOutcome::kTimedOut) << t.task;
+      EXPECT_TRUE(t.failed);
+      EXPECT_EQ(t.reason, "halted");
+      ++timed_out;
+    }
+  }
+  EXPECT_GT(timed_out, 0);
+  EXPECT_EQ(toString(TaskOutcome::kTimedOut), "timed_out");
+}
+
+// Tests that a task the tree halts (here a Timeout decorator over its group) is recorded as halted.
+TEST(TaskOutcomeTest, TreeHaltIsHalted) {
+  const job::Job job = job::parseJob(R"(job: one
+workers: [{name: r, kind: robot}]
+tasks: [{name: x, duration: {r: 4}}]
+groups: [[x]]
+)", "one.yaml");
+  const std::string tree = R"(<root BTCPP_format="4" main_tree_to_execute="Job">
+<BehaviorTree ID="Job"><Timeout msec="2000"><RoleAllocator name="g" tasks="x">
+<Sequence><AgentHandler task="x"/><RobotTask task="x"/></Sequence>
+</RoleAllocator></Timeout></BehaviorTree></root>)";
+  RunSpec spec;
+  spec.job = &job;
+  spec.executor = "nominal";
+  spec.tree = bt::parseTreeText(tree, "tree.xml");
+  const RunResult r = run(spec);
+  EXPECT_FALSE(r.success);
+  ASSERT_EQ(r.tasks.size(), 1U);
+  EXPECT_TRUE(r.tasks[0].failed);
+  EXPECT_EQ(r.tasks[0].outcome, TaskOutcome::kHalted);
+  EXPECT_DOUBLE_EQ(r.tasks[0].end, 2);
+}
+
 // Tests that a raised cancel flag stops the episode with Interrupted before it ends.
 TEST(EpisodeTest, CancelStopsTheEpisode) {
   std::atomic<bool> cancel{true};

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -15,6 +16,13 @@
 
 namespace workcell::episode {
 
+/// How a task ended: done, failed by itself, halted by the tree, or out of time (its own limit, or the
+/// episode's time limit halting it).
+enum class TaskOutcome { kSucceeded, kFailed, kHalted, kTimedOut };
+
+/// "succeeded", "failed", "halted" or "timed_out".
+std::string_view toString(TaskOutcome outcome);
+
 /// One task as it was executed.
 struct TaskRecord {
   std::string task;
@@ -24,7 +32,8 @@ struct TaskRecord {
   double end = 0;
   double estimated = 0;
   double measured = 0;
-  bool failed = false;
+  bool failed = false;  ///< whatever the outcome, true unless it succeeded
+  TaskOutcome outcome = TaskOutcome::kSucceeded;
   std::string reason;
 };
 
@@ -118,6 +127,7 @@ class EpisodeContext {
   std::map<std::string, std::string> group_of_task;
 
  private:
+  TaskOutcome outcomeOf(const TaskProgress& progress) const;
   const job::Job& job_;
   Executor& executor_;
   const alloc::AvailabilityPolicy& policy_;

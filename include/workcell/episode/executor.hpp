@@ -23,6 +23,7 @@ struct TaskProgress {
   double expected = 0;  // T_ij: the nominal (estimated) duration
   double measured = 0;  // the duration it took, once ended
   std::string reason;   // why it failed
+  bool timed_out = false;  // it failed because a time limit ran out (a motion's timeout, a wait for a zone)
 };
 
 /// Where a part of the physics workcell ended.

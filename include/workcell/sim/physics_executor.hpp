@@ -115,6 +115,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
     episode::TaskState state = episode::TaskState::kRunning;
     double end = 0;
     std::string reason;
+    bool timed_out = false;  // failed on a time limit (its motion's, a zone wait's, a stop's)
   };
   PrimitiveWorld world() const;
   // the planned duration of the task's primitives from the ready pose (cached), NaN when it cannot be

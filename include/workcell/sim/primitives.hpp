@@ -37,6 +37,7 @@ struct PlannedStep {
 struct PrimitiveOutcome {
   bool ok = true;
   std::string reason;
+  bool timed_out = false;  ///< it failed because the sequence ran past its timeout
 };
 
 /// Runs the typed primitives of one task on one arm (docs/method.md section 3): plans each from the arm's state when it starts, estimates
