@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "workcell/episode/run.hpp"
+#include "workcell/episode/timeline.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #include "../support/physics_registry.hpp"
 #include "workcell/sim/registration.hpp"
@@ -89,6 +90,41 @@ TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
   }
   const auto second = runKitting();
   EXPECT_EQ(eventsOf(first), eventsOf(second));
+}
+
+// Tests that the kitting episode's timeline shows the arms slowed near the person and a wait for the tray,
+// each inside the span of the task it is logged with.
+TEST(PhysicsEpisodeTest, KittingTimelineHasSlowdownsAndAZoneWait) {
+  const auto r = runKitting();
+  ASSERT_TRUE(r.success) << r.failure();
+  const auto intervals = episode::taskIntervals(r.events, r.tasks);
+  std::map<episode::IntervalKind, int> count;
+  for (const auto& i : intervals) {
+    ++count[i.kind];
+    const episode::TaskRecord* task = nullptr;
+    for (const auto& t : r.tasks) {
+      if (t.task == i.task) task = &t;
+    }
+    ASSERT_NE(task, nullptr) << i.task;
+    EXPECT_EQ(i.worker, task->worker);
+    EXPECT_LT(i.start, i.end);
+    if (i.kind != episode::IntervalKind::kWorkerWait) {
+      EXPECT_GE(i.start, task->start) << i.task;
+      EXPECT_LE(i.end, task->end) << i.task;
+    }
+    if (i.kind == episode::IntervalKind::kSlowdown) {
+      EXPECT_GT(i.speed, 0);
+      EXPECT_LT(i.speed, 1);
+    }
+  }
+  EXPECT_GE(count[episode::IntervalKind::kSlowdown], 1);
+  // the arms take turns at the tray, so one of them waits for it
+  ASSERT_GE(count[episode::IntervalKind::kZoneWait], 1);
+  for (const auto& i : intervals) {
+    if (i.kind == episode::IntervalKind::kZoneWait) {
+      EXPECT_EQ(i.zone, "tray");
+    }
+  }
 }
 
 // Tests the two-person kitting job: every part placed, the arms and people taking turns at the tray,
