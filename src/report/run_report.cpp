@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "workcell/episode/timeline.hpp"
 #include "workcell/version.hpp"
 
 namespace workcell::report {
@@ -17,6 +18,26 @@ std::string fixed(double v, int decimals) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
+}
+
+BarFailure barFailure(episode::TaskOutcome outcome) {
+  switch (outcome) {
+    case episode::TaskOutcome::kHalted: return BarFailure::kHalted;
+    case episode::TaskOutcome::kTimedOut: return BarFailure::kTimedOut;
+    case episode::TaskOutcome::kSucceeded:
+    case episode::TaskOutcome::kFailed: break;
+  }
+  return BarFailure::kFailed;
+}
+
+MarkKind markKind(episode::IntervalKind kind) {
+  switch (kind) {
+    case episode::IntervalKind::kSlowdown: return MarkKind::kSlowdown;
+    case episode::IntervalKind::kStop: return MarkKind::kStop;
+    case episode::IntervalKind::kZoneWait: return MarkKind::kZoneWait;
+    case episode::IntervalKind::kWorkerWait: return MarkKind::kWorkerWait;
+  }
+  return MarkKind::kSlowdown;
 }
 
 }  // namespace
@@ -126,8 +147,17 @@ GanttPanel ganttPanel(const episode::RunResult& r, const std::string& title) {
   p.title = title;
   p.makespan = r.makespan;
   for (const auto& w : r.workers) p.workers.push_back(w.worker);
-  for (const auto& t : r.tasks) p.bars.push_back({t.worker, t.task, t.start, t.end, t.failed});
+  for (const auto& t : r.tasks) {
+    GanttBar bar{t.worker, t.task, t.start, t.end, t.failed};
+    bar.failure = barFailure(t.outcome);
+    // an estimate of 0 is none: the executor had nothing to plan the task with
+    if (t.estimated > 0) bar.estimate = t.estimated;
+    p.bars.push_back(std::move(bar));
+  }
   for (const auto& g : r.groups) p.group_starts.push_back(g.start);
+  for (const auto& i : episode::taskIntervals(r.events, r.tasks)) {
+    p.marks.push_back({markKind(i.kind), i.worker, i.task, i.start, i.end, i.speed, i.zone});
+  }
   return p;
 }
 

@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <functional>
+#include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,179 @@ GanttPanel samplePanel() {
   panel.group_starts = {0.0, 10.0, 30.0};
   panel.makespan = 40.0;
   return panel;
+}
+
+std::vector<const XMLElement*> withClass(const XMLDocument& doc, const std::string& cls) {
+  return collect(doc.RootElement(), [&cls](const XMLElement& e) {
+    const char* c = e.Attribute("class");
+    if (c == nullptr) {
+      return false;
+    }
+    const std::string classes = std::string(" ") + c + " ";
+    return classes.find(" " + cls + " ") != std::string::npos;
+  });
+}
+
+std::vector<std::string> legendMarks(const XMLDocument& doc) {
+  std::vector<std::string> out;
+  for (const auto* e : withClass(doc, "legend-item")) {
+    out.emplace_back(e->Attribute("data-mark"));
+  }
+  return out;
+}
+
+// the pixels per second and the x of t = 0, from two bars of the sample panel
+std::pair<double, double> scaleOf(const XMLDocument& doc) {
+  const XMLElement* pick = barFor(doc, "pick");  // 0..10
+  const double px_per_s = number(*pick, "width") / 10.0;
+  return {px_per_s, number(*pick, "x")};
+}
+
+// Tests that an estimate is drawn as a ruler from the bar's start to start + estimate, wherever the bar ends.
+TEST(GanttSvg, EstimateRulerEndsAtStartPlusEstimate) {
+  GanttPanel panel = samplePanel();
+  panel.bars[1].estimate = 12.5;  // place: 10..30, planned 12.5 s (an overrun)
+  panel.bars[2].estimate = 14.0;  // screw: 2.5..12.25, planned 14 s (ahead of plan)
+  XMLDocument doc;
+  ASSERT_EQ(doc.Parse(ganttSvg({panel}).c_str()), tinyxml2::XML_SUCCESS);
+  const auto [px_per_s, x0] = scaleOf(doc);
+  EXPECT_DOUBLE_EQ(number(*barFor(doc, "place"), "data-estimate"), 12.5);
+  EXPECT_EQ(barFor(doc, "pick")->Attribute("data-estimate"), nullptr);
+  const auto rulers = withClass(doc, "estimate");
+  ASSERT_EQ(rulers.size(), 2U);
+  for (const auto* ruler : rulers) {
+    const std::string task = ruler->Attribute("data-bar");
+    const double at = task == "place" ? 22.5 : 16.5;
+    EXPECT_DOUBLE_EQ(number(*ruler, "data-at"), at) << task;
+    // d = "M<x0> <y> H<x> V<y>": the horizontal run ends at the estimate's x
+    const std::string d = ruler->Attribute("d");
+    const double h = std::strtod(d.c_str() + d.find('H') + 1, nullptr);
+    EXPECT_NEAR(h, x0 + at * px_per_s, 0.01) << task;
+    const double m = std::strtod(d.c_str() + 1, nullptr);
+    EXPECT_NEAR(m, number(*barFor(doc, task), "x"), 0.01) << task;
+  }
+}
+
+// Tests that slowdown and stop marks are strips along the top of their bar, over the interval they are given.
+TEST(GanttSvg, SpeedMarksLieWithinTheirBar) {
+  GanttPanel panel = samplePanel();
+  panel.marks = {{MarkKind::kSlowdown, "robot", "place", 12.0, 18.0, 0.4, ""},
+                 {MarkKind::kStop, "robot", "place", 18.0, 20.0, 0.0, ""}};
+  XMLDocument doc;
+  ASSERT_EQ(doc.Parse(ganttSvg({panel}).c_str()), tinyxml2::XML_SUCCESS);
+  const auto [px_per_s, x0] = scaleOf(doc);
+  const XMLElement* place = barFor(doc, "place");
+  const auto slow = withClass(doc, "slowdown");
+  const auto stop = withClass(doc, "stop");
+  ASSERT_EQ(slow.size(), 1U);
+  ASSERT_EQ(stop.size(), 1U);
+  EXPECT_STREQ(slow[0]->Attribute("data-mark"), "slowdown");
+  EXPECT_STREQ(slow[0]->Attribute("data-bar"), "place");
+  EXPECT_DOUBLE_EQ(number(*slow[0], "data-speed"), 0.4);
+  EXPECT_NEAR(number(*slow[0], "x"), x0 + 12.0 * px_per_s, 0.01);
+  EXPECT_NEAR(number(*slow[0], "width"), 6.0 * px_per_s, 0.01);
+  EXPECT_NEAR(number(*stop[0], "x"), x0 + 18.0 * px_per_s, 0.01);
+  for (const auto* m : {slow[0], stop[0]}) {
+    EXPECT_GE(number(*m, "x"), number(*place, "x"));
+    EXPECT_LE(number(*m, "x") + number(*m, "width"), number(*place, "x") + number(*place, "width") + 0.01);
+    // a thin strip just above the bar, clear of the bar's own colour
+    EXPECT_LE(number(*m, "y") + number(*m, "height"), number(*place, "y"));
+    EXPECT_GE(number(*m, "y") + number(*m, "height"), number(*place, "y") - 2);
+    EXPECT_LT(number(*m, "height"), number(*place, "height"));
+  }
+  EXPECT_STRNE(slow[0]->Attribute("fill"), stop[0]->Attribute("fill"));
+}
+
+// Tests that a wait for a worker is drawn under the row, ending where its bar starts, and a zone wait over
+// its part of the bar.
+TEST(GanttSvg, WaitsAreTheirOwnSegments) {
+  GanttPanel panel = samplePanel();
+  panel.marks = {{MarkKind::kWorkerWait, "robot", "place", 4.0, 10.0, 1.0, ""},
+                 {MarkKind::kZoneWait, "human", "screw", 3.0, 5.0, 1.0, "tray"}};
+  XMLDocument doc;
+  ASSERT_EQ(doc.Parse(ganttSvg({panel}).c_str()), tinyxml2::XML_SUCCESS);
+  const auto [px_per_s, x0] = scaleOf(doc);
+  const auto worker_wait = withClass(doc, "worker_wait");
+  ASSERT_EQ(worker_wait.size(), 1U);
+  const XMLElement* place = barFor(doc, "place");
+  EXPECT_NEAR(number(*worker_wait[0], "x"), x0 + 4.0 * px_per_s, 0.01);
+  EXPECT_NEAR(number(*worker_wait[0], "x") + number(*worker_wait[0], "width"), number(*place, "x"), 0.01);
+  // in the lane under the bars, so it does not hide the task the worker was busy with
+  EXPECT_GE(number(*worker_wait[0], "y"), number(*place, "y") + number(*place, "height"));
+  const auto zone_wait = withClass(doc, "zone_wait");
+  ASSERT_EQ(zone_wait.size(), 1U);
+  EXPECT_STREQ(zone_wait[0]->Attribute("data-zone"), "tray");
+  const XMLElement* screw = barFor(doc, "screw");
+  EXPECT_NEAR(number(*zone_wait[0], "x"), x0 + 3.0 * px_per_s, 0.01);
+  EXPECT_DOUBLE_EQ(number(*zone_wait[0], "y"), number(*screw, "y"));
+  EXPECT_DOUBLE_EQ(number(*zone_wait[0], "height"), number(*screw, "height"));
+  // marks carry no data-task, so that readers looking for bars by data-task find bars only
+  EXPECT_EQ(zone_wait[0]->Attribute("data-task"), nullptr);
+}
+
+// Tests that failed, halted and timed-out bars each get their own outcome and look.
+TEST(GanttSvg, FailedHaltedAndTimedOutAreDistinct) {
+  GanttPanel panel = samplePanel();
+  panel.bars[0].failed = true;
+  panel.bars[0].failure = BarFailure::kHalted;
+  panel.bars[1].failed = true;
+  panel.bars[1].failure = BarFailure::kTimedOut;
+  XMLDocument doc;
+  ASSERT_EQ(doc.Parse(ganttSvg({panel}).c_str()), tinyxml2::XML_SUCCESS);
+  const XMLElement* halted = barFor(doc, "pick");
+  const XMLElement* timed_out = barFor(doc, "place");
+  const XMLElement* failed = barFor(doc, "inspect");
+  const XMLElement* ok = barFor(doc, "screw");
+  EXPECT_STREQ(halted->Attribute("data-outcome"), "halted");
+  EXPECT_STREQ(timed_out->Attribute("data-outcome"), "timed_out");
+  EXPECT_STREQ(failed->Attribute("data-outcome"), "failed");
+  EXPECT_STREQ(ok->Attribute("data-outcome"), "succeeded");
+  for (const auto* bar : {halted, timed_out, failed}) EXPECT_TRUE(bar->BoolAttribute("data-failed"));
+  EXPECT_STRNE(halted->Attribute("stroke"), failed->Attribute("stroke"));
+  EXPECT_STRNE(timed_out->Attribute("stroke"), failed->Attribute("stroke"));
+  EXPECT_STRNE(timed_out->Attribute("stroke"), halted->Attribute("stroke"));
+  EXPECT_NE(halted->Attribute("stroke-dasharray"), nullptr);
+  // failed and timed out are hatched, each in its own pattern; halted is faded instead
+  std::map<std::string, std::string> hatch_of;
+  for (const auto* h : withClass(doc, "bar-hatch")) hatch_of[h->Attribute("data-outcome")] = h->Attribute("fill");
+  EXPECT_EQ(hatch_of.size(), 2U);
+  EXPECT_NE(hatch_of.at("failed"), hatch_of.at("timed_out"));
+  EXPECT_EQ(hatch_of.count("halted"), 0U);
+  const XMLElement* title = halted->FirstChildElement("title");
+  ASSERT_NE(title, nullptr);
+  EXPECT_NE(std::string(title->GetText()).find("(halted)"), std::string::npos);
+}
+
+// Tests that the legend lists exactly the marks the panels use, over all stacked panels.
+TEST(GanttSvg, LegendListsTheMarksUsed) {
+  GanttPanel plain;
+  plain.bars = {{"a", "t", 0, 1, false}};
+  XMLDocument doc;
+  ASSERT_EQ(doc.Parse(ganttSvg({plain}).c_str()), tinyxml2::XML_SUCCESS);
+  EXPECT_EQ(legendMarks(doc), std::vector<std::string>({"task"}));
+
+  GanttPanel busy = samplePanel();  // one failed bar, group starts, a makespan
+  busy.bars[0].estimate = 9;
+  busy.marks = {{MarkKind::kSlowdown, "robot", "pick", 1, 2, 0.5, ""},
+                {MarkKind::kWorkerWait, "robot", "place", 5, 10, 1, ""}};
+  GanttPanel other;
+  other.bars = {{"a", "t", 0, 1, true, BarFailure::kTimedOut}};
+  other.marks = {{MarkKind::kStop, "a", "t", 0.2, 0.4, 0, ""}};
+  XMLDocument stacked;
+  ASSERT_EQ(stacked.Parse(ganttSvg({busy, other}).c_str()), tinyxml2::XML_SUCCESS);
+  EXPECT_EQ(legendMarks(stacked),
+            std::vector<std::string>({"task", "estimate", "failed", "timed_out", "slowdown", "stop", "worker_wait",
+                                      "group_start", "makespan"}));
+  // one legend for the stacked chart, above the first panel
+  EXPECT_EQ(withClass(stacked, "legend").size(), 1U);
+  const auto titles = withClass(stacked, "panel-title");
+  ASSERT_FALSE(titles.empty());
+  for (const auto* item : withClass(stacked, "legend-item")) {
+    const XMLElement* text = item->FirstChildElement("text");
+    ASSERT_NE(text, nullptr);
+    EXPECT_LT(number(*text, "y"), number(*titles.front(), "y"));
+    EXPECT_LE(number(*text, "x"), 1000.0);
+  }
 }
 
 // Tests that the output is well-formed XML with an <svg> root.

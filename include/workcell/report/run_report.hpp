@@ -15,7 +15,8 @@ namespace workcell::report {
 std::string summaryJson(const episode::RunResult& result);
 /// events.jsonl: one JSON object per line, in time order.
 std::string eventsJsonl(const episode::RunResult& result);
-/// The Gantt panel of one episode: a row per worker in job order, a bar per task.
+/// The Gantt panel of one episode: a row per worker in job order, a bar per task with its estimate and
+/// outcome, and the slowdowns, stops and waits of episode::taskIntervals as marks.
 GanttPanel ganttPanel(const episode::RunResult& result, const std::string& title);
 /// Writes events.jsonl, summary.json and gantt.svg into the output folder (not yet committed).
 void writeRunOutputs(const episode::RunResult& result, const OutputFolder& out);
