@@ -35,10 +35,14 @@ struct Open {
 
 std::string_view toString(IntervalKind kind) {
   switch (kind) {
-    case IntervalKind::kSlowdown: return "slowdown";
-    case IntervalKind::kStop: return "stop";
-    case IntervalKind::kZoneWait: return "zone_wait";
-    case IntervalKind::kWorkerWait: return "worker_wait";
+    case IntervalKind::kSlowdown:
+      return "slowdown";
+    case IntervalKind::kStop:
+      return "stop";
+    case IntervalKind::kZoneWait:
+      return "zone_wait";
+    case IntervalKind::kWorkerWait:
+      return "worker_wait";
   }
   return "slowdown";
 }
@@ -71,8 +75,8 @@ std::vector<TaskInterval> taskIntervals(const EventLog& events, const std::vecto
     if (to > o.start) out.push_back({IntervalKind::kZoneWait, worker, o.task, o.start, to, 1.0, o.zone});
   };
 
-  std::map<std::string, Open> speed_of;  // by worker
-  std::map<std::string, Open> zone_of;   // by worker
+  std::map<std::string, Open> speed_of;         // by worker
+  std::map<std::string, Open> zone_of;          // by worker
   std::map<std::string, double> waiting_since;  // by task
   for (const auto& line : events.lines()) {
     const std::string_view type = typeOf(line);

@@ -178,9 +178,12 @@ std::string_view outcomeName(const GanttBar& bar) {
     return "succeeded";
   }
   switch (bar.failure) {
-    case BarFailure::kFailed: return "failed";
-    case BarFailure::kHalted: return "halted";
-    case BarFailure::kTimedOut: return "timed_out";
+    case BarFailure::kFailed:
+      return "failed";
+    case BarFailure::kHalted:
+      return "halted";
+    case BarFailure::kTimedOut:
+      return "timed_out";
   }
   return "failed";
 }
@@ -190,9 +193,12 @@ std::string outcomeText(const GanttBar& bar) {
     return "";
   }
   switch (bar.failure) {
-    case BarFailure::kFailed: return " (failed)";
-    case BarFailure::kHalted: return " (halted)";
-    case BarFailure::kTimedOut: return " (timed out)";
+    case BarFailure::kFailed:
+      return " (failed)";
+    case BarFailure::kHalted:
+      return " (halted)";
+    case BarFailure::kTimedOut:
+      return " (timed out)";
   }
   return " (failed)";
 }
@@ -251,8 +257,8 @@ void drawBarBody(std::string& out, const GanttBar& bar, const BarBox& box) {
 
   if (bar.failed && bar.failure != BarFailure::kHalted) {
     const std::string_view hatch = bar.failure == BarFailure::kTimedOut ? kTimeoutHatchId : kHatchId;
-    out += "<rect class=\"bar-hatch\" data-outcome=\"" + std::string(outcome) + "\" " + geometry +
-           " rx=\"3\" fill=\"" + hatchFill(hatch) + "\" pointer-events=\"none\"/>\n";
+    out += "<rect class=\"bar-hatch\" data-outcome=\"" + std::string(outcome) + "\" " + geometry + " rx=\"3\" fill=\"" +
+           hatchFill(hatch) + "\" pointer-events=\"none\"/>\n";
   }
 }
 
@@ -289,7 +295,8 @@ void drawBarLabel(std::string& out, const GanttBar& bar, const BarBox& box) {
            svg::num(box.y + kBarHeight / 2 + font * 0.35 + 1) + "\" font-size=\"" + svg::num(font) +
            "\" text-anchor=\"middle\" fill=\"" + std::string(kTextColor) +
            "\" stroke=\"#ffffff\" stroke-opacity=\"0.6\" stroke-width=\"2.5\" paint-order=\"stroke\""
-           " pointer-events=\"none\">" + svg::escape(label) + "</text>\n";
+           " pointer-events=\"none\">" +
+           svg::escape(label) + "</text>\n";
   }
 }
 
@@ -298,12 +305,14 @@ std::string markTitle(const GanttMark& mark) {
   const std::string who = svg::escape(mark.task) + " on " + svg::escape(mark.worker);
   switch (mark.kind) {
     case MarkKind::kSlowdown:
-      return "slowed down near a person, " + who + ": " + span + ", speed down to " +
-             svg::num(mark.speed * 100, 0) + "%";
-    case MarkKind::kStop: return "stopped by a person, " + who + ": " + span;
+      return "slowed down near a person, " + who + ": " + span + ", speed down to " + svg::num(mark.speed * 100, 0) +
+             "%";
+    case MarkKind::kStop:
+      return "stopped by a person, " + who + ": " + span;
     case MarkKind::kZoneWait:
       return "waiting for zone '" + svg::escape(mark.zone) + "', " + who + ": " + span;
-    case MarkKind::kWorkerWait: return who + " waiting for its worker: " + span;
+    case MarkKind::kWorkerWait:
+      return who + " waiting for its worker: " + span;
   }
   return span;
 }
@@ -329,14 +338,14 @@ void drawMark(std::string& out, const GanttMark& mark, double row_top, const Tim
       break;
     case MarkKind::kWorkerWait:
       geometry = rectAttributes(x0, row_top + kWaitLaneTop, width, kWaitLaneHeight);
-      paint = "fill=\"" + hatchFill(kWaitHatchId) + "\" stroke=\"" + std::string(kWaitColor) +
-              "\" stroke-width=\"0.8\"";
+      paint =
+          "fill=\"" + hatchFill(kWaitHatchId) + "\" stroke=\"" + std::string(kWaitColor) + "\" stroke-width=\"0.8\"";
       break;
   }
   const std::string kind(toString(mark.kind));
-  out += "<rect class=\"mark " + kind + "\" data-mark=\"" + kind + "\" data-worker=\"" +
-         svg::escape(mark.worker) + "\" data-bar=\"" + svg::escape(mark.task) + "\" data-from=\"" +
-         svg::exact(mark.start) + "\" data-to=\"" + svg::exact(mark.end) + "\"";
+  out += "<rect class=\"mark " + kind + "\" data-mark=\"" + kind + "\" data-worker=\"" + svg::escape(mark.worker) +
+         "\" data-bar=\"" + svg::escape(mark.task) + "\" data-from=\"" + svg::exact(mark.start) + "\" data-to=\"" +
+         svg::exact(mark.end) + "\"";
   if (mark.kind == MarkKind::kSlowdown || mark.kind == MarkKind::kStop) {
     out += " data-speed=\"" + svg::exact(mark.speed) + "\"";
   }
@@ -480,50 +489,58 @@ std::vector<LegendItem> legendItems(const std::vector<GanttPanel>& panels) {
   const std::string box = rectAttributes(0, 0, kLegendSwatch, 12);
   const std::string strip = rectAttributes(0, -2, kLegendSwatch, kSpeedStrip);
   // the speed strips sit just above their bar, as in the chart
-  const std::string raised = "<rect " + rectAttributes(0, 3, kLegendSwatch, 9) + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"#6f8090\"/>";
+  const std::string raised =
+      "<rect " + rectAttributes(0, 3, kLegendSwatch, 9) + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"#6f8090\"/>";
   const std::string plain = "<rect " + box + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"#6f8090\"/>";
   std::vector<LegendItem> items;
   if (bars) {
     items.push_back({"task", "task, as it ran", plain});
   }
   if (estimate) {
-    items.push_back({"estimate", "estimated duration", plain + "<path d=\"M0 14 H16 V4\" fill=\"none\" stroke=\"" +
-                                                      std::string(kEstimateColor) + "\" stroke-width=\"1.5\"/>"});
+    items.push_back({"estimate", "estimated duration",
+                     plain + "<path d=\"M0 14 H16 V4\" fill=\"none\" stroke=\"" + std::string(kEstimateColor) +
+                         "\" stroke-width=\"1.5\"/>"});
   }
   if (failed) {
-    items.push_back({"failed", "failed", "<rect " + box + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"" + std::string(kFailColor) +
-                                             "\" stroke-width=\"2\"/><rect " + box + " fill=\"" + hatchFill(kHatchId) + "\"/>"});
+    items.push_back({"failed", "failed",
+                     "<rect " + box + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"" + std::string(kFailColor) +
+                         "\" stroke-width=\"2\"/><rect " + box + " fill=\"" + hatchFill(kHatchId) + "\"/>"});
   }
   if (halted) {
-    items.push_back({"halted", "halted", "<rect " + box + " rx=\"2\" fill=\"#c5d3e0\" fill-opacity=\"0.45\" stroke=\"" +
-                                             std::string(kHaltColor) + "\" stroke-width=\"1.5\" stroke-dasharray=\"4 2\"/>"});
+    items.push_back({"halted", "halted",
+                     "<rect " + box + " rx=\"2\" fill=\"#c5d3e0\" fill-opacity=\"0.45\" stroke=\"" +
+                         std::string(kHaltColor) + "\" stroke-width=\"1.5\" stroke-dasharray=\"4 2\"/>"});
   }
   if (timed_out) {
-    items.push_back({"timed_out", "timed out", "<rect " + box + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"" +
-                                                   std::string(kTimeoutColor) + "\" stroke-width=\"2\"/><rect " + box +
-                                                   " fill=\"" + hatchFill(kTimeoutHatchId) + "\"/>"});
+    items.push_back({"timed_out", "timed out",
+                     "<rect " + box + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"" + std::string(kTimeoutColor) +
+                         "\" stroke-width=\"2\"/><rect " + box + " fill=\"" + hatchFill(kTimeoutHatchId) + "\"/>"});
   }
   if (marks[static_cast<std::size_t>(MarkKind::kSlowdown)]) {
-    items.push_back({"slowdown", "slowed near a person", raised + "<rect " + strip + " fill=\"" + std::string(kSlowColor) + "\"/>"});
+    items.push_back({"slowdown", "slowed near a person",
+                     raised + "<rect " + strip + " fill=\"" + std::string(kSlowColor) + "\"/>"});
   }
   if (marks[static_cast<std::size_t>(MarkKind::kStop)]) {
-    items.push_back({"stop", "stopped by a person", raised + "<rect " + strip + " fill=\"" + std::string(kStopColor) + "\"/>"});
+    items.push_back(
+        {"stop", "stopped by a person", raised + "<rect " + strip + " fill=\"" + std::string(kStopColor) + "\"/>"});
   }
   if (marks[static_cast<std::size_t>(MarkKind::kZoneWait)]) {
-    items.push_back({"zone_wait", "waiting for a zone", plain + "<rect " + box + " fill=\"" + hatchFill(kWaitHatchId) + "\"/>"});
+    items.push_back(
+        {"zone_wait", "waiting for a zone", plain + "<rect " + box + " fill=\"" + hatchFill(kWaitHatchId) + "\"/>"});
   }
   if (marks[static_cast<std::size_t>(MarkKind::kWorkerWait)]) {
     items.push_back({"worker_wait", "waiting for its worker",
-                     "<rect " + rectAttributes(0, 4, kLegendSwatch, kWaitLaneHeight) + " fill=\"" + hatchFill(kWaitHatchId) +
-                         "\" stroke=\"" + std::string(kWaitColor) + "\" stroke-width=\"0.8\"/>"});
+                     "<rect " + rectAttributes(0, 4, kLegendSwatch, kWaitLaneHeight) + " fill=\"" +
+                         hatchFill(kWaitHatchId) + "\" stroke=\"" + std::string(kWaitColor) +
+                         "\" stroke-width=\"0.8\"/>"});
   }
   if (groups) {
     items.push_back({"group_start", "group starts",
                      "<path d=\"M11 -2 V14\" stroke=\"#4a5260\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"/>"});
   }
   if (makespan) {
-    items.push_back({"makespan", "makespan", "<path d=\"M11 -2 V14\" stroke=\"" +
-                                                 std::string(kTextColor) + "\" stroke-width=\"1.5\"/>"});
+    items.push_back({"makespan", "makespan",
+                     "<path d=\"M11 -2 V14\" stroke=\"" + std::string(kTextColor) + "\" stroke-width=\"1.5\"/>"});
   }
   return items;
 }
@@ -570,7 +587,8 @@ std::string hatchPattern(std::string_view id, std::string_view color, double opa
   std::string out = "<pattern id=\"" + std::string(id) +
                     "\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\" patternTransform=\"rotate(45)\">";
   if (!background.empty()) {
-    out += "<rect x=\"0\" y=\"0\" width=\"6\" height=\"6\" fill=\"" + std::string(background) + "\" fill-opacity=\"0.55\"/>";
+    out += "<rect x=\"0\" y=\"0\" width=\"6\" height=\"6\" fill=\"" + std::string(background) +
+           "\" fill-opacity=\"0.55\"/>";
   }
   out += "<rect x=\"0\" y=\"0\" width=\"2\" height=\"6\" fill=\"" + std::string(color) + "\" fill-opacity=\"" +
          svg::num(opacity) + "\"/></pattern>\n";
@@ -581,10 +599,14 @@ std::string hatchPattern(std::string_view id, std::string_view color, double opa
 
 std::string_view toString(MarkKind kind) {
   switch (kind) {
-    case MarkKind::kSlowdown: return "slowdown";
-    case MarkKind::kStop: return "stop";
-    case MarkKind::kZoneWait: return "zone_wait";
-    case MarkKind::kWorkerWait: return "worker_wait";
+    case MarkKind::kSlowdown:
+      return "slowdown";
+    case MarkKind::kStop:
+      return "stop";
+    case MarkKind::kZoneWait:
+      return "zone_wait";
+    case MarkKind::kWorkerWait:
+      return "worker_wait";
   }
   return "slowdown";
 }
@@ -602,8 +624,8 @@ std::string ganttSvg(const std::vector<GanttPanel>& panels) {
 
   double height = kMarginTop + kMarginBottom + legendHeight(legend_places);
   for (const auto& panel_rows : rows) {
-    height += kTitleHeight + static_cast<double>(std::max<std::size_t>(panel_rows.size(), 1)) * kRowHeight +
-              kAxisHeight;
+    height +=
+        kTitleHeight + static_cast<double>(std::max<std::size_t>(panel_rows.size(), 1)) * kRowHeight + kAxisHeight;
   }
   if (panels.empty()) {
     height += 30;

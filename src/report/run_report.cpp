@@ -22,20 +22,27 @@ std::string fixed(double v, int decimals) {
 
 BarFailure barFailure(episode::TaskOutcome outcome) {
   switch (outcome) {
-    case episode::TaskOutcome::kHalted: return BarFailure::kHalted;
-    case episode::TaskOutcome::kTimedOut: return BarFailure::kTimedOut;
+    case episode::TaskOutcome::kHalted:
+      return BarFailure::kHalted;
+    case episode::TaskOutcome::kTimedOut:
+      return BarFailure::kTimedOut;
     case episode::TaskOutcome::kSucceeded:
-    case episode::TaskOutcome::kFailed: break;
+    case episode::TaskOutcome::kFailed:
+      break;
   }
   return BarFailure::kFailed;
 }
 
 MarkKind markKind(episode::IntervalKind kind) {
   switch (kind) {
-    case episode::IntervalKind::kSlowdown: return MarkKind::kSlowdown;
-    case episode::IntervalKind::kStop: return MarkKind::kStop;
-    case episode::IntervalKind::kZoneWait: return MarkKind::kZoneWait;
-    case episode::IntervalKind::kWorkerWait: return MarkKind::kWorkerWait;
+    case episode::IntervalKind::kSlowdown:
+      return MarkKind::kSlowdown;
+    case episode::IntervalKind::kStop:
+      return MarkKind::kStop;
+    case episode::IntervalKind::kZoneWait:
+      return MarkKind::kZoneWait;
+    case episode::IntervalKind::kWorkerWait:
+      return MarkKind::kWorkerWait;
   }
   return MarkKind::kSlowdown;
 }

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace workcell::report {
@@ -229,9 +229,8 @@ TEST(GanttSvg, LegendListsTheMarksUsed) {
   other.marks = {{MarkKind::kStop, "a", "t", 0.2, 0.4, 0, ""}};
   XMLDocument stacked;
   ASSERT_EQ(stacked.Parse(ganttSvg({busy, other}).c_str()), tinyxml2::XML_SUCCESS);
-  EXPECT_EQ(legendMarks(stacked),
-            std::vector<std::string>({"task", "estimate", "failed", "timed_out", "slowdown", "stop", "worker_wait",
-                                      "group_start", "makespan"}));
+  EXPECT_EQ(legendMarks(stacked), std::vector<std::string>({"task", "estimate", "failed", "timed_out", "slowdown",
+                                                            "stop", "worker_wait", "group_start", "makespan"}));
   // one legend for the stacked chart, above the first panel
   EXPECT_EQ(withClass(stacked, "legend").size(), 1U);
   const auto titles = withClass(stacked, "panel-title");

@@ -27,8 +27,8 @@ struct TaskInterval {
   std::string task;
   double start = 0;
   double end = 0;
-  double speed = 1;   ///< the lowest speed scale in the stretch (slowdown, stop); 1 for waits
-  std::string zone;   ///< the zone waited for (zone waits)
+  double speed = 1;  ///< the lowest speed scale in the stretch (slowdown, stop); 1 for waits
+  std::string zone;  ///< the zone waited for (zone waits)
 };
 
 /// The intervals of an episode, read back from its event log (the executors report speed changes and
