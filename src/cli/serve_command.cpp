@@ -167,8 +167,7 @@ int serve(const ServeArgs& a) {
   const episode::RunResult r = episode::run(spec);
   if (cancelFlag().load()) throw episode::Interrupted();
   board.absorb(r.events.lines());
-  board.setTime(r.makespan);
-  board.finish(r.success ? "success" : "failure", r.makespan, r.failure());
+  board.finish(r);
   report::writeRunOutputs(r, out);
   out.commit();
   if (frames) frames->commit();

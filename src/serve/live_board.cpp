@@ -1,5 +1,7 @@
 #include "workcell/serve/live_board.hpp"
 
+#include "workcell/report/run_report.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -92,12 +94,15 @@ std::optional<HumanReport> LiveBoard::takeReport(const std::string& task) {
   return r;
 }
 
-void LiveBoard::finish(const std::string& status, double makespan, const std::string& reason) {
+void LiveBoard::finish(const episode::RunResult& result) {
+  report::GanttPanel final_gantt = report::ganttPanel(result, "job " + result.job + ", policy " + result.policy);
   std::lock_guard lock(mutex_);
-  status_ = status;
-  makespan_ = makespan;
-  reason_ = reason;
+  status_ = result.success ? "success" : "failure";
+  makespan_ = result.makespan;
+  reason_ = result.failure();
+  t_ = std::max(t_, result.makespan);
   waiting_.clear();
+  final_gantt_ = std::move(final_gantt);
 }
 
 void LiveBoard::setFrame(std::string png) {
@@ -167,23 +172,29 @@ std::vector<std::string> LiveBoard::eventsFrom(std::size_t from) const {
 
 report::GanttPanel LiveBoard::gantt() const {
   std::lock_guard lock(mutex_);
-  report::GanttPanel p;
-  p.title = "job " + job_.name;
-  for (const auto& w : job_.workers) p.workers.push_back(w.name);
+  if (final_gantt_) return *final_gantt_;
+  // the episode so far as a result, so that the chart is drawn as gantt.svg will be: running tasks end now
+  episode::RunResult r;
+  r.job = job_.name;
+  for (const auto& w : job_.workers) r.workers.push_back({w.name, w.kind, 0, 0});
   for (const auto& name : task_order_) {
-    const Row& r = rows_.at(name);
-    if (r.start < 0) continue;
-    report::GanttBar b;
-    b.worker = r.worker;
-    b.task = name;
-    b.start = r.start;
-    b.end = r.end < 0 ? std::max(t_, r.start) : r.end;
-    b.failed = r.state == "failed";
-    p.bars.push_back(std::move(b));
+    const Row& row = rows_.at(name);
+    if (row.start < 0) continue;
+    episode::TaskRecord t;
+    t.task = name;
+    t.worker = row.worker;
+    t.start = row.start;
+    t.end = row.end < 0 ? std::max(t_, row.start) : row.end;
+    t.estimated = row.estimated;
+    t.failed = row.state == "failed";
+    if (t.failed) t.outcome = row.reason == "halted" ? episode::TaskOutcome::kHalted : episode::TaskOutcome::kFailed;
+    t.reason = row.reason;
+    r.tasks.push_back(std::move(t));
   }
-  p.group_starts = group_starts_;
-  if (status_ != "running") p.makespan = makespan_;
-  return p;
+  std::sort(r.tasks.begin(), r.tasks.end(), [](const auto& a, const auto& b) { return a.start < b.start; });
+  for (double g : group_starts_) r.groups.push_back({"", g, -1});
+  for (const auto& line : events_) r.events.append(line);
+  return report::ganttPanel(r, "job " + job_.name + ", so far");
 }
 
 std::string LiveBoard::frame() const {

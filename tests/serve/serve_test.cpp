@@ -45,7 +45,9 @@ TEST(LiveBoardTest, TakesOneReportPerWaitingTask) {
   EXPECT_TRUE(taken->failed);
   EXPECT_EQ(taken->reason, "dropped the part");
   EXPECT_FALSE(board.takeReport("a2").has_value());
-  board.finish("success", 10, "");
+  workcell::episode::RunResult ended;
+  ended.success = true;
+  board.finish(ended);
   EXPECT_EQ(board.report("a2", {}).value().status, 409);  // the episode has ended
 }
 

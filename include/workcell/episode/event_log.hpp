@@ -80,6 +80,8 @@ class EventLog {
 
   /// Starts an event of a type at simulation time t.
   Builder add(double t, std::string_view type) { return Builder(*this, t, type); }
+  /// Adds an event line written elsewhere (a copy of a live log), as it is.
+  void append(std::string line) { lines_.push_back(std::move(line)); }
   /// The events as written, one JSON text each.
   const std::vector<std::string>& lines() const { return lines_; }
   /// The events parsed back (for tests and tools).

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "workcell/episode/run.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/report/gantt.hpp"
 
@@ -46,8 +47,8 @@ class LiveBoard {
   bool hasReport() const;
   /// The report for a waiting task, once one came; the task then no longer waits.
   std::optional<HumanReport> takeReport(const std::string& task);
-  /// The episode ended: its status ("success" or "failure") and, for a failure, why.
-  void finish(const std::string& status, double makespan, const std::string& reason);
+  /// The episode ended: the page shows its result from now on (the Gantt chart as gantt.svg has it).
+  void finish(const episode::RunResult& result);
   /// The last rendered frame (PNG bytes) of a physics episode.
   void setFrame(std::string png);
 
@@ -97,6 +98,7 @@ class LiveBoard {
   std::map<std::string, Waiting> waiting_;
   std::vector<double> group_starts_;
   std::string frame_;
+  std::optional<report::GanttPanel> final_gantt_;
 };
 
 }  // namespace workcell::serve
