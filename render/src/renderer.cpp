@@ -73,9 +73,9 @@ struct SceneHandle {
 /// Owns an mjrContext (its GL context must be current when it is created and freed).
 struct RenderContextHandle {
   mjrContext con;
-  explicit RenderContextHandle(const mjModel* m) {
+  RenderContextHandle(const mjModel* m, int fontscale) {
     mjr_defaultContext(&con);
-    mjr_makeContext(m, &con, mjFONTSCALE_100);
+    mjr_makeContext(m, &con, fontscale);
   }
   ~RenderContextHandle() { mjr_freeContext(&con); }
   RenderContextHandle(const RenderContextHandle&) = delete;
@@ -102,13 +102,64 @@ void checkSize(int width, int height) {
                              " outside " + std::to_string(kMinSize) + ".." + std::to_string(kMaxSize));
 }
 
-mujoco::ModelPtr renderModel(const mjModel* model, int width, int height) {
+// the overlay keeps its share of the image: MuJoCo's smallest font (100%, 18-pixel lines; 2.2.2 makes
+// 100% of a request for 50%) suits about 360 rows or more, and it grows in steps of 50%. Below 360 rows
+// the text is drawn at 100% in a larger viewport and shrunk onto the frame, so a line stays a
+// twentieth of the image height
+struct OverlayScale {
+  int fontscale;
+  double shrink;  // the text pass is this many times the frame's size; 1 draws straight onto it
+};
+OverlayScale overlayScaleFor(int height) {
+  constexpr int kDirectRows = 360;
+  if (height < kDirectRows) return {mjFONTSCALE_100, std::min(4.0, static_cast<double>(kDirectRows) / height)};
+  if (height <= 600) return {mjFONTSCALE_100, 1};
+  if (height <= 900) return {mjFONTSCALE_150, 1};
+  if (height <= 1200) return {mjFONTSCALE_200, 1};
+  if (height <= 1500) return {mjFONTSCALE_250, 1};
+  return {mjFONTSCALE_300, 1};
+}
+
+int scaled(int size, double factor) { return std::min(kMaxSize, static_cast<int>(std::ceil(size * factor))); }
+
+// breaks a line wider than `room` pixels at its last double space that fits, so a compact overlay
+// of several tasks stays inside a narrow image
+std::string wrapToWidth(const std::string& text, const mjrContext& con, int room) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string line = text.substr(start, end - start);
+    while (true) {
+      int width = 0;
+      std::size_t cut = std::string::npos;
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        const auto c = static_cast<unsigned char>(line[i]);
+        width += c < 127 ? con.charWidth[c] : 0;
+        if (width > room) break;
+        if (i + 1 < line.size() && line[i] == ' ' && line[i + 1] == ' ') cut = i;
+      }
+      if (width <= room || cut == std::string::npos || cut == 0) break;
+      out += line.substr(0, cut) + '\n';
+      const std::size_t next = line.find_first_not_of(' ', cut);
+      line = next == std::string::npos ? std::string() : line.substr(next);
+    }
+    out += line;
+    if (end >= text.size()) break;
+    out += '\n';
+    start = end + 1;
+  }
+  return out;
+}
+
+mujoco::ModelPtr renderModel(const mjModel* model, int width, int height, double shrink) {
   if (model == nullptr) throw std::runtime_error("renderer: null model");
   mujoco::ModelPtr copy(mj_copyModel(nullptr, model));
   if (!copy) throw std::runtime_error("renderer: mj_copyModel failed");
   // the offscreen framebuffer must hold the image; multisampling is expensive in software GL
-  copy->vis.global.offwidth = std::max(copy->vis.global.offwidth, width);
-  copy->vis.global.offheight = std::max(copy->vis.global.offheight, height);
+  // (and the overlay's text pass, drawn larger than the frame, fits where it can)
+  copy->vis.global.offwidth = std::max(copy->vis.global.offwidth, scaled(width, shrink));
+  copy->vis.global.offheight = std::max(copy->vis.global.offheight, scaled(height, shrink));
   copy->vis.quality.offsamples = 0;
   return copy;
 }
@@ -117,17 +168,24 @@ mujoco::ModelPtr renderModel(const mjModel* model, int width, int height) {
 
 struct OffscreenRenderer::Impl {
   int width, height;
+  OverlayScale overlayScale;
   mujoco::ModelPtr model;
   OsMesaContext gl;
   SceneHandle scene;
   std::optional<RenderContextHandle> con;
   mjvOption opt{};
   mjvCamera cam{};
+  std::vector<unsigned char> scratch, coverage;  // the shrunk overlay's text pass
 
   Impl(const mjModel* m, int w, int h)
-      : width(w), height(h), model(renderModel(m, w, h)), gl(w, h), scene(model.get(), kMaxGeom) {
+      : width(w),
+        height(h),
+        overlayScale(overlayScaleFor(h)),
+        model(renderModel(m, w, h, overlayScale.shrink)),
+        gl(w, h),
+        scene(model.get(), kMaxGeom) {
     checkGl(model->vis.global.offwidth, model->vis.global.offheight);
-    con.emplace(model.get());
+    con.emplace(model.get(), overlayScale.fontscale);
     if (con->con.offFBO == 0) throw std::runtime_error("MuJoCo: mjr_makeContext created no offscreen framebuffer");
     mjr_setBuffer(mjFB_OFFSCREEN, &con->con);
     if (con->con.currentBuffer != mjFB_OFFSCREEN)
@@ -139,6 +197,55 @@ struct OffscreenRenderer::Impl {
     mjv_defaultOption(&opt);
     mjv_defaultFreeCamera(model.get(), &cam);
     if (mj_name2id(model.get(), mjOBJ_CAMERA, "overview") >= 0) setCamera(CameraSpec{});
+  }
+
+  // the overlay for small frames: white text on black in a larger viewport, read back as coverage,
+  // shrunk by box filter and blended onto the frame (rows bottom to top, as GL reads them) over a
+  // darkened box round it
+  void shrunkOverlay(const std::string& overlay, std::vector<unsigned char>& rgb) {
+    const double k = overlayScale.shrink;
+    const int bw = std::min(scaled(width, k), con->con.offWidth), bh = std::min(scaled(height, k), con->con.offHeight);
+    const mjrRect big{0, 0, bw, bh};
+    mjr_rectangle(big, 0, 0, 0, 1);
+    const int room = bw - 2 * con->con.charWidth[static_cast<unsigned char>('M')] - 4;
+    const std::string text = wrapToWidth(overlay, con->con, room);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, big, text.c_str(), nullptr, &con->con);
+    scratch.resize(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh) * 3);
+    mjr_readPixels(scratch.data(), nullptr, big, &con->con);
+    // coverage of each frame pixel by the text: the mean of the text pass's pixels it covers (both
+    // images have row 0 at the bottom, so the text's top rows land at the frame's top)
+    const int sw = std::min(width, static_cast<int>(bw / k)), sh = std::min(height, static_cast<int>(bh / k));
+    const int yShift = height - sh, syShift = bh - static_cast<int>(std::floor(sh * k));
+    coverage.assign(static_cast<std::size_t>(sw) * static_cast<std::size_t>(sh), 0);
+    int x0 = sw, x1 = -1, y0 = sh, y1 = -1;
+    for (int y = 0; y < sh; ++y) {
+      const int ya = syShift + static_cast<int>(std::floor(y * k)),
+                yb = std::max(ya + 1, syShift + static_cast<int>(std::floor((y + 1) * k)));
+      for (int x = 0; x < sw; ++x) {
+        const int xa = static_cast<int>(std::floor(x * k)),
+                  xb = std::max(xa + 1, static_cast<int>(std::floor((x + 1) * k)));
+        int sum = 0, n = 0;
+        for (int sy = ya; sy < std::min(yb, bh); ++sy)
+          for (int sx = xa; sx < std::min(xb, bw); ++sx, ++n) {
+            const unsigned char* p = scratch.data() + (static_cast<std::size_t>(sy) * bw + sx) * 3;
+            sum += std::max({p[0], p[1], p[2]});
+          }
+        const int c = n > 0 ? sum / n : 0;
+        coverage[static_cast<std::size_t>(y) * sw + x] = static_cast<unsigned char>(c);
+        if (c > 0) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    }
+    if (x1 < 0) return;
+    // a dark box a few pixels round the text, as mjr_overlay draws at full size
+    constexpr int kPad = 3;
+    const int bx0 = std::max(0, x0 - kPad), bx1 = std::min(width - 1, x1 + kPad);
+    const int by0 = std::max(0, y0 - kPad), by1 = std::min(sh - 1, y1 + kPad);
+    for (int y = by0; y <= by1; ++y)
+      for (int x = bx0; x <= bx1; ++x) {
+        unsigned char* p = rgb.data() + (static_cast<std::size_t>(y + yShift) * width + x) * 3;
+        const int c = x < sw ? coverage[static_cast<std::size_t>(y) * sw + x] : 0;
+        for (int i = 0; i < 3; ++i) p[i] = static_cast<unsigned char>((p[i] * 2 / 5 * (255 - c) + 255 * c) / 255);
+      }
   }
 
   void setCamera(const CameraSpec& spec) {
@@ -186,10 +293,17 @@ void OffscreenRenderer::render(const mjData* d, std::vector<unsigned char>& rgb,
   mjv_updateScene(s.model.get(), const_cast<mjData*>(d), &s.opt, nullptr, &s.cam, mjCAT_ALL, &s.scene.scn);
   mjr_setBuffer(mjFB_OFFSCREEN, &s.con->con);
   mjr_render(viewport, &s.scene.scn, &s.con->con);
-  if (!overlay.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.c_str(), nullptr, &s.con->con);
+  const bool direct = s.overlayScale.shrink == 1;
+  if (!overlay.empty() && direct) {
+    // mjr_overlay pads the text by about one character on each side
+    const int room = s.width - 2 * s.con->con.charWidth[static_cast<unsigned char>('M')] - 4;
+    const std::string text = wrapToWidth(overlay, s.con->con, room);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), nullptr, &s.con->con);
+  }
   const std::size_t row = static_cast<std::size_t>(s.width) * 3;
   rgb.resize(row * static_cast<std::size_t>(s.height));
   mjr_readPixels(rgb.data(), nullptr, viewport, &s.con->con);
+  if (!overlay.empty() && !direct) s.shrunkOverlay(overlay, rgb);
   // GL's origin is bottom-left: swap rows in place so row 0 is the top
   for (std::size_t top = 0, bottom = static_cast<std::size_t>(s.height) - 1; top < bottom; ++top, --bottom)
     std::swap_ranges(rgb.begin() + static_cast<std::ptrdiff_t>(top * row),
@@ -266,6 +380,23 @@ void writePng(const std::string& path, int width, int height, const std::vector<
   const bool ok = writePngStream(fp, width, height, rgb.data());
   const bool closed = std::fclose(fp) == 0;
   if (!ok || !closed) throw std::runtime_error("writePng: failed to write " + path);
+}
+
+void readPng(const std::string& path, int& width, int& height, std::vector<unsigned char>& rgb) {
+  // libpng's simplified API: no setjmp, and any colour type comes back as 8-bit RGB
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_file(&image, path.c_str()) == 0)
+    throw std::runtime_error("readPng: cannot read " + path + ": " + image.message);
+  image.format = PNG_FORMAT_RGB;
+  rgb.resize(PNG_IMAGE_SIZE(image));
+  if (png_image_finish_read(&image, nullptr, rgb.data(), 0, nullptr) == 0) {
+    const std::string reason = image.message;
+    png_image_free(&image);
+    throw std::runtime_error("readPng: cannot decode " + path + ": " + reason);
+  }
+  width = static_cast<int>(image.width);
+  height = static_cast<int>(image.height);
 }
 
 std::optional<std::pair<int, int>> parseSize(std::string_view text) {

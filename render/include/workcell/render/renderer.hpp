@@ -43,7 +43,9 @@ class OffscreenRenderer {
   /// Throws std::invalid_argument naming the camera and listing the scene's cameras when unknown.
   void setCamera(const CameraSpec& camera);
   /// Renders the state in d (only reads it) with an optional overlay text drawn in the top-left
-  /// corner (mjr_overlay), into rgb (resized to width*height*3, rows top to bottom).
+  /// corner (mjr_overlay), into rgb (resized to width*height*3, rows top to bottom). The font scales
+  /// with the image height (50% up to 300 rows, 100% up to 600, ...); a line wider than the image
+  /// breaks at its last double space that fits.
   void render(const mjData* d, std::vector<unsigned char>& rgb, const std::string& overlay = {});
   /// Image width in pixels.
   int width() const;
@@ -64,6 +66,10 @@ void validateCamera(const mjModel* model, const CameraSpec& camera);
 
 /// Writes an RGB image as PNG; throws std::runtime_error naming the file on failure.
 void writePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb);
+
+/// Reads a PNG (any colour type) as 8-bit RGB, rows top to bottom; throws std::runtime_error naming
+/// the file when it cannot be read.
+void readPng(const std::string& path, int& width, int& height, std::vector<unsigned char>& rgb);
 
 /// Parses "640x480"; nullopt when malformed or out of 16..4096.
 std::optional<std::pair<int, int>> parseSize(std::string_view text);
