@@ -15,7 +15,8 @@ endif()
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(workcell_render src/renderer.cpp src/auto_camera.cpp src/frame_recorder.cpp src/recorder_observer.cpp)
+add_library(workcell_render src/renderer.cpp src/auto_camera.cpp src/contact_sheet.cpp src/frame_recorder.cpp
+  src/recorder_observer.cpp)
 add_library(workcell::render ALIAS workcell_render)
 target_include_directories(workcell_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
