@@ -1,11 +1,15 @@
 #include "workcell/render/recorder_observer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 
+#include "workcell/mujoco/handles.hpp"
 #include "workcell/mujoco/scene_source.hpp"
+#include "workcell/render/auto_camera.hpp"
+#include "workcell/render/contact_sheet.hpp"
 #include "workcell/render/frame_recorder.hpp"
 
 namespace workcell::render {
@@ -16,7 +20,8 @@ namespace {
 // the recorder's own thread, with simulation time and each worker's task overlaid
 class RecorderObserver final : public episode::EpisodeObserver {
  public:
-  RecorderObserver(mujoco::SceneSource& scene, const episode::RecorderSpec& spec) : scene_(scene) {
+  RecorderObserver(mujoco::SceneSource& scene, const episode::RecorderSpec& spec)
+      : scene_(scene), mode_(spec.overlay), dir_(spec.dir.string()), fps_(spec.fps) {
     RecorderOptions ro;
     ro.width = spec.width;
     ro.height = spec.height;
@@ -40,6 +45,8 @@ class RecorderObserver final : public episode::EpisodeObserver {
       ro.camera.free = true;
       ro.camera.position = {v[0], v[1], v[2]};
       ro.camera.target = {v[3], v[4], v[5]};
+    } else if (spec.camera == "auto") {
+      ro.camera = startCamera(scene, spec.width, spec.height);
     } else {
       ro.camera.name = spec.camera;
     }
@@ -56,20 +63,68 @@ class RecorderObserver final : public episode::EpisodeObserver {
   std::vector<std::string> onEnd(episode::Executor&) override {
     const double t = scene_.sceneTime();
     recorder_->finish(scene_.sceneData(), t, overlay(t));
-    return {"  rendered " + std::to_string(recorder_->framesWritten()) + " frames"};
+    // the sheet goes into the same staging folder as the frames, so it appears with them or not at all
+    writeContactSheet(dir_, recorder_->framesWritten(), fps_);
+    return {"  rendered " + std::to_string(recorder_->framesWritten()) + " frames and contact.png"};
   }
 
  private:
+  // the auto camera is chosen once, from the state the episode starts in: a fixed view is calmer
+  static CameraSpec startCamera(mujoco::SceneSource& scene, int width, int height) {
+    const mjModel* m = scene.sceneModel();
+    const mjData* live = scene.sceneData();
+    mujoco::DataPtr d = mujoco::makeData(m);
+    std::copy(live->qpos, live->qpos + m->nq, d->qpos);
+    std::copy(live->mocap_pos, live->mocap_pos + 3 * m->nmocap, d->mocap_pos);
+    std::copy(live->mocap_quat, live->mocap_quat + 4 * m->nmocap, d->mocap_quat);
+    mj_kinematics(m, d.get());
+    return autoCamera(m, d.get(), width, height);
+  }
   std::string overlay(double t) const {
-    char head[48];
-    std::snprintf(head, sizeof head, "t = %.2f s\n", t);
-    return head + scene_.activity();
+    switch (mode_) {
+      case episode::OverlayMode::none:
+        return {};
+      case episode::OverlayMode::compact:
+        return compactOverlay(t, scene_.activity());
+      case episode::OverlayMode::full:
+        return fullOverlay(t, scene_.activity());
+    }
+    return {};
   }
   mujoco::SceneSource& scene_;
+  episode::OverlayMode mode_;
+  std::string dir_;
+  double fps_;
   std::unique_ptr<FrameRecorder> recorder_;
 };
 
 }  // namespace
+
+std::string fullOverlay(double t, const std::string& activity) {
+  char head[48];
+  std::snprintf(head, sizeof head, "t = %.2f s\n", t);
+  std::string out = head + activity;
+  // a last newline would make mjr_overlay draw an empty line in its box
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+std::string compactOverlay(double t, const std::string& activity) {
+  char head[32];
+  std::snprintf(head, sizeof head, "%.1f s", t);
+  std::string out = head;
+  // "name: task" lines; idle workers are left out, the rest share one line
+  std::size_t start = 0;
+  while (start < activity.size()) {
+    const std::size_t end = std::min(activity.find('\n', start), activity.size());
+    const std::string line = activity.substr(start, end - start);
+    start = end + 1;
+    const auto colon = line.find(": ");
+    if (line.empty() || (colon != std::string::npos && line.substr(colon + 2) == "idle")) continue;
+    out += "  " + line;
+  }
+  return out;
+}
 
 void registerFrameRecorder(episode::ExecutorRegistry& registry) {
   registry.setRecorder([](episode::Executor& executor, const episode::RecorderSpec& spec) {

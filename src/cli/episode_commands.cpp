@@ -47,7 +47,8 @@ struct RunArgs {
   std::string render_dir;  // frames of the episode, when set
   double fps = 10;
   std::string size = "640x480";
-  std::string camera = "overview";
+  std::string camera = "auto";
+  std::string overlay = "compact";
   std::string video;
   double time_limit = 0;
 };
@@ -140,6 +141,14 @@ std::pair<int, int> parseFrameSize(const std::string& text) {
   return {w, h};
 }
 
+// none, compact or full
+episode::OverlayMode parseOverlayMode(const std::string& text) {
+  if (text == "none") return episode::OverlayMode::none;
+  if (text == "compact") return episode::OverlayMode::compact;
+  if (text == "full") return episode::OverlayMode::full;
+  throw std::invalid_argument("--overlay: expected none, compact or full, found '" + text + "'");
+}
+
 // a file the text channel reads: an existing file, a pipe or a device, not a folder
 void checkChannelInput(const std::string& path) {
   std::error_code ec;
@@ -170,6 +179,7 @@ int run(const RunArgs& a) {
   if (!a.video.empty() && a.render_dir.empty() && a.executor == "nominal") {
     throw std::invalid_argument("--video: rendering needs the physics executor (a job with a physics workcell)");
   }
+  const episode::OverlayMode overlay = parseOverlayMode(a.overlay);
   const job::Job job = job::loadJob(a.job);
   episode::RunSpec spec = specOf(a, job, a.policy);
   const std::string name = folderName(job);
@@ -188,6 +198,7 @@ int run(const RunArgs& a) {
     rec.width = width;
     rec.height = height;
     rec.camera = a.camera;
+    rec.overlay = overlay;
     if (!a.video.empty()) {
       std::error_code ec;
       if (fs::exists(fs::symlink_status(a.video, ec)) && !a.force) {
@@ -358,7 +369,14 @@ void addEpisodeCommands(CLI::App& app) {
       ->check(finiteNumber() & CLI::Range(0.1, 1000.0))
       ->capture_default_str();
   run_cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
-  run_cmd->add_option("--camera", args->camera, "a camera of the scene (overview, cam_left, cam_right, cam_human), or free:x,y,z:tx,ty,tz")
+  run_cmd
+      ->add_option("--camera", args->camera,
+                   "auto (frames the whole cell from the people's side), a camera of the scene (overview, cam_left, "
+                   "cam_right, cam_human), or free:x,y,z:tx,ty,tz")
+      ->capture_default_str();
+  run_cmd
+      ->add_option("--overlay", args->overlay,
+                   "text over the frames: none, compact (time and running tasks) or full (time and every worker)")
       ->capture_default_str();
   run_cmd->add_option("--video", args->video, "also encode FILE.mp4 with ffmpeg (frames go to --render or out/FOLDER-frames)");
   run_cmd->callback([args] { guarded([&] { return run(*args); }); });

@@ -119,7 +119,9 @@ int benchRender(const std::string& job_path, double fps, const std::string& size
   const double sim_alone = timeEpisode(false);
   const double both = timeEpisode(true);
   int frames = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(frames_dir)) ++frames;
+  // the frames only, not the contact sheet
+  for (const auto& e : std::filesystem::directory_iterator(frames_dir))
+    frames += e.path().filename().string().rfind("frame_", 0) == 0 ? 1 : 0;
 
   // rendering alone: the same number of frames of one state, rendered and written the same way
   sim::PhysicsExecutor still(job);

@@ -1,15 +1,16 @@
 // End-to-end rendering of physics episodes through the workcell command line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "../support/run_command.hpp"
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+
+#include "../support/run_command.hpp"
 
 namespace {
 
@@ -54,7 +55,8 @@ TEST_F(RenderCliTest, FrameCountAndReproducibleFrames) {
   ASSERT_NE(pos, std::string::npos);
   const double makespan = std::stod(summary.substr(pos + 12));
   int frames = 0;
-  for (const auto& e : fs::directory_iterator(dir_ / "a")) frames += e.path().extension() == ".png" ? 1 : 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "a"))
+    frames += e.path().filename().string().rfind("frame_", 0) == 0;
   EXPECT_EQ(frames, static_cast<int>(std::floor(makespan * 2 + 1e-6)) + 1);
   EXPECT_TRUE(fs::exists(dir_ / "a" / "frame_000000.png"));
   for (int k = 0; k < frames; k += 7) {
@@ -63,9 +65,29 @@ TEST_F(RenderCliTest, FrameCountAndReproducibleFrames) {
     EXPECT_EQ(readFile(dir_ / "a" / name), readFile(dir_ / "b" / name)) << name;
   }
   EXPECT_NE(readFile(dir_ / "a" / "frame_000000.png"), readFile(dir_ / "a" / "frame_000010.png"));  // the arms moved
+  // beside the frames only the contact sheet (the same in both renders) and the folder's manifest
+  EXPECT_EQ(readFile(dir_ / "a" / "contact.png"), readFile(dir_ / "b" / "contact.png"));
+  std::set<std::string> others;
+  for (const auto& e : fs::directory_iterator(dir_ / "a"))
+    if (e.path().filename().string().rfind("frame_", 0) != 0) others.insert(e.path().filename().string());
+  EXPECT_EQ(others, (std::set<std::string>{"contact.png", "workcell-manifest.json"}));
 }
 
-// Tests that a missing camera, a bad size, --video without ffmpeg and rendering a nominal episode fail
+// Tests that the default camera is auto, not the scene's overview camera, and that overview and
+// --overlay none still work.
+TEST_F(RenderCliTest, DefaultCameraIsAutoAndOthersStillWork) {
+  auto byDefault = workcell(run("d", "od"));
+  ASSERT_EQ(byDefault.code, 0) << byDefault.out;
+  auto autoCam = workcell(run("a", "oa") + " --camera auto");
+  ASSERT_EQ(autoCam.code, 0) << autoCam.out;
+  auto overview = workcell(run("v", "ov") + " --camera overview --overlay none");
+  ASSERT_EQ(overview.code, 0) << overview.out;
+  EXPECT_EQ(readFile(dir_ / "d" / "frame_000000.png"), readFile(dir_ / "a" / "frame_000000.png"));
+  EXPECT_NE(readFile(dir_ / "d" / "frame_000000.png"), readFile(dir_ / "v" / "frame_000000.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "v" / "contact.png"));
+}
+
+// Tests that a missing camera, a bad size, a bad overlay, --video without ffmpeg and rendering a nominal episode fail
 // with clear messages before any simulation, leaving no output.
 TEST_F(RenderCliTest, BadRenderOptionsFailUpFront) {
   auto camera = workcell(run("f", "o") + " --camera nope");
@@ -82,6 +104,9 @@ TEST_F(RenderCliTest, BadRenderOptionsFailUpFront) {
   auto video = workcell(run("f", "o") + " --video " + (dir_ / "v.mp4").string(), "PATH=" + (dir_ / "emptybin").string());
   EXPECT_EQ(video.code, 2);
   EXPECT_THAT(video.out, HasSubstr("--video needs ffmpeg, which is not installed"));
+  auto overlay = workcell(run("f", "o") + " --overlay tiny");
+  EXPECT_EQ(overlay.code, 2);
+  EXPECT_THAT(overlay.out, HasSubstr("--overlay: expected none, compact or full, found 'tiny'"));
   auto nominal = workcell(run("f", "o") + " --executor nominal");
   EXPECT_EQ(nominal.code, 2);
   EXPECT_THAT(nominal.out, HasSubstr("rendering needs the physics executor"));

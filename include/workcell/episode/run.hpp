@@ -22,14 +22,19 @@
 
 namespace workcell::episode {
 
-/// Frames of a physics episode: where, how often, how large, from which camera (render provides the
-/// recorder).
+/// What the frames of an episode show over the scene: nothing, one or two short lines (the time and
+/// the running tasks), or the time and every worker's task, one line each.
+enum class OverlayMode { none, compact, full };
+
+/// Frames of a physics episode: where, how often, how large, from which camera, with which overlay
+/// (render provides the recorder).
 struct RecorderSpec {
   std::filesystem::path dir;     ///< the folder the frames are written into (a fresh staging folder)
   double fps = 10;               ///< frames per simulated second
   int width = 640;
   int height = 480;
-  std::string camera = "overview";  ///< a scene camera, or free:x,y,z:tx,ty,tz
+  std::string camera = "auto";  ///< auto (framed from the scene), a scene camera, or free:x,y,z:tx,ty,tz
+  OverlayMode overlay = OverlayMode::compact;
   std::string video;             ///< also encode this .mp4 with ffmpeg when not empty
 };
 
