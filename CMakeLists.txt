@@ -39,6 +39,12 @@ if(WORKCELL_WITH_MPI)
 endif()
 include(cmake/FindGLPK.cmake)
 
+# before the areas: render/ registers its own tests, and ctest only sees the tests of a directory
+# added after enable_testing()
+if(WORKCELL_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(src/bt)
 add_subdirectory(src/alloc)
 add_subdirectory(src/report)
