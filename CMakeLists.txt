@@ -51,6 +51,12 @@ if(WORKCELL_WITH_SERVE)
   endif()
 endif()
 
+# before the areas: render/ registers its own tests, and ctest only sees the tests of a directory
+# added after enable_testing()
+if(WORKCELL_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(src/bt)
 add_subdirectory(src/alloc)
 add_subdirectory(src/report)

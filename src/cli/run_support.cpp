@@ -37,6 +37,13 @@ std::pair<int, int> parseFrameSize(const std::string& text) {
   return {w, h};
 }
 
+episode::OverlayMode parseOverlayMode(const std::string& text) {
+  if (text == "none") return episode::OverlayMode::none;
+  if (text == "compact") return episode::OverlayMode::compact;
+  if (text == "full") return episode::OverlayMode::full;
+  throw std::invalid_argument("--overlay: expected none, compact or full, found '" + text + "'");
+}
+
 report::OutputRequest outputRequest(const job::Job& job, const std::string& option, const std::string& given,
                                     const fs::path& fallback, bool force) {
   report::OutputRequest r;

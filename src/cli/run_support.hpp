@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "workcell/episode/run.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/report/output_folder.hpp"
 
@@ -21,6 +22,9 @@ std::uint64_t parseSeed(const std::string& text);
 
 /// --size: WIDTHxHEIGHT, each from 16 to 4096.
 std::pair<int, int> parseFrameSize(const std::string& text);
+
+/// --overlay: none, compact or full.
+episode::OverlayMode parseOverlayMode(const std::string& text);
 
 /// An output folder of a command: `given`, or `fallback` when empty; the job's own files are protected.
 report::OutputRequest outputRequest(const job::Job& job, const std::string& option, const std::string& given,

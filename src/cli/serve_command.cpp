@@ -49,6 +49,7 @@ struct ServeArgs {
   double fps = 5;
   std::string size = "480x360";
   std::string camera = "auto";
+  std::string overlay = "compact";
   double linger = -1;  // seconds to go on serving after the episode; < 0: until interrupted
 };
 
@@ -100,6 +101,7 @@ class ScratchFolder {
 
 int serve(const ServeArgs& a) {
   if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
+  const episode::OverlayMode overlay = parseOverlayMode(a.overlay);
   const job::Job job = job::loadJob(a.job);
   const std::set<std::string> people = browserPeople(job, a.humans);
   const std::string executor = episode::ExecutorRegistry::global().resolve(a.executor, job);
@@ -136,6 +138,7 @@ int serve(const ServeArgs& a) {
     rec.width = width;
     rec.height = height;
     rec.camera = a.camera;
+    rec.overlay = overlay;
     rec.on_frame = [&board](const fs::path& frame) { board.setFrame(readFile(frame)); };
     spec.recorder = rec;
   } else if (!a.render_dir.empty()) {
@@ -226,6 +229,7 @@ void addServeCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--size", a->size, "size of the live view, WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--camera", a->camera, "camera of the live view (as for run)")->capture_default_str();
+  cmd->add_option("--overlay", a->overlay, "text over the live view: none, compact or full")->capture_default_str();
   cmd->add_option("--linger", a->linger, "seconds to go on serving once the episode ended (default: until Ctrl-C)")
       ->check(finiteNumber() & CLI::Range(-1.0, 1e6));
   cmd->callback([a] { guarded([&] { return serve(*a); }); });
