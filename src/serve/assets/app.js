@@ -81,7 +81,7 @@ function personPanel(worker, state) {
   panel.appendChild(text("div", waiting.what + " (about " + waiting.nominal.toFixed(0) + " s)", "what"));
   const actions = document.createElement("div");
   actions.className = "actions";
-  const message = text("div", "", "message");
+  const message = text("div", "", "report-error");
   const done = text("button", "done", "done");
   done.dataset.action = "done";
   done.dataset.task = waiting.task;
