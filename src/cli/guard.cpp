@@ -68,11 +68,20 @@ void setInterruptedNote(std::string note) { interruptedNote() = std::move(note);
 
 void setInterruptibleInput(int fd) { g_input_fd.store(fd); }
 
+void clearCancel() { g_cancel.store(false); }
+
 void setCommandLine(int argc, char** argv) {
   g_command.clear();
   for (int i = 0; i < argc; ++i) {
     if (i > 0) g_command += ' ';
-    g_command += argv[i];
+    const std::string arg = argv[i];
+    if (i > 1 && std::string(argv[i - 1]) == "--token") {
+      g_command += "***";
+    } else if (arg.rfind("--token=", 0) == 0) {
+      g_command += "--token=***";
+    } else {
+      g_command += arg;
+    }
   }
 }
 

@@ -21,7 +21,11 @@ const std::atomic<bool>& cancelFlag();
 /// and earlier outputs are as they were); a command that keeps its partial work says so here.
 void setInterruptedNote(std::string note);
 
-/// Remembers the command line, for the manifest of every output folder.
+/// Forgets an interrupt: for a command whose work is done and that waits for Ctrl-C to end (serve).
+void clearCancel();
+
+/// Remembers the command line, for the manifest of every output folder; a --token's value is written
+/// as *** (a manifest is no place for a secret).
 void setCommandLine(int argc, char** argv);
 const std::string& commandLine();
 

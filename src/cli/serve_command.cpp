@@ -2,6 +2,7 @@
 
 #include <stdlib.h>
 
+#include <cctype>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -99,6 +100,32 @@ class ScratchFolder {
   fs::path path_;
 };
 
+// the token as it goes into a URL's query
+std::string percentEncoded(const std::string& text) {
+  static const char* const kHex = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : text) {
+    if (std::isalnum(c) != 0 || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += kHex[c >> 4U];
+      out += kHex[c & 15U];
+    }
+  }
+  return out;
+}
+
+// says where the page is once every input has been checked, just before the first tick
+class Announce final : public episode::EpisodeObserver {
+ public:
+  explicit Announce(std::string line) : line_(std::move(line)) {}
+  void onStart(episode::Executor&) override { std::cout << line_ << std::endl; }
+
+ private:
+  std::string line_;
+};
+
 int serve(const ServeArgs& a) {
   if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
   const episode::OverlayMode overlay = parseOverlayMode(a.overlay);
@@ -157,13 +184,16 @@ int serve(const ServeArgs& a) {
   server.start();
   std::string url = "http://" + (a.bind.find(':') != std::string::npos ? "[" + a.bind + "]" : a.bind) + ":" +
                     std::to_string(server.port()) + "/";
-  if (!a.token.empty()) url += "?token=" + a.token;
-  std::cout << "serving " << job.name << " at " << url << " (" << speed << "x real time";
+  if (!a.token.empty()) url += "?token=" + percentEncoded(a.token);
+  std::ostringstream line;
+  line << "serving " << job.name << " at " << url << " (" << speed << "x real time";
   if (!people.empty()) {
-    std::cout << "; at the page you play";
-    for (const auto& p : people) std::cout << " " << p;
+    line << "; at the page you play";
+    for (const auto& p : people) line << " " << p;
   }
-  std::cout << ")" << std::endl;
+  line << ")";
+  Announce announce(line.str());
+  spec.observers.push_back(&announce);
 
   Progress progress(job.name + " (serve)");
   spec.on_advance = [&progress](double t) { progress(t); };
@@ -181,10 +211,13 @@ int serve(const ServeArgs& a) {
   // the page goes on showing the end until the person is done looking
   if (a.linger != 0) {
     if (a.linger < 0) std::cout << "the episode has ended; the page stays up until Ctrl-C" << std::endl;
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.linger < 0 ? 1e9 : a.linger);
+    const auto until = std::chrono::steady_clock::now() +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(a.linger < 0 ? 3.2e7 : a.linger));
     while (!cancelFlag().load() && std::chrono::steady_clock::now() < until) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
+    clearCancel();  // Ctrl-C here ends the page, not the episode: its outputs are written
   }
   server.stop();
   return r.success ? 0 : 1;

@@ -80,6 +80,18 @@ bool LiveBoard::hasReport() const {
   return std::any_of(waiting_.begin(), waiting_.end(), [](const auto& kv) { return kv.second.report.has_value(); });
 }
 
+bool LiveBoard::waitForReport(std::chrono::steady_clock::time_point until) const {
+  std::unique_lock lock(mutex_);
+  return reported_.wait_until(lock, until, [this] {
+    return std::any_of(waiting_.begin(), waiting_.end(), [](const auto& kv) { return kv.second.report.has_value(); });
+  });
+}
+
+void LiveBoard::cancelWait(const std::string& task) {
+  std::lock_guard lock(mutex_);
+  waiting_.erase(task);
+}
+
 void LiveBoard::waitForPerson(const std::string& task, const std::string& worker, double since, double nominal) {
   std::lock_guard lock(mutex_);
   waiting_[task] = Waiting{worker, since, nominal, std::nullopt};
@@ -161,7 +173,7 @@ std::string LiveBoard::stateJson() const {
   }
   s["workers"] = std::move(workers);
   s["frame"] = !frame_.empty();
-  return s.dump();
+  return s.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 std::vector<std::string> LiveBoard::eventsFrom(std::size_t from) const {
@@ -212,6 +224,7 @@ std::optional<ReportRefusal> LiveBoard::report(const std::string& task, const Hu
   }
   if (it->second.report) return ReportRefusal{409, "task '" + task + "' has been reported already"};
   it->second.report = r;
+  reported_.notify_all();
   return std::nullopt;
 }
 

@@ -12,8 +12,9 @@ constexpr auto kPoll = std::chrono::milliseconds(20);
 // a wait for a person with nothing else due is taken in stretches of this many simulated seconds
 constexpr double kPersonHorizon = 60;
 
+// at most a year, so that a far-off event time never overflows the clock's type
 Wall::duration wallOf(double seconds) {
-  return std::chrono::duration_cast<Wall::duration>(std::chrono::duration<double>(seconds));
+  return std::chrono::duration_cast<Wall::duration>(std::chrono::duration<double>(std::min(seconds, 3.2e7)));
 }
 }  // namespace
 
@@ -68,7 +69,7 @@ void LiveExecutor::halt(const std::string& task) {
     it->second.end = clock_.now();
     it->second.failed = true;
     it->second.reason = "halted";
-    board_.takeReport(task);  // a report that raced the halt is dropped with it
+    board_.cancelWait(task);  // the page no longer offers it; a report that raced the halt is dropped
   }
 }
 
@@ -99,8 +100,12 @@ double LiveExecutor::nextEventTime() const {
   const bool person_busy =
       std::any_of(people_tasks_.begin(), people_tasks_.end(), [](const auto& kv) { return !kv.second.end; });
   if (!person_busy) return next;
-  // nothing else may be due while a person works: time goes on in stretches, each cut short by a report
-  return std::min(next, std::min(clock_.now() + kPersonHorizon, std::max(time_limit_, clock_.now())));
+  // nothing else may be due while a person works: time goes on in stretches, each cut short by a report,
+  // up to the time limit; at the limit, a time past it, so that the episode ends there as run's would
+  const double now = clock_.now();
+  if (time_limit_ > 0 && now >= time_limit_) return std::min(next, now + kPersonHorizon);
+  const double stretch = time_limit_ > 0 ? std::min(now + kPersonHorizon, time_limit_) : now + kPersonHorizon;
+  return std::min(next, stretch);
 }
 
 double LiveExecutor::paceTime() const {
@@ -117,14 +122,18 @@ void LiveExecutor::advanceTo(double t) {
   while (true) {
     const double now = paceTime();
     if (now >= t) break;
-    if (cancel_ != nullptr && cancel_->load()) break;
-    // a report ends the wait at its own time; the tree hears of it at the next step
-    if (person_busy && board_.hasReport()) {
+    // a report ends the wait at its own time, and so does an interrupt; the tree hears of it next step
+    if ((person_busy && board_.hasReport()) || (cancel_ != nullptr && cancel_->load())) {
       t = std::clamp(now, clock_.now(), t);
       break;
     }
     board_.setTime(std::max(now, clock_.now()));
-    std::this_thread::sleep_for(std::min<Wall::duration>(kPoll, wallOf((t - now) / speed_)));
+    const auto until = Wall::now() + std::min<Wall::duration>(kPoll, wallOf((t - now) / speed_));
+    if (person_busy) {
+      board_.waitForReport(until);  // woken by the report itself, so its time is exact
+    } else {
+      std::this_thread::sleep_until(until);
+    }
   }
   inner_->advanceTo(t);
   clock_.set(t);

@@ -3,6 +3,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -31,10 +32,16 @@ bool isLoopback(const std::string& host) {
 
 namespace {
 
+// JSON of text that came from a request: bytes that are not UTF-8 are replaced, never thrown on
+std::string dumpSafe(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
 void sendError(httplib::Response& res, int status, const std::string& error) {
   res.status = status;
-  res.set_content(Json{{"error", error}}.dump() + "\n", "application/json");
+  res.set_content(dumpSafe(Json{{"error", error}}) + "\n", "application/json");
 }
+
+// the page itself holds no data: it loads without the token, and then sends it with every request
+bool isPageAsset(const std::string& path) { return path == "/" || path == "/app.js" || path == "/style.css"; }
 
 // compares without stopping at the first difference, so the time taken says nothing of the token
 bool sameToken(const std::string& a, const std::string& b) {
@@ -61,6 +68,7 @@ struct Server::Impl {
   httplib::Server http;
   int port = 0;
   std::thread thread;
+  std::atomic<bool> ended{false};  // listen returned
 
   Impl(LiveBoard& b, ServerOptions o) : board(b), options(std::move(o)) {}
 
@@ -68,6 +76,7 @@ struct Server::Impl {
   // a page of another site cannot reach the server through a name it points at 127.0.0.1
   bool admitted(const httplib::Request& req, httplib::Response& res) const {
     if (!options.token.empty()) {
+      if (req.method == "GET" && isPageAsset(req.path)) return true;
       std::string given;
       const std::string auth = req.get_header_value("Authorization");
       if (auth.rfind("Bearer ", 0) == 0) given = auth.substr(7);
@@ -92,6 +101,8 @@ struct Server::Impl {
 
   void route() {
     http.set_payload_max_length(64 * 1024);
+    // a browser's idle keep-alive connection must not hold stop() for long
+    http.set_keep_alive_timeout(1);
     http.set_default_headers({{"Cache-Control", "no-store"},
                               {"X-Content-Type-Options", "nosniff"},
                               {"Content-Security-Policy", "default-src 'self'; img-src 'self' data:"},
@@ -100,14 +111,19 @@ struct Server::Impl {
       return admitted(req, res) ? httplib::Server::HandlerResponse::Unhandled
                                 : httplib::Server::HandlerResponse::Handled;
     });
+    // httplib calls this outside its own try: nothing may escape it
     http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
       if (!res.body.empty()) return;
-      if (res.status == 404) {
-        sendError(res, 404, "no such resource: " + req.method + " " + req.path);
-      } else if (res.status == 413) {
-        sendError(res, 413, "the request body is too large (at most 64 KiB)");
-      } else {
-        sendError(res, res.status, "the request could not be served (" + std::to_string(res.status) + ")");
+      try {
+        if (res.status == 404) {
+          sendError(res, 404, "no such resource: " + req.method + " " + req.path);
+        } else if (res.status == 413) {
+          sendError(res, 413, "the request body is too large (at most 64 KiB)");
+        } else {
+          sendError(res, res.status, "the request could not be served (" + std::to_string(res.status) + ")");
+        }
+      } catch (...) {
+        res.body = "{\"error\":\"the request could not be served\"}\n";
       }
     });
     http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
@@ -163,7 +179,8 @@ struct Server::Impl {
       }
       res.set_content(std::move(png), "image/png");
     });
-    http.Post("/api/human/([^/]+)", [this](const httplib::Request& req, httplib::Response& res) { report(req, res); });
+    // (.+): httplib has decoded the path, so a task name may hold a '/'
+    http.Post("/api/human/(.+)", [this](const httplib::Request& req, httplib::Response& res) { report(req, res); });
   }
 
   void report(const httplib::Request& req, httplib::Response& res) {
@@ -215,7 +232,7 @@ struct Server::Impl {
       sendError(res, refused->status, refused->error);
       return;
     }
-    res.set_content(Json{{"task", task}, {"status", *status}}.dump() + "\n", "application/json");
+    res.set_content(dumpSafe(Json{{"task", task}, {"status", *status}}) + "\n", "application/json");
   }
 };
 
@@ -244,9 +261,12 @@ Server::~Server() { stop(); }
 int Server::port() const { return impl_->port; }
 
 void Server::start() {
-  impl_->thread = std::thread([this] { impl_->http.listen_after_bind(); });
+  impl_->thread = std::thread([this] {
+    impl_->http.listen_after_bind();
+    impl_->ended = true;
+  });
   // stop() right after start() must find the server listening, or the thread would never end
-  for (int k = 0; k < 2000 && !impl_->http.is_running(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!impl_->http.is_running() && !impl_->ended) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 void Server::stop() {

@@ -13,6 +13,7 @@ CHROMIUM is a path or a name looked up on PATH.
 import base64
 import json
 import os
+import select
 import shutil
 import subprocess
 import sys
@@ -38,7 +39,7 @@ class Browser:
 
         self.proc = subprocess.Popen(
             [chromium, "--headless=new", "--no-sandbox", "--disable-gpu", "--remote-debugging-pipe",
-             "--no-first-run", "--no-default-browser-check", "--disable-extensions",
+             "--no-first-run", "--no-default-browser-check", "--disable-extensions", "--disable-dev-shm-usage",
              "--user-data-dir=" + profile, "--window-size=1280,900", "about:blank"],
             preexec_fn=fds, pass_fds=(3, 4, to_child_r, from_child_w),
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -56,6 +57,8 @@ class Browser:
         os.write(self.to_child, json.dumps(msg).encode() + b"\0")
         while True:
             while b"\0" not in self.buffer:
+                if not select.select([self.from_child], [], [], 30)[0]:
+                    raise RuntimeError("chromium did not answer %s within 30 s" % method)
                 chunk = os.read(self.from_child, 1 << 16)
                 if not chunk:
                     raise RuntimeError("chromium closed the pipe")
@@ -161,6 +164,8 @@ def main():
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     browser = None
     try:
+        if not select.select([server.stdout], [], [], 30)[0]:
+            raise RuntimeError("serve printed no address within 30 s")
         first = server.stdout.readline()
         if "http://" not in first:
             raise RuntimeError("serve did not start: " + first + server.stdout.read())
@@ -177,9 +182,9 @@ def main():
                 time.sleep(0.1)
             raise RuntimeError("timed out waiting for " + what)
 
-        wait_for("document.querySelector('#gantt svg') !== null", "the Gantt chart")
+        wait_for("document.querySelector('#gantt svg') !== null", "the Gantt chart", 40)
         pressed = []
-        deadline = time.time() + 240
+        deadline = time.time() + 150  # with the waits above, inside ctest's 300 s
         while time.time() < deadline:
             status = browser.eval("document.body.dataset.status || ''")
             if status and status != "running":
@@ -199,6 +204,11 @@ def main():
         bars = browser.eval("document.querySelectorAll('#gantt svg [data-task]').length")
         if not bars:
             raise RuntimeError("the Gantt chart has no bars")
+        # the events list holds each event once
+        shown = browser.eval("document.querySelectorAll('#events li').length")
+        total = browser.eval("fetch('/api/state').then(r => r.json()).then(s => s.events)")
+        if shown != min(total, 400):
+            raise RuntimeError("the page lists %d events, the server has %d" % (shown, total))
         time.sleep(0.6)  # the last poll has drawn the end
         shot = browser.screenshot()
         ok, colours, share = not_blank(shot)

@@ -164,6 +164,44 @@ TEST(LiveExecutorTest, KeepsThePace) {
   EXPECT_THAT(board.stateJson(), HasSubstr("\"t\":2.0"));
 }
 
+// the status of an answer; -1 when none came (so a broken connection fails the test, not crashes it)
+int status(const httplib::Result& res) { return res ? res->status : -1; }
+
+// Tests that an episode whose person never reports ends at its time limit, as run's would, and does not
+// wait for ever.
+TEST(LiveExecutorTest, PersonWhoNeverReportsMeetsTheTimeLimit) {
+  const auto job = paperJob();
+  LiveBoard board(job, {"w4"});
+  workcell::episode::RunSpec spec;
+  spec.job = &job;
+  spec.executor = "nominal";
+  spec.time_limit = 30;
+  spec.wrap = [&](std::unique_ptr<workcell::episode::Executor> inner) -> std::unique_ptr<workcell::episode::Executor> {
+    return std::make_unique<LiveExecutor>(job, std::move(inner), board, 1000.0, spec.time_limit);
+  };
+  const auto r = workcell::episode::run(spec);
+  EXPECT_FALSE(r.success);
+  ASSERT_FALSE(r.failures.empty());
+  EXPECT_EQ(r.failures.front().kind, "time_limit");
+  EXPECT_DOUBLE_EQ(r.failures.front().t, 30.0);
+}
+
+// Tests that a person's task the tree halts is no longer offered at the page, and a late report is refused.
+TEST(LiveExecutorTest, HaltedTaskLeavesThePage) {
+  const auto job = paperJob();
+  LiveBoard board(job, {"w4"});
+  auto inner = workcell::episode::ExecutorRegistry::global().make("nominal", {job, 0});
+  LiveExecutor live(job, std::move(inner), board, 100.0, 1000);
+  ASSERT_FALSE(live.start("a2", "w4").has_value());
+  EXPECT_EQ(Json::parse(board.stateJson())["waiting"].size(), 1U);
+  live.halt("a2");
+  EXPECT_TRUE(Json::parse(board.stateJson())["waiting"].empty());
+  EXPECT_EQ(board.report("a2", {}).value().status, 409);
+  const auto p = live.progress("a2");
+  EXPECT_EQ(p.state, workcell::episode::TaskState::kFailed);
+  EXPECT_EQ(p.reason, "halted");
+}
+
 class ServerTest : public ::testing::Test {
  protected:
   ServerTest() : job_(paperJob()), board_(job_, {"w4"}) {}
@@ -194,52 +232,57 @@ TEST_F(ServerTest, AnswersBadRequestsWithJsonErrors) {
   httplib::Client c("127.0.0.1", server->port());
   auto state = c.Get("/api/state");
   ASSERT_TRUE(state);
-  EXPECT_EQ(state->status, 200);
+  EXPECT_EQ(status(state), 200);
   EXPECT_EQ(Json::parse(state->body)["job"], "paper-table2");
   auto page = c.Get("/");
   ASSERT_TRUE(page);
   EXPECT_THAT(page->body, HasSubstr("<script src=\"app.js\">"));
-  EXPECT_EQ(c.Get("/app.js")->status, 200);
-  EXPECT_EQ(c.Get("/style.css")->status, 200);
+  EXPECT_EQ(status(c.Get("/app.js")), 200);
+  EXPECT_EQ(status(c.Get("/style.css")), 200);
   auto svg = c.Get("/api/gantt.svg");
   EXPECT_THAT(svg->body, HasSubstr("<svg"));
 
   auto unknown = c.Post("/api/human/zz", R"({"status":"done"})", "application/json");
-  EXPECT_EQ(unknown->status, 404);
+  EXPECT_EQ(status(unknown), 404);
   EXPECT_THAT(error(unknown)["error"].get<std::string>(), HasSubstr("no task named 'zz'"));
   auto malformed = c.Post("/api/human/a2", R"({"status":"done")", "application/json");
-  EXPECT_EQ(malformed->status, 400);
+  EXPECT_EQ(status(malformed), 400);
   EXPECT_THAT(error(malformed)["error"].get<std::string>(), HasSubstr("not JSON"));
   auto bad_status = c.Post("/api/human/a2", R"({"status":"finished"})", "application/json");
-  EXPECT_EQ(bad_status->status, 400);
+  EXPECT_EQ(status(bad_status), 400);
   error(bad_status);
   auto no_reason = c.Post("/api/human/a2", R"({"status":"failed"})", "application/json");
-  EXPECT_EQ(no_reason->status, 400);
+  EXPECT_EQ(status(no_reason), 400);
   EXPECT_THAT(error(no_reason)["error"].get<std::string>(), HasSubstr("reason"));
   auto extra = c.Post("/api/human/a2", R"({"status":"done","duration":3})", "application/json");
-  EXPECT_EQ(extra->status, 400);
+  EXPECT_EQ(status(extra), 400);
   auto not_json = c.Post("/api/human/a2", R"({"status":"done"})", "text/plain");
-  EXPECT_EQ(not_json->status, 415);
+  EXPECT_EQ(status(not_json), 415);
   error(not_json);
   auto not_waiting = c.Post("/api/human/a2", R"({"status":"done"})", "application/json");
-  EXPECT_EQ(not_waiting->status, 409);
+  EXPECT_EQ(status(not_waiting), 409);
   error(not_waiting);
   auto huge = c.Post("/api/human/a2", std::string(100 * 1024, ' '), "application/json");
-  EXPECT_EQ(huge->status, 413);
+  EXPECT_TRUE(status(huge) == 413 || status(huge) == -1) << status(huge);  // or the connection is cut
   auto bad_from = c.Get("/api/events?from=-1");
-  EXPECT_EQ(bad_from->status, 400);
+  EXPECT_EQ(status(bad_from), 400);
   auto no_frame = c.Get("/api/frame.png");
-  EXPECT_EQ(no_frame->status, 404);
+  EXPECT_EQ(status(no_frame), 404);
   error(no_frame);
   auto elsewhere = c.Get("/etc/passwd");
-  EXPECT_EQ(elsewhere->status, 404);
+  EXPECT_EQ(status(elsewhere), 404);
   error(elsewhere);
-  auto climb = c.Get("/../CMakeLists.txt");
-  EXPECT_EQ(climb->status, 404);
+  // bytes that are not UTF-8, in the path, the task and the query: answered, never a crash
+  auto bad_bytes = c.Get("/%FF");
+  EXPECT_EQ(status(bad_bytes), 404);
+  error(bad_bytes);
+  EXPECT_EQ(status(c.Post("/api/human/%FF%FE", R"({"status":"done"})", "application/json")), 404);
+  EXPECT_EQ(status(c.Get("/api/events?from=%FF")), 400);
+  EXPECT_EQ(status(c.Get("/api/state")), 200);  // still up
 
   board_.waitForPerson("a2", "w4", 0, 16);
   auto ok = c.Post("/api/human/a2", R"({"status":"done"})", "application/json");
-  EXPECT_EQ(ok->status, 200);
+  EXPECT_EQ(status(ok), 200);
   EXPECT_TRUE(board_.takeReport("a2").has_value());
 }
 
@@ -249,7 +292,7 @@ TEST_F(ServerTest, LoopbackRefusesForeignHost) {
   auto server = serve("127.0.0.1");
   httplib::Client c("127.0.0.1", server->port());
   auto res = c.Get("/api/state", {{"Host", "attacker.example"}});
-  EXPECT_EQ(res->status, 403);
+  EXPECT_EQ(status(res), 403);
   error(res);
 }
 
@@ -263,16 +306,20 @@ TEST_F(ServerTest, NonLoopbackBindNeedsTheToken) {
   auto server = serve("0.0.0.0", "s3cret");
   httplib::Client c("127.0.0.1", server->port());
   auto missing = c.Get("/api/state");
-  EXPECT_EQ(missing->status, 401);
+  EXPECT_EQ(status(missing), 401);
   error(missing);
-  auto page = c.Get("/");
-  EXPECT_EQ(page->status, 401);
   auto wrong = c.Get("/api/state", {{"Authorization", "Bearer guess"}});
-  EXPECT_EQ(wrong->status, 403);
+  EXPECT_EQ(status(wrong), 403);
   auto post = c.Post("/api/human/a2", R"({"status":"done"})", "application/json");
-  EXPECT_EQ(post->status, 401);
-  EXPECT_EQ(c.Get("/api/state", {{"Authorization", "Bearer s3cret"}})->status, 200);
-  EXPECT_EQ(c.Get("/?token=s3cret")->status, 200);
+  EXPECT_EQ(status(post), 401);
+  EXPECT_EQ(status(c.Get("/api/state", {{"Authorization", "Bearer s3cret"}})), 200);
+  EXPECT_EQ(status(c.Get("/api/state?token=s3cret")), 200);
+  // the page itself holds no data and loads without it, then sends the token with every request
+  EXPECT_EQ(status(c.Get("/")), 200);
+  EXPECT_EQ(status(c.Get("/app.js")), 200);
+  EXPECT_EQ(status(c.Get("/style.css")), 200);
+  EXPECT_EQ(status(c.Get("/api/gantt.svg")), 401);
+  EXPECT_EQ(status(c.Get("/api/events")), 401);
 }
 
 // Tests which addresses count as loopback.

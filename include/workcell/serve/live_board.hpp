@@ -1,6 +1,8 @@
 // What a live episode shows and hears: the state the page polls and the reports a person sends.
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
 #include <cstddef>
 #include <map>
 #include <mutex>
@@ -45,6 +47,10 @@ class LiveBoard {
   void waitForPerson(const std::string& task, const std::string& worker, double since, double nominal);
   /// True when some report came that the episode has not taken yet.
   bool hasReport() const;
+  /// Waits until a report comes (true) or the time passes (false).
+  bool waitForReport(std::chrono::steady_clock::time_point until) const;
+  /// The task no longer waits (the tree halted it); a report that came for it is dropped.
+  void cancelWait(const std::string& task);
   /// The report for a waiting task, once one came; the task then no longer waits.
   std::optional<HumanReport> takeReport(const std::string& task);
   /// The episode ended: the page shows its result from now on (the Gantt chart as gantt.svg has it).
@@ -88,6 +94,7 @@ class LiveBoard {
   const job::Job& job_;
   const std::set<std::string> people_;
   mutable std::mutex mutex_;
+  mutable std::condition_variable reported_;  // a report came
   double t_ = 0;
   std::string status_ = "running";
   double makespan_ = 0;

@@ -14,6 +14,7 @@ const panelKeys = new Map();
 
 async function getJson(path) {
   const res = await fetch(path, { headers, cache: "no-store" });
+  if (res.status === 401 || res.status === 403) throw new Error("the server wants its token (open the address it printed)");
   if (!res.ok) throw new Error(path + ": " + res.status);
   return res.json();
 }
@@ -36,20 +37,27 @@ function showStatus(state) {
   $("note").textContent = state.reason ? "why: " + state.reason : "";
 }
 
-async function report(task, status, reason, message) {
+async function report(task, status, reason, message, buttons) {
   message.textContent = "";
+  for (const b of buttons) b.disabled = true;
   const body = status === "done" ? { status } : { status, reason };
-  const res = await fetch("/api/human/" + encodeURIComponent(task), {
-    method: "POST",
-    headers: Object.assign({ "Content-Type": "application/json" }, headers),
-    body: JSON.stringify(body),
-  });
-  if (!res.ok) {
-    const answer = await res.json().catch(() => ({ error: "HTTP " + res.status }));
-    message.textContent = answer.error;
+  try {
+    const res = await fetch("/api/human/" + encodeURIComponent(task), {
+      method: "POST",
+      headers: Object.assign({ "Content-Type": "application/json" }, headers),
+      body: JSON.stringify(body),
+    });
+    if (!res.ok) {
+      const answer = await res.json().catch(() => ({ error: "HTTP " + res.status }));
+      message.textContent = answer.error;
+      for (const b of buttons) b.disabled = false;
+      return;
+    }
+  } catch (err) {
+    message.textContent = "cannot reach the server: " + err.message;
+    for (const b of buttons) b.disabled = false;
     return;
   }
-  message.textContent = "";
   poll();
 }
 
@@ -87,18 +95,19 @@ function personPanel(worker, state) {
   done.dataset.task = waiting.task;
   const reason = document.createElement("input");
   reason.placeholder = "what went wrong";
+  reason.maxLength = 500;
   reason.setAttribute("aria-label", "reason of the failure");
   const failed = text("button", "failed (reason)", "failed");
   failed.dataset.action = "failed";
   failed.dataset.task = waiting.task;
-  done.onclick = () => report(waiting.task, "done", "", message);
+  done.onclick = () => report(waiting.task, "done", "", message, [done, failed]);
   failed.onclick = () => {
     if (!reason.value.trim()) {
       message.textContent = "write what went wrong first";
       reason.focus();
       return;
     }
-    report(waiting.task, "failed", reason.value, message);
+    report(waiting.task, "failed", reason.value, message, [done, failed]);
   };
   actions.append(done, reason, failed);
   panel.append(actions, message);
@@ -140,7 +149,16 @@ function refreshFrame(state) {
   img.src = withToken("/api/frame.png?n=" + (frameCount++));
 }
 
+// one poll at a time: a report's poll and the loop's must not both append the same events
+let polling = false;
+let pollAgain = false;
+
 async function poll() {
+  if (polling) {
+    pollAgain = true;
+    return;
+  }
+  polling = true;
   try {
     const state = await getJson("/api/state");
     $("job").textContent = state.job;
@@ -149,8 +167,9 @@ async function poll() {
     showStatus(state);
     for (const w of state.workers.filter((w) => w.kind === "human")) personPanel(w, state);
     if (state.events > seenEvents) {
-      const lines = await getJson("/api/events?from=" + seenEvents);
-      seenEvents += lines.length;
+      const from = seenEvents;
+      const lines = await getJson("/api/events?from=" + from);
+      seenEvents = from + lines.length;
       showEvents(lines);
     }
     await refreshGantt(state);
@@ -159,6 +178,12 @@ async function poll() {
     document.body.dataset.status = state.status;
   } catch (err) {
     $("status").textContent = finished ? "the server has stopped" : "cannot reach the server: " + err.message;
+  } finally {
+    polling = false;
+  }
+  if (pollAgain) {
+    pollAgain = false;
+    await poll();
   }
 }
 
