@@ -188,19 +188,14 @@ std::string_view outcomeName(const GanttBar& bar) {
   return "failed";
 }
 
+// the outcome as a tooltip says it: " (timed out)"; nothing for a success
 std::string outcomeText(const GanttBar& bar) {
   if (!bar.failed) {
     return "";
   }
-  switch (bar.failure) {
-    case BarFailure::kFailed:
-      return " (failed)";
-    case BarFailure::kHalted:
-      return " (halted)";
-    case BarFailure::kTimedOut:
-      return " (timed out)";
-  }
-  return " (failed)";
+  std::string name(outcomeName(bar));
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return " (" + name + ")";
 }
 
 std::string rectAttributes(double x, double y, double width, double height) {

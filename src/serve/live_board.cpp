@@ -75,16 +75,18 @@ void LiveBoard::noteStart(const std::string& task, const std::string& worker, do
   it->second.estimated = estimated;
 }
 
+bool LiveBoard::reportPending() const {
+  return std::any_of(waiting_.begin(), waiting_.end(), [](const auto& kv) { return kv.second.report.has_value(); });
+}
+
 bool LiveBoard::hasReport() const {
   std::lock_guard lock(mutex_);
-  return std::any_of(waiting_.begin(), waiting_.end(), [](const auto& kv) { return kv.second.report.has_value(); });
+  return reportPending();
 }
 
 bool LiveBoard::waitForReport(std::chrono::steady_clock::time_point until) const {
   std::unique_lock lock(mutex_);
-  return reported_.wait_until(lock, until, [this] {
-    return std::any_of(waiting_.begin(), waiting_.end(), [](const auto& kv) { return kv.second.report.has_value(); });
-  });
+  return reported_.wait_until(lock, until, [this] { return reportPending(); });
 }
 
 void LiveBoard::cancelWait(const std::string& task) {

@@ -97,8 +97,7 @@ double LiveExecutor::nextEventTime() const {
     }
   }
   const double next = inner_->nextEventTime();
-  const bool person_busy =
-      std::any_of(people_tasks_.begin(), people_tasks_.end(), [](const auto& kv) { return !kv.second.end; });
+  const bool person_busy = personBusy();
   if (!person_busy) return next;
   // nothing else may be due while a person works: time goes on in stretches, each cut short by a report,
   // up to the time limit; at the limit, a time past it, so that the episode ends there as run's would
@@ -106,6 +105,10 @@ double LiveExecutor::nextEventTime() const {
   if (time_limit_ > 0 && now >= time_limit_) return std::min(next, now + kPersonHorizon);
   const double stretch = time_limit_ > 0 ? std::min(now + kPersonHorizon, time_limit_) : now + kPersonHorizon;
   return std::min(next, stretch);
+}
+
+bool LiveExecutor::personBusy() const {
+  return std::any_of(people_tasks_.begin(), people_tasks_.end(), [](const auto& kv) { return !kv.second.end; });
 }
 
 double LiveExecutor::paceTime() const {
@@ -117,8 +120,7 @@ void LiveExecutor::advanceTo(double t) {
   if (!wall_start_) wall_start_ = Wall::now() - wallOf(clock_.now() / speed_);
   // behind the pace by more than half a second (a slow physics step): the pace starts again from here
   if (paceTime() > clock_.now() + 0.5 * speed_) wall_start_ = Wall::now() - wallOf(clock_.now() / speed_);
-  const bool person_busy =
-      std::any_of(people_tasks_.begin(), people_tasks_.end(), [](const auto& kv) { return !kv.second.end; });
+  const bool person_busy = personBusy();
   while (true) {
     const double now = paceTime();
     if (now >= t) break;

@@ -90,6 +90,7 @@ class LiveBoard {
     std::optional<HumanReport> report;
   };
   void absorbLine(const std::string& line);
+  bool reportPending() const;  // with the lock held
 
   const job::Job& job_;
   const std::set<std::string> people_;

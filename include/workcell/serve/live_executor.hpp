@@ -56,6 +56,8 @@ class LiveExecutor final : public episode::Executor {
   };
   // takes the reports that came in since the last look; true when one did
   bool collectReports() const;
+  // a person at the page has a task they have not reported yet
+  bool personBusy() const;
   // the simulated time the wall clock stands for now
   double paceTime() const;
 
