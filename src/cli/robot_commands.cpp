@@ -28,6 +28,7 @@ struct RobotOptions {
   std::string tool;
   std::string base;
   std::vector<double> tcp_offset;
+  std::vector<double> tcp_rpy;
   std::string gripper = "workcell";
   std::vector<std::string> fingers;
   std::vector<std::string> packages;
@@ -49,6 +50,13 @@ sim::RobotModelSpec specOf(const RobotOptions& o) {
       if (std::abs(c) > 1) throw std::invalid_argument("--tcp-offset: expected X,Y,Z within 1 m of the tool frame");
     }
     spec.tcp_offset = {o.tcp_offset[0], o.tcp_offset[1], o.tcp_offset[2]};
+  }
+  if (!o.tcp_rpy.empty()) {
+    if (o.tcp_rpy.size() != 3) throw std::invalid_argument("--tcp-rpy: expected ROLL,PITCH,YAW in degrees");
+    for (double c : o.tcp_rpy) {
+      if (std::abs(c) > 360) throw std::invalid_argument("--tcp-rpy: expected ROLL,PITCH,YAW in degrees, each within 360");
+    }
+    spec.tcp_rpy = {o.tcp_rpy[0], o.tcp_rpy[1], o.tcp_rpy[2]};
   }
   if (o.gripper == "workcell") spec.gripper = sim::GripperMode::kWorkcell;
   else if (o.gripper == "own") spec.gripper = sim::GripperMode::kOwn;
@@ -180,6 +188,9 @@ void addRobotCommands(CLI::App& app) {
                     "the flange or hand link the tool centre point sits on (URDF default: the end of the arm's chain)");
   check->add_option("--base", o->base, "the first link of the chain (default: the root link)");
   check->add_option("--tcp-offset", o->tcp_offset, "X,Y,Z of the tool centre point in the tool frame, metres")
+      ->delimiter(',')
+      ->check(finiteNumber());
+  check->add_option("--tcp-rpy", o->tcp_rpy, "ROLL,PITCH,YAW of the tool centre point's frame in the tool frame, degrees")
       ->delimiter(',')
       ->check(finiteNumber());
   check->add_option("--gripper", o->gripper, "workcell (the shipped gripper), own (the model's fingers) or none")

@@ -258,7 +258,7 @@ class Reader : public YamlReader {
   RobotModel readModel(const YAML::Node& n, const std::string& path, const Job& job) {
     (void)job;
     expectMap(n, path, "a map {urdf or mjcf, tool, gripper}");
-    onlyKeys(n, path, {"urdf", "mjcf", "tool", "tcp_offset", "base", "gripper", "fingers"});
+    onlyKeys(n, path, {"urdf", "mjcf", "tool", "tcp_offset", "tcp_rpy", "base", "gripper", "fingers"});
     RobotModel m;
     m.source = source(n, path);
     if (n["urdf"] && n["mjcf"]) fail(n["mjcf"], path + ".mjcf", "both urdf and mjcf given; expected one of them");
@@ -274,6 +274,13 @@ class Reader : public YamlReader {
         if (std::abs(c) > 1) fail(n["tcp_offset"], path + ".tcp_offset", "expected [x, y, z] within 1 m of the tool frame");
       }
       m.tcp_offset = v;
+    }
+    if (n["tcp_rpy"]) {
+      const Vec3 v = vector(n["tcp_rpy"], path + ".tcp_rpy", false);
+      for (double c : v) {
+        if (std::abs(c) > 360) fail(n["tcp_rpy"], path + ".tcp_rpy", "expected [roll, pitch, yaw] in degrees, each within 360");
+      }
+      m.tcp_rpy = v;
     }
     if (n["gripper"]) {
       m.gripper = text(n["gripper"], path + ".gripper");

@@ -12,6 +12,9 @@
 #include <fstream>
 #include <limits>
 #include <locale>
+#include <map>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -189,6 +192,85 @@ std::uint64_t fnv1a64(std::string_view bytes) {
   return h;
 }
 
+namespace {
+
+// the <name> of a ROS package.xml, or empty when the file is not one
+std::string packageName(const fs::path& manifest) {
+  std::error_code ec;
+  if (!fs::is_regular_file(manifest, ec) || fs::file_size(manifest, ec) > (1u << 20)) return {};
+  std::ifstream in(manifest, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const auto open = s.find("<name>");
+  const auto close = open == std::string::npos ? std::string::npos : s.find("</name>", open);
+  if (close == std::string::npos) return {};
+  std::string name = s.substr(open + 6, close - open - 6);
+  const auto first = name.find_first_not_of(" \t\r\n"), last = name.find_last_not_of(" \t\r\n");
+  return first == std::string::npos ? std::string() : name.substr(first, last - first + 1);
+}
+
+// every package below a folder as ROS finds them: a folder holding a package.xml is a package under the
+// name that file gives, and is not looked into further; hidden folders are skipped; bounded in depth and
+// in folders visited
+void crawlPackages(const fs::path& root, std::map<std::string, fs::path>& out) {
+  constexpr int kMaxDepth = 8;
+  constexpr int kMaxFolders = 20000;
+  int visited = 0;
+  std::vector<std::pair<fs::path, int>> stack{{root, 0}};
+  while (!stack.empty() && visited < kMaxFolders) {
+    const auto [dir, depth] = stack.back();
+    stack.pop_back();
+    ++visited;
+    std::error_code ec;
+    if (const std::string name = packageName(dir / "package.xml"); !name.empty()) {
+      out.emplace(name, dir);  // the first of a name wins, as in ROS
+      continue;
+    }
+    if (depth >= kMaxDepth) continue;
+    std::vector<fs::path> kids;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string leaf = it->path().filename().string();
+      if (!leaf.empty() && leaf[0] != '.' && it->is_directory(ec)) kids.push_back(it->path());
+    }
+    // sorted, pushed in reverse: folders are visited in name order, whatever the file system's order
+    std::sort(kids.begin(), kids.end());
+    for (auto k = kids.rbegin(); k != kids.rend(); ++k) stack.emplace_back(*k, depth + 1);
+  }
+}
+
+// the packages of ROS_PACKAGE_PATH (its entries in order), crawled once per value of the variable
+const std::map<std::string, fs::path>& rosPackages(const std::string& env) {
+  static std::mutex mutex;
+  static std::map<std::string, std::map<std::string, fs::path>> known;
+  const std::lock_guard lock(mutex);
+  if (auto it = known.find(env); it != known.end()) return it->second;
+  std::map<std::string, fs::path> found;
+  std::istringstream dirs(env);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    std::error_code ec;
+    if (!dir.empty() && fs::is_directory(dir, ec)) crawlPackages(dir, found);
+  }
+  return known.emplace(env, std::move(found)).first->second;
+}
+
+// the package a model file lies in: the nearest folder above it with a package.xml naming `name`
+std::optional<fs::path> ownPackage(const fs::path& model_dir, const std::string& name) {
+  std::error_code ec;
+  for (const fs::path& start : {fs::absolute(model_dir, ec), fs::weakly_canonical(model_dir, ec)}) {
+    fs::path dir = start;
+    for (int k = 0; k < 16 && !dir.empty(); ++k) {
+      if (packageName(dir / "package.xml") == name) return dir;
+      if (dir == dir.parent_path()) break;
+      dir = dir.parent_path();
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::string resolveMeshUri(const std::string& uri, const std::string& model_file, const std::string& link,
                            const std::map<std::string, std::string>& packages) {
   const fs::path model_dir = fs::path(model_file).parent_path();
@@ -208,8 +290,18 @@ std::string resolveMeshUri(const std::string& uri, const std::string& model_file
       searched.push_back(it->second);
       if (found(fs::path(it->second) / relative)) return (fs::path(it->second) / relative).lexically_normal().string();
     }
-    // ROS_PACKAGE_PATH folders that hold a folder NAME, in order
+    // the package the model lies in, then ROS_PACKAGE_PATH's packages by their package.xml name, then
+    // its folders that hold a folder NAME
+    if (const auto own = ownPackage(model_dir, name)) {
+      searched.push_back(own->string());
+      if (found(*own / relative)) return (*own / relative).lexically_normal().string();
+    }
     const char* env = std::getenv("ROS_PACKAGE_PATH");
+    const auto& crawled = rosPackages(env != nullptr ? env : "");
+    if (const auto it = crawled.find(name); it != crawled.end()) {
+      searched.push_back(it->second.string());
+      if (found(it->second / relative)) return (it->second / relative).lexically_normal().string();
+    }
     std::istringstream dirs(env != nullptr ? env : "");
     std::string dir;
     while (std::getline(dirs, dir, ':')) {
@@ -223,7 +315,7 @@ std::string resolveMeshUri(const std::string& uri, const std::string& model_file
     for (const auto& s : searched) list += (list.empty() ? "" : ", ") + s;
     throw std::runtime_error(model_file + ": link '" + link + "': mesh '" + uri + "' not found; package '" + name +
                              "' searched in " + (list.empty() ? "no folder" : list) +
-                             " (model.packages, then ROS_PACKAGE_PATH" +
+                             " (model.packages, the package.xml above the model, then ROS_PACKAGE_PATH" +
                              (env != nullptr ? "=" + std::string(env) : " which is not set") + ")");
   }
   const std::string path = uri.rfind(file, 0) == 0 ? uri.substr(file.size()) : uri;

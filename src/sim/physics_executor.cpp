@@ -3,6 +3,7 @@
 #include <set>
 
 #include "workcell/episode/nominal_executor.hpp"
+#include "workcell/mujoco/names.hpp"
 #include "workcell/sim/scene_check.hpp"
 
 #include <chrono>
@@ -61,6 +62,7 @@ RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
   spec.tool = m.tool;
   spec.base = m.base;
   if (m.tcp_offset) spec.tcp_offset = *m.tcp_offset;
+  if (m.tcp_rpy) spec.tcp_rpy = *m.tcp_rpy;
   spec.gripper = m.gripper == "own" ? GripperMode::kOwn : m.gripper == "none" ? GripperMode::kNone : GripperMode::kWorkcell;
   spec.fingers = m.fingers;
   for (const auto& [name, dir] : job.packages) spec.packages[name] = dir.string();
@@ -278,8 +280,7 @@ JointPath PhysicsExecutor::pathHome(const std::string& name) {
 
 std::string PhysicsExecutor::geomName(int geom) const {
   if (geom < 0) return "point";
-  const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, geom);
-  return name != nullptr ? name : "geom " + std::to_string(geom);
+  return mujoco::geomLabel(model_.get(), geom);
 }
 
 std::vector<Capsule> PhysicsExecutor::peopleCapsules(const mjData* d) const {
@@ -437,7 +438,15 @@ double PhysicsExecutor::expectedZoneWait(const job::Task& task, const std::strin
 }
 
 PrimitiveWorld PhysicsExecutor::world() const {
-  return PrimitiveWorld{model_.get(), data_.get(), scratch_.get()};
+  PrimitiveWorld w{model_.get(), data_.get(), scratch_.get(), {}};
+  if (arms_.size() > 1) {
+    w.others_at_rest = [this](const std::string& arm, mjData* d) {
+      for (const auto& [other, other_arm] : arms_) {
+        if (other != arm) other_arm->setJointPositions(d, home_.at(other));
+      }
+    };
+  }
+  return w;
 }
 
 double PhysicsExecutor::estimate(const std::string& task, const std::string& worker) const {
@@ -467,8 +476,10 @@ double PhysicsExecutor::plannedDuration(const std::string& task, const std::stri
       }
       mj_kinematics(m, at_home);
       std::vector<PlannedStep> schedule;
-      const PrimitiveWorld planning{m, at_home, scratch_.get()};
-      if (auto e = runner.estimate(planning, home_.at(worker), nullptr, &schedule)) value = *e;
+      const PrimitiveWorld planning{m, at_home, scratch_.get(), {}};
+      std::string why;
+      if (auto e = runner.estimate(planning, home_.at(worker), &why, &schedule)) value = *e;
+      else plan_failures_[key] = why;
       schedules_[key] = std::move(schedule);
     } catch (const mujoco::Error& e) {
       // planning hit a MuJoCo error: the arm cannot be given the task, and the episode ends on it
@@ -480,6 +491,11 @@ double PhysicsExecutor::plannedDuration(const std::string& task, const std::stri
   }
   estimates_[key] = value;
   return value;
+}
+
+std::string PhysicsExecutor::cannotDo(const std::string& task, const std::string& worker) const {
+  const auto it = plan_failures_.find({task, worker});
+  return it == plan_failures_.end() ? std::string() : it->second;
 }
 
 std::optional<std::string> PhysicsExecutor::start(const std::string& task, const std::string& worker) {

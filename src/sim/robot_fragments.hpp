@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "workcell/mujoco/mjcf_text.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
@@ -20,6 +22,19 @@ inline std::string stripJointSuffix(const std::string& name) {
     return name.substr(0, name.size() - suffix.size());
   }
   return name;
+}
+
+/// The tool centre point's pose in the tool frame: tcp_offset, turned by tcp_rpy (degrees, about the
+/// fixed x, then y, then z, as URDF's rpy).
+inline Eigen::Isometry3d tcpOffset(const RobotModelSpec& spec) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(spec.tcp_offset[0], spec.tcp_offset[1], spec.tcp_offset[2]);
+  t.linear() = (Eigen::AngleAxisd(spec.tcp_rpy[2] * kDeg, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(spec.tcp_rpy[1] * kDeg, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(spec.tcp_rpy[0] * kDeg, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return t;
 }
 
 /// "a, b, c", or "none" for no names.

@@ -22,6 +22,7 @@
 #include "mesh_assets.hpp"
 #include "robot_fragments.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
+#include "workcell/mujoco/schema.hpp"
 
 namespace workcell::sim::detail {
 namespace {
@@ -254,6 +255,7 @@ class MjcfImporter {
     collectSections();
     Node base = takeBase();
     expandBody(base, inherited_class_);
+    translateForThisMujoco(base, "body");
     convertAngles(base);
     checkElements(base);
     std::vector<Node*> path = findTool(base);
@@ -275,6 +277,8 @@ class MjcfImporter {
     // adding sites moves bodies in memory: the path is not used after this
     addSites(base);
     out_.tcp_site = prefix_ + "tcp";
+    out_.tool_body = prefix_ + tool_body_;
+    out_.tool_frame_pos = {tool_frame_pos_.x(), tool_frame_pos_.y(), tool_frame_pos_.z()};
 
     Node mount_body;
     mount_body.tag = "body";
@@ -575,26 +579,135 @@ class MjcfImporter {
       }
       return false;
     };
-    if (!down(base)) {
-      std::vector<std::string> names{base.value("name")};
+    // a site names the tool frame inside its body: the path then ends at the site's body
+    const Node* site = nullptr;
+    std::function<bool(Node&)> downToSite = [&](Node& n) {
+      for (const Node& k : n.kids) {
+        if (k.tag == "site" && k.value("name") == spec_.tool) {
+          site = &k;
+          return true;
+        }
+      }
+      for (Node& k : n.kids) {
+        if (k.tag != "body") continue;
+        path.push_back(&k);
+        if (downToSite(k)) return true;
+        path.pop_back();
+      }
+      return false;
+    };
+    if (!down(base) && !downToSite(base)) {
+      std::vector<std::string> names{base.value("name")}, sites;
       bodyNames(base, names);
-      throw std::runtime_error(file_ + ": no body '" + spec_.tool + "' (the tool) below the base '" +
-                               base.value("name") + "'; bodies: " + joinNames(names));
+      siteNames(base, sites);
+      throw std::runtime_error(file_ + ": no body or site '" + spec_.tool + "' (the tool) below the base '" +
+                               base.value("name") + "'; bodies: " + joinNames(names) + "; sites: " + joinNames(sites));
     }
+    tool_body_ = path.back()->value("name");
+    // the tcp frame in the tool body: the site's own pose, then the job's offset and turn
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    if (site != nullptr) {
+      std::vector<double> p = numbers(site->value("pos", "0 0 0"));
+      p.resize(3, 0.0);
+      tool.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+      tool.linear() = orientationOf(*site).toRotationMatrix();
+    }
+    tool_frame_pos_ = tool.translation();
+    const Eigen::Isometry3d tcp = tool * tcpOffset(spec_);
+    tcp_pos_ = tcp.translation();
+    tcp_quat_ = Eigen::Quaterniond(tcp.linear());
+    turned_tcp_ = !tcp.linear().isIdentity(1e-12);
     return path;
   }
 
-  // limited as MuJoCo 2.2.2 decides it: explicit true/false, else by autolimits (which defaults to false)
-  bool limitedOf(const Node& n, const char* limited_key, const char* range_key) const {
+  static void siteNames(const Node& n, std::vector<std::string>& out) {
+    for (const Node& k : n.kids) {
+      if (k.tag == "site" && k.get("name")) out.push_back(k.value("name"));
+      if (k.tag == "body") siteNames(k, out);
+    }
+  }
+
+  // a frame's orientation as MJCF writes it: quat, axisangle (radians by now), xyaxes or zaxis
+  static Eigen::Quaterniond orientationOf(const Node& n) {
+    if (const auto* q = n.get("quat")) {
+      const std::vector<double> v = numbers(*q);
+      if (v.size() != 4) fail(n, "quat needs 4 numbers");
+      const Eigen::Quaterniond out(v[0], v[1], v[2], v[3]);
+      if (!(out.norm() > 1e-9)) fail(n, "quat is zero");
+      return out.normalized();
+    }
+    if (const auto* aa = n.get("axisangle")) {
+      const std::vector<double> v = numbers(*aa);
+      if (v.size() != 4) fail(n, "axisangle needs 4 numbers");
+      const Eigen::Vector3d axis(v[0], v[1], v[2]);
+      if (!(axis.norm() > 1e-9)) fail(n, "axisangle has a zero axis");
+      return Eigen::Quaterniond(Eigen::AngleAxisd(v[3], axis.normalized()));
+    }
+    if (const auto* xy = n.get("xyaxes")) {
+      const std::vector<double> v = numbers(*xy);
+      if (v.size() != 6) fail(n, "xyaxes needs 6 numbers");
+      const Eigen::Vector3d x = Eigen::Vector3d(v[0], v[1], v[2]).normalized();
+      Eigen::Vector3d y(v[3], v[4], v[5]);
+      y = (y - x * x.dot(y)).normalized();
+      Eigen::Matrix3d r;
+      r << x, y, x.cross(y);
+      if (!r.allFinite()) fail(n, "xyaxes are parallel or zero");
+      return Eigen::Quaterniond(r);
+    }
+    if (const auto* z = n.get("zaxis")) {
+      const std::vector<double> v = numbers(*z);
+      if (v.size() != 3) fail(n, "zaxis needs 3 numbers");
+      const Eigen::Vector3d axis(v[0], v[1], v[2]);
+      if (!(axis.norm() > 1e-9)) fail(n, "zaxis is zero");
+      return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
+    }
+    return Eigen::Quaterniond::Identity();
+  }
+
+  // limited as newer MuJoCo decides it: explicit true/false, else a range makes it limited (autolimits,
+  // on by default since MuJoCo 2.3; 2.2.2 would refuse the range without it)
+  bool limitedOf(const Node& n, const char* limited_key, const char* range_key) {
     const std::string l = n.value(limited_key, "auto");
     if (l == "true") return true;
     if (l == "false") return false;
     const bool has_range = n.get(range_key) != nullptr;
-    if (has_range && !autolimits_) {
-      fail(n, std::string("has ") + range_key + " but not " + limited_key +
-                  ", which MuJoCo 2.2.2 refuses without <compiler autolimits=\"true\">");
+    if (has_range && !autolimits_ && !warned_autolimits_) {
+      warn(n.where() + ": " + n.label() + " has " + range_key + " but not " + limited_key +
+           "; read as limited, as MuJoCo's autolimits (the default since 2.3) does");
+      warned_autolimits_ = true;
     }
     return has_range;
+  }
+
+  // what the linked MuJoCo does not know, written for a newer one: attributes with a meaning here are
+  // translated (a joint's actuatorfrcrange is its effort limit; a body's gravcomp is what the controller's
+  // computed torque does for every link already), the rest is left out with one warning per attribute
+  // naming where it was first written
+  void translateForThisMujoco(Node& n, const std::string& parent) {
+    for (auto it = n.attrs.begin(); it != n.attrs.end();) {
+      const std::string& key = it->first;
+      if (mujoco::schemaAccepts(parent, n.tag, key)) {
+        ++it;
+        continue;
+      }
+      if (n.tag == "joint" && key == "actuatorfrcrange") {
+        const std::vector<double> r = numbers(it->second);
+        if (r.size() != 2 || !std::isfinite(r[0]) || !std::isfinite(r[1]) || !(r[0] < r[1])) {
+          fail(n, "actuatorfrcrange=\"" + it->second + "\": expected two finite numbers, the lower first");
+        }
+        joint_force_limit_[n.value("name")] = std::max(std::abs(r[0]), std::abs(r[1]));
+      } else if (n.tag == "body" && key == "gravcomp") {
+        ++gravcomp_bodies_;
+      } else if (key != "actuatorfrclimited" && key != "actuatorgravcomp") {
+        const std::string what = n.tag + " " + key;
+        if (dropped_attrs_.insert(what).second) {
+          warn(n.where() + ": " + n.label() + ": " + key + "=\"" + it->second +
+               "\" is not a MuJoCo 2.2.2 attribute; left out (and wherever else " + n.tag + " elements have it)");
+        }
+      }
+      it = n.attrs.erase(it);
+    }
+    for (Node& k : n.kids) translateForThisMujoco(k, n.tag == "worldbody" ? "body" : n.tag);
   }
 
   // the arm joints along the path, the fingers, and every other joint removed
@@ -606,14 +719,14 @@ class MjcfImporter {
         const std::string type = k.value("type", "hinge");
         if (type != "hinge") {
           fail(k, "is a " + type + " joint between the base '" + base.value("name") + "' and the tool '" +
-                      spec_.tool + "'; an arm's chain may hold only hinge joints");
+                      tool_body_ + "'; an arm's chain may hold only hinge joints");
         }
         chain_.push_back(&k);
         names.push_back(k.value("name", "(unnamed)"));
       }
     }
     if (chain_.size() < 4 || chain_.size() > 7) {
-      throw std::runtime_error(file_ + ": the chain from body '" + base.value("name") + "' to body '" + spec_.tool +
+      throw std::runtime_error(file_ + ": the chain from body '" + base.value("name") + "' to body '" + tool_body_ +
                                "' has " + std::to_string(chain_.size()) + " hinge joints (" + joinNames(names) +
                                "); an arm needs 4 to 7");
     }
@@ -743,6 +856,7 @@ class MjcfImporter {
     // asset names, as MuJoCo gives them when only a file is given
     for (Node& a : assets_) {
       expand(a, "");
+      translateForThisMujoco(a, "asset");
       if (a.get("name") == nullptr && a.get("file") != nullptr) a.set("name", fs::path(a.value("file")).stem().string());
     }
     std::set<std::string> used_meshes, used_materials, used_textures, used_hfields;
@@ -924,6 +1038,7 @@ class MjcfImporter {
     std::vector<Node> kept;
     for (Node& e : equalities_) {
       expand(e, "");
+      translateForThisMujoco(e, "equality");
       bool keep = false;
       if (e.tag == "joint") {
         keep = finger_names.count(e.value("joint1")) && finger_names.count(e.value("joint2", e.value("joint1")));
@@ -963,14 +1078,21 @@ class MjcfImporter {
         j->set("limited", "false");
       }
       double effort = kDefaultHingeEffort;
+      const auto limit = joint_force_limit_.find(name);
       if (const auto it = effort_of_.find(name); it != effort_of_.end()) {
-        effort = it->second;
+        effort = limit != joint_force_limit_.end() ? std::min(it->second, limit->second) : it->second;
+      } else if (limit != joint_force_limit_.end()) {
+        effort = limit->second;
       } else {
         no_effort.push_back(name);
       }
       detail::addArmJoint(out_, actuators_, sensors_, jname, kMjcfDefaultHingeVelocity, effort, lo, hi);
     }
     warn("MJCF has no velocity limits; the arm joints use " + num(kMjcfDefaultHingeVelocity) + " rad/s");
+    if (gravcomp_bodies_ > 0) {
+      warn(std::to_string(gravcomp_bodies_) + " bodies have gravcomp, which MuJoCo 2.2.2 lacks: the controller's "
+           "computed torque compensates the gravity of every link of the arm");
+    }
     if (!no_effort.empty()) {
       warn("no actuator gives the effort of joints " + joinNames(no_effort) + "; using " + num(kDefaultHingeEffort) +
            " N m");
@@ -1038,14 +1160,12 @@ class MjcfImporter {
       touch_sensors_ << "  <touch name=\"" << body.kids.back().value("name") << "\" site=\""
                      << body.kids.back().value("name") << "\"/>\n";
     }
-    if (spec_.gripper != GripperMode::kWorkcell && body.value("name") == prefix_ + spec_.tool) {
+    if (spec_.gripper != GripperMode::kWorkcell && body.value("name") == prefix_ + tool_body_) {
       Node site;
       site.tag = "site";
-      site.attrs = {{"name", prefix_ + "tcp"},
-                    {"pos", vec3(spec_.tcp_offset[0], spec_.tcp_offset[1], spec_.tcp_offset[2])},
-                    {"size", "0.006"},
-                    {"group", "2"},
-                    {"rgba", "1 0 1 0.8"}};
+      site.attrs = {{"name", prefix_ + "tcp"}, {"pos", vec3(tcp_pos_.x(), tcp_pos_.y(), tcp_pos_.z())}};
+      if (turned_tcp_) site.attrs.emplace_back("quat", quatText(tcp_quat_));
+      site.attrs.insert(site.attrs.end(), {{"size", "0.006"}, {"group", "2"}, {"rgba", "1 0 1 0.8"}});
       body.kids.push_back(std::move(site));
     }
   }
@@ -1103,17 +1223,33 @@ class MjcfImporter {
     return s;
   }
 
-  // the workcell gripper hangs from the tool body, moved by the tcp offset
+  static std::string quatText(const Eigen::Quaterniond& q) {
+    return num(q.w()) + " " + vec3(q.x(), q.y(), q.z());
+  }
+
+  // the workcell gripper hangs from the tool body, moved by the tcp offset; a turned tcp frame (a site
+  // tool, or tcp_rpy) is a body of its own in the tool body, and the gripper hangs from it
   void addGripper(Node* tool) {
     if (spec_.gripper != GripperMode::kWorkcell) return;
     const std::string path = models_dir_ + "/gripper.urdf";
     RobotMjcf g;
     try {
-      g = urdfToMjcf(readBytes(path), prefix_, MountPose{spec_.tcp_offset, 0.0});
+      const std::array<double, 3> at{tcp_pos_.x(), tcp_pos_.y(), tcp_pos_.z()};
+      g = urdfToMjcf(readBytes(path), prefix_, MountPose{turned_tcp_ ? std::array<double, 3>{0, 0, 0} : at, 0.0});
     } catch (const std::runtime_error& e) {
       throw std::runtime_error(path + ": " + e.what());
     }
-    tool->raw = g.body;
+    if (turned_tcp_) {
+      Node frame;
+      frame.tag = "body";
+      frame.attrs = {{"name", prefix_ + "tcp_frame"},
+                     {"pos", vec3(tcp_pos_.x(), tcp_pos_.y(), tcp_pos_.z())},
+                     {"quat", quatText(tcp_quat_)}};
+      frame.raw = g.body;
+      tool->kids.push_back(std::move(frame));
+    } else {
+      tool->raw = g.body;
+    }
     gripper_actuators_ = g.actuators;
     gripper_sensors_ = g.sensors;
     gripper_equalities_ = g.equalities;
@@ -1143,6 +1279,10 @@ class MjcfImporter {
   Node root_;
   bool degrees_ = true;     // MuJoCo's default
   bool autolimits_ = false;  // MuJoCo 2.2.2's default
+  bool warned_autolimits_ = false;
+  std::set<std::string> dropped_attrs_;              // "tag attribute" left out, warned once each
+  std::map<std::string, double> joint_force_limit_;  // a joint's actuatorfrcrange [N m or N]
+  int gravcomp_bodies_ = 0;
   std::string eulerseq_ = "xyz";
   std::string meshdir_, texturedir_, assetdir_;
   std::map<std::string, DefaultClass> classes_;
@@ -1150,6 +1290,11 @@ class MjcfImporter {
   std::string inherited_class_;
   std::vector<Node> world_, assets_, model_actuators_, equalities_, tendons_, excludes_;
   std::vector<Node*> chain_;
+  std::string tool_body_;  // the body of the tool (a site's body when tool: names a site), unprefixed
+  Eigen::Vector3d tcp_pos_ = Eigen::Vector3d::Zero();  // the tcp frame in the tool body
+  Eigen::Vector3d tool_frame_pos_ = Eigen::Vector3d::Zero();  // the tool frame (a site's, or the body's) in it
+  Eigen::Quaterniond tcp_quat_ = Eigen::Quaterniond::Identity();
+  bool turned_tcp_ = false;  // the tcp frame is turned against the tool body
   std::vector<Finger> fingers_;
   std::set<std::string> removed_joints_, followers_;
   std::map<std::string, double> effort_of_;

@@ -191,7 +191,8 @@ class UrdfImporter {
     mount_pose.linear() = Eigen::AngleAxisd(mount.yaw, Vector3d::UnitZ()).toRotationMatrix();
     mount_pose.translation() = Vector3d(mount.pos[0], mount.pos[1], mount.pos[2]);
     bodies_.push_back(Body{});
-    bodies_[0].name = prefix_ + base->name;
+    // a root link named as MuJoCo names its world (ROS's "world" link) is the mounting frame
+    bodies_[0].name = prefix_ + (base->name == "world" ? std::string("mount") : base->name);
     bodies_[0].head_link = base->name;
     bodies_[0].source = &arm_;
     bodies_[0].pose = mount_pose;
@@ -207,6 +208,8 @@ class UrdfImporter {
     finishInertials();
     out_.base_body = bodies_[0].name;
     out_.tcp_site = prefix_ + "tcp";
+    out_.tool_body = bodies_[static_cast<std::size_t>(tool_frame_body_)].name;
+    out_.tool_frame_pos = {tool_frame_.translation().x(), tool_frame_.translation().y(), tool_frame_.translation().z()};
     out_.chain_bodies.push_back(bodies_[0].name);
     for (const urdf::Joint* j : chain_) {
       if (role_.at(j) == Role::kArm) out_.chain_bodies.push_back(bodies_[static_cast<std::size_t>(body_of_.at(j))].name);
@@ -267,6 +270,8 @@ class UrdfImporter {
     auto at = [&](const tinyxml2::XMLElement* e) { return path + ":" + std::to_string(e->GetLineNum()) + ": "; };
     std::function<void(const tinyxml2::XMLElement*)> visit = [&](const tinyxml2::XMLElement* e) {
       const std::string tag = e->Name();
+      // what simulators and controllers of ROS read is not model data: left as it is
+      if (e->Parent() == robot && (tag == "gazebo" || tag == "transmission" || tag == "ros2_control")) return;
       if (tag == "link" && e->Parent() == robot && ++links > kMaxLinks) {
         throw std::runtime_error(at(e) + "more than " + std::to_string(kMaxLinks) + " links; expected an arm");
       }
@@ -509,8 +514,11 @@ class UrdfImporter {
     addGeoms(src, link, b, t);
     const bool is_tool = &src == &arm_ && link.name == spec_.tool;
     const bool is_gripper_tcp = &src == &gripper_ && link.name == "tcp";
-    Isometry3d offset = Isometry3d::Identity();
-    offset.translation() = Vector3d(spec_.tcp_offset[0], spec_.tcp_offset[1], spec_.tcp_offset[2]);
+    const Isometry3d offset = tcpOffset(spec_);
+    if (is_tool) {
+      tool_frame_body_ = b;
+      tool_frame_ = t;
+    }
     if ((is_tool && spec_.gripper != GripperMode::kWorkcell) || is_gripper_tcp) {
       bodies_[static_cast<std::size_t>(b)].tcp = is_tool ? t * offset : t;
       tcp_placed_ = true;
@@ -867,6 +875,8 @@ class UrdfImporter {
   std::vector<std::pair<const urdf::Joint*, Role>> ordered_fingers_;
   std::vector<Body> bodies_;
   std::set<std::string> warned_meshes_;
+  int tool_frame_body_ = 0;                      // the body the tool link is merged into
+  Isometry3d tool_frame_ = Isometry3d::Identity();  // the tool link's frame in that body
   bool tcp_placed_ = false;
   std::ostringstream actuators_;
   std::ostringstream sensors_;

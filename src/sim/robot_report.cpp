@@ -119,6 +119,30 @@ RobotReport checkRobot(const RobotModelSpec& spec, const std::string& models_dir
   std::vector<double> q(qpos.size());
   for (std::size_t k = 0; k < q.size(); ++k) q[k] = std::clamp(0.0, lo[k], hi[k]);
   r.tool_at_zero = tcpAt(q);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int c = 0; c < 3; ++c) r.tool_axes[axis][c] = d->site_xmat[9 * site + 3 * c + axis];
+  }
+  if (r.robot.arm_joints.size() >= 2) {
+    // the last joint turns the flange about its normal; the joint before it says which way is out
+    const auto& joints = r.robot.arm_joints;
+    const int last = mj_name2id(m, mjOBJ_JOINT, joints.back().c_str());
+    const int before = mj_name2id(m, mjOBJ_JOINT, joints[joints.size() - 2].c_str());
+    // the tool frame's origin (before the tcp offset and turn): where the flange is
+    std::array<double, 3> flange = r.tool_at_zero;
+    const int tool_body = mj_name2id(m, mjOBJ_BODY, r.robot.tool_body.c_str());
+    if (tool_body >= 0) {
+      for (int c = 0; c < 3; ++c) {
+        flange[c] = d->xpos[3 * tool_body + c];
+        for (int k = 0; k < 3; ++k) flange[c] += d->xmat[9 * tool_body + 3 * c + k] * r.robot.tool_frame_pos[k];
+      }
+    }
+    double side = 0, along = 0;
+    for (int c = 0; c < 3; ++c) {
+      side += (flange[c] - d->xanchor[3 * before + c]) * d->xaxis[3 * last + c];
+      along += d->xaxis[3 * last + c] * r.tool_axes[2][c];
+    }
+    r.approach_outward = side < 0 ? -along : along;
+  }
 
   // the first joint's origin and axis, in the world (= base) frame at the zero pose
   std::array<double, 3> origin{0, 0, 0}, axis{0, 0, 1};
@@ -182,6 +206,22 @@ std::string formatRobotReport(const RobotReport& r) {
   os << "mass: " << fixed(r.mass, 2) << " kg\n";
   os << "tool centre point '" << a.tcp_site << "' at zero joints: (" << fixed(r.tool_at_zero[0], 3) << ", "
      << fixed(r.tool_at_zero[1], 3) << ", " << fixed(r.tool_at_zero[2], 3) << ") m from the base\n";
+  const char* names[] = {"x", "y", "z (approach)"};
+  os << "tool frame axes at zero joints:";
+  for (int axis = 0; axis < 3; ++axis) {
+    os << (axis == 0 ? " " : ", ") << names[axis] << " (" << fixed(r.tool_axes[axis][0], 3) << ", "
+       << fixed(r.tool_axes[axis][1], 3) << ", " << fixed(r.tool_axes[axis][2], 3) << ")";
+  }
+  os << "\n";
+  if (r.approach_outward < -0.5) {
+    os << "warning: the approach axis (the tool frame's z) points back into the arm (cosine "
+       << fixed(r.approach_outward, 2) << " to the flange's normal, the last joint's axis); turn it with tcp_rpy, or "
+       << "name the tool frame (a site or link) whose z leaves the flange\n";
+  } else if (r.approach_outward < 0.5) {
+    os << "warning: the approach axis (the tool frame's z) points sideways from the flange (cosine "
+       << fixed(r.approach_outward, 2) << " to the flange's normal, the last joint's axis), so a gripper on it sits "
+       << "sideways; turn it with tcp_rpy, or name the tool frame (a site or link) whose z leaves the flange\n";
+  }
   os << "reach (" << r.samples << " sampled joint configurations): up to " << fixed(r.reach_max, 3)
      << " m from the first joint; " << fixed(r.radius_min, 3) << " to " << fixed(r.radius_max, 3)
      << " m from its axis; z " << fixed(r.z_min, 3) << " to " << fixed(r.z_max, 3) << " m\n";

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -21,6 +23,7 @@
 
 #include "workcell/mujoco/compile.hpp"
 #include "workcell/mujoco/messages.hpp"
+#include "workcell/sim/robot_report.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
 namespace workcell::sim {
@@ -568,6 +571,9 @@ TEST_F(RobotImportTest, JointTuningScalesWithCarriedInertia) {
 struct MjcfArm {
   bool degrees = true;
   std::string link0_extra;
+  std::string hand_extra;  // inside the hand body (link7's child)
+  std::string j2_attrs;    // on joint j2
+  std::string link3_attrs;  // on body link3
   std::string defaults_text;  // replaces the defaults file when not empty
 };
 
@@ -610,15 +616,15 @@ void writeMjcfArm(const fs::path& dir, const MjcfArm& a) {
   for (int k = 1; k <= 7; ++k) {
     const std::string n = std::to_string(k);
     x << "<body name=\"link" << n << "\" pos=\"0 0 0.1\"" << (k == 2 ? " euler=\"0 0 " + angle(d, 90) + "\"" : "")
-      << ">\n<inertial pos=\"0 0 0.05\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>\n"
-      << "<joint name=\"j" << n << "\" axis=\"" << (k % 2 == 1 ? "0 0 1" : "0 1 0") << "\""
+      << (k == 3 ? " " + a.link3_attrs : "") << ">\n<inertial pos=\"0 0 0.05\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>\n"
+      << "<joint name=\"j" << n << "\" axis=\"" << (k % 2 == 1 ? "0 0 1" : "0 1 0") << "\"" << (k == 2 ? " " + a.j2_attrs : "")
       << (k == 4 ? " range=\"" + angle(d, -120) + " " + angle(d, 10) + "\"" : "") << "/>\n"
       << "<geom name=\"link" << n << "_visual\" class=\"visual\" type=\"mesh\" mesh=\"link\"/>\n"
       << "<geom name=\"link" << n << "_collision\" class=\"collision\"/>\n";
     close += "</body>\n";
   }
   x << "<body name=\"hand\" pos=\"0 0 0.1\">\n<geom name=\"hand_collision\" type=\"box\" size=\"0.04 0.02 0.01\" "
-       "mass=\"0.3\"/>\n";
+       "mass=\"0.3\"/>\n" << a.hand_extra;
   for (const char* f : {"a", "b"}) {
     x << "<body name=\"finger_" << f << "\" pos=\"0 0 0.02\">\n<joint name=\"finger_" << f
       << "_joint\" class=\"finger\" axis=\"" << (f[0] == 'a' ? "1 0 0" : "-1 0 0") << "\"/>\n<geom name=\"finger_"
@@ -803,7 +809,7 @@ TEST_F(MjcfImportTest, ShortChainIsRejected) {
 TEST_F(MjcfImportTest, UnknownToolIsRejected) {
   RobotModelSpec s = mjcfSpec();
   s.tool = "flange";
-  EXPECT_THAT(expectThrow(s), HasSubstr("no body 'flange' (the tool) below the base 'link0'; bodies: link0, link1"));
+  EXPECT_THAT(expectThrow(s), HasSubstr("no body or site 'flange' (the tool) below the base 'link0'; bodies: link0, link1"));
 }
 
 // Tests that a hinge named as a finger is refused.
@@ -830,16 +836,186 @@ TEST_F(MjcfImportTest, MalformedXmlNamesFileAndLine) {
   EXPECT_THAT(msg, HasSubstr("not valid XML"));
 }
 
-// Tests that a range without limited under MuJoCo 2.2.2's default autolimits="false" is refused, as
-// MuJoCo refuses it.
-TEST_F(MjcfImportTest, RangeWithoutLimitedNeedsAutolimits) {
+// Tests that a range without limited, in a file that relies on newer MuJoCo's autolimits, is read as a
+// limited joint with one warning naming where, as MuJoCo 2.3 reads it.
+TEST_F(MjcfImportTest, RangeWithoutLimitedIsLimited) {
   MjcfArm a;
   a.degrees = false;
   a.defaults_text =
       "<mujoco><default><default class=\"arm\"><joint range=\"-1 1\"/><default class=\"visual\"/>"
       "<default class=\"collision\"/><default class=\"finger\"><default class=\"pad\"/></default></default>"
       "</default></mujoco>";
-  EXPECT_THAT(expectThrow(mjcfSpec(a, GripperMode::kNone)), HasSubstr("has range but not limited"));
+  const RobotMjcf r = import(mjcfSpec(a, GripperMode::kNone));
+  EXPECT_DOUBLE_EQ(r.lower_limits[0], -1.0);
+  EXPECT_DOUBLE_EQ(r.upper_limits[6], 1.0);
+  EXPECT_THAT(r.body, HasSubstr("limited=\"true\""));
+  EXPECT_TRUE(anyWarning(r, "has range but not limited; read as limited"));
+  EXPECT_TRUE(anyWarning(r, (dir_ / "arm.xml").string() + ":"));
+}
+
+// the tcp site's world frame at q = 0 in the compiled fragments
+struct Frame {
+  Eigen::Vector3d pos;
+  Eigen::Matrix3d rot;
+};
+Frame tcpFrame(const mjModel* m, mjData* d, const char* site_name) {
+  mj_forward(m, d);
+  const int site = mj_name2id(m, mjOBJ_SITE, site_name);
+  EXPECT_GE(site, 0);
+  Frame f;
+  f.pos = Eigen::Vector3d(d->site_xpos + 3 * site);
+  f.rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+  return f;
+}
+
+// Tests that a site names the tool frame: its body is the end of the chain and its turned axes are the
+// tcp's, moved by tcp_offset along the site's own z (the approach axis).
+TEST_F(MjcfImportTest, SiteToolWithTurnedAxis) {
+  MjcfArm a;
+  a.hand_extra = "<site name=\"attachment_site\" pos=\"0 0.1 0\" quat=\"-1 1 0 0\"/>\n";
+  RobotModelSpec s = mjcfSpec(a, GripperMode::kNone);
+  s.tool = "attachment_site";
+  s.tcp_offset = {0, 0, 0.05};
+  const RobotMjcf r = import(s);
+  EXPECT_EQ(r.chain_bodies.back(), "p_hand");
+  const auto m = compileAndStep(r, 0);
+  const Frame tcp = tcpFrame(m.get(), data_.get(), "p_tcp");
+  const Frame site = tcpFrame(m.get(), data_.get(), "p_attachment_site");
+  EXPECT_TRUE(tcp.rot.isApprox(site.rot, 1e-9));
+  EXPECT_TRUE(tcp.pos.isApprox(site.pos + 0.05 * site.rot.col(2), 1e-9));
+  // the site's z is the hand's y: the gripper points out of its side, as the site says
+  const int hand = mj_name2id(m.get(), mjOBJ_BODY, "p_hand");
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> hand_rot(data_->xmat + 9 * hand);
+  EXPECT_NEAR(tcp.rot.col(2).dot(hand_rot.col(1)), 1.0, 1e-9);
+}
+
+// Tests that the workcell gripper hangs from a site tool's turned frame: its tcp has the site's axes.
+TEST_F(MjcfImportTest, WorkcellGripperOnSiteTool) {
+  MjcfArm a;
+  a.hand_extra = "<site name=\"attachment_site\" pos=\"0 0.1 0\" quat=\"-1 1 0 0\"/>\n";
+  RobotModelSpec s = mjcfSpec(a, GripperMode::kWorkcell);
+  s.tool = "attachment_site";
+  s.tcp_offset = {0, 0, 0};
+  const RobotMjcf r = import(s);
+  const auto m = compileAndStep(r, 0);
+  const Frame tcp = tcpFrame(m.get(), data_.get(), "p_tcp");
+  const Frame site = tcpFrame(m.get(), data_.get(), "p_attachment_site");
+  EXPECT_NEAR(tcp.rot.col(2).dot(site.rot.col(2)), 1.0, 1e-9);
+  // the gripper's tcp lies on the site's approach axis, beyond it
+  const Eigen::Vector3d out = tcp.pos - site.pos;
+  EXPECT_GT(out.dot(site.rot.col(2)), 0.05);
+  EXPECT_NEAR((out - out.dot(site.rot.col(2)) * site.rot.col(2)).norm(), 0.0, 1e-9);
+}
+
+// Tests that tcp_rpy turns the tcp frame in the tool frame, roll about x, pitch about y, yaw about z.
+TEST_F(MjcfImportTest, TcpRpyTurnsTheFrame) {
+  RobotModelSpec s = mjcfSpec({}, GripperMode::kNone);
+  s.tcp_offset = {0, 0, 0};
+  const auto straight = compileAndStep(import(s), 0);
+  const Frame before = tcpFrame(straight.get(), data_.get(), "p_tcp");
+  s.tcp_rpy = {0, 90, 0};
+  const auto turned = compileAndStep(import(s), 0);
+  const Frame after = tcpFrame(turned.get(), data_.get(), "p_tcp");
+  // a pitch of 90 degrees takes z to the old x
+  EXPECT_NEAR(after.rot.col(2).dot(before.rot.col(0)), 1.0, 1e-9);
+  EXPECT_NEAR(after.rot.col(1).dot(before.rot.col(1)), 1.0, 1e-9);
+}
+
+// Tests that a joint's actuatorfrcrange (newer MuJoCo) is its effort limit, and is not written out.
+TEST_F(MjcfImportTest, ActuatorFrcRangeIsTheEffortLimit) {
+  MjcfArm a;
+  a.j2_attrs = "actuatorfrcrange=\"-35 35\"";
+  const RobotMjcf r = import(mjcfSpec(a, GripperMode::kNone));
+  EXPECT_DOUBLE_EQ(r.effort_limits[1], 35.0);
+  EXPECT_THAT(r.body, ::testing::Not(HasSubstr("actuatorfrcrange")));
+  compileAndStep(r);
+}
+
+// Tests that body gravcomp, which MuJoCo 2.2.2 lacks, is taken out with a warning that says what stands
+// for it (the controller's gravity compensation).
+TEST_F(MjcfImportTest, GravcompIsTakenOut) {
+  MjcfArm a;
+  a.link3_attrs = "gravcomp=\"1\"";
+  const RobotMjcf r = import(mjcfSpec(a, GripperMode::kNone));
+  EXPECT_THAT(r.body, ::testing::Not(HasSubstr("gravcomp")));
+  EXPECT_TRUE(anyWarning(r, "1 bodies have gravcomp"));
+  compileAndStep(r);
+}
+
+// Tests that attributes MuJoCo 2.2.2 does not know (a camera's resolution and focal) are left out with
+// one warning each, naming the file and line, and the model compiles.
+TEST_F(MjcfImportTest, NewerAttributesAreLeftOutWithTheirLine) {
+  MjcfArm a;
+  a.hand_extra = "<camera name=\"wrist\" fovy=\"45\" resolution=\"640 480\" focal=\"0.002 0.002\"/>\n"
+                 "<camera name=\"wrist2\" resolution=\"320 240\"/>\n";
+  const RobotMjcf r = import(mjcfSpec(a, GripperMode::kNone));
+  EXPECT_THAT(r.body, ::testing::Not(HasSubstr("resolution")));
+  EXPECT_THAT(r.body, ::testing::Not(HasSubstr("focal")));
+  EXPECT_THAT(r.body, HasSubstr("fovy=\"45\""));
+  int resolution = 0;
+  for (const auto& w : r.warnings) resolution += w.find("resolution=") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(resolution, 1);
+  EXPECT_TRUE(anyWarning(r, (dir_ / "arm.xml").string() + ":"));
+  EXPECT_TRUE(anyWarning(r, "camera 'wrist': focal=\"0.002 0.002\" is not a MuJoCo 2.2.2 attribute"));
+  compileAndStep(r);
+}
+
+// Tests that a URDF whose root link is "world" (as ROS writes a robot fixed to its cell) imports with
+// that link as the mounting frame, under any prefix, and compiles alone as robot check compiles it.
+TEST_F(RobotImportTest, WorldRootIsTheMount) {
+  const std::string world = "<link name=\"world\"/>\n<joint name=\"world_joint\" type=\"fixed\"><parent link=\"world\"/>"
+                            "<child link=\"link0\"/><origin xyz=\"0 0 0.01\"/></joint>\n";
+  const RobotModelSpec s = spec(serialArm(6, world));
+  for (const std::string prefix : {"", "left_"}) {
+    const RobotMjcf r = importRobot(s, prefix, MountPose{}, WORKCELL_MODELS_DIR_FOR_TESTS);
+    EXPECT_EQ(r.base_body, prefix + "mount");
+    EXPECT_THAT(r.body, ::testing::Not(HasSubstr("name=\"world\"")));
+  }
+  const RobotReport report = checkRobot(s, WORKCELL_MODELS_DIR_FOR_TESTS, 10);
+  EXPECT_EQ(report.robot.arm_joints.size(), 6u);
+}
+
+// Tests that ROS_PACKAGE_PATH is crawled as ROS does: a folder holding a package.xml is the package its
+// <name> gives, whatever the folder is called.
+TEST_F(RobotImportTest, PackageFoundByItsPackageXmlName) {
+  writeBinaryStl(dir_ / "ws" / "src" / "checkout-42" / "meshes" / "link.stl", 0.02f, 0.02f, 0.04f);
+  writeText(dir_ / "ws" / "src" / "checkout-42" / "package.xml",
+            "<?xml version=\"1.0\"?>\n<package format=\"3\">\n  <name> my_robot </name>\n</package>\n");
+  const std::string body = inertial(1.0) +
+                           "<collision><geometry><mesh filename=\"package://my_robot/meshes/link.stl\"/></geometry>"
+                           "</collision>";
+  const RobotModelSpec s = spec(serialArm(6, "", {{1, body}}));
+  const std::string path = (dir_ / "ws").string();
+  ::setenv("ROS_PACKAGE_PATH", path.c_str(), 1);
+  RobotMjcf r;
+  EXPECT_NO_THROW(r = import(s));
+  ::unsetenv("ROS_PACKAGE_PATH");
+  ASSERT_EQ(r.files.size(), 1u);
+  compileAndStep(r);
+}
+
+// Tests that a URDF inside its package finds its package:// meshes without being told where it is.
+TEST_F(RobotImportTest, ModelFindsItsOwnPackage) {
+  writeBinaryStl(dir_ / "pkg" / "meshes" / "link.stl", 0.02f, 0.02f, 0.04f);
+  writeText(dir_ / "pkg" / "package.xml", "<package><name>own_robot</name></package>\n");
+  const std::string body = inertial(1.0) +
+                           "<collision><geometry><mesh filename=\"package://own_robot/meshes/link.stl\"/></geometry>"
+                           "</collision>";
+  const RobotModelSpec s = spec(serialArm(6, "", {{1, body}}), GripperMode::kNone, "pkg/urdf/robot.urdf");
+  RobotMjcf r;
+  EXPECT_NO_THROW(r = import(s));
+  ASSERT_EQ(r.files.size(), 1u);
+}
+
+// Tests that <gazebo>, <transmission> and <ros2_control> are not read as model data.
+TEST_F(RobotImportTest, SimulatorElementsAreIgnored) {
+  const std::string tail =
+      "<gazebo reference=\"link1\"><origin xyz=\"not a number\"/><mu1>0.2</mu1></gazebo>\n"
+      "<transmission name=\"t\"><type>transmission_interface/SimpleTransmission</type>"
+      "<joint name=\"j1\"><limit effort=\"nan\"/></joint></transmission>\n"
+      "<ros2_control name=\"r\" type=\"system\"><joint name=\"j1\"><param name=\"x\">1</param></joint></ros2_control>\n";
+  const RobotMjcf r = import(spec(serialArm(6, tail)));
+  EXPECT_EQ(r.arm_joints.size(), 6u);
 }
 
 }  // namespace

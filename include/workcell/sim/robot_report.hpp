@@ -18,6 +18,12 @@ struct RobotReport {
   ModelPtr model;               ///< that document compiled
   double mass = 0;              ///< every body's mass [kg]
   std::array<double, 3> tool_at_zero{};  ///< the tcp at zero joint angles (clamped into the limits), base frame [m]
+  /// The tcp frame's axes at zero joint angles, base frame: x, y and z (the approach axis).
+  std::array<std::array<double, 3>, 3> tool_axes{};
+  /// How the approach axis lies against the flange at zero joints: the cosine of its angle to the last arm
+  /// joint's axis, turned to point away from the joint before it (1: straight out of the flange; near 0:
+  /// sideways; below 0: back into the arm).
+  double approach_outward = 1;
   int samples = 0;              ///< joint configurations sampled for the reach
   double reach_max = 0;         ///< farthest tcp from the first joint's origin [m]
   double radius_min = 0;        ///< nearest and farthest tcp from the first joint's axis, horizontally [m]

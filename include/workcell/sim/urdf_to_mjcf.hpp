@@ -54,8 +54,11 @@ struct RobotModelSpec {
   std::string mjcf;  ///< a MuJoCo model file (as MuJoCo Menagerie ships them), or empty
   /// Neither urdf nor mjcf: the shipped arm (models/arm6.urdf) with its own two-finger gripper and its
   /// link "tcp" as the tool; the other fields are then ignored.
-  std::string tool;                            ///< the flange or hand link (MJCF: body) the tcp sits on
+  std::string tool;                            ///< the flange or hand link (MJCF: a body or a site) the tcp sits on
   std::array<double, 3> tcp_offset{0, 0, 0};   ///< the tool centre point in the tool frame [m]
+  /// Roll, pitch and yaw [degrees] of the tool centre point's frame against the tool frame (URDF's
+  /// convention: about the fixed x, then y, then z); its z is the approach axis.
+  std::array<double, 3> tcp_rpy{0, 0, 0};
   std::string base;                            ///< the first link of the chain; empty: the root link
   GripperMode gripper = GripperMode::kWorkcell;
   std::vector<std::string> fingers;            ///< kOwn: the finger joints (URDF names)
@@ -81,6 +84,8 @@ struct RobotMjcf {
 
   std::string base_body;  ///< root body of the arm, prefixed
   std::string tcp_site;   ///< "<prefix>tcp": the tool centre point
+  std::string tool_body;  ///< the body the tool frame is fixed in, prefixed
+  std::array<double, 3> tool_frame_pos{0, 0, 0};  ///< the tool frame's origin in tool_body (before tcp_offset) [m]
 
   /// Bodies from the base to the tool (the tcp's body last), for separation monitoring.
   std::vector<std::string> chain_bodies;
