@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
   libcpp-httplib-dev
+  libompl-dev libassimp-dev
 )
 
 # shellcheck source=scripts/packages.sh

@@ -7,6 +7,7 @@
 #include "workcell/sim/arm.hpp"
 #include <iomanip>
 #include <sstream>
+#include "workcell/mujoco/names.hpp"
 #include "workcell/sim/mujoco_handles.hpp"
 
 namespace workcell::sim {
@@ -167,6 +168,7 @@ void Arm::bind(const Binding& b) {
       f.open = model_->jnt_range[2 * j + 1];
     }
     f.direction = f.open >= f.closed ? 1.0 : -1.0;
+    f.joint = j;
     fingers_.push_back(f);
   }
   tcp_site_ = require(model_, mjOBJ_SITE, b.tcp_site, "site", b.source);
@@ -192,6 +194,20 @@ void Arm::bind(const Binding& b) {
   std::vector<int> joints;
   for (const std::string& joint : b.joints) joints.push_back(mj_name2id(model_, mjOBJ_JOINT, joint.c_str()));
   bindReachEnvelope(d.get(), joints);
+  // the direction the first finger opens in, as an angle about the tool axis from the tool frame's x:
+  // a grasp's yaw is that of the fingers, whatever way the hand is mounted (modulo a half turn)
+  finger_yaw_ = 0;
+  if (!fingers_.empty() && model_->jnt_type[fingers_.front().joint] == mjJNT_SLIDE) {
+    const int j = fingers_.front().joint;
+    const Eigen::Vector3d axis(d->xaxis[3 * j], d->xaxis[3 * j + 1], d->xaxis[3 * j + 2]);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tcp(d->site_xmat + 9 * tcp_site_);
+    const Eigen::Vector3d local = tcp.transpose() * axis;
+    double yaw = std::atan2(local.y(), local.x());
+    if (yaw > M_PI / 2) yaw -= M_PI;
+    if (yaw <= -M_PI / 2) yaw += M_PI;
+    // the shipped grippers open along x: exactly so
+    finger_yaw_ = std::abs(yaw) < 1e-6 ? 0.0 : yaw;
+  }
   // what else of the arm's kinematic tree a solve reads (the fingers move the tree's centre of mass, which
   // the Jacobian is taken about): the cache keys on it
   const int root = model_->body_rootid[model_->site_bodyid[tcp_site_]];
@@ -595,8 +611,7 @@ IkResult IkCache::solve(const Arm& arm, mjData* scratch, const Pose& target, con
   return r;
 }
 
-std::optional<std::string> Arm::pathCollision(mjData* scratch, const JointPath& path, double step) const {
-  if (path.points.empty()) return std::nullopt;
+std::optional<std::string> Arm::collisionAt(mjData* scratch, const Eigen::VectorXd& q, bool* with_arm) const {
   const int root = model_->body_rootid[model_->site_bodyid[tcp_site_]];
   auto obstacle = [this, root](int geom) {
     const int other = model_->body_rootid[model_->geom_bodyid[geom]];
@@ -608,24 +623,32 @@ std::optional<std::string> Arm::pathCollision(mjData* scratch, const JointPath& 
     }
     return true;
   };
+  for (int k = 0; k < dofs(); ++k) scratch->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
+  mj_kinematics(model_, scratch);
+  mj_collision(model_, scratch);
+  for (int c = 0; c < scratch->ncon; ++c) {
+    const mjContact& con = scratch->contact[c];
+    if (con.dist >= 0) continue;
+    const bool mine1 = model_->body_rootid[model_->geom_bodyid[con.geom1]] == root;
+    const bool mine2 = model_->body_rootid[model_->geom_bodyid[con.geom2]] == root;
+    if (mine1 == mine2 || !obstacle(mine1 ? con.geom2 : con.geom1)) continue;
+    if (with_arm != nullptr) *with_arm = model_->body_rootid[model_->geom_bodyid[mine1 ? con.geom2 : con.geom1]] != 0;
+    return mujoco::geomLabel(model_, mine1 ? con.geom1 : con.geom2) + " into " +
+           mujoco::geomLabel(model_, mine1 ? con.geom2 : con.geom1);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Arm::pathCollision(mjData* scratch, const JointPath& path, double step,
+                                              bool* with_arm) const {
+  if (path.points.empty()) return std::nullopt;
   const double duration = path.duration();
   Eigen::VectorXd q(dofs()), qd(dofs());
   for (double t = 0;; t = std::min(duration, t + step)) {
     path.sample(t, q, qd);
-    for (int k = 0; k < dofs(); ++k) scratch->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
-    mj_kinematics(model_, scratch);
-    mj_collision(model_, scratch);
-    for (int c = 0; c < scratch->ncon; ++c) {
-      const mjContact& con = scratch->contact[c];
-      if (con.dist >= 0) continue;
-      const bool mine1 = model_->body_rootid[model_->geom_bodyid[con.geom1]] == root;
-      const bool mine2 = model_->body_rootid[model_->geom_bodyid[con.geom2]] == root;
-      if (mine1 == mine2 || !obstacle(mine1 ? con.geom2 : con.geom1)) continue;
-      const char* a = mj_id2name(model_, mjOBJ_GEOM, mine1 ? con.geom1 : con.geom2);
-      const char* b = mj_id2name(model_, mjOBJ_GEOM, mine1 ? con.geom2 : con.geom1);
+    if (auto hit = collisionAt(scratch, q, with_arm)) {
       std::ostringstream os;
-      os << (a != nullptr ? a : "a link") << " into " << (b != nullptr ? b : "a fixture") << " at " << std::fixed
-         << std::setprecision(2) << t << " s";
+      os << *hit << " at " << std::fixed << std::setprecision(2) << t << " s";
       return os.str();
     }
     if (t >= duration) break;
@@ -755,6 +778,13 @@ void Arm::commandGripper(mjData* d, double opening) const {
   for (const Finger& f : fingers_) {
     const double lo = std::min(f.closed, f.open), hi = std::max(f.closed, f.open);
     d->ctrl[f.actuator] = std::clamp(f.closed + f.direction * opening, lo, hi);
+  }
+}
+
+void Arm::setGripperOpening(mjData* d, double opening) const {
+  for (const Finger& f : fingers_) {
+    const double lo = std::min(f.closed, f.open), hi = std::max(f.closed, f.open);
+    d->qpos[f.qpos] = std::clamp(f.closed + f.direction * opening, lo, hi);
   }
 }
 

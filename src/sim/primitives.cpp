@@ -1,4 +1,5 @@
 #include "workcell/sim/primitives.hpp"
+#include "workcell/sim/joint_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,8 @@ constexpr double kOpenWidth = 0.04;       // finger opening when open, unless th
 constexpr double kLinearSpeed = 0.15;     // m/s for straight-line approach and retreat
 constexpr double kLostDistance = 0.02;    // a carried part that drifts this far from its grasp has slipped
 constexpr double kClearance = 0.15;       // metres the tool rises above both ends to go round a collision
+constexpr double kReplanInterval = 0.1;  // seconds between looks while another arm is in the way
+constexpr double kBlockedLimit = 30;      // seconds an arm waits for another arm to clear its way
 
 // the tool pointing straight down, turned by yaw about the vertical
 Eigen::Quaterniond toolDown(double yaw) {
@@ -54,15 +57,15 @@ bool moveTarget(const PrimitiveWorld& w, const job::MovePrimitive& mv, Pose& tar
 
 // above the part, and where the fingertips take it: a little below the part's centre, so that its centre
 // of mass sits between the pads
-std::pair<Pose, Pose> pickPoses(const Eigen::Vector3d& at, const job::PickPrimitive& pk) {
-  const double yaw = pk.yaw_deg * kDegrees;
+std::pair<Pose, Pose> pickPoses(const Eigen::Vector3d& at, const job::PickPrimitive& pk, double finger_yaw) {
+  const double yaw = pk.yaw_deg * kDegrees + finger_yaw;
   return {Pose{at + Eigen::Vector3d(0, 0, kApproachHeight), toolDown(yaw)},
           Pose{at + Eigen::Vector3d(0, 0, pk.grasp_height), toolDown(yaw)}};
 }
 
 // above the slot or position, and where the part is let go
-std::pair<Pose, Pose> placePoses(const Eigen::Vector3d& at, const job::PlacePrimitive& pl) {
-  const double yaw = pl.yaw_deg * kDegrees;
+std::pair<Pose, Pose> placePoses(const Eigen::Vector3d& at, const job::PlacePrimitive& pl, double finger_yaw) {
+  const double yaw = pl.yaw_deg * kDegrees + finger_yaw;
   return {Pose{at + Eigen::Vector3d(0, 0, kApproachHeight + pl.height), toolDown(yaw)},
           Pose{at + Eigen::Vector3d(0, 0, pl.height), toolDown(yaw)}};
 }
@@ -101,6 +104,10 @@ struct PrimitiveRunner::Impl {
   double path_time = 0;  // time along the current path, advanced by dt x speed
   MotionGate gate;       // asked before each motion
   double waited = 0;     // seconds held back: at the gate, or slowed and stopped near a person
+  double blocked_since = -1;  // when another arm's pose first kept the sequence from being planned
+  double replan_at = -1;      // when to look again while blocked
+  std::vector<Step> blocked_plan;  // the plan with the other arms at rest, started once it is clear
+  std::string blocked_why;         // why the plan against the scene as it was failed
 
   explicit Impl(const Arm& a, std::vector<job::Primitive> s)
       : arm(a), specs(std::move(s)), open_width(openWidth(a)), last_opening(open_width) {}
@@ -117,7 +124,7 @@ struct PrimitiveRunner::Impl {
       } else if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) {
         const auto at = w.positionOf(pk->part);
         if (!arm.hasGripper() || !at) return std::nullopt;
-        const auto [above, grasp] = pickPoses(*at, *pk);
+        const auto [above, grasp] = pickPoses(*at, *pk, arm.fingerYaw());
         poses.emplace_back(above, "pick: approach " + pk->part);
         poses.emplace_back(grasp, "pick: descend to " + pk->part);
       } else if (std::holds_alternative<job::GraspPrimitive>(step)) {
@@ -127,7 +134,7 @@ struct PrimitiveRunner::Impl {
         if (!pl->slot.empty()) at = w.positionOf(pl->slot);
         else if (pl->position) at = toEigen(*pl->position);
         if (!at) return std::nullopt;
-        const auto [above, down] = placePoses(*at, *pl);
+        const auto [above, down] = placePoses(*at, *pl, arm.fingerYaw());
         poses.emplace_back(above, "place: approach slot");
         poses.emplace_back(down, "place: descend into slot");
       }
@@ -155,13 +162,15 @@ struct PrimitiveRunner::Impl {
       out.push_back(std::move(s));
     };
     auto jointMoveTo = [&](const Pose& target, const std::string& what) -> bool {
-      IkResult ik = arm.inverseKinematics(w.scratch, target, q);
+      // an answer that puts a link into a fixture is no answer when another one is clear
+      IkResult ik = clearInverseKinematics(arm, w.scratch, target, q);
       if (!ik.ok) {
         if (reason != nullptr) *reason = what + ": " + ik.reason;
         return false;
       }
       JointPath path = arm.planJointMove(q, ik.q);
-      const std::optional<std::string> hit = arm.pathCollision(w.scratch, path);
+      bool with_arm = false;
+      const std::optional<std::string> hit = arm.pathCollision(w.scratch, path, 0.04, &with_arm);
       if (!hit) {
         motion(std::move(path), target.position, what);
         q = ik.q;
@@ -193,7 +202,36 @@ struct PrimitiveRunner::Impl {
         q = at;
         return true;
       }
-      if (reason != nullptr) *reason = what + ": the path collides (" + *hit + ") and no way round above it is clear";
+      // another arm in the way while arms move: the sequence waits for it (PrimitiveRunner::step)
+      if (with_arm && w.others_at_rest) {
+        if (reason != nullptr) *reason = what + ": the path collides (" + *hit + ") and no way round above it is clear";
+        return false;
+      }
+      // neither: a sampling-based planner looks for a way round in joint space
+      const JointPlan round = planCollisionFree(arm, w.scratch, q, ik.q);
+      if (round.ok()) {
+        std::vector<JointPath> legs;
+        for (std::size_t k = 1; k < round.waypoints.size(); ++k) {
+          legs.push_back(arm.planJointMove(round.waypoints[k - 1], round.waypoints[k]));
+          if (arm.pathCollision(w.scratch, legs.back())) {
+            legs.clear();
+            break;
+          }
+        }
+        if (!legs.empty()) {
+          for (std::size_t k = 0; k < legs.size(); ++k) {
+            const Eigen::Vector3d at = arm.forwardKinematics(w.scratch, round.waypoints[k + 1]).position;
+            motion(std::move(legs[k]), k + 1 < legs.size() ? at : target.position,
+                   k + 1 < legs.size() ? what + " (round a collision)" : what);
+          }
+          q = ik.q;
+          return true;
+        }
+      }
+      if (reason != nullptr) {
+        *reason = what + ": the path collides (" + *hit + "), no way round above it is clear, and the planner found " +
+                  "none (" + round.reason + ")";
+      }
       return false;
     };
     auto lineTo = [&](const Pose& target, const std::string& what) -> bool {
@@ -243,7 +281,9 @@ struct PrimitiveRunner::Impl {
         if (!arm.hasGripper()) return fail("pick " + pk->part + ": " + no_gripper);
         const auto at = w.positionOf(pk->part);
         if (!at) return fail("pick: unknown part '" + pk->part + "'");
-        const auto [above, grasp] = pickPoses(*at, *pk);
+        // the open fingers must reach round the part: when they would go into a fixture at the grasp, the
+        // grasp turned a quarter about the tool axis is taken if its fingers are clear
+        const auto [above, grasp] = pickPoses(*at, *pk, arm.fingerYaw());
         gripper(Step::kOpen, "", "open");
         if (!jointMoveTo(above, "pick: approach " + pk->part)) return std::nullopt;
         if (!lineTo(grasp, "pick: descend to " + pk->part)) return std::nullopt;
@@ -259,7 +299,7 @@ struct PrimitiveRunner::Impl {
           at = toEigen(*pl->position);
         }
         if (!at) return fail("place: expected 'slot: NAME' or 'position: \"x y z\"'");
-        const auto [above, down] = placePoses(*at, *pl);
+        const auto [above, down] = placePoses(*at, *pl, arm.fingerYaw());
         if (!jointMoveTo(above, "place: approach slot")) return std::nullopt;
         if (!lineTo(down, "place: descend into slot")) return std::nullopt;
         gripper(Step::kOpen, "", "release");
@@ -355,14 +395,59 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
   Impl& m = *impl_;
   auto failed = [&](const std::string& why) { return std::optional<PrimitiveOutcome>(PrimitiveOutcome{false, why}); };
   if (m.sequence_start < 0) {
-    // plan everything now, from where the arm is
-    m.sequence_start = now;
-    m.last_q = m.arm.jointPositions(world.data);
-    // keep squeezing what the fingers hold: the command stays, not the measured opening
-    m.last_opening = m.arm.gripperCommand(world.data);
+    if (m.blocked_since >= 0 && now < m.replan_at) {
+      holdArm(m.arm, world, m.last_q, m.last_opening);
+      m.waited += dt;
+      return std::nullopt;
+    }
+    // plan everything now, from where the arm is (while blocked, from where it was told to hold: the same
+    // plan is asked again until the way is clear)
+    if (m.blocked_since < 0) {
+      m.last_q = m.arm.jointPositions(world.data);
+      // keep squeezing what the fingers hold: the command stays, not the measured opening
+      m.last_opening = m.arm.gripperCommand(world.data);
+    }
     mj_copyData(world.scratch, world.model, world.data);
     std::string why;
-    auto steps = m.plan(world, m.last_q, &why);
+    std::optional<std::vector<Step>> steps;
+    if (m.blocked_since < 0) {
+      steps = m.plan(world, m.last_q, &why);
+      if (!steps && world.others_at_rest) {
+        // a sequence that only another arm's pose of the moment blocks waits for it to move, as a shared
+        // zone's does: planned with the other arms at rest it goes, and it starts once its paths are clear
+        world.others_at_rest(m.arm.name(), world.scratch);
+        // planned as an estimate is: the arms at rest are obstacles to plan round
+        PrimitiveWorld resting = world;
+        resting.others_at_rest = nullptr;
+        std::string ignored;
+        if (auto at_rest = m.plan(resting, m.last_q, &ignored)) {
+          m.blocked_since = now;
+          m.blocked_plan = std::move(*at_rest);
+          m.blocked_why = why;
+        }
+      }
+    } else {
+      bool clear = true;
+      for (const Step& s : m.blocked_plan) {
+        if (s.kind == Step::kPath && m.arm.pathCollision(world.scratch, s.path)) {
+          clear = false;
+          break;
+        }
+      }
+      if (clear) steps = std::move(m.blocked_plan);
+    }
+    if (!steps && m.blocked_since >= 0) {
+      if (now - m.blocked_since < kBlockedLimit) {
+        m.replan_at = now + kReplanInterval;
+        holdArm(m.arm, world, m.last_q, m.last_opening);
+        m.waited += dt;
+        return std::nullopt;
+      }
+      why = m.blocked_why + " (another arm kept it from moving for " +
+            std::to_string(static_cast<int>(kBlockedLimit)) + " s)";
+    }
+    m.sequence_start = m.blocked_since >= 0 ? m.blocked_since : now;
+    m.blocked_since = -1;
     if (!steps) return failed(why);
     m.steps = std::move(*steps);
     double total = 0;

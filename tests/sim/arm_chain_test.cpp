@@ -239,7 +239,7 @@ TEST_F(ArmChainTest, ArmWithoutGripperFailsPickAsAResult) {
   for (int k = 0; k < a.model->nu; ++k) EXPECT_EQ(d->ctrl[k], 0.5 + k) << "actuator " << k;
   EXPECT_EQ(arm.gripperOpening(d.get()), 0);
 
-  const PrimitiveWorld world{a.model.get(), d.get(), scratch.get()};
+  const PrimitiveWorld world{a.model.get(), d.get(), scratch.get(), {}};
   for (const job::Primitive& p : {job::Primitive{job::PickPrimitive{.part = "c_tcp"}},
                                   job::Primitive{job::GraspPrimitive{.part = "c_tcp"}}}) {
     PrimitiveRunner runner(arm, {p});
@@ -308,7 +308,7 @@ TEST_F(ArmChainTest, SevenJointArmPicksAndPlaces) {
     d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, joint.c_str())]] = ik.q[k];
   }
   mj_forward(m, d.get());
-  const PrimitiveWorld world{m, d.get(), scratch.get()};
+  const PrimitiveWorld world{m, d.get(), scratch.get(), {}};
   PrimitiveRunner runner(arm, {job::PickPrimitive{.part = "part_cube"},
                                job::PlacePrimitive{.slot = "slot_1", .height = partKind("cube").half_height - 0.006}});
   std::optional<PrimitiveOutcome> out;

@@ -201,7 +201,7 @@ TEST_F(ArmReachTest, PlanOutOfReachFailsBeforeSolving) {
   Arm arm(scene.model.get(), scene.arms[0]);
   IkCache cache;
   arm.setIkCache(&cache);
-  const PrimitiveWorld world{scene.model.get(), data.get(), scratch.get()};
+  const PrimitiveWorld world{scene.model.get(), data.get(), scratch.get(), {}};
   const Eigen::VectorXd q0 = arm.jointPositions(data.get());
 
   // the far part: 1.1 m from the base, tool down

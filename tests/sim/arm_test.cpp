@@ -7,6 +7,7 @@
 
 #include "../support/mujoco_test.hpp"
 #include "workcell/sim/arm.hpp"
+#include "workcell/sim/joint_planner.hpp"
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"
 
@@ -45,7 +46,7 @@ class ArmTest : public workcell::testing::MujocoTest {
     mj_forward(scene_.model.get(), data_.get());
   }
 
-  PrimitiveWorld world() { return {scene_.model.get(), data_.get(), scratch_.get()}; }
+  PrimitiveWorld world() { return {scene_.model.get(), data_.get(), scratch_.get(), {}}; }
 
   // runs a primitive sequence to its end; the outcome and the simulated time it took
   std::pair<PrimitiveOutcome, double> run(PrimitiveRunner& runner, double limit = 30) {
@@ -245,6 +246,61 @@ TEST_F(ArmTest, HoldAndPressLastTheirDuration) {
   auto [outcome, took] = run(runner);
   ASSERT_TRUE(outcome.ok) << outcome.reason;
   EXPECT_NEAR(took, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+// Tests that the joint-space planner finds a way round the fixtures where the direct joint path goes into
+// one: among clear configurations drawn by a fixed generator, the first pair whose straight path collides
+// gets a path whose every leg is clear, ending where asked, and the same path when asked again.
+TEST_F(ArmTest, PlannerFindsAWayRoundWhereTheDirectPathCollides) {
+  std::mt19937 rng(7);
+  const Eigen::VectorXd lo = arm_->lowerLimits(), hi = arm_->upperLimits();
+  auto draw = [&] {
+    Eigen::VectorXd q(arm_->dofs());
+    for (int k = 0; k < arm_->dofs(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+    return q;
+  };
+  const Eigen::VectorXd q0 = arm_->jointPositions(data_.get());
+  ASSERT_FALSE(arm_->collisionAt(scratch_.get(), q0));
+  Eigen::VectorXd q1;
+  for (int tries = 0; tries < 2000; ++tries) {
+    const Eigen::VectorXd q = draw();
+    if (arm_->collisionAt(scratch_.get(), q)) continue;
+    if (arm_->pathCollision(scratch_.get(), arm_->planJointMove(q0, q))) {
+      q1 = q;
+      break;
+    }
+  }
+  ASSERT_EQ(q1.size(), arm_->dofs()) << "no blocked pair found";
+  const JointPlan plan = planCollisionFree(*arm_, scratch_.get(), q0, q1);
+  ASSERT_TRUE(plan.ok()) << plan.reason;
+  ASSERT_GE(plan.waypoints.size(), 3u);  // a way round, not the straight path
+  EXPECT_TRUE(plan.waypoints.front().isApprox(q0));
+  EXPECT_TRUE(plan.waypoints.back().isApprox(q1));
+  for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
+    const auto hit = arm_->pathCollision(scratch_.get(), arm_->planJointMove(plan.waypoints[k - 1], plan.waypoints[k]));
+    EXPECT_FALSE(hit) << "leg " << k << ": " << *hit;
+  }
+  const JointPlan again = planCollisionFree(*arm_, scratch_.get(), q0, q1);
+  ASSERT_EQ(again.waypoints.size(), plan.waypoints.size());
+  for (std::size_t k = 0; k < plan.waypoints.size(); ++k) EXPECT_EQ(again.waypoints[k], plan.waypoints[k]);
+}
+
+// Tests that a goal inside a fixture is refused at once with the pair named.
+TEST_F(ArmTest, PlannerNamesACollidingGoal) {
+  Pose into;
+  into.position = {-0.45, 0.1, 0.70};  // below the table top
+  into.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  const IkResult ik = arm_->inverseKinematics(scratch_.get(), into, arm_->jointPositions(data_.get()), true);
+  ASSERT_TRUE(ik.ok) << ik.reason;
+  const JointPlan plan = planCollisionFree(*arm_, scratch_.get(), arm_->jointPositions(data_.get()), ik.q);
+  EXPECT_THAT(plan.reason, ::testing::HasSubstr("the goal collides ("));
+  EXPECT_THAT(plan.reason, ::testing::HasSubstr("table_top"));
 }
 
 }  // namespace

@@ -160,7 +160,7 @@ class TwoArmsTest : public ::testing::Test {
   std::optional<std::vector<PlannedStep>> planMove(const Eigen::Vector3d& to, std::string& reason) {
     PrimitiveRunner runner(*left_, {job::MovePrimitive{.position = job::Vec3{to.x(), to.y(), to.z()}}});
     std::vector<PlannedStep> schedule;
-    const PrimitiveWorld world{scene_.model.get(), data_.get(), scratch_.get()};
+    const PrimitiveWorld world{scene_.model.get(), data_.get(), scratch_.get(), {}};
     if (!runner.estimate(world, left_->jointPositions(data_.get()), &reason, &schedule)) return std::nullopt;
     return schedule;
   }

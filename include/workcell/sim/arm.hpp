@@ -122,7 +122,13 @@ class Arm {
   /// end), first goes into a fixture or another arm as scratch holds them: "GEOM into OTHER at T s";
   /// nullopt when the path is clear. Parts and people are not obstacles here (parts are what the arm
   /// handles; people are kept clear by speed and separation monitoring). Writes the arm's joints of scratch.
-  std::optional<std::string> pathCollision(mjData* scratch, const JointPath& path, double step = 0.04) const;
+  /// When with_arm is given, it is set to whether what the path goes into is another arm.
+  std::optional<std::string> pathCollision(mjData* scratch, const JointPath& path, double step = 0.04,
+                                           bool* with_arm = nullptr) const;
+  /// Where the arm's collision geometry at joint angles q goes into a fixture or another arm as scratch
+  /// holds them ("GEOM into OTHER"), as pathCollision() judges it; nullopt when clear. Writes scratch.
+  /// When with_arm is given, it is set to whether that is another arm.
+  std::optional<std::string> collisionAt(mjData* scratch, const Eigen::VectorXd& q, bool* with_arm = nullptr) const;
   /// A straight-line move of the tool from the pose at q0 to target at a tool speed (m/s), solved by IK
   /// along the line and slowed down wherever a joint would exceed its velocity limit. Empty on IK failure.
   std::optional<JointPath> planLinearMove(mjData* scratch, const Eigen::VectorXd& q0, const Pose& target,
@@ -141,11 +147,18 @@ class Arm {
   /// Commands each driven finger to an opening in metres from its closed position (0 closed), clamped to
   /// its range; force-limited by the model. Does nothing without a gripper.
   void commandGripper(mjData* d, double opening) const;
+  /// Puts each driven finger's joint at an opening in metres from closed, clamped to its range (for
+  /// planning on scratch data; no kinematics is run). Does nothing without a gripper.
+  void setGripperOpening(mjData* d, double opening) const;
   /// The opening the fingers are commanded to now (of the first driven finger); 0 without a gripper.
   double gripperCommand(const mjData* d) const;
   /// The current opening of the fingers: the mean over the driven fingers; 0 without a gripper.
   double gripperOpening(const mjData* d) const;
 
+  /// The angle [rad] about the tool axis from the tool frame's x axis to the direction the fingers open
+  /// in, within a half turn of 0 (0 for the shipped grippers and without fingers): a grasp at yaw y turns
+  /// the tool by y + fingerYaw(), so that its fingers open along the world direction at y.
+  double fingerYaw() const { return finger_yaw_; }
   /// The tcp site's id.
   int tcpSite() const { return tcp_site_; }
   /// The world positions of the arm's link frames from the base to the tool, for separation monitoring.
@@ -169,6 +182,7 @@ class Arm {
     double closed = 0;     // joint value when closed
     double open = 0;       // joint value when fully open
     double direction = 1;  // +1 when opening increases the joint value
+    int joint = -1;
   };
   void bind(const Binding& b);
   // the reach envelope's geometry, from the chain at its reference pose
@@ -193,6 +207,7 @@ class Arm {
   std::vector<int> dof_;
   std::vector<int> actuator_;
   std::vector<Finger> fingers_;
+  double finger_yaw_ = 0;
   int tcp_site_ = -1;
   std::vector<int> chain_bodies_;
   Eigen::Vector3d reach_origin_ = Eigen::Vector3d::Zero();  // the first joint's anchor in the world

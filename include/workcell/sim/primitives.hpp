@@ -18,6 +18,9 @@ struct PrimitiveWorld {
   const mjModel* model = nullptr;
   mjData* data = nullptr;
   mjData* scratch = nullptr;
+  /// Puts every arm but the one named at its ready pose in d: what a plan that another arm blocks is
+  /// tried against, to tell a wait for that arm from a plan that cannot be made. Empty: no such wait.
+  std::function<void(const std::string& arm, mjData* d)> others_at_rest;
   /// The world position of a part (its body) or a slot (its site); nullopt when there is no such name.
   std::optional<Eigen::Vector3d> positionOf(const std::string& name) const;
   /// The body id of a part, or -1.
