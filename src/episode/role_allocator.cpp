@@ -149,13 +149,16 @@ bool RoleAllocator::allocate() {
   auto e = ctx_->events().add(ctx_->now(), "allocate");
   e["allocator"] = name();
   if (!solution.uncoverable_tasks.empty()) {
-    std::string names;
+    std::string names, why;
     for (int j : solution.uncoverable_tasks) {
-      names += (names.empty() ? "'" : ", '") + tasks_[static_cast<std::size_t>(pending[j])] + "'";
+      const std::string& task = tasks_[static_cast<std::size_t>(pending[j])];
+      names += (names.empty() ? "'" : ", '") + task + "'";
+      why += (why.empty() ? "" : "; ") + std::string("'") + task + "': " + whyNobody(task);
     }
     e["status"] = "infeasible";
     e["reason"] = "no worker present can do task " + names;
-    ctx_->addFailure("allocation", "allocation infeasible: no worker present in the workcell can do task " + names);
+    ctx_->addFailure("allocation",
+                     "allocation infeasible: no worker present in the workcell can do task " + names + " (" + why + ")");
     return false;
   }
   if (solution.status == alloc::SolveStatus::kInfeasible) {
@@ -349,6 +352,23 @@ std::optional<std::string> RoleAllocator::tickChild(std::size_t k) {
       break;
   }
   throw bt::LogicError("[" + name() + "]: a child returned IDLE");
+}
+
+std::string RoleAllocator::whyNobody(const std::string& task) const {
+  const job::Job& job = ctx_->job();
+  const job::Task* t = job.findTask(task);
+  std::string out;
+  for (const auto& w : job.workers) {
+    std::string why;
+    if (t == nullptr || !t->capable(w.name)) {
+      why = "not capable";
+    } else {
+      why = ctx_->executor().cannotDo(task, w.name);
+      if (why.empty()) why = "no estimate";
+    }
+    out += (out.empty() ? "" : ", ") + w.name + ": " + why;
+  }
+  return out;
 }
 
 bool RoleAllocator::estimated(int worker) const { return ctx_->costIsEstimate(static_cast<std::size_t>(worker)); }

@@ -15,6 +15,10 @@ double TextChannelExecutor::estimate(const std::string& task, const std::string&
   return robots_->estimate(task, worker);
 }
 
+std::string TextChannelExecutor::cannotDo(const std::string& task, const std::string& worker) const {
+  return robots_->cannotDo(task, worker);
+}
+
 std::optional<std::string> TextChannelExecutor::start(const std::string& task, const std::string& worker) {
   const job::Worker* w = job_.findWorker(worker);
   if (w == nullptr || w->kind != job::WorkerKind::kHuman) return robots_->start(task, worker);

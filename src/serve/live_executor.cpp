@@ -26,6 +26,10 @@ double LiveExecutor::estimate(const std::string& task, const std::string& worker
   return inner_->estimate(task, worker);
 }
 
+std::string LiveExecutor::cannotDo(const std::string& task, const std::string& worker) const {
+  return inner_->cannotDo(task, worker);
+}
+
 std::optional<std::string> LiveExecutor::start(const std::string& task, const std::string& worker) {
   if (board_.people().count(worker) == 0) {
     auto refused = inner_->start(task, worker);

@@ -6,6 +6,7 @@
 #include "../support/mujoco_test.hpp"
 #include "tiny_models.hpp"
 #include "workcell/mujoco/compile.hpp"
+#include "workcell/mujoco/names.hpp"
 
 namespace wm = workcell::mujoco;
 
@@ -64,3 +65,21 @@ TEST_F(CompileTest, CompilerWarningGoesToTheScope) {
   const wm::ModelPtr m = wm::compileModel(wm::testing::boxesOnFloor(1, "<size njmax=\"10\"/>"), "tight.xml");
   EXPECT_NE(m, nullptr);
 }
+
+namespace workcell::mujoco {
+namespace {
+
+// Tests that a named geom is given by its name and an unnamed one by its body and its place there.
+TEST(GeomLabel, UnnamedGeomsAreNamedByBodyAndIndex) {
+  const ModelPtr m = compileModel(
+      "<mujoco><worldbody><body name=\"link7\"><geom name=\"pad\" size=\"0.01\"/><geom size=\"0.01\"/>"
+      "<geom size=\"0.02\"/></body><body><geom size=\"0.01\"/></body></worldbody></mujoco>",
+      "labels.xml");
+  EXPECT_EQ(geomLabel(m.get(), 0), "pad");
+  EXPECT_EQ(geomLabel(m.get(), 2), "link7, geom 2");
+  EXPECT_EQ(geomLabel(m.get(), 3), "body 2, geom 0");
+  EXPECT_EQ(geomLabel(m.get(), 99), "geom 99");
+}
+
+}  // namespace
+}  // namespace workcell::mujoco

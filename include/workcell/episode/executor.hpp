@@ -64,6 +64,13 @@ class Executor {
   virtual const bt::Clock& clock() const = 0;
   /// The duration the executor expects for task on worker (T_ij), before running it.
   virtual double estimate(const std::string& task, const std::string& worker) const = 0;
+  /// Why estimate() found no way for worker to do task (its value is not finite): "out of reach by 0.12 m",
+  /// "the path collides ..."; empty when the executor gives no reason.
+  virtual std::string cannotDo(const std::string& task, const std::string& worker) const {
+    (void)task;
+    (void)worker;
+    return {};
+  }
   /// Starts task on worker now; an error message when it cannot start.
   virtual std::optional<std::string> start(const std::string& task, const std::string& worker) = 0;
   /// The progress of a started task; asserts the task was started.

@@ -41,6 +41,8 @@ class RoleAllocator : public bt::ControlNode {
   std::optional<std::string> tickChild(std::size_t k);
   // whether worker i's cost is the executor's estimate (costs: estimate, a robot)
   bool estimated(int worker) const;
+  // for each worker of the job, why it cannot do task: not capable, or the executor's reason
+  std::string whyNobody(const std::string& task) const;
   // builds problem_ for the children `tasks` with these budget limits
   void buildProblem(const std::vector<int>& tasks, const std::vector<double>& limits);
   // sets availability_ from the worker board and the executor's observed progress

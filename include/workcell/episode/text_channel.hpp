@@ -37,6 +37,7 @@ class TextChannelExecutor final : public Executor {
   }
   const bt::Clock& clock() const override { return clock_; }
   double estimate(const std::string& task, const std::string& worker) const override;
+  std::string cannotDo(const std::string& task, const std::string& worker) const override;
   std::optional<std::string> start(const std::string& task, const std::string& worker) override;
   TaskProgress progress(const std::string& task) const override;
   void halt(const std::string& task) override;

@@ -33,6 +33,7 @@ class LiveExecutor final : public episode::Executor {
   std::string_view name() const override { return inner_->name(); }
   const bt::Clock& clock() const override { return clock_; }
   double estimate(const std::string& task, const std::string& worker) const override;
+  std::string cannotDo(const std::string& task, const std::string& worker) const override;
   std::optional<std::string> start(const std::string& task, const std::string& worker) override;
   episode::TaskProgress progress(const std::string& task) const override;
   void halt(const std::string& task) override;

@@ -67,6 +67,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   /// The planned duration of the task's primitives on the robot from its starting pose (cached); NaN
   /// when the robot cannot do it (no IK solution, say).
   double estimate(const std::string& task, const std::string& worker) const override;
+  std::string cannotDo(const std::string& task, const std::string& worker) const override;
   std::optional<std::string> start(const std::string& task, const std::string& worker) override;
   episode::TaskProgress progress(const std::string& task) const override;
   void halt(const std::string& task) override;
@@ -140,6 +141,8 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::map<std::string, std::string> busy_;             // worker -> running task
   std::map<std::string, Running> tasks_;
   mutable std::map<std::pair<std::string, std::string>, double> estimates_;
+  // why a robot's estimate found no plan, by (task, worker)
+  mutable std::map<std::pair<std::string, std::string>, std::string> plan_failures_;
   // the planned steps behind each robot estimate, for the expected waits at shared zones
   mutable std::map<std::pair<std::string, std::string>, std::vector<PlannedStep>> schedules_;
   // when a schedule's tool is in zone k: [from, to) intervals, the exit motion included; a schedule
