@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -7,6 +8,7 @@
 #include "workcell/sim/arm.hpp"
 #include <iomanip>
 #include <sstream>
+#include "workcell/mujoco/geometry.hpp"
 #include "workcell/mujoco/names.hpp"
 #include "workcell/sim/mujoco_handles.hpp"
 
@@ -194,6 +196,28 @@ void Arm::bind(const Binding& b) {
   std::vector<int> joints;
   for (const std::string& joint : b.joints) joints.push_back(mj_name2id(model_, mjOBJ_JOINT, joint.c_str()));
   bindReachEnvelope(d.get(), joints);
+  // how far behind the tcp, along the approach axis, the hand's own geometry begins: the collision geoms
+  // fixed to the last arm joint's body, fingers and what hangs from them excepted
+  {
+    const int wrist = model_->jnt_bodyid[mj_name2id(model_, mjOBJ_JOINT, b.joints.back().c_str())];
+    auto hand = [&](int body) {
+      for (int at = body; at > 0; at = model_->body_parentid[at]) {
+        for (int j = model_->body_jntadr[at]; j >= 0 && j < model_->body_jntadr[at] + model_->body_jntnum[at]; ++j) {
+          if (std::find(qpos_.begin(), qpos_.end(), model_->jnt_qposadr[j]) == qpos_.end()) return false;
+        }
+        if (at == wrist) return true;
+      }
+      return false;
+    };
+    const double* tcp = d->site_xpos + 3 * tcp_site_;
+    const double z[3] = {d->site_xmat[9 * tcp_site_ + 2], d->site_xmat[9 * tcp_site_ + 5], d->site_xmat[9 * tcp_site_ + 8]};
+    double front = -std::numeric_limits<double>::infinity();
+    for (int g = 0; g < model_->ngeom; ++g) {
+      if ((model_->geom_contype[g] | model_->geom_conaffinity[g]) == 0 || !hand(model_->geom_bodyid[g])) continue;
+      front = std::max(front, mujoco::geomSupport(model_, d.get(), g, z) - (tcp[0] * z[0] + tcp[1] * z[1] + tcp[2] * z[2]));
+    }
+    palm_clearance_ = -front;
+  }
   // the direction the first finger opens in, as an angle about the tool axis from the tool frame's x:
   // a grasp's yaw is that of the fingers, whatever way the hand is mounted (modulo a half turn)
   finger_yaw_ = 0;

@@ -1,9 +1,12 @@
 #include "workcell/sim/primitives.hpp"
-#include "workcell/sim/joint_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <variant>
+
+#include "workcell/mujoco/geometry.hpp"
+#include "workcell/sim/joint_planner.hpp"
 
 namespace workcell::sim {
 
@@ -14,6 +17,7 @@ constexpr double kOpenWidth = 0.04;       // finger opening when open, unless th
 constexpr double kLinearSpeed = 0.15;     // m/s for straight-line approach and retreat
 constexpr double kLostDistance = 0.02;    // a carried part that drifts this far from its grasp has slipped
 constexpr double kClearance = 0.15;       // metres the tool rises above both ends to go round a collision
+constexpr double kPalmMargin = 0.005;     // metres between a grasped part's top and the palm
 constexpr double kReplanInterval = 0.1;  // seconds between looks while another arm is in the way
 constexpr double kBlockedLimit = 30;      // seconds an arm waits for another arm to clear its way
 
@@ -36,6 +40,7 @@ struct Step {
   double duration = 0;  // planned (kWait, kPress: exact)
   double force = 0;     // kPress: newtons, pushing down
   std::string part;     // kClose: the part to hold
+  double raise = 0;     // kClose: how much higher than the job says the part is taken
   std::string what;     // for messages
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // kPath: where the tool centre point ends
   bool gate_passed = false;                          // kPath: the gate let it go
@@ -97,6 +102,7 @@ struct PrimitiveRunner::Impl {
   double last_opening;
   // the part held, and where it sat in the tool frame when grasped
   std::string held;
+  double held_raise = 0;  // how much higher than its job says the held part was taken (kPalmMargin)
   Eigen::Vector3d held_offset = Eigen::Vector3d::Zero();
   double stable_since = -1;
   double previous_opening = -1;
@@ -143,6 +149,17 @@ struct PrimitiveRunner::Impl {
       }
     }
     return std::nullopt;
+  }
+
+  // the highest point of a part's geoms as they are now (-infinity for an unknown part)
+  static double partTop(const PrimitiveWorld& w, const std::string& part) {
+    const int body = w.partBody(part);
+    double top = -std::numeric_limits<double>::infinity();
+    const double up[3] = {0, 0, 1};
+    for (int g = 0; body >= 0 && g < w.model->ngeom; ++g) {
+      if (w.model->geom_bodyid[g] == body) top = std::max(top, mujoco::geomSupport(w.model, w.data, g, up));
+    }
+    return top;
   }
 
   // expands the primitives into steps from q0; nullopt with a reason when one cannot be planned
@@ -270,6 +287,7 @@ struct PrimitiveRunner::Impl {
       if (auto why = outOfReach(w)) return fail(*why);
     }
     std::string held_part = held;
+    double held_raise = this->held_raise;
     const std::string no_gripper = "robot '" + arm.name() + "' has no gripper";
     for (const job::Primitive& step : specs) {
       if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
@@ -283,13 +301,19 @@ struct PrimitiveRunner::Impl {
         if (!at) return fail("pick: unknown part '" + pk->part + "'");
         // the open fingers must reach round the part: when they would go into a fixture at the grasp, the
         // grasp turned a quarter about the tool axis is taken if its fingers are clear
-        const auto [above, grasp] = pickPoses(*at, *pk, arm.fingerYaw());
+        auto [above, grasp] = pickPoses(*at, *pk, arm.fingerYaw());
+        // a part taller than the fingers reach up from the grasp is taken higher, the palm clear of its top
+        const double top = partTop(w, pk->part);
+        const double raised = std::max(0.0, top + kPalmMargin - arm.palmClearance() - grasp.position.z());
+        grasp.position.z() += raised;
         gripper(Step::kOpen, "", "open");
         if (!jointMoveTo(above, "pick: approach " + pk->part)) return std::nullopt;
         if (!lineTo(grasp, "pick: descend to " + pk->part)) return std::nullopt;
         gripper(Step::kClose, pk->part, "grasp " + pk->part);
+        out.back().raise = raised;
         if (!lineTo(above, "pick: lift " + pk->part)) return std::nullopt;
         held_part = pk->part;
+        held_raise = raised;
       } else if (const auto* pl = std::get_if<job::PlacePrimitive>(&step)) {
         std::optional<Eigen::Vector3d> at;
         if (!pl->slot.empty()) {
@@ -299,7 +323,10 @@ struct PrimitiveRunner::Impl {
           at = toEigen(*pl->position);
         }
         if (!at) return fail("place: expected 'slot: NAME' or 'position: \"x y z\"'");
-        const auto [above, down] = placePoses(*at, *pl, arm.fingerYaw());
+        auto [above, down] = placePoses(*at, *pl, arm.fingerYaw());
+        // a part taken higher up is let go as much higher, so that it meets the slot as planned
+        above.position.z() += held_raise;
+        down.position.z() += held_raise;
         if (!jointMoveTo(above, "place: approach slot")) return std::nullopt;
         if (!lineTo(down, "place: descend into slot")) return std::nullopt;
         gripper(Step::kOpen, "", "release");
@@ -534,8 +561,10 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
             if (offset.norm() > 0.05) return failed(s.what + ": the gripper closed on something else");
             m.held = s.part;
             m.held_offset = offset;
+            m.held_raise = s.raise;
           } else {
             m.held.clear();
+            m.held_raise = 0;
           }
           done = true;
         } else if (t > 3) {

@@ -159,6 +159,10 @@ class Arm {
   /// in, within a half turn of 0 (0 for the shipped grippers and without fingers): a grasp at yaw y turns
   /// the tool by y + fingerYaw(), so that its fingers open along the world direction at y.
   double fingerYaw() const { return finger_yaw_; }
+  /// How far behind the tcp, along the approach axis, the hand begins [m]: the collision geometry fixed
+  /// to the last arm joint's body, fingers excepted (+infinity when there is none). A part taller than
+  /// this above the grasp point would be pressed by the palm.
+  double palmClearance() const { return palm_clearance_; }
   /// The tcp site's id.
   int tcpSite() const { return tcp_site_; }
   /// The world positions of the arm's link frames from the base to the tool, for separation monitoring.
@@ -208,6 +212,7 @@ class Arm {
   std::vector<int> actuator_;
   std::vector<Finger> fingers_;
   double finger_yaw_ = 0;
+  double palm_clearance_ = 0;
   int tcp_site_ = -1;
   std::vector<int> chain_bodies_;
   Eigen::Vector3d reach_origin_ = Eigen::Vector3d::Zero();  // the first joint's anchor in the world
