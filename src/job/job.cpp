@@ -258,7 +258,7 @@ class Reader : public YamlReader {
   RobotModel readModel(const YAML::Node& n, const std::string& path, const Job& job) {
     (void)job;
     expectMap(n, path, "a map {urdf or mjcf, tool, gripper}");
-    onlyKeys(n, path, {"urdf", "mjcf", "tool", "tcp_offset", "tcp_rpy", "base", "gripper", "fingers"});
+    onlyKeys(n, path, {"urdf", "mjcf", "tool", "tcp_offset", "tcp_rpy", "base", "gripper", "fingers", "ready"});
     RobotModel m;
     m.source = source(n, path);
     if (n["urdf"] && n["mjcf"]) fail(n["mjcf"], path + ".mjcf", "both urdf and mjcf given; expected one of them");
@@ -281,6 +281,16 @@ class Reader : public YamlReader {
         if (std::abs(c) > 360) fail(n["tcp_rpy"], path + ".tcp_rpy", "expected [roll, pitch, yaw] in degrees, each within 360");
       }
       m.tcp_rpy = v;
+    }
+    if (const YAML::Node ready = n["ready"]) {
+      if (!ready.IsSequence() || ready.size() < 4 || ready.size() > 7) {
+        fail(ready, path + ".ready", "expected the ready pose as a list of 4 to 7 joint angles in radians, base to tool");
+      }
+      for (std::size_t k = 0; k < ready.size(); ++k) {
+        const double q = number(ready[k], path + ".ready[" + std::to_string(k) + "]");
+        if (std::abs(q) > 4 * M_PI) fail(ready[k], path + ".ready[" + std::to_string(k) + "]", "expected an angle in radians, within two turns");
+        m.ready.push_back(q);
+      }
     }
     if (n["gripper"]) {
       m.gripper = text(n["gripper"], path + ".gripper");

@@ -12,6 +12,7 @@ std::string_view toString(ContactClass c) {
     case ContactClass::kRobotHuman: return "robot_human";
     case ContactClass::kHumanHuman: return "human_human";
     case ContactClass::kPartFixture: return "part_fixture";
+    case ContactClass::kRobotSelf: return "robot_self";
   }
   return "?";
 }
@@ -45,7 +46,10 @@ void ContactMonitor::observe(const mjData* d, const std::vector<bool>& moving) {
     const Role a = roles_[static_cast<std::size_t>(con.geom1)], b = roles_[static_cast<std::size_t>(con.geom2)];
     const auto is = [&](Role x, Role y) { return (a == x && b == y) || (a == y && b == x); };
     std::optional<ContactClass> cls;
-    if (is(Role::kRobot, Role::kRobot)) cls = ContactClass::kRobotRobot;
+    if (is(Role::kRobot, Role::kRobot)) {
+      const bool same = arm_[static_cast<std::size_t>(con.geom1)] == arm_[static_cast<std::size_t>(con.geom2)];
+      cls = same ? ContactClass::kRobotSelf : ContactClass::kRobotRobot;
+    }
     else if (is(Role::kRobot, Role::kFixture)) cls = ContactClass::kRobotFixture;
     else if (is(Role::kRobot, Role::kHuman)) cls = ContactClass::kRobotHuman;
     else if (is(Role::kHuman, Role::kHuman)) cls = ContactClass::kHumanHuman;

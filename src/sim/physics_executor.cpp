@@ -4,6 +4,7 @@
 
 #include "workcell/episode/nominal_executor.hpp"
 #include "workcell/mujoco/names.hpp"
+#include "workcell/sim/joint_planner.hpp"
 #include "workcell/sim/scene_check.hpp"
 
 #include <chrono>
@@ -189,29 +190,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     }
     if (contacts_->role(g) == ContactMonitor::Role::kRobot) arm_geoms_[arm_order_[static_cast<std::size_t>(contacts_->armOf(g))]].push_back(g);
   }
-  // each arm starts in a ready pose: the tool 0.35 m above the table, 0.4 m in front of its base
-  mj_forward(m, data_.get());
-  for (const auto& [name, arm] : arms_) {
-    const job::Worker* w = job.findWorker(name);
-    const double yaw = (*w->mount)[3] * M_PI / 180;
-    Pose ready;
-    ready.position = Eigen::Vector3d((*w->mount)[0] + 0.4 * std::cos(yaw), (*w->mount)[1] + 0.4 * std::sin(yaw),
-                                     (*w->mount)[2] + 0.35);
-    ready.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-    mj_copyData(scratch_.get(), m, data_.get());
-    const IkResult ik = arm->inverseKinematics(scratch_.get(), ready, arm->jointPositions(data_.get()), true);
-    if (!ik.ok) {
-      job.fail(w->source.at("mount"), "robot '" + name + "' cannot reach its ready pose from this mount (" + ik.reason +
-                                          "); expected a mount from which the tool reaches 0.4 m in front of the base");
-    }
-    const std::vector<std::string>& joints = scene->arms()[armIndex(spec, name)].arm_joints;
-    for (std::size_t j = 0; j < joints.size(); ++j) {
-      const int id = mj_name2id(m, mjOBJ_JOINT, joints[j].c_str());
-      data_->qpos[m->jnt_qposadr[id]] = ik.q[static_cast<Eigen::Index>(j)];
-    }
-    home_[name] = ik.q;
-  }
-  mj_forward(m, data_.get());
+  placeArmsAtTheirReadyPoses(spec, scene->arms());
   // shared zones: box sites named zone_NAME, fixed in the world
   for (int site = 0; site < m->nsite; ++site) {
     const char* name = mj_id2name(m, mjOBJ_SITE, site);
@@ -227,6 +206,75 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
 }
 
 PhysicsExecutor::~PhysicsExecutor() = default;
+
+void PhysicsExecutor::placeArmsAtTheirReadyPoses(const SceneSpec& spec, const std::vector<RobotMjcf>& arms) {
+  const mjModel* m = model_.get();
+  mj_forward(m, data_.get());
+  for (const auto& [name, arm] : arms_) {
+    const job::Worker* w = job_.findWorker(name);
+    const RobotMjcf& meta = arms[armIndex(spec, name)];
+    Eigen::VectorXd q;
+    // the job's ready pose, else the tool 0.35 m above the table and 0.4 m in front of the base, pointing
+    // down, solved from the model's home keyframe (its posture: elbow up, wrist turned) when it has one.
+    // The keyframe itself is a pose for the arm alone, not for a cell: as the ready pose, the Menagerie
+    // UR5e's pressed the other arm and the iiwa14's reached into the person's way
+    const bool given = w->model && !w->model->ready.empty();
+    if (given) {
+      const std::vector<double>& ready = w->model->ready;
+      const job::Source at = w->model->source.at("ready");
+      const std::string what = "ready";
+      if (static_cast<int>(ready.size()) != arm->dofs()) {
+        job_.fail(at, "robot '" + name + "': " + what + " has " + std::to_string(ready.size()) + " angles; expected " +
+                          std::to_string(arm->dofs()) + ", one per arm joint");
+      }
+      q = Eigen::Map<const Eigen::VectorXd>(ready.data(), static_cast<Eigen::Index>(ready.size()));
+      for (int k = 0; k < arm->dofs(); ++k) {
+        if (q[k] < arm->lowerLimits()[k] - 1e-9 || q[k] > arm->upperLimits()[k] + 1e-9) {
+          job_.fail(at, "robot '" + name + "': " + what + " puts joint " +
+                            meta.arm_joints[static_cast<std::size_t>(k)].substr(meta.prefix.size()) +
+                            " outside its limits");
+        }
+      }
+    } else {
+      const double yaw = (*w->mount)[3] * M_PI / 180;
+      Pose ready;
+      ready.position = Eigen::Vector3d((*w->mount)[0] + 0.4 * std::cos(yaw), (*w->mount)[1] + 0.4 * std::sin(yaw),
+                                       (*w->mount)[2] + 0.35);
+      ready.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+      mj_copyData(scratch_.get(), m, data_.get());
+      Eigen::VectorXd seed = arm->jointPositions(data_.get());
+      if (static_cast<int>(meta.home.size()) == arm->dofs()) {
+        seed = Eigen::Map<const Eigen::VectorXd>(meta.home.data(), static_cast<Eigen::Index>(meta.home.size()));
+      }
+      const IkResult ik = arm->inverseKinematics(scratch_.get(), ready, seed, true);
+      if (!ik.ok) {
+        job_.fail(w->source.at("mount"), "robot '" + name + "' cannot reach its ready pose from this mount (" +
+                                             ik.reason + "); expected a mount from which the tool reaches 0.4 m in front of the base");
+      }
+      q = ik.q;
+      // a ready pose with a link in the table or a fixture is searched for a clear one near it
+      mj_copyData(scratch_.get(), m, data_.get());
+      if (arm->collisionAt(scratch_.get(), q)) {
+        const IkResult clear = clearInverseKinematics(*arm, scratch_.get(), ready, q, 24);
+        if (clear.ok && !arm->collisionAt(scratch_.get(), clear.q)) q = clear.q;
+      }
+    }
+    arm->setJointPositions(data_.get(), q);
+    home_[name] = q;
+  }
+  mj_forward(m, data_.get());
+  // a ready pose must be clear of the fixtures and of the other arms at theirs
+  for (const auto& [name, arm] : arms_) {
+    mj_copyData(scratch_.get(), m, data_.get());
+    if (auto hit = arm->collisionAt(scratch_.get(), home_.at(name))) {
+      const job::Worker* w = job_.findWorker(name);
+      const bool ready = w->model && !w->model->ready.empty();
+      job_.fail(ready ? w->model->source.at("ready") : w->source.at("mount"),
+                "robot '" + name + "': its ready pose collides (" + *hit + "); expected " +
+                    (ready ? "a ready pose" : "a mount, or a model ready: pose,") + " with every link clear of the cell");
+    }
+  }
+}
 
 void PhysicsExecutor::planAroundOthers(const std::string& person) {
   if (humans_.size() < 2) return;

@@ -253,6 +253,7 @@ class MjcfImporter {
       if (k.tag == "default") readDefault(k, "");
     }
     collectSections();
+    numberJoints();
     Node base = takeBase();
     expandBody(base, inherited_class_);
     translateForThisMujoco(base, "body");
@@ -261,10 +262,12 @@ class MjcfImporter {
     std::vector<Node*> path = findTool(base);
     classifyJoints(base, path);
     readActuators();
+    readHome();
     prepareAssets(base);
     handleGeoms(base, false);
     computeMass(base);
     keepEqualitiesAndContacts(base);
+    excludeWhatTheModelNeverCollides();
     emitArm();
 
     prefixNames(base);
@@ -416,6 +419,9 @@ class MjcfImporter {
       } else if (k.tag == "tendon") {
         for (Node& c : k.kids) tendons_.push_back(std::move(c));
         dropped.insert("tendon");
+      } else if (k.tag == "keyframe") {
+        // the "home" key is the arm's ready pose (readHome); the others have no use here
+        for (Node& c : k.kids) keys_.push_back(std::move(c));
       } else if (k.tag == "contact") {
         for (Node& c : k.kids) {
           if (c.tag == "exclude") {
@@ -431,6 +437,46 @@ class MjcfImporter {
     if (!dropped.empty()) {
       warn("left out: " + joinNames(std::vector<std::string>(dropped.begin(), dropped.end())) +
            " (actuators are rebuilt for the arm and its fingers)");
+    }
+  }
+
+  // each joint's address in the whole model's qpos, in document order, for reading keyframes
+  void numberJoints() {
+    int address = 0;
+    std::function<void(const Node&)> walk = [&](const Node& n) {
+      for (const Node& k : n.kids) {
+        if (k.tag == "freejoint" || (k.tag == "joint" && k.value("type") == "free")) {
+          address += 7;
+        } else if (k.tag == "joint") {
+          if (k.get("name")) joint_address_[k.value("name")] = address;
+          address += k.value("type") == "ball" ? 4 : 1;
+        } else if (k.tag == "body") {
+          walk(k);
+        }
+      }
+    };
+    Node w;
+    w.kids = world_;
+    walk(w);
+  }
+
+  // the arm joints' angles in the "home" keyframe
+  void readHome() {
+    for (const Node& key : keys_) {
+      if (key.tag != "key" || key.value("name") != "home" || key.get("qpos") == nullptr) continue;
+      const std::vector<double> q = numbers(key.value("qpos"));
+      std::vector<double> home;
+      for (const Node* j : chain_) {
+        const auto it = joint_address_.find(j->value("name"));
+        if (it == joint_address_.end() || it->second >= static_cast<int>(q.size())) {
+          warn(key.where() + ": keyframe 'home' has no value for joint '" + j->value("name") + "'; not used");
+          return;
+        }
+        const double v = q[static_cast<std::size_t>(it->second)];
+        if (!std::isfinite(v)) fail(key, "qpos holds a value that is not a finite number");
+        home.push_back(v);
+      }
+      out_.home = std::move(home);
     }
   }
 
@@ -953,6 +999,8 @@ class MjcfImporter {
       if (f.body == &body) finger = &f;
     }
     in_finger = in_finger || finger != nullptr;
+    bool has_visual = false;
+    std::vector<Node*> collision;
     for (Node& k : body.kids) {
       if (k.tag == "body") {
         handleGeoms(k, in_finger);
@@ -963,6 +1011,11 @@ class MjcfImporter {
       const int conaffinity = integerOf(k, "conaffinity", "1");
       const int group = integerOf(k, "group", "0");
       const bool visual = (contype == 0 && conaffinity == 0) || group == 1 || group == 2;
+      has_visual = has_visual || visual;
+      if (!visual) {
+        collision.push_back(&k);
+        if (const auto* name = body.get("name")) own_bits_[*name].emplace_back(contype, conaffinity);
+      }
       if (visual) {
         k.set("conaffinity", "0");
         k.set("contype", "0");
@@ -981,6 +1034,27 @@ class MjcfImporter {
         k.set("contype", std::to_string(contact_bits::kArm));
         k.set("conaffinity", std::to_string(contact_bits::kArmAffinity));
         k.set("group", "3");
+      }
+    }
+    // a body that has no visual geom is drawn as its collision geometry
+    if (!has_visual) {
+      for (Node* k : collision) k->set("group", "2");
+    }
+  }
+
+  // link pairs whose geoms the model's own contact bits never let collide stay apart in the scene too
+  void excludeWhatTheModelNeverCollides() {
+    for (auto a = own_bits_.begin(); a != own_bits_.end(); ++a) {
+      for (auto b = std::next(a); b != own_bits_.end(); ++b) {
+        bool collide = false;
+        for (const auto& [ta, aa] : a->second) {
+          for (const auto& [tb, ab] : b->second) collide = collide || (ta & ab) != 0 || (tb & aa) != 0;
+        }
+        if (collide) continue;
+        Node x;
+        x.tag = "exclude";
+        x.attrs = {{"body1", a->first}, {"body2", b->first}};
+        excludes_.push_back(std::move(x));
       }
     }
   }
@@ -1283,12 +1357,15 @@ class MjcfImporter {
   std::set<std::string> dropped_attrs_;              // "tag attribute" left out, warned once each
   std::map<std::string, double> joint_force_limit_;  // a joint's actuatorfrcrange [N m or N]
   int gravcomp_bodies_ = 0;
+  // each named body's collision geoms' own (contype, conaffinity), before the workcell's bits replace them
+  std::map<std::string, std::vector<std::pair<int, int>>> own_bits_;
   std::string eulerseq_ = "xyz";
   std::string meshdir_, texturedir_, assetdir_;
   std::map<std::string, DefaultClass> classes_;
   std::string root_class_ = "main";
   std::string inherited_class_;
-  std::vector<Node> world_, assets_, model_actuators_, equalities_, tendons_, excludes_;
+  std::vector<Node> world_, assets_, model_actuators_, equalities_, tendons_, excludes_, keys_;
+  std::map<std::string, int> joint_address_;  // joint name -> qpos address in the whole model
   std::vector<Node*> chain_;
   std::string tool_body_;  // the body of the tool (a site's body when tool: names a site), unprefixed
   Eigen::Vector3d tcp_pos_ = Eigen::Vector3d::Zero();  // the tcp frame in the tool body

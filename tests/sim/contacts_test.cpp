@@ -82,6 +82,35 @@ TEST(ContactMonitorTest, ClassifiesPairsAndKeepsTheDeepest) {
   EXPECT_EQ(toString(ContactClass::kPartFixture), "part_fixture");
 }
 
+// Tests that two links of one arm touching are counted as robot_self, and two arms touching as
+// robot_robot.
+TEST(ContactMonitorTest, SelfContactsHaveTheirOwnClass) {
+  const ModelPtr m = mujoco::compileModel(R"(
+<mujoco>
+  <worldbody>
+    <body name="arm_a" pos="0 0 1">
+      <geom name="a0" type="sphere" size="0.05"/>
+      <body name="a1" pos="0 0 0.08"><joint type="hinge" axis="1 0 0"/><geom name="a1g" type="sphere" size="0.05"/></body>
+    </body>
+    <body name="arm_b" pos="1 0 1">
+      <geom name="b0" type="sphere" size="0.05"/>
+      <body name="b1" pos="-0.91 0 0"><joint type="hinge" axis="1 0 0"/><geom name="b1g" type="sphere" size="0.05"/></body>
+    </body>
+  </worldbody>
+</mujoco>)", "self.xml");
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  ContactMonitor monitor(m.get(), {mj_name2id(m.get(), mjOBJ_BODY, "arm_a"), mj_name2id(m.get(), mjOBJ_BODY, "arm_b")},
+                         {}, {});
+  monitor.observe(d.get(), {false, false});
+  // a0 and a1g overlap by 2 cm (their parent-child pair is not filtered: arm_a is fixed to the world);
+  // and arm b's b1g reaches 1 cm into a0
+  EXPECT_EQ(monitor.figure(ContactClass::kRobotSelf).steps, 1);
+  EXPECT_NEAR(monitor.figure(ContactClass::kRobotSelf).max_penetration, 0.02, 1e-9);
+  EXPECT_EQ(monitor.figure(ContactClass::kRobotRobot).steps, 1);
+  EXPECT_EQ(toString(ContactClass::kRobotSelf), "robot_self");
+}
+
 // Tests that a job's physics settings reach the model an episode simulates, and that a job without
 // them keeps the scene's own (implicit, 2 ms in the shipped workcell).
 TEST(PhysicsSettingsTest, TheJobsIntegratorAndTimestepAreSimulated) {

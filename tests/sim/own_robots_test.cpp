@@ -3,7 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -144,6 +147,73 @@ TEST(OwnRobotsTest, RobotCheckOnEveryModel) {
   // the Panda's links without inertials are reported as repaired
   const RobotReport p = checkRobot(panda, models, 10);
   EXPECT_THAT(p.robot.warnings, ::testing::Contains(::testing::HasSubstr("no mass")));
+}
+
+}  // namespace
+}  // namespace workcell::sim
+
+namespace workcell::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// a copy of the mjcf-job fixture in a fresh folder, with `model_extra` added to the MJCF arm's model
+fs::path mjcfJobWith(const std::string& model_extra) {
+  const fs::path dir = fs::temp_directory_path() / ("workcell_ready_" + std::to_string(std::random_device{}()));
+  fs::create_directories(dir);
+  for (const char* f : {"arm7.xml", "tree.xml"}) fs::copy_file(WORKCELL_FIXTURES_DIR "/robots/mjcf-job/" + std::string(f), dir / f);
+  std::ifstream in(WORKCELL_FIXTURES_DIR "/robots/mjcf-job/job.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string model = "model: {mjcf: arm7.xml, tool: flange_link, gripper: workcell";
+  yaml.replace(yaml.find(model), model.size(), model + model_extra);
+  std::ofstream(dir / "job.yaml") << yaml;
+  return dir;
+}
+
+// the message of the job error a physics executor of the job throws, or "" when none
+std::string readyError(const fs::path& dir) {
+  try {
+    const job::Job job = job::loadJob(dir.string());
+    const PhysicsExecutor ex(job);
+  } catch (const job::JobError& e) {
+    fs::remove_all(dir);
+    return e.what();
+  }
+  fs::remove_all(dir);
+  return "";
+}
+
+// Tests that a job's ready pose that puts a link into the table is refused at load, with the job's line
+// and the colliding pair named.
+TEST(ReadyPoseTest, ReadyPoseInTheTableIsRefusedWithThePair) {
+  const std::string msg = readyError(mjcfJobWith(", ready: [0, 1.6, 0, 1.6, 0, 0, 0]"));
+  EXPECT_THAT(msg, ::testing::HasSubstr("job.yaml:12: workers[0].model.ready: robot 'left': its ready pose collides ("));
+  EXPECT_THAT(msg, ::testing::HasSubstr(" into table_top)"));
+}
+
+// Tests that a ready pose of the wrong length, or outside the joint limits, is refused with its line.
+TEST(ReadyPoseTest, ReadyPoseMustFitTheArm) {
+  EXPECT_THAT(readyError(mjcfJobWith(", ready: [0, 0.3, 0, -1.2, 0, 1.2]")),
+              ::testing::HasSubstr("job.yaml:12: workers[0].model.ready: robot 'left': ready has 6 angles; expected 7"));
+  EXPECT_THAT(readyError(mjcfJobWith(", ready: [0, 2.2, 0, 0, 0, 0, 0]")),
+              ::testing::HasSubstr("ready puts joint joint2 outside its limits"));
+}
+
+// Tests that a clear ready pose is where the arm starts and goes back to, and the job still runs.
+TEST(ReadyPoseTest, GivenReadyPoseIsWhereTheArmWaits) {
+  const fs::path dir = mjcfJobWith(", ready: [0, 1.5, 0, -2.0, 0, 0, 0]");
+  const job::Job job = job::loadJob(dir.string());
+  const PhysicsExecutor ex(job);
+  const auto qpos = [&](const char* joint) { return ex.data()->qpos[ex.model()->jnt_qposadr[mj_name2id(ex.model(), mjOBJ_JOINT, joint)]]; };
+  EXPECT_NEAR(qpos("left_joint2"), 1.5, 1e-9);
+  EXPECT_NEAR(qpos("left_joint4"), -2.0, 1e-9);
+  const episode::RunResult r = runJob(job);
+  EXPECT_TRUE(r.success);
+  ASSERT_TRUE(r.figures.parts_placed);
+  EXPECT_EQ(*r.figures.parts_placed, 2);
+  fs::remove_all(dir);
 }
 
 }  // namespace

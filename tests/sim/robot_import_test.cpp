@@ -574,6 +574,7 @@ struct MjcfArm {
   std::string hand_extra;  // inside the hand body (link7's child)
   std::string j2_attrs;    // on joint j2
   std::string link3_attrs;  // on body link3
+  std::string link5_geom_attrs;  // on link5's collision geom
   std::string defaults_text;  // replaces the defaults file when not empty
 };
 
@@ -620,7 +621,8 @@ void writeMjcfArm(const fs::path& dir, const MjcfArm& a) {
       << "<joint name=\"j" << n << "\" axis=\"" << (k % 2 == 1 ? "0 0 1" : "0 1 0") << "\"" << (k == 2 ? " " + a.j2_attrs : "")
       << (k == 4 ? " range=\"" + angle(d, -120) + " " + angle(d, 10) + "\"" : "") << "/>\n"
       << "<geom name=\"link" << n << "_visual\" class=\"visual\" type=\"mesh\" mesh=\"link\"/>\n"
-      << "<geom name=\"link" << n << "_collision\" class=\"collision\"/>\n";
+      << "<geom name=\"link" << n << "_collision\" class=\"collision\"" << (k == 5 ? " " + a.link5_geom_attrs : "")
+      << "/>\n";
     close += "</body>\n";
   }
   x << "<body name=\"hand\" pos=\"0 0 0.1\">\n<geom name=\"hand_collision\" type=\"box\" size=\"0.04 0.02 0.01\" "
@@ -696,7 +698,8 @@ TEST_F(MjcfImportTest, OwnFingersFromDegreeModel) {
   EXPECT_THAT(r.files[0].name, ::testing::MatchesRegex("p_[0-9a-f]{16}_link\\.stl"));
   EXPECT_TRUE(anyWarning(r, "no velocity limits; the arm joints use 2 rad/s"));
   EXPECT_TRUE(anyWarning(r, "effort of joints j2, j3, j4, j5, j6, j7; using 100 N m"));
-  EXPECT_TRUE(anyWarning(r, "left out: keyframe, option"));
+  EXPECT_TRUE(anyWarning(r, "left out: option"));
+  EXPECT_THAT(r.home, ::testing::ElementsAre(0, 0, 0, 0, 0, 0, 0));
   EXPECT_THAT(r.body, ::testing::Not(HasSubstr("class=")));
   EXPECT_THAT(r.body, ::testing::Not(HasSubstr("light")));
 
@@ -958,6 +961,22 @@ TEST_F(MjcfImportTest, NewerAttributesAreLeftOutWithTheirLine) {
   EXPECT_TRUE(anyWarning(r, (dir_ / "arm.xml").string() + ":"));
   EXPECT_TRUE(anyWarning(r, "camera 'wrist': focal=\"0.002 0.002\" is not a MuJoCo 2.2.2 attribute"));
   compileAndStep(r);
+}
+
+// Tests that link pairs the model's own contact bits keep apart are excluded in the scene, and only those;
+// and that a body without a visual geom is drawn as its collision geometry.
+TEST_F(MjcfImportTest, ModelsOwnContactBitsAreKept) {
+  MjcfArm a;
+  a.link5_geom_attrs = "contype=\"2\" conaffinity=\"2\"";
+  a.hand_extra = "<body name=\"bare\" pos=\"0 0 0.05\"><geom name=\"bare_collision\" type=\"sphere\" size=\"0.01\" "
+                 "mass=\"0.01\" group=\"3\"/></body>\n";
+  const RobotMjcf r = import(mjcfSpec(a, GripperMode::kNone));
+  EXPECT_THAT(r.contacts, HasSubstr("<exclude body1=\"p_link3\" body2=\"p_link5\"/>"));
+  EXPECT_THAT(r.contacts, HasSubstr("<exclude body1=\"p_link5\" body2=\"p_link7\"/>"));
+  EXPECT_THAT(r.contacts, ::testing::Not(HasSubstr("body1=\"p_link3\" body2=\"p_link7\"")));
+  const auto m = compileAndStep(r, 0);
+  EXPECT_EQ(m->geom_group[mj_name2id(m.get(), mjOBJ_GEOM, "p_bare_collision")], 2);
+  EXPECT_EQ(m->geom_group[mj_name2id(m.get(), mjOBJ_GEOM, "p_link3_collision")], 3);
 }
 
 // Tests that a URDF whose root link is "world" (as ROS writes a robot fixed to its cell) imports with

@@ -43,7 +43,7 @@ struct ExecutorFigures {
   std::optional<long> physics_steps;
   std::string fault;              // the simulation fault that ended the episode, when one did
   /// Contacts per class of pair ("robot_robot", "robot_fixture", "robot_human", "human_human",
-  /// "part_fixture"): the deepest penetration [m] and the steps with such a contact.
+  /// "part_fixture", "robot_self"): the deepest penetration [m] and the steps with such a contact.
   struct Contacts {
     std::string pair_class;
     double max_penetration = 0;

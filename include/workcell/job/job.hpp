@@ -44,6 +44,7 @@ struct RobotModel {
   std::string tool;                    ///< the flange or hand link the tool centre point sits on
   std::optional<Vec3> tcp_offset;      ///< the tool centre point in the tool frame [m]
   std::optional<Vec3> tcp_rpy;         ///< the tool centre point's frame turned against the tool frame [deg]
+  std::vector<double> ready;           ///< the arm's ready pose, one angle per arm joint [rad]; empty: the model's
   std::string base;                    ///< the first link of the chain; empty: the root link
   std::string gripper = "workcell";    ///< workcell, own or none
   std::vector<std::string> fingers;    ///< gripper own: the model's finger joints

@@ -11,10 +11,11 @@
 namespace workcell::sim {
 
 /// The classes of contact pairs that summary.json reports.
-enum class ContactClass { kRobotRobot, kRobotFixture, kRobotHuman, kHumanHuman, kPartFixture };
-inline constexpr int kContactClasses = 5;
+/// kRobotRobot is two different arms; kRobotSelf two links of one arm (its own fingers and hand among them).
+enum class ContactClass { kRobotRobot, kRobotFixture, kRobotHuman, kHumanHuman, kPartFixture, kRobotSelf };
+inline constexpr int kContactClasses = 6;
 
-/// "robot_robot", "robot_fixture", "robot_human", "human_human" or "part_fixture".
+/// "robot_robot", "robot_fixture", "robot_human", "human_human", "part_fixture" or "robot_self".
 std::string_view toString(ContactClass c);
 
 /// The largest penetration depth seen in a class [m] and the number of steps with such contacts.

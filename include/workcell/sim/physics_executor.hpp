@@ -168,6 +168,9 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::map<std::string, std::unique_ptr<human::HumanSkillRunner>> stepping_back_;
   // a person's walks go round the fixtures and, from where they stand when a task starts, the others
   void planAroundOthers(const std::string& person);
+  // puts every arm at its ready pose (home_): the job's ready:, the model's home keyframe, or a clear IK
+  // answer for the tool in front of the base; a ready pose that collides is a job error at its line
+  void placeArmsAtTheirReadyPoses(const SceneSpec& spec, const std::vector<RobotMjcf>& arms);
   std::vector<human::Footprint> fixture_footprints_;
   SeparationMonitor monitor_;
   std::vector<std::string> arm_order_;  // the arms in ContactMonitor's order

@@ -97,6 +97,8 @@ struct RobotMjcf {
   std::vector<double> effort_limits;         ///< per arm joint [N m] (= ctrlrange)
   std::vector<double> lower_limits;          ///< per arm joint [rad]
   std::vector<double> upper_limits;          ///< per arm joint [rad]
+  /// The arm joints' angles in the model's "home" keyframe (MJCF), same order; empty when it has none.
+  std::vector<double> home;
   double mass = 0;                           ///< the arm's total mass with its gripper [kg]
 
   GripperMode gripper = GripperMode::kWorkcell;
