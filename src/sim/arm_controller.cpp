@@ -759,6 +759,7 @@ std::optional<JointPath> Arm::planLinearMove(mjData* scratch, const Eigen::Vecto
 void Arm::control(const mjModel* m, mjData* d, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
   // computed torque: tau = M (Kp e + Kd de) + bias, which cancels gravity and the arm's own dynamics
   constexpr double kp = 900, kd = 60;
+  constexpr double kFrictionBand = 1e-3;  // rad of error over which the friction feed-forward fades out
   // this runs every physics step: reuse the buffers
   thread_local std::vector<mjtNum> acc, tau;
   acc.assign(static_cast<std::size_t>(m->nv), 0.0);
@@ -771,6 +772,14 @@ void Arm::control(const mjModel* m, mjData* d, const Eigen::VectorXd& q, const E
   for (std::size_t k = 0; k < dof_.size(); ++k) {
     const int dof = dof_[k];
     double u = tau[static_cast<std::size_t>(dof)] + d->qfrc_bias[dof] + m->dof_damping[dof] * d->qvel[dof];
+    // the model's dry friction (frictionloss) is pushed through in the direction of the commanded motion,
+    // or of the position error once the command stands still: without it the arm stops short of its target
+    if (const double friction = m->dof_frictionloss[dof]; friction > 0) {
+      const Eigen::Index i = static_cast<Eigen::Index>(k);
+      const double err = q[i] - d->qpos[qpos_[k]];
+      const double push = std::abs(qd[i]) > 1e-3 ? (qd[i] > 0 ? 1.0 : -1.0) : std::clamp(err / kFrictionBand, -1.0, 1.0);
+      u += friction * push;
+    }
     const int a = actuator_[k];
     if (m->actuator_ctrllimited[a]) u = std::clamp(u, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
     d->ctrl[a] = u;

@@ -216,5 +216,28 @@ TEST(ReadyPoseTest, GivenReadyPoseIsWhereTheArmWaits) {
   fs::remove_all(dir);
 }
 
+// Tests that an arm whose joints have dry friction (frictionloss 3 N m, as some Menagerie arms have)
+// settles at its targets and kits its part: the controller pushes through the friction.
+TEST(ReadyPoseTest, ArmWithFrictionlossSettles) {
+  const fs::path dir = mjcfJobWith("");
+  std::ifstream in(dir / "arm7.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  int joints = 0;
+  for (std::size_t at = xml.find("<joint name=\"joint"); at != std::string::npos; at = xml.find("<joint name=\"joint", at + 30)) {
+    xml.insert(at + 7, "frictionloss=\"3\" ");
+    ++joints;
+  }
+  ASSERT_EQ(joints, 7);
+  std::ofstream(dir / "arm7.xml") << xml;
+  const job::Job job = job::loadJob(dir.string());
+  const episode::RunResult r = runJob(job);
+  fs::remove_all(dir);
+  EXPECT_TRUE(r.success) << (r.failures.empty() ? "" : r.failures.front().message);
+  ASSERT_TRUE(r.figures.parts_placed);
+  EXPECT_EQ(*r.figures.parts_placed, 2);
+}
+
 }  // namespace
 }  // namespace workcell::sim
