@@ -1,6 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <memory>
 #include <sstream>
 
 #include "workcell/episode/episode.hpp"
@@ -164,6 +166,52 @@ budgets:
   ASSERT_FALSE(r.failures.empty());
   EXPECT_EQ(r.failures.front().kind, "allocation");
   EXPECT_EQ(r.events.parsed().back()["type"], "episode_end");
+}
+
+// an executor that finds no way for robot "arm" to do any task, and says why
+class NoPlanExecutor final : public Executor {
+ public:
+  explicit NoPlanExecutor(std::unique_ptr<Executor> inner) : inner_(std::move(inner)) {}
+  std::string_view name() const override { return inner_->name(); }
+  const bt::Clock& clock() const override { return inner_->clock(); }
+  double estimate(const std::string& task, const std::string& worker) const override {
+    return worker == "arm" ? std::numeric_limits<double>::quiet_NaN() : inner_->estimate(task, worker);
+  }
+  std::string cannotDo(const std::string& task, const std::string& worker) const override {
+    return worker == "arm" ? "pick: out of reach by 0.12 m" : inner_->cannotDo(task, worker);
+  }
+  std::optional<std::string> start(const std::string& task, const std::string& worker) override {
+    return inner_->start(task, worker);
+  }
+  TaskProgress progress(const std::string& task) const override { return inner_->progress(task); }
+  void halt(const std::string& task) override { inner_->halt(task); }
+  double nextEventTime() const override { return inner_->nextEventTime(); }
+  void advanceTo(double t) override { inner_->advanceTo(t); }
+
+ private:
+  std::unique_ptr<Executor> inner_;
+};
+
+// Tests that an infeasible allocation names, per worker, why it cannot do the task: the executor's
+// reason for a robot without an estimate, and "not capable" for the others.
+TEST(EpisodeTest, InfeasibleAllocationSaysWhyPerWorker) {
+  const job::Job job = job::parseJob(R"(job: far
+costs: estimate
+workers: [{name: arm, kind: robot}, {name: ana, kind: human}]
+tasks:
+  - {name: x, duration: {arm: 4}}
+groups: [[x]]
+)", "far.yaml");
+  RunSpec spec;
+  spec.job = &job;
+  spec.tree = standardTree(job);
+  spec.executor = "nominal";
+  spec.policy = "none";
+  spec.wrap = [](std::unique_ptr<Executor> inner) { return std::make_unique<NoPlanExecutor>(std::move(inner)); };
+  const RunResult r = run(spec);
+  EXPECT_FALSE(r.success);
+  EXPECT_THAT(r.failure(), HasSubstr("no worker present in the workcell can do task 'x' ('x': arm: pick: out of reach "
+                                     "by 0.12 m, ana: not capable)"));
 }
 
 // Tests that budgets steer the allocation: the cheap worker would exceed the budget, so the other is used.
