@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "collada.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 
 namespace workcell::sim::detail {
@@ -337,52 +338,86 @@ MeshLibrary::MeshLibrary(std::string prefix, std::string model_file)
     : prefix_(std::move(prefix)), model_file_(std::move(model_file)) {}
 
 std::string MeshLibrary::add(const std::string& path, const std::array<double, 3>& scale, const std::string& link) {
-  const std::string scale_text = mjcf::vec3(scale[0], scale[1], scale[2]);
-  const std::string key = path + "|" + scale_text;
+  if (meshFormat(path).name == "COLLADA") return addCollada(path, scale, link, true).front().first;
+  const std::string key = path + "|" + mjcf::vec3(scale[0], scale[1], scale[2]);
   if (const auto it = asset_by_key_.find(key); it != asset_by_key_.end()) return it->second;
-
-  auto vfs = vfs_name_by_path_.find(path);
-  if (vfs == vfs_name_by_path_.end()) {
-    const std::string bytes = readBytes(path, model_file_, link);
-    if (const std::string problem = meshProblem(bytes, path); !problem.empty()) {
-      throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path + "' " + problem);
-    }
-    // the hash of the bytes in the name makes the scene text change whenever a mesh file does
-    std::ostringstream name;
-    name << prefix_ << std::hex << std::setfill('0') << std::setw(16) << fnv1a64(bytes) << "_" << safeBaseName(path);
-    std::string content = bytes;
-    MeshBounds b;
-    if (meshFormat(path).name == "STL") {
-      if (!isBinaryStl(bytes)) {
-        // MuJoCo 2.2.2 reads binary STL only
-        const std::vector<float> v = asciiStlVertices(bytes);
-        if (v.empty()) {
-          throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path +
-                                   "' is neither binary nor ASCII STL");
-        }
-        content = binaryStl(v);
-      }
-      b = binaryStlBounds(content);
-    } else {
-      b = objBounds(bytes);
-    }
-    file_bounds_[path] = b;
-    vfs = vfs_name_by_path_.emplace(path, name.str()).first;
-    // the same bytes under the same base name from another folder are the same VFS file
-    const bool known = std::any_of(files_.begin(), files_.end(),
-                                   [&](const mujoco::VirtualFile& f) { return f.name == vfs->second; });
-    if (!known) files_.push_back({vfs->second, std::move(content)});
+  if (vfs_name_by_path_.count(path) != 0) return addAsset(path, path, scale);
+  const std::string bytes = readBytes(path, model_file_, link);
+  if (const std::string problem = meshProblem(bytes, path); !problem.empty()) {
+    throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path + "' " + problem);
   }
+  std::string content = bytes;
+  MeshBounds b;
+  if (meshFormat(path).name == "STL") {
+    if (!isBinaryStl(bytes)) {
+      // MuJoCo 2.2.2 reads binary STL only
+      const std::vector<float> v = asciiStlVertices(bytes);
+      if (v.empty()) {
+        throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path + "' is neither binary nor ASCII STL");
+      }
+      content = binaryStl(v);
+    }
+    b = binaryStlBounds(content);
+  } else {
+    b = objBounds(bytes);
+  }
+  addFile(path, path, bytes, std::move(content), b);
+  return addAsset(path, path, scale);
+}
 
-  std::string stem = fs::path(path).stem().string();
+std::vector<std::pair<std::string, std::optional<std::string>>> MeshLibrary::addCollada(
+    const std::string& path, const std::array<double, 3>& scale, const std::string& link, bool merge) {
+  const std::string bytes = readBytes(path, model_file_, link);
+  std::vector<ColladaPart> parts;
+  try {
+    parts = readCollada(bytes, path, merge);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(model_file_ + ": link '" + link + "': " + e.what());
+  }
+  std::vector<std::pair<std::string, std::optional<std::string>>> out;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    // each part is a file of its own in the VFS: an OBJ named after the COLLADA file and its place in it
+    const std::string key = path + (merge ? "#all" : "#" + std::to_string(k));
+    const std::string stem = fs::path(path).stem().string() + (merge ? "" : "_" + std::to_string(k));
+    const std::string as_obj = (fs::path(path).parent_path() / (stem + ".obj")).string();
+    if (vfs_name_by_path_.count(key) == 0) {
+      if (const std::string problem = meshProblem(parts[k].obj, as_obj); !problem.empty()) {
+        throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path + "' " + problem);
+      }
+      const MeshBounds b = objBounds(parts[k].obj);
+      addFile(key, as_obj, parts[k].obj, parts[k].obj, b);
+    }
+    out.emplace_back(addAsset(key, as_obj, scale), parts[k].rgba);
+  }
+  return out;
+}
+
+void MeshLibrary::addFile(const std::string& key, const std::string& named_as, const std::string& bytes,
+                          std::string content, const MeshBounds& bounds) {
+  // the hash of the bytes in the name makes the scene text change whenever a mesh file does
+  std::ostringstream name;
+  name << prefix_ << std::hex << std::setfill('0') << std::setw(16) << fnv1a64(bytes) << "_" << safeBaseName(named_as);
+  file_bounds_[key] = bounds;
+  const auto vfs = vfs_name_by_path_.emplace(key, name.str()).first;
+  // the same bytes under the same base name from another folder are the same VFS file
+  const bool known = std::any_of(files_.begin(), files_.end(),
+                                 [&](const mujoco::VirtualFile& f) { return f.name == vfs->second; });
+  if (!known) files_.push_back({vfs->second, std::move(content)});
+}
+
+std::string MeshLibrary::addAsset(const std::string& key, const std::string& named_as, const std::array<double, 3>& scale) {
+  const std::string scale_text = mjcf::vec3(scale[0], scale[1], scale[2]);
+  const std::string asset_key = key + "|" + scale_text;
+  if (const auto it = asset_by_key_.find(asset_key); it != asset_by_key_.end()) return it->second;
+  std::string stem = fs::path(named_as).stem().string();
   for (char& c : stem) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
   }
   const int use = ++stem_uses_[stem];
   const std::string asset = prefix_ + "mesh_" + stem + (use > 1 ? "_" + std::to_string(use) : "");
-  assets_ += "    <mesh name=\"" + asset + "\" file=\"" + vfs->second + "\" scale=\"" + scale_text + "\"/>\n";
-  asset_by_key_[key] = asset;
-  bounds_[asset] = file_bounds_.at(path);
+  assets_ += "    <mesh name=\"" + asset + "\" file=\"" + vfs_name_by_path_.at(key) + "\" scale=\"" + scale_text + "\"/>\n";
+  asset_by_key_[asset_key] = asset;
+  bounds_[asset] = file_bounds_.at(key);
   return asset;
 }
 

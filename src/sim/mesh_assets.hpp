@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,7 +50,14 @@ class MeshLibrary {
 
   /// Adds (once) the readable mesh at path with a scale and returns its asset name. ASCII STL files are
   /// converted to binary STL, which is all MuJoCo 2.2.2 reads. Throws naming the model file and link.
+  /// A COLLADA file is read through Assimp and added as one OBJ of all its meshes.
   std::string add(const std::string& path, const std::array<double, 3>& scale, const std::string& link);
+
+  /// Adds (once) the meshes of a COLLADA file, each an OBJ of its own (merge: one OBJ of them all), and
+  /// returns each one's asset name with its material's colour ("r g b a") when it has one.
+  std::vector<std::pair<std::string, std::optional<std::string>>> addCollada(const std::string& path,
+                                                                            const std::array<double, 3>& scale,
+                                                                            const std::string& link, bool merge);
 
   /// Bounds of the mesh added as asset (scale not applied).
   const MeshBounds& bounds(const std::string& asset) const { return bounds_.at(asset); }
@@ -60,12 +69,18 @@ class MeshLibrary {
   std::vector<mujoco::VirtualFile> takeFiles() { return std::move(files_); }
 
  private:
+  // a mesh file's bytes (content: what MuJoCo gets) under key, named in the VFS after named_as
+  void addFile(const std::string& key, const std::string& named_as, const std::string& bytes, std::string content,
+               const MeshBounds& bounds);
+  // a <mesh> asset of the file added under key at a scale, once per (key, scale)
+  std::string addAsset(const std::string& key, const std::string& named_as, const std::array<double, 3>& scale);
+
   std::string prefix_;
   std::string model_file_;
   std::string assets_;
   std::vector<mujoco::VirtualFile> files_;
   std::map<std::string, std::string> vfs_name_by_path_;
-  std::map<std::string, MeshBounds> file_bounds_;  // by path
+  std::map<std::string, MeshBounds> file_bounds_;  // by path (a COLLADA part's: path#k)
   std::map<std::string, std::string> asset_by_key_;  // path + scale -> asset name
   std::map<std::string, MeshBounds> bounds_;         // by asset name
   std::map<std::string, int> stem_uses_;

@@ -631,11 +631,12 @@ class UrdfImporter {
         const auto& mesh = static_cast<const urdf::Mesh&>(*col->geometry);
         path = resolveMeshUri(mesh.filename, src.file, link.name, spec_.packages);
         const MeshFormat format = meshFormat(path);
-        if (!format.readable) {
+        if (!format.readable && format.name != "COLLADA") {
           throw std::runtime_error(src.file + ": link '" + link.name + "': collision mesh '" + mesh.filename + "' is " +
                                    format.name + ", which MuJoCo cannot read; convert it to STL or OBJ");
         }
       }
+      // a COLLADA collision mesh is read through Assimp, all its meshes as one
       collisions.push_back(shapeOf(src, *col->geometry, t * toIso(col->origin), link.name, path));
     }
     bool fallback = false;
@@ -646,11 +647,31 @@ class UrdfImporter {
         const auto& mesh = static_cast<const urdf::Mesh&>(*vis->geometry);
         path = resolveMeshUri(mesh.filename, src.file, link.name, spec_.packages);
         const MeshFormat format = meshFormat(path);
+        std::string unreadable = format.name + ", which MuJoCo cannot read";
+        if (format.name == "COLLADA") {
+          // read through Assimp: each of its meshes a geom, in its material's colour (else the URDF's)
+          const std::array<double, 3> scale{mesh.scale.x, mesh.scale.y, mesh.scale.z};
+          try {
+            for (const auto& [asset, colour] : meshes_.addCollada(path, scale, link.name, false)) {
+              Geom g;
+              g.shape = "type=\"mesh\" mesh=\"" + asset + "\"";
+              g.pose = t * toIso(vis->origin);
+              g.rgba = colour ? *colour : rgbaOf(src, *vis);
+              body.visuals.push_back(std::move(g));
+            }
+            continue;
+          } catch (const std::runtime_error& e) {
+            const std::string what = e.what();
+            unreadable = "COLLADA that " + std::string(what.find("no triangles") != std::string::npos
+                                                            ? "holds no triangles"
+                                                            : "Assimp could not read");
+          }
+        }
         if (!format.readable) {
           // shown with the collision geometry instead, one warning per mesh file
           if (warned_meshes_.insert(path).second) {
-            warn(src.file + ": link '" + link.name + "': visual mesh '" + mesh.filename + "' is " + format.name +
-                 ", which MuJoCo cannot read; shown with its collision geometry");
+            warn(src.file + ": link '" + link.name + "': visual mesh '" + mesh.filename + "' is " + unreadable +
+                 "; shown with its collision geometry");
           }
           if (!fallback) {
             for (Geom g : collisions) {

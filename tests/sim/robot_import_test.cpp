@@ -306,42 +306,125 @@ TEST_F(RobotImportTest, UnlistedMimicFingerFollows) {
   EXPECT_EQ(m->njnt, 8);
 }
 
-// Tests that COLLADA visuals fall back to the collision mesh with one warning per .dae file, and that
-// one STL used by two links is one asset and one file.
-TEST_F(RobotImportTest, DaeVisualFallsBackToCollisionWithOneWarningPerFile) {
+// a COLLADA file in millimetres (its <unit>), Z_UP, holding a tetrahedron per colour, each with its own
+// material; a node moves the second one 100 mm along x
+std::string colladaFile(const std::vector<std::string>& colours) {
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+    << "<asset><unit name=\"millimeter\" meter=\"0.001\"/><up_axis>Z_UP</up_axis></asset>\n<library_effects>\n";
+  for (std::size_t k = 0; k < colours.size(); ++k) {
+    x << "<effect id=\"e" << k << "\"><profile_COMMON><technique sid=\"t\"><phong><diffuse><color>" << colours[k]
+      << "</color></diffuse></phong></technique></profile_COMMON></effect>\n";
+  }
+  x << "</library_effects>\n<library_materials>\n";
+  for (std::size_t k = 0; k < colours.size(); ++k) {
+    x << "<material id=\"m" << k << "\"><instance_effect url=\"#e" << k << "\"/></material>\n";
+  }
+  x << "</library_materials>\n<library_geometries>\n";
+  for (std::size_t k = 0; k < colours.size(); ++k) {
+    x << "<geometry id=\"g" << k << "\"><mesh><source id=\"p" << k << "\"><float_array id=\"a" << k
+      << "\" count=\"12\">0 0 0 50 0 0 0 50 0 0 0 50</float_array><technique_common><accessor source=\"#a" << k
+      << "\" count=\"4\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+      << "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source><vertices id=\"v" << k
+      << "\"><input semantic=\"POSITION\" source=\"#p" << k << "\"/></vertices><triangles material=\"s" << k
+      << "\" count=\"4\"><input semantic=\"VERTEX\" source=\"#v" << k << "\" offset=\"0\"/>"
+      << "<p>0 2 1 0 1 3 0 3 2 1 2 3</p></triangles></mesh></geometry>\n";
+  }
+  x << "</library_geometries>\n<library_visual_scenes><visual_scene id=\"s\">\n";
+  for (std::size_t k = 0; k < colours.size(); ++k) {
+    x << "<node id=\"n" << k << "\"><translate>" << 100 * k << " 0 0</translate><instance_geometry url=\"#g" << k
+      << "\"><bind_material><technique_common><instance_material symbol=\"s" << k << "\" target=\"#m" << k
+      << "\"/></technique_common></bind_material></instance_geometry></node>\n";
+  }
+  x << "</visual_scene></library_visual_scenes>\n<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
+  return x.str();
+}
+
+// the largest x of an OBJ's vertices
+double objMaxX(const std::string& obj) {
+  std::istringstream in(obj);
+  double best = -1e9;
+  for (std::string tag; in >> tag;) {
+    if (tag == "v") {
+      double x = 0, y = 0, z = 0;
+      in >> x >> y >> z;
+      best = std::max(best, x);
+    } else {
+      std::string rest;
+      std::getline(in, rest);
+    }
+  }
+  return best;
+}
+
+// Tests that a COLLADA visual mesh is read through Assimp: a geom per mesh in its material's colour, in
+// metres (the file's unit) and placed by its nodes, shown (group 1) and never colliding.
+TEST_F(RobotImportTest, ColladaVisualsKeepTheirShapeAndColours) {
+  writeText(dir_ / "meshes" / "shell.dae", colladaFile({"1 0 0 1", "0 0 1 1"}));
+  const std::string meshy = inertial(1.0) +
+                            "<visual><geometry><mesh filename=\"meshes/shell.dae\"/></geometry></visual>" + boxGeoms();
+  const RobotMjcf r = import(spec(serialArm(6, "", {{2, meshy}})));
+  for (const auto& w : r.warnings) EXPECT_THAT(w, ::testing::Not(HasSubstr("COLLADA")));
+  ASSERT_EQ(r.files.size(), 2u);
+  EXPECT_THAT(r.files[0].name, ::testing::EndsWith("shell_0.obj"));
+  EXPECT_NEAR(objMaxX(r.files[0].content), 0.05, 1e-9);
+  EXPECT_NEAR(objMaxX(r.files[1].content), 0.15, 1e-6);  // Assimp reads floats
+  const auto m = compileAndStep(r);
+  std::vector<std::string> colours;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] != mjGEOM_MESH) continue;
+    EXPECT_EQ(m->geom_group[g], 1);
+    EXPECT_EQ(m->geom_contype[g] | m->geom_conaffinity[g], 0);
+    std::ostringstream c;
+    c << m->geom_rgba[4 * g] << " " << m->geom_rgba[4 * g + 1] << " " << m->geom_rgba[4 * g + 2];
+    colours.push_back(c.str());
+  }
+  EXPECT_THAT(colours, ::testing::ElementsAre("1 0 0", "0 0 1"));
+}
+
+// Tests that a COLLADA collision mesh is read as one mesh of all its parts, and collides.
+TEST_F(RobotImportTest, ColladaCollisionIsOneMesh) {
+  writeText(dir_ / "part.dae", colladaFile({"1 0 0 1", "0 1 0 1"}));
+  const std::string body =
+      inertial(1.0) + "<collision><geometry><mesh filename=\"part.dae\"/></geometry></collision>";
+  const RobotMjcf r = import(spec(serialArm(6, "", {{1, body}})));
+  ASSERT_EQ(r.files.size(), 1u);
+  EXPECT_NEAR(objMaxX(r.files[0].content), 0.15, 1e-6);  // Assimp reads floats
+  const auto m = compileAndStep(r);
+  int colliding = 0;
+  for (int g = 0; g < m->ngeom; ++g) colliding += m->geom_type[g] == mjGEOM_MESH && m->geom_contype[g] != 0 ? 1 : 0;
+  EXPECT_EQ(colliding, 1);
+}
+
+// Tests that a COLLADA visual that cannot be read is shown with the link's collision geometry, with one
+// warning per file that says why.
+TEST_F(RobotImportTest, UnreadableColladaVisualFallsBackToCollision) {
   writeBinaryStl(dir_ / "meshes" / "shell.stl", 0.03f, 0.03f, 0.05f);
   writeText(dir_ / "meshes" / "shell.dae", "<COLLADA/>");
   const std::string meshy = inertial(1.0) +
                             "<visual><geometry><mesh filename=\"meshes/shell.dae\"/></geometry></visual>"
-                            "<collision><origin xyz=\"0 0 0.05\"/><geometry><mesh filename=\"meshes/shell.stl\"/>"
-                            "</geometry></collision>";
+                            "<collision><geometry><mesh filename=\"meshes/shell.stl\"/></geometry></collision>";
   const RobotMjcf r = import(spec(serialArm(6, "", {{2, meshy}, {4, meshy}})));
-  int dae_warnings = 0;
-  for (const auto& w : r.warnings) dae_warnings += w.find("shell.dae") != std::string::npos ? 1 : 0;
-  EXPECT_EQ(dae_warnings, 1);
-  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr(": link 'link2': visual mesh 'meshes/shell.dae' is COLLADA, "
-                                                        "which MuJoCo cannot read; shown with its collision geometry")));
-  ASSERT_EQ(r.files.size(), 1u);
+  int warnings = 0;
+  for (const auto& w : r.warnings) warnings += w.find("shell.dae") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(warnings, 1);
+  EXPECT_THAT(r.warnings, ::testing::Contains(HasSubstr(": link 'link2': visual mesh 'meshes/shell.dae' is COLLADA that "
+                                                        "Assimp could not read; shown with its collision geometry")));
   const auto m = compileAndStep(r);
-  EXPECT_EQ(m->nmesh, 1);
-  // both links show the collision mesh as a visual (group 1) and collide with it (group 3)
-  int visual_meshes = 0, collision_meshes = 0;
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_type[g] != mjGEOM_MESH) continue;
-    (m->geom_group[g] == 1 ? visual_meshes : collision_meshes) += 1;
-  }
+  int visual_meshes = 0;
+  for (int g = 0; g < m->ngeom; ++g) visual_meshes += m->geom_type[g] == mjGEOM_MESH && m->geom_group[g] == 1 ? 1 : 0;
   EXPECT_EQ(visual_meshes, 2);
-  EXPECT_EQ(collision_meshes, 2);
 }
 
-// Tests that a collision mesh MuJoCo cannot read is an error naming the file and the link.
-TEST_F(RobotImportTest, DaeCollisionIsAnError) {
+// Tests that a COLLADA file Assimp cannot read is an error naming the URDF, the link and the file.
+TEST_F(RobotImportTest, BrokenColladaIsAnError) {
   writeText(dir_ / "part.dae", "<COLLADA/>");
   const std::string body =
       inertial(1.0) + "<collision><geometry><mesh filename=\"part.dae\"/></geometry></collision>";
   const RobotModelSpec s = spec(serialArm(6, "", {{1, body}}));
   const std::string what = expectThrow(s);
-  EXPECT_THAT(what, HasSubstr(s.urdf + ": link 'link1': collision mesh 'part.dae' is COLLADA"));
+  EXPECT_THAT(what, HasSubstr(s.urdf + ": link 'link1': COLLADA mesh '"));
+  EXPECT_THAT(what, HasSubstr("part.dae"));
 }
 
 // Tests that ASCII STL, which MuJoCo 2.2.2 cannot read, is converted to binary STL.
