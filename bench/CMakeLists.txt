@@ -20,6 +20,12 @@ if(TARGET workcell::sim)
   target_compile_definitions(workcell_ik_bench PRIVATE WORKCELL_MODELS_DIR_FOR_BENCH="${PROJECT_SOURCE_DIR}/models")
   workcell_warnings(workcell_ik_bench)
 
+  # the joint-space planner (OMPL) per query: median and worst
+  add_executable(workcell_joint_planner_bench joint_planner_bench.cpp)
+  target_link_libraries(workcell_joint_planner_bench PRIVATE workcell::sim benchmark::benchmark)
+  target_compile_definitions(workcell_joint_planner_bench PRIVATE WORKCELL_MODELS_DIR_FOR_BENCH="${PROJECT_SOURCE_DIR}/models")
+  workcell_warnings(workcell_joint_planner_bench)
+
   # planning every (task, arm) estimate of a job whose ten arms may all do every task
   add_executable(workcell_plan_bench plan_bench.cpp)
   target_link_libraries(workcell_plan_bench PRIVATE workcell::sim workcell::episode benchmark::benchmark)

@@ -18,6 +18,7 @@
 #include "workcell/render/recorder_observer.hpp"
 #include "workcell/render/renderer.hpp"
 #include "workcell/report/output_folder.hpp"
+#include "workcell/sim/joint_planner.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #include "workcell/sim/registration.hpp"
 
@@ -67,7 +68,9 @@ int benchPhysics(const std::string& job_path) {
   PhysicsProbe probe;
   episode::RunSpec spec = physicsSpec(job);
   spec.observers.push_back(&probe);
+  const sim::PlanningTime planning_before = sim::planningTime();
   const episode::RunResult result = episode::run(spec);
+  const sim::PlanningTime planning_after = sim::planningTime();
   const double episode_s = probe.seconds;
   const long steps = probe.steps;
   const double sim_s = steps * probe.timestep;
@@ -87,6 +90,12 @@ int benchPhysics(const std::string& job_path) {
   std::printf("  inside the episode: mj_step %.3f s, everything else %.3f s (%.0f%% of the physics)\n",
               probe.physics_seconds, episode_s - probe.physics_seconds,
               100 * (episode_s - probe.physics_seconds) / probe.physics_seconds);
+  const double planning_s = planning_after.sequence_seconds - planning_before.sequence_seconds;
+  const long queries = planning_after.planner_queries - planning_before.planner_queries;
+  std::printf("  planning (IK, paths, the joint-space planner): %.3f s, %.1f%% of the episode (target <= 10%%); "
+              "planner queries %ld, %.3f s\n",
+              planning_s, 100 * planning_s / episode_s, queries,
+              planning_after.planner_seconds - planning_before.planner_seconds);
   std::printf("  real-time factor of the episode: %.1f\n", sim_s / episode_s);
   std::printf("  peak memory: %.1f MB (target < 200 MB)\n", usage.ru_maxrss / 1024.0);
   return result.success ? 0 : 1;

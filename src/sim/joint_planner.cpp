@@ -1,6 +1,8 @@
 // RRT-Connect through OMPL, with MuJoCo as the collision checker, and a deterministic shortcut pass.
 #include "workcell/sim/joint_planner.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -99,7 +101,20 @@ void silenceOmpl() {
   std::call_once(once, [] { ompl::msg::noOutputHandler(); });
 }
 
+std::atomic<long long> sequence_ns{0}, planner_ns{0};
+std::atomic<long> planner_queries{0};
+
 }  // namespace
+
+PlanningTime planningTime() {
+  PlanningTime t;
+  t.sequence_seconds = static_cast<double>(sequence_ns.load()) * 1e-9;
+  t.planner_seconds = static_cast<double>(planner_ns.load()) * 1e-9;
+  t.planner_queries = planner_queries.load();
+  return t;
+}
+
+void addSequencePlanningTime(double seconds) { sequence_ns += static_cast<long long>(seconds * 1e9); }
 
 IkResult clearInverseKinematics(const Arm& arm, mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
                                 int tries) {
@@ -148,6 +163,15 @@ IkResult clearInverseKinematics(const Arm& arm, mjData* scratch, const Pose& tar
 JointPlan planCollisionFree(const Arm& arm, mjData* scratch, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                             const JointPlannerOptions& options) {
   silenceOmpl();
+  // measured for the benchmarks only
+  const auto started = std::chrono::steady_clock::now();
+  struct Tally {
+    std::chrono::steady_clock::time_point from;
+    ~Tally() {
+      planner_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - from).count();
+      ++planner_queries;
+    }
+  } tally{started};
   JointPlan plan;
   const int n = arm.dofs();
   if (auto hit = arm.collisionAt(scratch, q0)) {

@@ -1,6 +1,7 @@
 #include "workcell/sim/primitives.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <variant>
@@ -368,7 +369,9 @@ PrimitiveRunner& PrimitiveRunner::operator=(PrimitiveRunner&&) noexcept = defaul
 std::optional<double> PrimitiveRunner::estimate(const PrimitiveWorld& world, const Eigen::VectorXd& q0,
                                                 std::string* reason, std::vector<PlannedStep>* schedule) const {
   mj_copyData(world.scratch, world.model, world.data);
+  const auto started = std::chrono::steady_clock::now();
   auto steps = impl_->plan(world, q0, reason);
+  addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (!steps) return std::nullopt;
   double total = 0;
   for (const Step& s : *steps) {
@@ -422,6 +425,11 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
   Impl& m = *impl_;
   auto failed = [&](const std::string& why) { return std::optional<PrimitiveOutcome>(PrimitiveOutcome{false, why}); };
   if (m.sequence_start < 0) {
+    // the wall time of planning, for the benchmarks only
+    struct Tally {
+      std::chrono::steady_clock::time_point from = std::chrono::steady_clock::now();
+      ~Tally() { addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count()); }
+    } tally;
     if (m.blocked_since >= 0 && now < m.replan_at) {
       holdArm(m.arm, world, m.last_q, m.last_opening);
       m.waited += dt;

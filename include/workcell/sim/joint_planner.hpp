@@ -45,4 +45,15 @@ JointPlan planCollisionFree(const Arm& arm, mjData* scratch, const Eigen::Vector
 IkResult clearInverseKinematics(const Arm& arm, mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
                                 int tries = 12);
 
+/// Wall time spent planning in this process, for benchmarks only (nothing in an episode reads it).
+struct PlanningTime {
+  double sequence_seconds = 0;  ///< planning primitive sequences (estimates and task starts), planner included
+  double planner_seconds = 0;   ///< in planCollisionFree
+  long planner_queries = 0;
+};
+/// The totals so far; thread-safe.
+PlanningTime planningTime();
+/// Adds to the sequence-planning total (PrimitiveRunner); thread-safe.
+void addSequencePlanningTime(double seconds);
+
 }  // namespace workcell::sim
