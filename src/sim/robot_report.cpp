@@ -60,7 +60,14 @@ std::string defaultToolLink(const RobotModelSpec& spec) {
       best_fixed = fixed;
     }
     if (hinges + fixed > 1000) return;  // no arm is this deep (the import refuses it)
+    // where the chain branches into two or more moving joints, or into one that mimics another, the
+    // hand begins: its fingers are never the arm, hinged or sliding
+    int moving = 0;
     for (const auto& j : link.child_joints) {
+      moving += j->type != urdf::Joint::FIXED && j->type != urdf::Joint::FLOATING && j->type != urdf::Joint::PLANAR ? 1 : 0;
+    }
+    for (const auto& j : link.child_joints) {
+      if (j->type != urdf::Joint::FIXED && (moving > 1 || j->mimic)) continue;
       const auto child = model->getLink(j->child_link_name);
       if (!child) continue;
       const bool hinge = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;

@@ -1077,6 +1077,23 @@ TEST_F(RobotImportTest, WorldRootIsTheMount) {
   EXPECT_EQ(report.robot.arm_joints.size(), 6u);
 }
 
+// Tests that the default tool is the link where the chain branches into the hand, never a finger: with
+// two hinged fingers on the flange, and with one hinged finger that mimics another.
+TEST_F(RobotImportTest, DefaultToolIsNeverAFinger) {
+  const std::string fingers =
+      "<link name=\"finger_a\">" + inertial(0.05) + "</link>\n<link name=\"finger_b\">" + inertial(0.05) + "</link>\n" +
+      revolute("finger_a_joint", "flange", "finger_a", "1 0 0") + "\n" + revolute("finger_b_joint", "flange", "finger_b", "1 0 0") +
+      "\n";
+  RobotModelSpec s = spec(serialArm(6, fingers));
+  EXPECT_EQ(defaultToolLink(s), "flange");
+  const std::string one_mimic = "<link name=\"finger_a\">" + inertial(0.05) + "</link>\n" +
+                                "<joint name=\"finger_a_joint\" type=\"revolute\"><parent link=\"flange\"/><child "
+                                "link=\"finger_a\"/><axis xyz=\"1 0 0\"/><limit lower=\"0\" upper=\"1\" effort=\"5\" "
+                                "velocity=\"1\"/><mimic joint=\"j6\"/></joint>\n";
+  s = spec(serialArm(6, one_mimic));
+  EXPECT_EQ(defaultToolLink(s), "flange");
+}
+
 // Tests that ROS_PACKAGE_PATH is crawled as ROS does: a folder holding a package.xml is the package its
 // <name> gives, whatever the folder is called.
 TEST_F(RobotImportTest, PackageFoundByItsPackageXmlName) {
