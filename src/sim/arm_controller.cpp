@@ -218,12 +218,54 @@ void Arm::bind(const Binding& b) {
     }
     palm_clearance_ = -front;
   }
+  // a hinged finger: its opening in metres is the pad's arc (its distance from the axis times the angle),
+  // and its closed end is the one that brings the pad nearer the tool axis
+  for (Finger& f : fingers_) {
+    if (model_->jnt_type[f.joint] != mjJNT_HINGE) continue;
+    const int body = model_->jnt_bodyid[f.joint];
+    int pad = -1;
+    for (int g = 0; g < model_->ngeom && pad < 0; ++g) {
+      if ((model_->geom_contype[g] | model_->geom_conaffinity[g]) == 0) continue;
+      for (int at = model_->geom_bodyid[g]; at > 0; at = model_->body_parentid[at]) {
+        if (at == body) {
+          pad = g;
+          break;
+        }
+      }
+    }
+    const Eigen::Vector3d anchor(d->xanchor + 3 * f.joint), axis(d->xaxis + 3 * f.joint);
+    auto padOffAxis = [&](double q) {
+      const DataPtr probe = makeData(model_);
+      probe->qpos[f.qpos] = q;
+      mj_kinematics(model_, probe.get());
+      const Eigen::Vector3d p = pad >= 0 ? Eigen::Vector3d(probe->geom_xpos + 3 * pad) : anchor;
+      const Eigen::Vector3d tcp(probe->site_xpos + 3 * tcp_site_);
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(probe->site_xmat + 9 * tcp_site_);
+      const Eigen::Vector3d r = p - tcp;
+      return (r - r.dot(frame.col(2)) * frame.col(2)).norm();
+    };
+    if (pad >= 0) {
+      const Eigen::Vector3d r = Eigen::Vector3d(d->geom_xpos + 3 * pad) - anchor;
+      f.lever = std::max(0.01, (r - r.dot(axis) * axis).norm());
+    } else {
+      f.lever = 0.05;
+    }
+    if (padOffAxis(f.closed) > padOffAxis(f.open)) std::swap(f.closed, f.open);
+    f.direction = f.open >= f.closed ? 1.0 : -1.0;
+  }
   // the direction the first finger opens in, as an angle about the tool axis from the tool frame's x:
   // a grasp's yaw is that of the fingers, whatever way the hand is mounted (modulo a half turn)
   finger_yaw_ = 0;
-  if (!fingers_.empty() && model_->jnt_type[fingers_.front().joint] == mjJNT_SLIDE) {
+  if (!fingers_.empty()) {
     const int j = fingers_.front().joint;
-    const Eigen::Vector3d axis(d->xaxis[3 * j], d->xaxis[3 * j + 1], d->xaxis[3 * j + 2]);
+    Eigen::Vector3d axis(d->xaxis[3 * j], d->xaxis[3 * j + 1], d->xaxis[3 * j + 2]);
+    if (model_->jnt_type[j] == mjJNT_HINGE) {
+      // a hinged finger's pad moves round its axis: across it, at the tool centre point
+      const Eigen::Vector3d r = Eigen::Vector3d(d->site_xpos + 3 * tcp_site_) - Eigen::Vector3d(d->xanchor + 3 * j);
+      axis = axis.cross(r);
+      if (axis.norm() < 1e-9) axis = Eigen::Vector3d::UnitX();
+      axis.normalize();
+    }
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tcp(d->site_xmat + 9 * tcp_site_);
     const Eigen::Vector3d local = tcp.transpose() * axis;
     double yaw = std::atan2(local.y(), local.x());
@@ -802,35 +844,35 @@ void Arm::addToolForce(const mjModel* m, mjData* d, const Eigen::Vector3d& force
 
 double Arm::maxOpening() const {
   if (fingers_.empty()) return 0;
-  double widest = std::abs(fingers_.front().open - fingers_.front().closed);
-  for (const Finger& f : fingers_) widest = std::min(widest, std::abs(f.open - f.closed));
+  double widest = std::abs(fingers_.front().open - fingers_.front().closed) * fingers_.front().lever;
+  for (const Finger& f : fingers_) widest = std::min(widest, std::abs(f.open - f.closed) * f.lever);
   return widest;
 }
 
 void Arm::commandGripper(mjData* d, double opening) const {
   for (const Finger& f : fingers_) {
     const double lo = std::min(f.closed, f.open), hi = std::max(f.closed, f.open);
-    d->ctrl[f.actuator] = std::clamp(f.closed + f.direction * opening, lo, hi);
+    d->ctrl[f.actuator] = std::clamp(f.closed + f.direction * opening / f.lever, lo, hi);
   }
 }
 
 void Arm::setGripperOpening(mjData* d, double opening) const {
   for (const Finger& f : fingers_) {
     const double lo = std::min(f.closed, f.open), hi = std::max(f.closed, f.open);
-    d->qpos[f.qpos] = std::clamp(f.closed + f.direction * opening, lo, hi);
+    d->qpos[f.qpos] = std::clamp(f.closed + f.direction * opening / f.lever, lo, hi);
   }
 }
 
 double Arm::gripperCommand(const mjData* d) const {
   if (fingers_.empty()) return 0;
   const Finger& f = fingers_.front();
-  return f.direction * (d->ctrl[f.actuator] - f.closed);
+  return f.direction * (d->ctrl[f.actuator] - f.closed) * f.lever;
 }
 
 double Arm::gripperOpening(const mjData* d) const {
   if (fingers_.empty()) return 0;
   double sum = 0;
-  for (const Finger& f : fingers_) sum += f.direction * (d->qpos[f.qpos] - f.closed);
+  for (const Finger& f : fingers_) sum += f.direction * (d->qpos[f.qpos] - f.closed) * f.lever;
   return sum / static_cast<double>(fingers_.size());
 }
 

@@ -35,6 +35,8 @@ constexpr int kMaxIncludeDepth = 8;
 constexpr double kDefaultHingeEffort = 100.0;  // N m
 constexpr double kDefaultSlideEffort = 100.0;  // N
 constexpr double kFingerForceTravel = 0.05;    // m: a finger servo's kp is its force at 5 cm of error
+constexpr double kFingerTorqueTurn = 0.6;      // rad: a hinged finger servo's kp is its torque at this error
+constexpr double kMjcfDefaultFingerTurnRate = 2.0;  // rad/s for hinged fingers
 constexpr double kDefaultDensity = 1000.0;     // kg/m^3, MuJoCo's
 constexpr const char* kPadFriction = "1.5 0.02 0.001";
 constexpr const char* kPadSolref = "0.004 1";
@@ -278,6 +280,7 @@ class MjcfImporter {
     for (const Node* b : path) out_.chain_bodies.push_back(b->value("name"));
     addGripper(path.back());
     // adding sites moves bodies in memory: the path is not used after this
+    findPadBodies();
     addSites(base);
     out_.tcp_site = prefix_ + "tcp";
     out_.tool_body = prefix_ + tool_body_;
@@ -806,8 +809,9 @@ class MjcfImporter {
         Node& j = *it->second.first;
         const std::string type = j.value("type", "hinge");
         if (std::find(chain_.begin(), chain_.end(), &j) != chain_.end()) fail(j, "a finger joint is in the arm's chain");
-        if (type == "hinge") fail(j, "finger joint '" + f + "' is a hinge; only sliding (slide) fingers are supported");
-        if (type != "slide") fail(j, "finger joint '" + f + "' is a " + type + " joint; fingers must be slide joints");
+        if (type != "slide" && type != "hinge") {
+          fail(j, "finger joint '" + f + "' is a " + type + " joint; fingers must be slide or hinge joints");
+        }
         fingers_.push_back({f, &j, it->second.second});
       }
     }
@@ -1191,13 +1195,15 @@ class MjcfImporter {
       }
       const std::string jname = prefix_ + f.name;
       const std::string aname = prefix_ + stripJointSuffix(f.name);
+      // a hinged finger's servo gives its torque at a tenth of a turn of error, a sliding one's its force at 5 cm
+      const bool hinge = f.joint->value("type", "hinge") == "hinge";
       actuators_ << "  <position name=\"" << aname << "\" joint=\"" << jname << "\" kp=\""
-                 << num(effort / kFingerForceTravel) << "\" ctrllimited=\"true\" ctrlrange=\"" << num(r[0]) << " "
+                 << num(effort / (hinge ? kFingerTorqueTurn : kFingerForceTravel)) << "\" ctrllimited=\"true\" ctrlrange=\"" << num(r[0]) << " "
                  << num(r[1]) << "\" forcelimited=\"true\" forcerange=\"" << num(-effort) << " " << num(effort)
                  << "\"/>\n";
       out_.finger_joints.push_back(jname);
       out_.finger_actuators.push_back(aname);
-      out_.finger_velocity_limits.push_back(kMjcfDefaultSlideVelocity);
+      out_.finger_velocity_limits.push_back(hinge ? kMjcfDefaultFingerTurnRate : kMjcfDefaultSlideVelocity);
       out_.finger_effort_limits.push_back(effort);
       out_.finger_lower_limits.push_back(r[0]);
       out_.finger_upper_limits.push_back(r[1]);
@@ -1218,17 +1224,34 @@ class MjcfImporter {
     for (Node& k : n.kids) prefixNames(k);
   }
 
+  // each finger's pad body: the finger's own when it has a collision geom, else the first body below it
+  // that has one (a linkage finger's tip)
+  void findPadBodies() {
+    std::function<Node*(Node&)> first = [&](Node& b) -> Node* {
+      if (const auto it = pads_.find(&b); it != pads_.end() && !it->second.empty()) return &b;
+      for (Node& k : b.kids) {
+        if (k.tag != "body") continue;
+        if (Node* n = first(k)) return n;
+      }
+      return nullptr;
+    };
+    pad_bodies_.clear();
+    for (const Finger& f : fingers_) {
+      Node* pad = first(*f.body);
+      if (pad == nullptr) fail(*f.body, "finger '" + f.name + "' has no collision geom for its pad, in its body or below it");
+      pad_bodies_.push_back(pad);
+    }
+  }
+
   // touch sites wrapping each driven or following finger's first pad, and the tcp (kOwn, kNone)
   void addSites(Node& body) {
     for (Node& k : body.kids) {
       if (k.tag == "body") addSites(k);
     }
-    for (const Finger& f : fingers_) {
-      if (f.body != &body) continue;
+    for (std::size_t k = 0; k < fingers_.size(); ++k) {
+      const Finger& f = fingers_[k];
+      if (pad_bodies_[k] != &body) continue;
       const auto it = pads_.find(&body);
-      if (it == pads_.end() || it->second.empty()) {
-        fail(body, "finger '" + f.name + "' has no collision geom for its pad");
-      }
       body.kids.push_back(touchSite(*it->second.front(), prefix_ + stripJointSuffix(f.name) + "_touch"));
       out_.touch_sensors.push_back(body.kids.back().value("name"));
       touch_sensors_ << "  <touch name=\"" << body.kids.back().value("name") << "\" site=\""
@@ -1373,6 +1396,7 @@ class MjcfImporter {
   Eigen::Quaterniond tcp_quat_ = Eigen::Quaterniond::Identity();
   bool turned_tcp_ = false;  // the tcp frame is turned against the tool body
   std::vector<Finger> fingers_;
+  std::vector<Node*> pad_bodies_;  // per finger: the body its touch site wraps (findPadBodies)
   std::set<std::string> removed_joints_, followers_;
   std::map<std::string, double> effort_of_;
   std::map<std::string, MeshBounds> mesh_bounds_;

@@ -23,6 +23,7 @@
 
 #include "workcell/mujoco/compile.hpp"
 #include "workcell/mujoco/messages.hpp"
+#include "workcell/sim/arm.hpp"
 #include "workcell/sim/robot_report.hpp"
 #include "workcell/sim/urdf_to_mjcf.hpp"
 
@@ -898,12 +899,61 @@ TEST_F(MjcfImportTest, UnknownToolIsRejected) {
   EXPECT_THAT(expectThrow(s), HasSubstr("no body or site 'flange' (the tool) below the base 'link0'; bodies: link0, link1"));
 }
 
-// Tests that a hinge named as a finger is refused.
-TEST_F(MjcfImportTest, HingeFingerIsRejected) {
-  RobotModelSpec s = mjcfSpec();
-  s.tool = "link5";
-  s.fingers = {"j7"};
-  EXPECT_THAT(expectThrow(s), HasSubstr("finger joint 'j7' is a hinge"));
+// a hand with two hinged fingers, each pad in a body below its finger's (a linkage tip)
+const char* kHingeHand =
+    "<body name=\"hinge_a_link\" pos=\"0.02 0 0.02\"><joint name=\"hinge_a\" type=\"hinge\" axis=\"0 1 0\" "
+    "range=\"0 45\"/><inertial pos=\"0 0 0.02\" mass=\"0.02\" diaginertia=\"1e-5 1e-5 1e-5\"/>"
+    "<body name=\"tip_a\" pos=\"0 0 0.05\"><geom name=\"tip_a_pad\" type=\"box\" size=\"0.005 0.01 0.01\" "
+    "mass=\"0.02\"/></body></body>\n"
+    "<body name=\"hinge_b_link\" pos=\"-0.02 0 0.02\"><joint name=\"hinge_b\" type=\"hinge\" axis=\"0 -1 0\" "
+    "range=\"0 45\"/><inertial pos=\"0 0 0.02\" mass=\"0.02\" diaginertia=\"1e-5 1e-5 1e-5\"/>"
+    "<body name=\"tip_b\" pos=\"0 0 0.05\"><geom name=\"tip_b_pad\" type=\"box\" size=\"0.005 0.01 0.01\" "
+    "mass=\"0.02\"/></body></body>\n";
+
+// Tests that hinged fingers are driven: servos in radians, touch sites on pads found in child bodies, and
+// an arm that opens them by the pads' arc, its closed end the one that brings the pads to the tool axis.
+TEST_F(MjcfImportTest, HingedFingersWithPadsBelowThem) {
+  MjcfArm a;
+  a.hand_extra = kHingeHand;
+  RobotModelSpec s = mjcfSpec(a);
+  s.tool = "hand";
+  s.fingers = {"hinge_a", "hinge_b"};
+  const RobotMjcf r = import(s);
+  EXPECT_THAT(r.finger_joints, ::testing::ElementsAre("p_hinge_a", "p_hinge_b"));
+  EXPECT_THAT(r.touch_sensors, ::testing::ElementsAre("p_hinge_a_touch", "p_hinge_b_touch"));
+  EXPECT_NEAR(r.finger_upper_limits[0], std::numbers::pi / 4, 1e-9);
+  const auto m = compileAndStep(r, 0);
+  // the touch site sits on the tip's pad, in the tip's body
+  const int site = mj_name2id(m.get(), mjOBJ_SITE, "p_hinge_a_touch");
+  ASSERT_GE(site, 0);
+  EXPECT_EQ(m->site_bodyid[site], mj_name2id(m.get(), mjOBJ_BODY, "p_tip_a"));
+  const Arm arm(m.get(), r);
+  // 45 degrees at 5 cm: the pads' arc
+  EXPECT_NEAR(arm.maxOpening(), 0.05 * std::numbers::pi / 4, 1e-6);
+  arm.commandGripper(data_.get(), 0.02);
+  for (int k = 0; k < 1500; ++k) {
+    arm.control(m.get(), data_.get(), arm.jointPositions(data_.get()), Eigen::VectorXd::Zero(arm.dofs()));
+    arm.commandGripper(data_.get(), 0.02);
+    mj_step(m.get(), data_.get());
+  }
+  EXPECT_NEAR(arm.gripperOpening(data_.get()), 0.02, 2e-3);
+  // opening moved the pads away from the tool axis
+  const int tip = mj_name2id(m.get(), mjOBJ_GEOM, "p_tip_a_pad");
+  const int tcp = mj_name2id(m.get(), mjOBJ_SITE, "p_tcp");
+  const Eigen::Vector3d off = Eigen::Vector3d(data_->geom_xpos + 3 * tip) - Eigen::Vector3d(data_->site_xpos + 3 * tcp);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(data_->site_xmat + 9 * tcp);
+  EXPECT_GT((off - off.dot(frame.col(2)) * frame.col(2)).norm(), 0.02 + 0.5 * 0.02);
+}
+
+// Tests that a ball joint named as a finger is refused.
+TEST_F(MjcfImportTest, BallFingerIsRejected) {
+  MjcfArm a;
+  a.hand_extra = "<body name=\"ball_link\"><joint name=\"ball_f\" type=\"ball\"/><geom type=\"sphere\" size=\"0.01\" "
+                 "mass=\"0.01\"/></body>\n";
+  RobotModelSpec s = mjcfSpec(a);
+  s.tool = "hand";
+  s.fingers = {"ball_f"};
+  EXPECT_THAT(expectThrow(s), HasSubstr("finger joint 'ball_f' is a ball joint; fingers must be slide or hinge joints"));
 }
 
 // Tests that a missing mesh file is named.

@@ -187,6 +187,7 @@ class Arm {
     double open = 0;       // joint value when fully open
     double direction = 1;  // +1 when opening increases the joint value
     int joint = -1;
+    double lever = 1;      // metres the pad travels per unit of the joint: 1 for a slide, the pad's radius for a hinge
   };
   void bind(const Binding& b);
   // the reach envelope's geometry, from the chain at its reference pose
