@@ -319,6 +319,8 @@ class MjcfImporter {
 
  private:
   void warn(const std::string& line) { out_.warnings.push_back(file_ + ": " + line); }
+  // a warning about one element, at its own file and line
+  void warnAt(const Node& n, const std::string& line) { out_.warnings.push_back(n.where() + ": " + n.label() + ": " + line); }
 
   // <compiler>: the units and folders of the model
   void readCompiler() {
@@ -472,7 +474,7 @@ class MjcfImporter {
       for (const Node* j : chain_) {
         const auto it = joint_address_.find(j->value("name"));
         if (it == joint_address_.end() || it->second >= static_cast<int>(q.size())) {
-          warn(key.where() + ": keyframe 'home' has no value for joint '" + j->value("name") + "'; not used");
+          warnAt(key, "keyframe 'home' has no value for joint '" + j->value("name") + "'; not used");
           return;
         }
         const double v = q[static_cast<std::size_t>(it->second)];
@@ -721,8 +723,8 @@ class MjcfImporter {
     if (l == "false") return false;
     const bool has_range = n.get(range_key) != nullptr;
     if (has_range && !autolimits_ && !warned_autolimits_) {
-      warn(n.where() + ": " + n.label() + " has " + range_key + " but not " + limited_key +
-           "; read as limited, as MuJoCo's autolimits (the default since 2.3) does");
+      warnAt(n, std::string("has ") + range_key + " but not " + limited_key +
+                    "; read as limited, as MuJoCo's autolimits (the default since 2.3) does");
       warned_autolimits_ = true;
     }
     return has_range;
@@ -750,8 +752,8 @@ class MjcfImporter {
       } else if (key != "actuatorfrclimited" && key != "actuatorgravcomp") {
         const std::string what = n.tag + " " + key;
         if (dropped_attrs_.insert(what).second) {
-          warn(n.where() + ": " + n.label() + ": " + key + "=\"" + it->second +
-               "\" is not a MuJoCo 2.2.2 attribute; left out (and wherever else " + n.tag + " elements have it)");
+          warnAt(n, key + "=\"" + it->second + "\" is not a MuJoCo 2.2.2 attribute; left out (and wherever else " + n.tag +
+                        " elements have it)");
         }
       }
       it = n.attrs.erase(it);
