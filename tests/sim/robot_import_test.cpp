@@ -176,6 +176,20 @@ class RobotImportTest : public ::testing::Test {
     return m;
   }
 
+  // a link of 1 kg whose collision geometry is the mesh at uri
+  static std::string packageMeshLink(const std::string& uri) {
+    return inertial(1.0) + "<collision><geometry><mesh filename=\"" + uri + "\"/></geometry></collision>";
+  }
+
+  // imports s with ROS_PACKAGE_PATH set to path for the import alone
+  static RobotMjcf importWithRosPackagePath(const RobotModelSpec& s, const std::string& path) {
+    ::setenv("ROS_PACKAGE_PATH", path.c_str(), 1);
+    RobotMjcf r;
+    EXPECT_NO_THROW(r = import(s));
+    ::unsetenv("ROS_PACKAGE_PATH");
+    return r;
+  }
+
   static std::string expectThrow(const RobotModelSpec& s) {
     try {
       import(s);
@@ -465,15 +479,8 @@ TEST_F(RobotImportTest, PackageUriThroughSpecPackages) {
 TEST_F(RobotImportTest, PackageUriThroughRosPackagePath) {
   writeBinaryStl(dir_ / "ws2" / "my_robot" / "link.stl", 0.02f, 0.02f, 0.04f);
   fs::create_directories(dir_ / "ws1");
-  const std::string body = inertial(1.0) +
-                           "<collision><geometry><mesh filename=\"package://my_robot/link.stl\"/></geometry>"
-                           "</collision>";
-  const RobotModelSpec s = spec(serialArm(6, "", {{1, body}}));
-  const std::string path = (dir_ / "ws1").string() + ":" + (dir_ / "ws2").string();
-  ::setenv("ROS_PACKAGE_PATH", path.c_str(), 1);
-  RobotMjcf r;
-  EXPECT_NO_THROW(r = import(s));
-  ::unsetenv("ROS_PACKAGE_PATH");
+  const RobotModelSpec s = spec(serialArm(6, "", {{1, packageMeshLink("package://my_robot/link.stl")}}));
+  const RobotMjcf r = importWithRosPackagePath(s, (dir_ / "ws1").string() + ":" + (dir_ / "ws2").string());
   ASSERT_EQ(r.files.size(), 1u);
   compileAndStep(r);
 }
@@ -1150,15 +1157,8 @@ TEST_F(RobotImportTest, PackageFoundByItsPackageXmlName) {
   writeBinaryStl(dir_ / "ws" / "src" / "checkout-42" / "meshes" / "link.stl", 0.02f, 0.02f, 0.04f);
   writeText(dir_ / "ws" / "src" / "checkout-42" / "package.xml",
             "<?xml version=\"1.0\"?>\n<package format=\"3\">\n  <name> my_robot </name>\n</package>\n");
-  const std::string body = inertial(1.0) +
-                           "<collision><geometry><mesh filename=\"package://my_robot/meshes/link.stl\"/></geometry>"
-                           "</collision>";
-  const RobotModelSpec s = spec(serialArm(6, "", {{1, body}}));
-  const std::string path = (dir_ / "ws").string();
-  ::setenv("ROS_PACKAGE_PATH", path.c_str(), 1);
-  RobotMjcf r;
-  EXPECT_NO_THROW(r = import(s));
-  ::unsetenv("ROS_PACKAGE_PATH");
+  const RobotModelSpec s = spec(serialArm(6, "", {{1, packageMeshLink("package://my_robot/meshes/link.stl")}}));
+  const RobotMjcf r = importWithRosPackagePath(s, (dir_ / "ws").string());
   ASSERT_EQ(r.files.size(), 1u);
   compileAndStep(r);
 }
@@ -1167,10 +1167,8 @@ TEST_F(RobotImportTest, PackageFoundByItsPackageXmlName) {
 TEST_F(RobotImportTest, ModelFindsItsOwnPackage) {
   writeBinaryStl(dir_ / "pkg" / "meshes" / "link.stl", 0.02f, 0.02f, 0.04f);
   writeText(dir_ / "pkg" / "package.xml", "<package><name>own_robot</name></package>\n");
-  const std::string body = inertial(1.0) +
-                           "<collision><geometry><mesh filename=\"package://own_robot/meshes/link.stl\"/></geometry>"
-                           "</collision>";
-  const RobotModelSpec s = spec(serialArm(6, "", {{1, body}}), GripperMode::kNone, "pkg/urdf/robot.urdf");
+  const RobotModelSpec s = spec(serialArm(6, "", {{1, packageMeshLink("package://own_robot/meshes/link.stl")}}),
+                                GripperMode::kNone, "pkg/urdf/robot.urdf");
   RobotMjcf r;
   EXPECT_NO_THROW(r = import(s));
   ASSERT_EQ(r.files.size(), 1u);
