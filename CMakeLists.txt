@@ -65,6 +65,7 @@ add_subdirectory(src/episode)
 if(WORKCELL_WITH_SIM)
   add_subdirectory(src/mujoco)
   add_subdirectory(src/human)
+  add_subdirectory(src/robot)
   add_subdirectory(src/sim)
   # the only code that touches GL: offscreen rendering through OSMesa
   add_subdirectory(render)

@@ -3,28 +3,29 @@
 
 #include <random>
 
-#include "workcell/sim/arm.hpp"
+#include "workcell/robot/arm.hpp"
 #include "workcell/sim/scene.hpp"
 
 namespace {
 
-using workcell::sim::Arm;
+namespace robot = workcell::robot;
+using robot::Arm;
 
 // one arm alone in the workcell scene, with its targets: tool poses of joint angles drawn within the
 // limits, and seeds drawn the same way from another generator
 struct IkCase {
   workcell::sim::Scene scene;
-  std::unique_ptr<Arm> arm;
+  std::unique_ptr<robot::Arm> arm;
   workcell::sim::DataPtr scratch;
-  std::vector<workcell::sim::Pose> targets;
+  std::vector<workcell::robot::Pose> targets;
   std::vector<Eigen::VectorXd> seeds;
 
-  explicit IkCase(const workcell::sim::RobotModelSpec& model) {
+  explicit IkCase(const workcell::robot::RobotModelSpec& model) {
     workcell::sim::SceneSpec spec;
     spec.models_dir = WORKCELL_MODELS_DIR_FOR_BENCH;
     spec.arms.push_back({"bench", {-0.45, -0.3, 0.75}, M_PI / 2, model});
     scene = workcell::sim::buildScene(spec);
-    arm = std::make_unique<Arm>(scene.model.get(), scene.arms[0]);
+    arm = std::make_unique<robot::Arm>(scene.model.get(), scene.arms[0]);
     scratch.reset(mj_makeData(scene.model.get()));
     std::mt19937 rng(42), seed_rng(43);
     auto draw = [&](std::mt19937& g) {
@@ -56,17 +57,17 @@ void runIk(benchmark::State& state, const IkCase& c) {
 }
 
 void BM_IkSixJoints(benchmark::State& state) {
-  static const IkCase c{workcell::sim::RobotModelSpec{}};
+  static const IkCase c{workcell::robot::RobotModelSpec{}};
   runIk(state, c);
 }
 BENCHMARK(BM_IkSixJoints)->Unit(benchmark::kMicrosecond);
 
 void BM_IkSevenJoints(benchmark::State& state) {
   static const IkCase c = [] {
-    workcell::sim::RobotModelSpec model;
+    workcell::robot::RobotModelSpec model;
     model.urdf = std::string(WORKCELL_MODELS_DIR_FOR_BENCH) + "/arm7.urdf";
     model.tool = "flange";
-    model.gripper = workcell::sim::GripperMode::kWorkcell;
+    model.gripper = workcell::robot::GripperMode::kWorkcell;
     return IkCase(model);
   }();
   runIk(state, c);

@@ -9,18 +9,19 @@
 #include <random>
 #include <vector>
 
-#include "workcell/sim/arm.hpp"
-#include "workcell/sim/joint_planner.hpp"
+#include "workcell/robot/arm.hpp"
+#include "workcell/robot/joint_planner.hpp"
 #include "workcell/sim/scene.hpp"
 
 namespace {
 
 using namespace workcell::sim;
+namespace robot = workcell::robot;
 
 struct Cell {
   Scene scene;
   DataPtr data, scratch;
-  std::unique_ptr<Arm> arm;
+  std::unique_ptr<robot::Arm> arm;
   std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> queries;
 };
 
@@ -34,7 +35,7 @@ Cell& cell() {
     out.data.reset(mj_makeData(out.scene.model.get()));
     out.scratch.reset(mj_makeData(out.scene.model.get()));
     mj_forward(out.scene.model.get(), out.data.get());
-    out.arm = std::make_unique<Arm>(out.scene.model.get(), out.scene.arms[0]);
+    out.arm = std::make_unique<robot::Arm>(out.scene.model.get(), out.scene.arms[0]);
     mj_copyData(out.scratch.get(), out.scene.model.get(), out.data.get());
     std::mt19937 rng(11);
     const Eigen::VectorXd lo = out.arm->lowerLimits(), hi = out.arm->upperLimits();
@@ -61,7 +62,7 @@ void BM_PlannerPerQuery(benchmark::State& state) {
   for (auto _ : state) {
     for (const auto& [a, b] : c.queries) {
       const auto t0 = std::chrono::steady_clock::now();
-      const JointPlan plan = planCollisionFree(*c.arm, c.scratch.get(), a, b);
+      const robot::JointPlan plan = robot::planCollisionFree(*c.arm, c.scratch.get(), a, b);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       benchmark::DoNotOptimize(plan.waypoints.data());
       solved += plan.ok() ? 1 : 0;

@@ -4,7 +4,7 @@
 #
 #   component  targets                                  export file
 #   core       workcell::bt alloc job episode report    workcellTargets.cmake (always)
-#   sim        workcell::mujoco human sim render        workcellSimTargets.cmake (WORKCELL_WITH_SIM=ON)
+#   sim        workcell::mujoco human robot sim render  workcellSimTargets.cmake (WORKCELL_WITH_SIM=ON)
 #
 # Two export sets so that a user of the MuJoCo-free core never needs MuJoCo, OSMesa or urdfdom installed:
 # find_package(workcell COMPONENTS core) loads the first only; no COMPONENTS loads every installed one.
@@ -17,7 +17,7 @@ set(WORKCELL_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/workcell" CACHE STR
 mark_as_advanced(WORKCELL_INSTALL_CMAKEDIR)
 
 set(_workcell_core_areas bt alloc job episode report)
-set(_workcell_sim_areas mujoco human sim render)
+set(_workcell_sim_areas mujoco human robot sim render)
 set(_workcell_components core)
 if(WORKCELL_WITH_SIM)
   list(APPEND _workcell_components sim)
@@ -47,7 +47,7 @@ endforeach()
 install(FILES ${PROJECT_BINARY_DIR}/include/workcell/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell)
 if(WORKCELL_WITH_SIM)
   _workcell_install_libs(workcellSimTargets _workcell_sim_areas)
-  foreach(_area IN ITEMS mujoco human sim)
+  foreach(_area IN ITEMS mujoco human robot sim)
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/workcell/${_area}
       DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
   endforeach()

@@ -18,7 +18,7 @@
 #include "workcell/render/recorder_observer.hpp"
 #include "workcell/render/renderer.hpp"
 #include "workcell/report/output_folder.hpp"
-#include "workcell/sim/joint_planner.hpp"
+#include "workcell/robot/joint_planner.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #include "workcell/sim/registration.hpp"
 
@@ -68,9 +68,9 @@ int benchPhysics(const std::string& job_path) {
   PhysicsProbe probe;
   episode::RunSpec spec = physicsSpec(job);
   spec.observers.push_back(&probe);
-  const sim::PlanningTime planning_before = sim::planningTime();
+  const robot::PlanningTime planning_before = robot::planningTime();
   const episode::RunResult result = episode::run(spec);
-  const sim::PlanningTime planning_after = sim::planningTime();
+  const robot::PlanningTime planning_after = robot::planningTime();
   const double episode_s = probe.seconds;
   const long steps = probe.steps;
   const double sim_s = steps * probe.timestep;

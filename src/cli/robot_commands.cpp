@@ -14,7 +14,7 @@
 
 #include "arguments.hpp"
 #include "guard.hpp"
-#include "workcell/sim/robot_report.hpp"
+#include "workcell/robot/report.hpp"
 #include "workcell/sim/scene.hpp"
 
 namespace workcell::cli {
@@ -36,8 +36,8 @@ struct RobotOptions {
   int samples = 4000;
 };
 
-sim::RobotModelSpec specOf(const RobotOptions& o) {
-  sim::RobotModelSpec spec;
+robot::RobotModelSpec specOf(const RobotOptions& o) {
+  robot::RobotModelSpec spec;
   const std::string ext = fs::path(o.model).extension().string();
   if (ext == ".urdf") spec.urdf = o.model;
   else if (ext == ".xml" || ext == ".mjcf") spec.mjcf = o.model;
@@ -58,14 +58,14 @@ sim::RobotModelSpec specOf(const RobotOptions& o) {
     }
     spec.tcp_rpy = {o.tcp_rpy[0], o.tcp_rpy[1], o.tcp_rpy[2]};
   }
-  if (o.gripper == "workcell") spec.gripper = sim::GripperMode::kWorkcell;
-  else if (o.gripper == "own") spec.gripper = sim::GripperMode::kOwn;
-  else if (o.gripper == "none") spec.gripper = sim::GripperMode::kNone;
+  if (o.gripper == "workcell") spec.gripper = robot::GripperMode::kWorkcell;
+  else if (o.gripper == "own") spec.gripper = robot::GripperMode::kOwn;
+  else if (o.gripper == "none") spec.gripper = robot::GripperMode::kNone;
   else throw std::invalid_argument("--gripper: expected workcell, own or none, found '" + o.gripper + "'");
-  if (spec.gripper == sim::GripperMode::kOwn && o.fingers.empty()) {
+  if (spec.gripper == robot::GripperMode::kOwn && o.fingers.empty()) {
     throw std::invalid_argument("--fingers: missing; --gripper own drives the model's finger joints");
   }
-  if (spec.gripper != sim::GripperMode::kOwn && !o.fingers.empty()) {
+  if (spec.gripper != robot::GripperMode::kOwn && !o.fingers.empty()) {
     throw std::invalid_argument("--fingers: only with --gripper own");
   }
   for (std::size_t k = 0; k < o.fingers.size(); ++k) {
@@ -113,7 +113,7 @@ void writeNew(const fs::path& path, const std::string& bytes) {
 }
 
 // the converted document and the meshes it names, beside it
-void writeModel(const sim::RobotReport& report, const fs::path& out) {
+void writeModel(const robot::RobotReport& report, const fs::path& out) {
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   if (!fs::is_directory(dir)) throw std::invalid_argument("--mjcf: the folder '" + dir.string() + "' does not exist");
   for (const auto& f : report.robot.files) {
@@ -145,27 +145,27 @@ void writeModel(const sim::RobotReport& report, const fs::path& out) {
 }
 
 int checkRobotCommand(const RobotOptions& o) {
-  sim::RobotModelSpec spec = specOf(o);
+  robot::RobotModelSpec spec = specOf(o);
   if (spec.tool.empty()) {
     // without --tool, the end of the URDF's arm; an MJCF model must name it
     try {
-      spec.tool = sim::defaultToolLink(spec);
+      spec.tool = robot::defaultToolLink(spec);
     } catch (const std::runtime_error& e) {
       throw std::invalid_argument(e.what());
     }
     if (spec.tool.empty()) throw std::invalid_argument("--tool: missing; expected the body the tool centre point sits on in " + o.model);
     std::cout << "tool: " << spec.tool << " (the end of the chain; --tool names another)\n";
   }
-  sim::RobotReport report;
+  robot::RobotReport report;
   try {
-    report = sim::checkRobot(spec, sim::modelsDir(), o.samples);
+    report = robot::checkRobot(spec, sim::modelsDir(), o.samples);
   } catch (const std::invalid_argument&) {
     throw;
   } catch (const std::runtime_error& e) {
     // a broken model is bad input
     throw std::invalid_argument(std::string(e.what()));
   }
-  std::cout << sim::formatRobotReport(report);
+  std::cout << robot::formatRobotReport(report);
   if (!o.out.empty()) {
     writeModel(report, o.out);
     std::cout << "wrote " << o.out;

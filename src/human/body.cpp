@@ -19,9 +19,9 @@ using namespace detail;
 
 namespace {
 
-using sim::mjcf::num;
+using mujoco::mjcf::num;
 
-std::string vec(double a, double b, double c) { return sim::mjcf::vec3(a, b, c); }
+std::string vec(double a, double b, double c) { return mujoco::mjcf::vec3(a, b, c); }
 
 }  // namespace
 

@@ -4,7 +4,7 @@
 
 #include "workcell/episode/nominal_executor.hpp"
 #include "workcell/mujoco/names.hpp"
-#include "workcell/sim/joint_planner.hpp"
+#include "workcell/robot/joint_planner.hpp"
 #include "workcell/sim/scene_check.hpp"
 
 #include <chrono>
@@ -37,7 +37,7 @@ std::size_t armIndex(const SceneSpec& spec, const std::string& name) {
 }
 
 // an idle arm keeps its gripper open if it is more than half open, else closed
-double heldOpening(const Arm& arm, const mjData* d) {
+double heldOpening(const robot::Arm& arm, const mjData* d) {
   const double open = std::min(0.04, arm.maxOpening());
   return arm.gripperOpening(d) > open / 2 ? open : 0.0;
 }
@@ -54,8 +54,8 @@ PhysicsExecutor::PendingEvent PhysicsExecutor::pendingEvent(double t, std::strin
   return e;
 }
 
-RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
-  RobotModelSpec spec;
+robot::RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
+  robot::RobotModelSpec spec;
   if (!worker.model) return spec;  // the shipped arm
   const job::RobotModel& m = *worker.model;
   spec.urdf = m.urdf.string();
@@ -64,7 +64,7 @@ RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
   spec.base = m.base;
   if (m.tcp_offset) spec.tcp_offset = *m.tcp_offset;
   if (m.tcp_rpy) spec.tcp_rpy = *m.tcp_rpy;
-  spec.gripper = m.gripper == "own" ? GripperMode::kOwn : m.gripper == "none" ? GripperMode::kNone : GripperMode::kWorkcell;
+  spec.gripper = m.gripper == "own" ? robot::GripperMode::kOwn : m.gripper == "none" ? robot::GripperMode::kNone : robot::GripperMode::kWorkcell;
   spec.fingers = m.fingers;
   for (const auto& [name, dir] : job.packages) spec.packages[name] = dir.string();
   return spec;
@@ -144,7 +144,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   planning_.reset(mj_makeData(m));
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
     const std::string& name = spec.arms[k].name;
-    arms_[name] = std::make_unique<Arm>(m, scene->arms()[k]);
+    arms_[name] = std::make_unique<robot::Arm>(m, scene->arms()[k]);
     // a solve seen before (the same arm, target, seed and fingers: an estimate's pick repeated by another
     // task, a plan repeated when its task starts) is answered from the cache, bit for bit the same
     arms_[name]->setIkCache(&ik_cache_);
@@ -207,12 +207,12 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
 
 PhysicsExecutor::~PhysicsExecutor() = default;
 
-void PhysicsExecutor::placeArmsAtTheirReadyPoses(const SceneSpec& spec, const std::vector<RobotMjcf>& arms) {
+void PhysicsExecutor::placeArmsAtTheirReadyPoses(const SceneSpec& spec, const std::vector<robot::RobotMjcf>& arms) {
   const mjModel* m = model_.get();
   mj_forward(m, data_.get());
   for (const auto& [name, arm] : arms_) {
     const job::Worker* w = job_.findWorker(name);
-    const RobotMjcf& meta = arms[armIndex(spec, name)];
+    const robot::RobotMjcf& meta = arms[armIndex(spec, name)];
     Eigen::VectorXd q;
     // the job's ready pose, else the tool 0.35 m above the table and 0.4 m in front of the base, pointing
     // down, solved from the model's home keyframe (its posture: elbow up, wrist turned) when it has one.
@@ -237,7 +237,7 @@ void PhysicsExecutor::placeArmsAtTheirReadyPoses(const SceneSpec& spec, const st
       }
     } else {
       const double yaw = (*w->mount)[3] * M_PI / 180;
-      Pose ready;
+      robot::Pose ready;
       ready.position = Eigen::Vector3d((*w->mount)[0] + 0.4 * std::cos(yaw), (*w->mount)[1] + 0.4 * std::sin(yaw),
                                        (*w->mount)[2] + 0.35);
       ready.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
@@ -246,7 +246,7 @@ void PhysicsExecutor::placeArmsAtTheirReadyPoses(const SceneSpec& spec, const st
       if (static_cast<int>(meta.home.size()) == arm->dofs()) {
         seed = Eigen::Map<const Eigen::VectorXd>(meta.home.data(), static_cast<Eigen::Index>(meta.home.size()));
       }
-      const IkResult ik = arm->inverseKinematics(scratch_.get(), ready, seed, true);
+      const robot::IkResult ik = arm->inverseKinematics(scratch_.get(), ready, seed, true);
       if (!ik.ok) {
         job_.fail(w->source.at("mount"), "robot '" + name + "' cannot reach its ready pose from this mount (" +
                                              ik.reason + "); expected a mount from which the tool reaches 0.4 m in front of the base");
@@ -255,7 +255,7 @@ void PhysicsExecutor::placeArmsAtTheirReadyPoses(const SceneSpec& spec, const st
       // a ready pose with a link in the table or a fixture is searched for a clear one near it
       mj_copyData(scratch_.get(), m, data_.get());
       if (arm->collisionAt(scratch_.get(), q)) {
-        const IkResult clear = clearInverseKinematics(*arm, scratch_.get(), ready, q, 24);
+        const robot::IkResult clear = robot::clearInverseKinematics(*arm, scratch_.get(), ready, q, 24);
         if (clear.ok && !arm->collisionAt(scratch_.get(), clear.q)) q = clear.q;
       }
     }
@@ -304,19 +304,19 @@ void PhysicsExecutor::stepBack(const std::string& person, const std::string& tas
   pending_.push_back(pendingEvent(clock_.now(), "step_back", person, task));
 }
 
-JointPath PhysicsExecutor::pathHome(const std::string& name) {
-  const Arm& arm = *arms_.at(name);
+robot::JointPath PhysicsExecutor::pathHome(const std::string& name) {
+  const robot::Arm& arm = *arms_.at(name);
   const Eigen::VectorXd q = arm.jointPositions(data_.get());
   mj_copyData(scratch_.get(), model_.get(), data_.get());
-  JointPath direct = arm.planJointMove(q, home_.at(name));
+  robot::JointPath direct = arm.planJointMove(q, home_.at(name));
   if (!arm.pathCollision(scratch_.get(), direct)) return direct;
   // the way home would go through a fixture or another arm: straight up first, then home
-  Pose up = arm.forwardKinematics(scratch_.get(), q);
+  robot::Pose up = arm.forwardKinematics(scratch_.get(), q);
   up.position.z() += kHomeClearance;
-  const IkResult lift = arm.inverseKinematics(scratch_.get(), up, q);
+  const robot::IkResult lift = arm.inverseKinematics(scratch_.get(), up, q);
   if (!lift.ok) return direct;
-  JointPath first = arm.planJointMove(q, lift.q);
-  const JointPath second = arm.planJointMove(lift.q, home_.at(name));
+  robot::JointPath first = arm.planJointMove(q, lift.q);
+  const robot::JointPath second = arm.planJointMove(lift.q, home_.at(name));
   if (arm.pathCollision(scratch_.get(), first) || arm.pathCollision(scratch_.get(), second)) return direct;
   const double offset = first.duration();
   for (std::size_t k = 1; k < second.points.size(); ++k) {

@@ -7,7 +7,7 @@
 #include <variant>
 
 #include "workcell/mujoco/geometry.hpp"
-#include "workcell/sim/joint_planner.hpp"
+#include "workcell/robot/joint_planner.hpp"
 
 namespace workcell::sim {
 
@@ -29,7 +29,7 @@ Eigen::Quaterniond toolDown(double yaw) {
 }
 
 // how wide an arm's fingers open to take or let go of a part
-double openWidth(const Arm& arm) { return std::min(kOpenWidth, arm.maxOpening()); }
+double openWidth(const robot::Arm& arm) { return std::min(kOpenWidth, arm.maxOpening()); }
 
 Eigen::Vector3d toEigen(const job::Vec3& v) { return {v[0], v[1], v[2]}; }
 
@@ -37,7 +37,7 @@ constexpr double kDegrees = M_PI / 180;
 
 struct Step {
   enum Kind { kPath, kClose, kOpen, kWait, kPress } kind = kWait;
-  JointPath path;
+  robot::JointPath path;
   double duration = 0;  // planned (kWait, kPress: exact)
   double force = 0;     // kPress: newtons, pushing down
   std::string part;     // kClose: the part to hold
@@ -48,7 +48,7 @@ struct Step {
 };
 
 // the tool poses of a move, false when it names no target (an unknown name is the caller's to report)
-bool moveTarget(const PrimitiveWorld& w, const job::MovePrimitive& mv, Pose& target) {
+bool moveTarget(const PrimitiveWorld& w, const job::MovePrimitive& mv, robot::Pose& target) {
   target.orientation = toolDown(mv.yaw_deg * kDegrees);
   if (!mv.to.empty()) {
     const auto at = w.positionOf(mv.to);
@@ -63,17 +63,17 @@ bool moveTarget(const PrimitiveWorld& w, const job::MovePrimitive& mv, Pose& tar
 
 // above the part, and where the fingertips take it: a little below the part's centre, so that its centre
 // of mass sits between the pads
-std::pair<Pose, Pose> pickPoses(const Eigen::Vector3d& at, const job::PickPrimitive& pk, double finger_yaw) {
+std::pair<robot::Pose, robot::Pose> pickPoses(const Eigen::Vector3d& at, const job::PickPrimitive& pk, double finger_yaw) {
   const double yaw = pk.yaw_deg * kDegrees + finger_yaw;
-  return {Pose{at + Eigen::Vector3d(0, 0, kApproachHeight), toolDown(yaw)},
-          Pose{at + Eigen::Vector3d(0, 0, pk.grasp_height), toolDown(yaw)}};
+  return {robot::Pose{at + Eigen::Vector3d(0, 0, kApproachHeight), toolDown(yaw)},
+          robot::Pose{at + Eigen::Vector3d(0, 0, pk.grasp_height), toolDown(yaw)}};
 }
 
 // above the slot or position, and where the part is let go
-std::pair<Pose, Pose> placePoses(const Eigen::Vector3d& at, const job::PlacePrimitive& pl, double finger_yaw) {
+std::pair<robot::Pose, robot::Pose> placePoses(const Eigen::Vector3d& at, const job::PlacePrimitive& pl, double finger_yaw) {
   const double yaw = pl.yaw_deg * kDegrees + finger_yaw;
-  return {Pose{at + Eigen::Vector3d(0, 0, kApproachHeight + pl.height), toolDown(yaw)},
-          Pose{at + Eigen::Vector3d(0, 0, pl.height), toolDown(yaw)}};
+  return {robot::Pose{at + Eigen::Vector3d(0, 0, kApproachHeight + pl.height), toolDown(yaw)},
+          robot::Pose{at + Eigen::Vector3d(0, 0, pl.height), toolDown(yaw)}};
 }
 
 }  // namespace
@@ -91,7 +91,7 @@ std::optional<Eigen::Vector3d> PrimitiveWorld::positionOf(const std::string& nam
 int PrimitiveWorld::partBody(const std::string& name) const { return mj_name2id(model, mjOBJ_BODY, name.c_str()); }
 
 struct PrimitiveRunner::Impl {
-  const Arm& arm;
+  const robot::Arm& arm;
   std::vector<job::Primitive> specs;
   std::vector<Step> steps;
   std::size_t current = 0;
@@ -116,16 +116,16 @@ struct PrimitiveRunner::Impl {
   std::vector<Step> blocked_plan;  // the plan with the other arms at rest, started once it is clear
   std::string blocked_why;         // why the plan against the scene as it was failed
 
-  explicit Impl(const Arm& a, std::vector<job::Primitive> s)
+  explicit Impl(const robot::Arm& a, std::vector<job::Primitive> s)
       : arm(a), specs(std::move(s)), open_width(openWidth(a)), last_opening(open_width) {}
 
   // the first pose of the primitives the arm's reach envelope refuses, as the plan would say it; up to a
   // step the plan fails for another reason (no gripper, an unknown name), which the plan reports
   std::optional<std::string> outOfReach(const PrimitiveWorld& w) const {
     for (const job::Primitive& step : specs) {
-      std::vector<std::pair<Pose, std::string>> poses;
+      std::vector<std::pair<robot::Pose, std::string>> poses;
       if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
-        Pose target;
+        robot::Pose target;
         if (!moveTarget(w, *mv, target)) return std::nullopt;
         poses.emplace_back(target, "move");
       } else if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) {
@@ -170,7 +170,7 @@ struct PrimitiveRunner::Impl {
       if (reason != nullptr) *reason = why;
       return std::nullopt;
     };
-    auto motion = [&](JointPath path, const Eigen::Vector3d& target, const std::string& what) {
+    auto motion = [&](robot::JointPath path, const Eigen::Vector3d& target, const std::string& what) {
       Step s;
       s.kind = Step::kPath;
       s.path = std::move(path);
@@ -179,14 +179,14 @@ struct PrimitiveRunner::Impl {
       s.target = target;
       out.push_back(std::move(s));
     };
-    auto jointMoveTo = [&](const Pose& target, const std::string& what) -> bool {
+    auto jointMoveTo = [&](const robot::Pose& target, const std::string& what) -> bool {
       // an answer that puts a link into a fixture is no answer when another one is clear
-      IkResult ik = clearInverseKinematics(arm, w.scratch, target, q);
+      robot::IkResult ik = robot::clearInverseKinematics(arm, w.scratch, target, q);
       if (!ik.ok) {
         if (reason != nullptr) *reason = what + ": " + ik.reason;
         return false;
       }
-      JointPath path = arm.planJointMove(q, ik.q);
+      robot::JointPath path = arm.planJointMove(q, ik.q);
       bool with_arm = false;
       const std::optional<std::string> hit = arm.pathCollision(w.scratch, path, 0.04, &with_arm);
       if (!hit) {
@@ -196,19 +196,19 @@ struct PrimitiveRunner::Impl {
       }
       // the direct path collides: go round above, the tool raised clear of both ends: over to above the
       // target and straight down onto it, else first straight up from where it is
-      const Pose from = arm.forwardKinematics(w.scratch, q);
+      const robot::Pose from = arm.forwardKinematics(w.scratch, q);
       const double clear = std::max(from.position.z(), target.position.z()) + kClearance;
-      Pose over = target, up = from;
+      robot::Pose over = target, up = from;
       over.position.z() = clear;
       up.position.z() = clear;
-      for (const std::vector<Pose>& route : {std::vector<Pose>{over, target}, std::vector<Pose>{up, over, target}}) {
-        std::vector<std::pair<JointPath, Eigen::Vector3d>> legs;
+      for (const std::vector<robot::Pose>& route : {std::vector<robot::Pose>{over, target}, std::vector<robot::Pose>{up, over, target}}) {
+        std::vector<std::pair<robot::JointPath, Eigen::Vector3d>> legs;
         Eigen::VectorXd at = q;
         bool ok = true;
-        for (const Pose& via : route) {
-          const IkResult leg = arm.inverseKinematics(w.scratch, via, at);
+        for (const robot::Pose& via : route) {
+          const robot::IkResult leg = arm.inverseKinematics(w.scratch, via, at);
           if (!leg.ok) { ok = false; break; }
-          JointPath p = arm.planJointMove(at, leg.q);
+          robot::JointPath p = arm.planJointMove(at, leg.q);
           if (arm.pathCollision(w.scratch, p)) { ok = false; break; }
           legs.emplace_back(std::move(p), via.position);
           at = leg.q;
@@ -226,9 +226,9 @@ struct PrimitiveRunner::Impl {
         return false;
       }
       // neither: a sampling-based planner looks for a way round in joint space
-      const JointPlan round = planCollisionFree(arm, w.scratch, q, ik.q);
+      const robot::JointPlan round = robot::planCollisionFree(arm, w.scratch, q, ik.q);
       if (round.ok()) {
-        std::vector<JointPath> legs;
+        std::vector<robot::JointPath> legs;
         for (std::size_t k = 1; k < round.waypoints.size(); ++k) {
           legs.push_back(arm.planJointMove(round.waypoints[k - 1], round.waypoints[k]));
           if (arm.pathCollision(w.scratch, legs.back())) {
@@ -252,7 +252,7 @@ struct PrimitiveRunner::Impl {
       }
       return false;
     };
-    auto lineTo = [&](const Pose& target, const std::string& what) -> bool {
+    auto lineTo = [&](const robot::Pose& target, const std::string& what) -> bool {
       std::string why;
       auto path = arm.planLinearMove(w.scratch, q, target, kLinearSpeed, &why);
       if (!path) {
@@ -292,7 +292,7 @@ struct PrimitiveRunner::Impl {
     const std::string no_gripper = "robot '" + arm.name() + "' has no gripper";
     for (const job::Primitive& step : specs) {
       if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
-        Pose target;
+        robot::Pose target;
         if (!mv->to.empty() && !w.positionOf(mv->to)) return fail("move: unknown body or site '" + mv->to + "'");
         if (!moveTarget(w, *mv, target)) return fail("move: expected 'to: NAME' or 'position: \"x y z\"'");
         if (!jointMoveTo(target, "move")) return std::nullopt;
@@ -360,7 +360,7 @@ struct PrimitiveRunner::Impl {
   }
 };
 
-PrimitiveRunner::PrimitiveRunner(const Arm& arm, std::vector<job::Primitive> primitives)
+PrimitiveRunner::PrimitiveRunner(const robot::Arm& arm, std::vector<job::Primitive> primitives)
     : impl_(std::make_unique<Impl>(arm, std::move(primitives))) {}
 PrimitiveRunner::~PrimitiveRunner() = default;
 PrimitiveRunner::PrimitiveRunner(PrimitiveRunner&&) noexcept = default;
@@ -371,7 +371,7 @@ std::optional<double> PrimitiveRunner::estimate(const PrimitiveWorld& world, con
   mj_copyData(world.scratch, world.model, world.data);
   const auto started = std::chrono::steady_clock::now();
   auto steps = impl_->plan(world, q0, reason);
-  addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  robot::addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (!steps) return std::nullopt;
   double total = 0;
   for (const Step& s : *steps) {
@@ -396,7 +396,7 @@ std::optional<std::vector<PlannedStep>> PrimitiveRunner::remaining(double now) c
   return out;
 }
 
-void holdArm(const Arm& arm, const PrimitiveWorld& world, const Eigen::VectorXd& q, double opening) {
+void holdArm(const robot::Arm& arm, const PrimitiveWorld& world, const Eigen::VectorXd& q, double opening) {
   arm.control(world.model, world.data, q, Eigen::VectorXd::Zero(arm.dofs()));
   arm.commandGripper(world.data, opening);
 }
@@ -428,7 +428,7 @@ std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& worl
     // the wall time of planning, for the benchmarks only
     struct Tally {
       std::chrono::steady_clock::time_point from = std::chrono::steady_clock::now();
-      ~Tally() { addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count()); }
+      ~Tally() { robot::addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count()); }
     } tally;
     if (m.blocked_since >= 0 && now < m.replan_at) {
       holdArm(m.arm, world, m.last_q, m.last_opening);

@@ -2,10 +2,9 @@
 #include <filesystem>
 #include "workcell/sim/scene.hpp"
 
-#include "mesh_assets.hpp"
-
 #include "workcell/human/human_proxy.hpp"
 #include "workcell/mujoco/compile.hpp"
+#include "workcell/mujoco/mesh_check.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 
 #include <algorithm>
@@ -27,7 +26,7 @@ namespace {
 constexpr const char* kTemplateFile = "workcell.xml";
 constexpr const char* kArmFile = "arm6.urdf";
 
-using mjcf::num;
+using mujoco::mjcf::num;
 
 std::string readFile(const std::string& path, const char* what) {
   std::ifstream in(path, std::ios::binary);
@@ -175,7 +174,7 @@ void collectFiles(Fragment& f, std::vector<mujoco::VirtualFile>& files) {
     std::ostringstream ss;
     ss << in.rdbuf();
     const std::string bytes = ss.str();
-    if (const std::string problem = detail::meshProblem(bytes, path.string()); !problem.empty()) {
+    if (const std::string problem = mujoco::meshProblem(bytes, path.string()); !problem.empty()) {
       fragmentError(f.path, e, "the " + name + " file '" + path.string() + "' " + problem);
     }
     const std::string vfs_name = "scene_" + contentHash(bytes) + "_" + path.filename().string();
@@ -302,9 +301,9 @@ std::string partToMjcf(const PartKind& kind, const std::string& name,
      << num(pos[2]) << "\">\n"
      << "      <freejoint name=\"" << name << "_joint\"/>\n"
      << "      <geom name=\"" << name << "\" type=\"" << kind.geom_type << "\" size=\"" << size
-     << "\" mass=\"" << num(kind.mass) << "\" contype=\"" << contact_bits::kPart
-     << "\" conaffinity=\"" << (kind.geom_type == "cylinder" ? contact_bits::kPartAffinity & ~contact_bits::kStatic
-                                                           : contact_bits::kPartAffinity)
+     << "\" mass=\"" << num(kind.mass) << "\" contype=\"" << robot::contact_bits::kPart
+     << "\" conaffinity=\"" << (kind.geom_type == "cylinder" ? robot::contact_bits::kPartAffinity & ~robot::contact_bits::kStatic
+                                                           : robot::contact_bits::kPartAffinity)
      << "\" condim=\"3\" friction=\"1 0.01 0.001\" rgba=\"" << kind.rgba << "\"/>\n"
      << "      <site name=\"" << name << "\" pos=\"0 0 0\" size=\"0.005\" group=\"4\"/>\n";
   if (kind.geom_type == "cylinder") {
@@ -316,7 +315,7 @@ std::string partToMjcf(const PartKind& kind, const std::string& name,
       const double a = k * M_PI / 4;
       os << "      <geom name=\"" << name << "_foot" << k << "\" type=\"sphere\" size=\"0.004\" mass=\"0\" pos=\""
          << num(r * std::cos(a)) << " " << num(r * std::sin(a)) << " " << num(z) << "\" contype=\""
-         << contact_bits::kPart << "\" conaffinity=\"" << contact_bits::kPartAffinity
+         << robot::contact_bits::kPart << "\" conaffinity=\"" << robot::contact_bits::kPartAffinity
          << "\" condim=\"3\" friction=\"1 0.01 0.001\" rgba=\"" << kind.rgba << "\"/>\n";
     }
   }
@@ -332,7 +331,7 @@ BufferSizes sceneBufferSizes(const mjModel* m) {
   int receivers = 0;
   int rich_pads = 0;  // extra rows of geoms whose condim exceeds 3 (the finger pads)
   for (int g = 0; g < m->ngeom; ++g) {
-    const bool robot = m->geom_contype[g] == contact_bits::kArm || m->geom_contype[g] == contact_bits::kPad;
+    const bool robot = m->geom_contype[g] == robot::contact_bits::kArm || m->geom_contype[g] == robot::contact_bits::kPad;
     if (m->geom_conaffinity[g] != 0 && m->geom_bodyid[g] != 0) receivers += robot ? 1 : 2;
     if (m->geom_condim[g] > 3 && (m->geom_contype[g] | m->geom_conaffinity[g]) != 0) {
       rich_pads += 4 * (m->geom_condim[g] - 3);
@@ -423,11 +422,11 @@ SceneText generateScene(const SceneSpec& spec) {
   for (const auto& arm : spec.arms) {
     if (arm.name.empty()) throw std::runtime_error("buildScene: an arm has an empty name");
     try {
-      scene.arms.push_back(importRobot(arm.model, arm.name + "_", MountPose{arm.pos, arm.yaw}, dir));
+      scene.arms.push_back(robot::importRobot(arm.model, arm.name + "_", robot::MountPose{arm.pos, arm.yaw}, dir));
     } catch (const std::exception& e) {
       throw ArmImportError(arm.name, "arm '" + arm.name + "': " + e.what());
     }
-    RobotMjcf& r = scene.arms.back();
+    robot::RobotMjcf& r = scene.arms.back();
     bodies += r.body;
     assets += r.assets;
     actuators += r.actuators;

@@ -132,7 +132,7 @@ Fixtures fixturesOf(const job::Job& job, const std::string& models_dir, SceneCac
   }
   for (int g = 0; g < m->ngeom; ++g) {
     // only solid static geometry: markers touch nothing, the floor is where people stand
-    if ((m->geom_contype[g] & contact_bits::kStatic) == 0 || m->geom_type[g] == mjGEOM_PLANE) continue;
+    if ((m->geom_contype[g] & robot::contact_bits::kStatic) == 0 || m->geom_type[g] == mjGEOM_PLANE) continue;
     const mjtNum* size = m->geom_size + 3 * g;
     std::array<double, 3> local{};
     switch (m->geom_type[g]) {

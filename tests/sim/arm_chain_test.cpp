@@ -10,10 +10,10 @@
 #include "../support/mujoco_test.hpp"
 #include "arm_models.hpp"
 #include "workcell/mujoco/compile.hpp"
-#include "workcell/sim/arm.hpp"
+#include "workcell/robot/arm.hpp"
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/import.hpp"
 
 namespace workcell::sim {
 namespace {
@@ -21,18 +21,18 @@ namespace {
 using namespace test_arms;
 
 // the mean over joints of |q - mid| / (range / 2): 0 at mid-range, 1 at a limit
-double meanDistanceToMid(const Arm& arm, const Eigen::VectorXd& q) {
+double meanDistanceToMid(const robot::Arm& arm, const Eigen::VectorXd& q) {
   const Eigen::VectorXd mid = 0.5 * (arm.lowerLimits() + arm.upperLimits());
   const Eigen::VectorXd half = 0.5 * (arm.upperLimits() - arm.lowerLimits());
   return (q - mid).cwiseAbs().cwiseQuotient(half).mean();
 }
 
-double axisAngle(const Pose& a, const Pose& b) {
+double axisAngle(const robot::Pose& a, const robot::Pose& b) {
   const Eigen::Vector3d za = a.orientation * Eigen::Vector3d::UnitZ(), zb = b.orientation * Eigen::Vector3d::UnitZ();
   return std::atan2(za.cross(zb).norm(), za.dot(zb));
 }
 
-bool withinLimits(const Arm& arm, const Eigen::VectorXd& q) {
+bool withinLimits(const robot::Arm& arm, const Eigen::VectorXd& q) {
   return (q.array() >= arm.lowerLimits().array() - 1e-12).all() && (q.array() <= arm.upperLimits().array() + 1e-12).all();
 }
 
@@ -41,18 +41,18 @@ class ArmChainTest : public workcell::testing::MujocoTest {
   // samples joint angles within a fraction of the limits (about mid-range), takes their tool pose as the
   // target and solves from another random seed; counts the solves that reach the full pose within 1 mm and
   // 0.2 degree inside the joint limits. Every solve that says ok must be one of them.
-  static int solveSampledPoses(const Arm& arm, mjData* scratch, int samples, double fraction) {
+  static int solveSampledPoses(const robot::Arm& arm, mjData* scratch, int samples, double fraction) {
     std::mt19937 targets(11), seeds(29);
     int good = 0;
     for (int n = 0; n < samples; ++n) {
       const Eigen::VectorXd q = randomJoints(arm, targets, fraction);
-      const Pose target = arm.forwardKinematics(scratch, q);
-      const IkResult ik = arm.inverseKinematics(scratch, target, randomJoints(arm, seeds, fraction));
+      const robot::Pose target = arm.forwardKinematics(scratch, q);
+      const robot::IkResult ik = arm.inverseKinematics(scratch, target, randomJoints(arm, seeds, fraction));
       if (!ik.ok) {
         EXPECT_THAT(ik.reason, ::testing::HasSubstr("no IK solution")) << "sample " << n;
         continue;
       }
-      const Pose reached = arm.forwardKinematics(scratch, ik.q);
+      const robot::Pose reached = arm.forwardKinematics(scratch, ik.q);
       const double pe = (reached.position - target.position).norm();
       const double re = reached.orientation.angularDistance(target.orientation);
       EXPECT_LT(pe, 1e-3) << "sample " << n;
@@ -68,7 +68,7 @@ class ArmChainTest : public workcell::testing::MujocoTest {
 // anywhere within its ranges (some need the later, less damped restarts: poses near the joint limits).
 TEST_F(ArmChainTest, SixJointIkReachesSampledPoses) {
   const ArmModel a = shippedArm();
-  const Arm arm(a.model.get(), a.meta);
+  const robot::Arm arm(a.model.get(), a.meta);
   ASSERT_EQ(arm.dofs(), 6);
   DataPtr scratch(mj_makeData(a.model.get()));
   EXPECT_GE(solveSampledPoses(arm, scratch.get(), 60, 1.0), 60);
@@ -78,23 +78,23 @@ TEST_F(ArmChainTest, SixJointIkReachesSampledPoses) {
 // at once with the distances, while one just inside is still solved.
 TEST_F(ArmChainTest, ReachBoundHoldsAndRefusesFarTargets) {
   for (const ArmModel& a : {shippedArm(), arm7()}) {
-    const Arm arm(a.model.get(), a.meta);
+    const robot::Arm arm(a.model.get(), a.meta);
     DataPtr scratch(mj_makeData(a.model.get()));
     std::mt19937 rng(3);
-    const Pose zero = arm.forwardKinematics(scratch.get(), Eigen::VectorXd::Zero(arm.dofs()));
+    const robot::Pose zero = arm.forwardKinematics(scratch.get(), Eigen::VectorXd::Zero(arm.dofs()));
     const Eigen::Vector3d origin(scratch->xanchor[3 * mj_name2id(a.model.get(), mjOBJ_JOINT, a.meta.arm_joints[0].c_str())],
                                  scratch->xanchor[3 * mj_name2id(a.model.get(), mjOBJ_JOINT, a.meta.arm_joints[0].c_str()) + 1],
                                  scratch->xanchor[3 * mj_name2id(a.model.get(), mjOBJ_JOINT, a.meta.arm_joints[0].c_str()) + 2]);
     double farthest = 0;
     for (int n = 0; n < 500; ++n) {
-      const Pose p = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
+      const robot::Pose p = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
       farthest = std::max(farthest, (p.position - origin).norm());
     }
     EXPECT_LE(farthest, arm.reachBound());
     EXPECT_GT(farthest, 0.8 * arm.reachBound());  // and it is not loose
-    Pose far = zero;
+    robot::Pose far = zero;
     far.position = origin + Eigen::Vector3d(arm.reachBound() + 0.01, 0, 0);
-    const IkResult ik = arm.inverseKinematics(scratch.get(), far, Eigen::VectorXd::Zero(arm.dofs()));
+    const robot::IkResult ik = arm.inverseKinematics(scratch.get(), far, Eigen::VectorXd::Zero(arm.dofs()));
     EXPECT_FALSE(ik.ok);
     EXPECT_THAT(ik.reason, ::testing::HasSubstr("beyond the arm's reach"));
   }
@@ -103,7 +103,7 @@ TEST_F(ArmChainTest, ReachBoundHoldsAndRefusesFarTargets) {
 // Tests that IK of our 7-joint arm reaches all of 60 poses sampled anywhere within its limits.
 TEST_F(ArmChainTest, SevenJointIkReachesSampledPoses) {
   const ArmModel a = arm7();
-  const Arm arm(a.model.get(), a.meta);
+  const robot::Arm arm(a.model.get(), a.meta);
   ASSERT_EQ(arm.dofs(), 7);
   DataPtr scratch(mj_makeData(a.model.get()));
   EXPECT_EQ(solveSampledPoses(arm, scratch.get(), 60, 1.0), 60);
@@ -112,7 +112,7 @@ TEST_F(ArmChainTest, SevenJointIkReachesSampledPoses) {
 // Tests that IK of a 7-joint chain with other link names and geometry also reaches all 60 sampled poses.
 TEST_F(ArmChainTest, InlineSevenJointIkReachesSampledPoses) {
   const ArmModel a = compileChain(chainUrdf(sevenJoints(), true));
-  const Arm arm(a.model.get(), a.meta);
+  const robot::Arm arm(a.model.get(), a.meta);
   ASSERT_EQ(arm.dofs(), 7);
   DataPtr scratch(mj_makeData(a.model.get()));
   EXPECT_EQ(solveSampledPoses(arm, scratch.get(), 60, 1.0), 60);
@@ -121,7 +121,7 @@ TEST_F(ArmChainTest, InlineSevenJointIkReachesSampledPoses) {
 // Tests that the posture task keeps a 7-joint arm's joints nearer mid-range than IK without it, on the same poses.
 TEST_F(ArmChainTest, PostureTaskKeepsRedundantArmNearMidRange) {
   const ArmModel a = arm7();
-  Arm with(a.model.get(), a.meta), without(a.model.get(), a.meta);
+  robot::Arm with(a.model.get(), a.meta), without(a.model.get(), a.meta);
   ASSERT_GT(with.postureGain(), 0);
   without.setPostureGain(0);
   DataPtr scratch(mj_makeData(a.model.get()));
@@ -130,14 +130,14 @@ TEST_F(ArmChainTest, PostureTaskKeepsRedundantArmNearMidRange) {
   int count = 0;
   for (int n = 0; n < 50; ++n) {
     // poses from mid-range postures, solved from seeds anywhere in range
-    const Pose target = with.forwardKinematics(scratch.get(), randomJoints(with, targets, 0.6));
+    const robot::Pose target = with.forwardKinematics(scratch.get(), randomJoints(with, targets, 0.6));
     const Eigen::VectorXd seed = randomJoints(with, seeds);
-    const IkResult x = with.inverseKinematics(scratch.get(), target, seed);
-    const IkResult y = without.inverseKinematics(scratch.get(), target, seed);
+    const robot::IkResult x = with.inverseKinematics(scratch.get(), target, seed);
+    const robot::IkResult y = without.inverseKinematics(scratch.get(), target, seed);
     ASSERT_TRUE(x.ok) << x.reason;
     ASSERT_TRUE(y.ok) << y.reason;
     // the same pose either way
-    const Pose px = with.forwardKinematics(scratch.get(), x.q);
+    const robot::Pose px = with.forwardKinematics(scratch.get(), x.q);
     EXPECT_LT((px.position - target.position).norm(), 1e-3);
     EXPECT_LT(px.orientation.angularDistance(target.orientation), 0.2 * M_PI / 180);
     near_with += meanDistanceToMid(with, x.q);
@@ -153,32 +153,32 @@ TEST_F(ArmChainTest, PostureTaskKeepsRedundantArmNearMidRange) {
 // Tests that a 4-joint arm solves the tool position and the tool axis, with the turn about the axis left free.
 TEST_F(ArmChainTest, FourJointIkSolvesPositionAndToolAxis) {
   const ArmModel a = compileChain(chainUrdf(fourJoints(), true));
-  const Arm arm(a.model.get(), a.meta);
+  const robot::Arm arm(a.model.get(), a.meta);
   ASSERT_EQ(arm.dofs(), 4);
   DataPtr scratch(mj_makeData(a.model.get()));
   std::mt19937 targets(3), seeds(4), turns(5);
   for (int n = 0; n < 50; ++n) {
-    Pose target = arm.forwardKinematics(scratch.get(), randomJoints(arm, targets));
+    robot::Pose target = arm.forwardKinematics(scratch.get(), randomJoints(arm, targets));
     // any turn about the tool axis asks for the same thing
     const double turn = std::uniform_real_distribution<double>(-M_PI, M_PI)(turns);
     target.orientation = target.orientation * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ());
-    const IkResult ik = arm.inverseKinematics(scratch.get(), target, randomJoints(arm, seeds));
+    const robot::IkResult ik = arm.inverseKinematics(scratch.get(), target, randomJoints(arm, seeds));
     ASSERT_TRUE(ik.ok) << "sample " << n << ": " << ik.reason;
-    const Pose reached = arm.forwardKinematics(scratch.get(), ik.q);
+    const robot::Pose reached = arm.forwardKinematics(scratch.get(), ik.q);
     EXPECT_LT((reached.position - target.position).norm(), 1e-3);
     EXPECT_LT(axisAngle(reached, target), 0.2 * M_PI / 180);
     EXPECT_NEAR(ik.orientation_error, axisAngle(reached, target), 1e-6);
     EXPECT_TRUE(withinLimits(arm, ik.q));
   }
   // the tool pointing down anywhere in reach, as the primitives ask
-  Pose down;
+  robot::Pose down;
   down.position = {0.35, 0.2, 0.3};
   down.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-  const IkResult ik = arm.inverseKinematics(scratch.get(), down, Eigen::VectorXd::Zero(4));
+  const robot::IkResult ik = arm.inverseKinematics(scratch.get(), down, Eigen::VectorXd::Zero(4));
   ASSERT_TRUE(ik.ok) << ik.reason;
   EXPECT_LT(axisAngle(arm.forwardKinematics(scratch.get(), ik.q), down), 0.2 * M_PI / 180);
   // a tool axis out of the arm's vertical plane cannot be met: a result, not a pose within tolerance
-  Pose sideways;
+  robot::Pose sideways;
   sideways.position = {0.35, 0.0, 0.4};
   sideways.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
   EXPECT_FALSE(arm.inverseKinematics(scratch.get(), sideways, Eigen::VectorXd::Zero(4)).ok);
@@ -187,7 +187,7 @@ TEST_F(ArmChainTest, FourJointIkSolvesPositionAndToolAxis) {
 // Tests that the link chain of an arm with unusual link names holds every link from the base to the tool.
 TEST_F(ArmChainTest, LinkChainHoldsEveryLinkWhateverItsName) {
   const ArmModel a = compileChain(chainUrdf(sevenJoints(), true));
-  const Arm arm(a.model.get(), a.meta);
+  const robot::Arm arm(a.model.get(), a.meta);
   DataPtr d(mj_makeData(a.model.get()));
   mj_forward(a.model.get(), d.get());
   const std::vector<Eigen::Vector3d> chain = arm.linkChain(d.get());
@@ -208,7 +208,7 @@ TEST_F(ArmChainTest, LinkChainHoldsEveryLinkWhateverItsName) {
 // Tests that the fingers are commanded from their own closed positions and the widest opening both reach.
 TEST_F(ArmChainTest, GripperOpeningIsPerFingerFromClosed) {
   const ArmModel a = compileChain(chainUrdf(sevenJoints(), true));
-  const Arm arm(a.model.get(), a.meta);
+  const robot::Arm arm(a.model.get(), a.meta);
   DataPtr d(mj_makeData(a.model.get()));
   ASSERT_TRUE(arm.hasGripper());
   EXPECT_DOUBLE_EQ(arm.maxOpening(), 0.03);  // the right finger's range
@@ -228,8 +228,8 @@ TEST_F(ArmChainTest, GripperOpeningIsPerFingerFromClosed) {
 
 // Tests that an arm without a gripper ignores gripper commands and fails a pick or grasp as a reported result.
 TEST_F(ArmChainTest, ArmWithoutGripperFailsPickAsAResult) {
-  const ArmModel a = compileChain(chainUrdf(sevenJoints(), false), GripperMode::kNone);
-  const Arm arm(a.model.get(), a.meta);
+  const ArmModel a = compileChain(chainUrdf(sevenJoints(), false), robot::GripperMode::kNone);
+  const robot::Arm arm(a.model.get(), a.meta);
   DataPtr d(mj_makeData(a.model.get())), scratch(mj_makeData(a.model.get()));
   mj_forward(a.model.get(), d.get());
   EXPECT_FALSE(arm.hasGripper());
@@ -259,7 +259,7 @@ TEST_F(ArmChainTest, ArmWithoutGripperFailsPickAsAResult) {
 // Tests that computed-torque control holds a bent 7-joint arm against gravity within a milliradian.
 TEST_F(ArmChainTest, ControlHoldsSevenJointArm) {
   const ArmModel a = arm7();
-  const Arm arm(a.model.get(), a.meta);
+  const robot::Arm arm(a.model.get(), a.meta);
   DataPtr d(mj_makeData(a.model.get()));
   Eigen::VectorXd q(7);
   q << 0.3, 0.8, -0.4, 1.2, 0.2, -0.7, 0.5;
@@ -285,7 +285,7 @@ TEST_F(ArmChainTest, ControlHoldsSevenJointArm) {
 // Tests that a 7-joint arm with the workcell gripper picks a cube and places it in a slot, in closed loop.
 TEST_F(ArmChainTest, SevenJointArmPicksAndPlaces) {
   SceneSpec spec;
-  RobotModelSpec model;
+  robot::RobotModelSpec model;
   model.urdf = modelsDir() + "/arm7.urdf";
   model.tool = "flange";
   spec.arms.push_back({"seven", {-0.45, -0.3, 0.75}, M_PI / 2, model});
@@ -293,15 +293,15 @@ TEST_F(ArmChainTest, SevenJointArmPicksAndPlaces) {
   spec.parts.push_back({"cube", "part_cube", {-0.35, 0.12, 0.75 + partKind("cube").half_height}});
   Scene scene = buildScene(spec);
   const mjModel* m = scene.model.get();
-  const Arm arm(m, scene.arms[0]);
+  const robot::Arm arm(m, scene.arms[0]);
   DataPtr d(mj_makeData(m)), scratch(mj_makeData(m));
   mj_forward(m, d.get());
   // start from a ready pose above the table
-  Pose ready;
+  robot::Pose ready;
   ready.position = {-0.45, 0.1, 1.1};
   ready.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
   mj_copyData(scratch.get(), m, d.get());
-  const IkResult ik = arm.inverseKinematics(scratch.get(), ready, arm.jointPositions(d.get()));
+  const robot::IkResult ik = arm.inverseKinematics(scratch.get(), ready, arm.jointPositions(d.get()));
   ASSERT_TRUE(ik.ok) << ik.reason;
   for (int k = 0; k < arm.dofs(); ++k) {
     const std::string& joint = scene.arms[0].arm_joints[static_cast<std::size_t>(k)];
@@ -328,17 +328,17 @@ TEST_F(ArmChainTest, SevenJointArmPicksAndPlaces) {
 // Tests that binding errors name what is missing, and that arms outside 4 to 7 joints are refused.
 TEST_F(ArmChainTest, BindingErrorsNameWhatIsMissing) {
   const ArmModel a = compileChain(chainUrdf(sevenJoints(), true));
-  RobotMjcf bad = a.meta;
+  robot::RobotMjcf bad = a.meta;
   bad.arm_joints[3] = "c_no_such_joint";
-  EXPECT_THAT([&] { Arm(a.model.get(), bad); },
+  EXPECT_THAT([&] { robot::Arm(a.model.get(), bad); },
               ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("joint 'c_no_such_joint'")));
   bad = a.meta;
   bad.finger_actuators[1] = "c_no_such_finger";
-  EXPECT_THAT([&] { Arm(a.model.get(), bad); },
+  EXPECT_THAT([&] { robot::Arm(a.model.get(), bad); },
               ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("actuator 'c_no_such_finger'")));
   bad = a.meta;
   bad.chain_bodies.push_back("c_no_such_link");
-  EXPECT_THAT([&] { Arm(a.model.get(), bad); },
+  EXPECT_THAT([&] { robot::Arm(a.model.get(), bad); },
               ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("body 'c_no_such_link'")));
   bad = a.meta;
   bad.arm_joints.resize(3);
@@ -346,7 +346,7 @@ TEST_F(ArmChainTest, BindingErrorsNameWhatIsMissing) {
   bad.velocity_limits.resize(3);
   bad.lower_limits.resize(3);
   bad.upper_limits.resize(3);
-  EXPECT_THAT([&] { Arm(a.model.get(), bad); },
+  EXPECT_THAT([&] { robot::Arm(a.model.get(), bad); },
               ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("4 to 7 joints, not 3")));
 }
 

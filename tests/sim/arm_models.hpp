@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "workcell/mujoco/compile.hpp"
-#include "workcell/sim/arm.hpp"
+#include "workcell/robot/arm.hpp"
 #include "workcell/sim/scene.hpp"
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/import.hpp"
 
 namespace workcell::sim::test_arms {
 
@@ -89,15 +89,15 @@ inline std::vector<ChainJoint> fourJoints() {
 // a compiled model of one arm and what the importer says of it
 struct ArmModel {
   ModelPtr model;
-  RobotMjcf meta;
+  robot::RobotMjcf meta;
 };
 
 // converts a URDF arm and compiles it alone in a minimal world
-inline ArmModel compileChain(const std::string& urdf, GripperMode gripper = GripperMode::kOwn) {
+inline ArmModel compileChain(const std::string& urdf, robot::GripperMode gripper = robot::GripperMode::kOwn) {
   ArmModel out;
-  out.meta = urdfToMjcf(urdf, "c_", MountPose{});
+  out.meta = robot::urdfToMjcf(urdf, "c_", robot::MountPose{});
   out.meta.gripper = gripper;
-  if (gripper == GripperMode::kNone) {
+  if (gripper == robot::GripperMode::kNone) {
     out.meta.finger_joints.clear();
     out.meta.finger_actuators.clear();
   }
@@ -123,16 +123,16 @@ inline ArmModel shippedArm() {
 // our 7-joint arm (models/arm7.urdf) with the workcell gripper on its flange
 inline ArmModel arm7() {
   SceneSpec spec;
-  RobotModelSpec model;
+  robot::RobotModelSpec model;
   model.urdf = modelsDir() + "/arm7.urdf";
   model.tool = "flange";
-  model.gripper = GripperMode::kWorkcell;
+  model.gripper = robot::GripperMode::kWorkcell;
   spec.arms.push_back({"seven", {-0.45, -0.3, 0.75}, M_PI / 2, model});
   Scene scene = buildScene(spec);
   return {std::move(scene.model), scene.arms[0]};
 }
 
-inline Eigen::VectorXd randomJoints(const Arm& arm, std::mt19937& rng, double fraction = 1.0) {
+inline Eigen::VectorXd randomJoints(const robot::Arm& arm, std::mt19937& rng, double fraction = 1.0) {
   Eigen::VectorXd q(arm.dofs());
   for (int k = 0; k < arm.dofs(); ++k) {
     const double mid = 0.5 * (arm.lowerLimits()[k] + arm.upperLimits()[k]);

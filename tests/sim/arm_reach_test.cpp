@@ -8,7 +8,7 @@
 
 #include "../support/mujoco_test.hpp"
 #include "arm_models.hpp"
-#include "workcell/sim/arm.hpp"
+#include "workcell/robot/arm.hpp"
 #include "workcell/sim/primitives.hpp"
 
 namespace workcell::sim {
@@ -60,7 +60,7 @@ Eigen::Vector3d anchorOf(const mjModel* m, const mjData* d, const std::string& j
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // the whole result, bit for bit
-void expectSameResult(const IkResult& a, const IkResult& b) {
+void expectSameResult(const robot::IkResult& a, const robot::IkResult& b) {
   EXPECT_EQ(a.ok, b.ok);
   EXPECT_EQ(a.reason, b.reason);
   EXPECT_EQ(a.iterations, b.iterations);
@@ -77,15 +77,15 @@ class ArmReachTest : public workcell::testing::MujocoTest {};
 // axis anyhow for arms of fewer than 6 joints), with and without the orientation.
 TEST_F(ArmReachTest, EnvelopeAcceptsEveryReachablePose) {
   for (const auto& [what, a] : allArms()) {
-    const Arm arm(a.model.get(), a.meta);
+    const robot::Arm arm(a.model.get(), a.meta);
     DataPtr scratch(mj_makeData(a.model.get()));
     std::mt19937 rng(17);
     for (int n = 0; n < 400; ++n) {
-      const Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
+      const robot::Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
       EXPECT_EQ(arm.outOfReach(reached), std::nullopt) << what << ", sample " << n;
       EXPECT_EQ(arm.outOfReach(reached, true), std::nullopt) << what << ", sample " << n;
       // a target just within the solver's tolerances of that pose
-      Pose near = reached;
+      robot::Pose near = reached;
       near.position += 1.9e-4 * randomUnit(rng);
       near.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.95e-3, randomUnit(rng))) * reached.orientation;
       if (arm.dofs() < 6) {
@@ -99,8 +99,8 @@ TEST_F(ArmReachTest, EnvelopeAcceptsEveryReachablePose) {
     // outward by less than the solver's tolerance it is still accepted
     mj_kinematics(a.model.get(), scratch.get());
     const Eigen::Vector3d shoulder = anchorOf(a.model.get(), scratch.get(), a.meta.arm_joints[1]);
-    const Pose stretched = arm.forwardKinematics(scratch.get(), Eigen::VectorXd::Zero(arm.dofs()));
-    Pose pushed = stretched;
+    const robot::Pose stretched = arm.forwardKinematics(scratch.get(), Eigen::VectorXd::Zero(arm.dofs()));
+    robot::Pose pushed = stretched;
     pushed.position += 1.9e-4 * (stretched.position - shoulder).normalized();
     EXPECT_EQ(arm.outOfReach(pushed), std::nullopt) << what;
     // and it is no empty test: of targets drawn within the reach bound, the envelope refuses some
@@ -108,7 +108,7 @@ TEST_F(ArmReachTest, EnvelopeAcceptsEveryReachablePose) {
     const Eigen::Vector3d first = anchorOf(a.model.get(), scratch.get(), a.meta.arm_joints[0]);
     int refused = 0;
     for (int n = 0; n < 200; ++n) {
-      const Pose target{first + std::uniform_real_distribution<double>(0, arm.reachBound())(rng) * randomUnit(rng),
+      const robot::Pose target{first + std::uniform_real_distribution<double>(0, arm.reachBound())(rng) * randomUnit(rng),
                         Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, randomUnit(rng)))};
       refused += arm.outOfReach(target) ? 1 : 0;
     }
@@ -121,7 +121,7 @@ TEST_F(ArmReachTest, EnvelopeAcceptsEveryReachablePose) {
 // which the solver cannot reach either, while the same point with the tool pointing away is solved.
 TEST_F(ArmReachTest, EnvelopeRefusesTargetsTheWristCannotReach) {
   const ArmModel a = shippedArm();
-  Arm arm(a.model.get(), a.meta);
+  robot::Arm arm(a.model.get(), a.meta);
   DataPtr scratch(mj_makeData(a.model.get()));
   mj_kinematics(a.model.get(), scratch.get());
   const Eigen::Vector3d first = anchorOf(a.model.get(), scratch.get(), a.meta.arm_joints[0]);
@@ -130,7 +130,7 @@ TEST_F(ArmReachTest, EnvelopeRefusesTargetsTheWristCannotReach) {
   const Eigen::Quaterniond down(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
 
   // straight down through the table: within the reach bound of the first joint, not of the shoulder above it
-  Pose below{first - Eigen::Vector3d(0, 0, arm.reachBound() - 0.03), down};
+  robot::Pose below{first - Eigen::Vector3d(0, 0, arm.reachBound() - 0.03), down};
   auto why = arm.outOfReach(below);
   ASSERT_TRUE(why.has_value());
   EXPECT_THAT(*why, HasSubstr("beyond the arm's reach"));
@@ -138,24 +138,24 @@ TEST_F(ArmReachTest, EnvelopeRefusesTargetsTheWristCannotReach) {
 
   // 0.8 m out at shoulder height, the tool pointing down: the wrist would be 0.21 m above it
   const Eigen::Vector3d out = shoulder + Eigen::Vector3d(0.8, 0, 0);
-  Pose tool_down{out, down};
+  robot::Pose tool_down{out, down};
   why = arm.outOfReach(tool_down);
   ASSERT_TRUE(why.has_value());
   EXPECT_THAT(*why,
               HasSubstr("no IK solution: with the tool so oriented, joint '" + a.meta.arm_joints[4] + "' would be"));
-  const IkResult refused = arm.inverseKinematics(scratch.get(), tool_down, seed);
+  const robot::IkResult refused = arm.inverseKinematics(scratch.get(), tool_down, seed);
   EXPECT_FALSE(refused.ok);
   EXPECT_EQ(refused.iterations, 0);
   EXPECT_EQ(refused.reason, *why);
   arm.setReachEnvelope(false);
-  const IkResult solved = arm.inverseKinematics(scratch.get(), tool_down, seed);
+  const robot::IkResult solved = arm.inverseKinematics(scratch.get(), tool_down, seed);
   EXPECT_FALSE(solved.ok);
   EXPECT_GT(solved.iterations, 0);
   EXPECT_THAT(solved.reason, HasSubstr("no IK solution within joint limits"));
   arm.setReachEnvelope(true);
 
   // the tool pointing straight out instead: the wrist is nearer the shoulder, and the pose is solved
-  Pose tool_out{out, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX())};
+  robot::Pose tool_out{out, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX())};
   EXPECT_EQ(arm.outOfReach(tool_out), std::nullopt);
   EXPECT_TRUE(arm.inverseKinematics(scratch.get(), tool_out, seed).ok);
 }
@@ -165,7 +165,7 @@ TEST_F(ArmReachTest, EnvelopeRefusesTargetsTheWristCannotReach) {
 TEST_F(ArmReachTest, RefusedTargetsAreUnreachableForTheSolver) {
   for (const auto& [what, a] : allArms()) {
     if (what.find("offset") == std::string::npos && what != "shipped 6-joint") continue;
-    Arm arm(a.model.get(), a.meta);
+    robot::Arm arm(a.model.get(), a.meta);
     arm.setReachEnvelope(false);
     DataPtr scratch(mj_makeData(a.model.get()));
     mj_kinematics(a.model.get(), scratch.get());
@@ -173,7 +173,7 @@ TEST_F(ArmReachTest, RefusedTargetsAreUnreachableForTheSolver) {
     std::mt19937 rng(5);
     int refused = 0;
     for (int n = 0; n < 2000 && refused < 3; ++n) {
-      Pose target;
+      robot::Pose target;
       target.position = first + std::uniform_real_distribution<double>(0, arm.reachBound())(rng) * randomUnit(rng);
       target.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, randomUnit(rng)));
       arm.setReachEnvelope(true);
@@ -181,7 +181,7 @@ TEST_F(ArmReachTest, RefusedTargetsAreUnreachableForTheSolver) {
       arm.setReachEnvelope(false);
       if (!why || arm.outOfReach(target)) continue;  // accepted, or refused by the reach bound alone
       ++refused;
-      const IkResult ik = arm.inverseKinematics(scratch.get(), target, Eigen::VectorXd::Zero(arm.dofs()));
+      const robot::IkResult ik = arm.inverseKinematics(scratch.get(), target, Eigen::VectorXd::Zero(arm.dofs()));
       EXPECT_FALSE(ik.ok) << what << ": " << *why;
     }
     EXPECT_EQ(refused, 3) << what;
@@ -198,8 +198,8 @@ TEST_F(ArmReachTest, PlanOutOfReachFailsBeforeSolving) {
   Scene scene = buildScene(spec);
   DataPtr data(mj_makeData(scene.model.get())), scratch(mj_makeData(scene.model.get()));
   mj_forward(scene.model.get(), data.get());
-  Arm arm(scene.model.get(), scene.arms[0]);
-  IkCache cache;
+  robot::Arm arm(scene.model.get(), scene.arms[0]);
+  robot::IkCache cache;
   arm.setIkCache(&cache);
   const PrimitiveWorld world{scene.model.get(), data.get(), scratch.get(), {}};
   const Eigen::VectorXd q0 = arm.jointPositions(data.get());
@@ -227,25 +227,25 @@ TEST_F(ArmReachTest, PlanOutOfReachFailsBeforeSolving) {
 TEST_F(ArmReachTest, CacheAnswersAsSolvingDoes) {
   for (const auto& [what, a] : allArms()) {
     if (what != "shipped 6-joint" && what != "7-joint" && what != "4-joint") continue;
-    Arm arm(a.model.get(), a.meta);
+    robot::Arm arm(a.model.get(), a.meta);
     DataPtr scratch(mj_makeData(a.model.get()));
     std::mt19937 rng(23);
-    std::vector<std::pair<Pose, Eigen::VectorXd>> problems;
+    std::vector<std::pair<robot::Pose, Eigen::VectorXd>> problems;
     for (int n = 0; n < 12; ++n)
       problems.emplace_back(arm.forwardKinematics(scratch.get(), randomJoints(arm, rng)), randomJoints(arm, rng));
     // beyond the reach bound, and (with the posture flipped) one the solver works on and may miss
-    problems.emplace_back(Pose{Eigen::Vector3d(5, 0, 0), Eigen::Quaterniond::Identity()}, randomJoints(arm, rng));
-    const Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
-    problems.emplace_back(Pose{reached.position, reached.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(
+    problems.emplace_back(robot::Pose{Eigen::Vector3d(5, 0, 0), Eigen::Quaterniond::Identity()}, randomJoints(arm, rng));
+    const robot::Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
+    problems.emplace_back(robot::Pose{reached.position, reached.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(
                                                                            M_PI, Eigen::Vector3d::UnitX()))},
                           randomJoints(arm, rng));
-    IkCache cache;
+    robot::IkCache cache;
     for (const auto& [target, seed] : problems) {
       arm.setIkCache(nullptr);
-      const IkResult direct = arm.inverseKinematics(scratch.get(), target, seed);
+      const robot::IkResult direct = arm.inverseKinematics(scratch.get(), target, seed);
       arm.setIkCache(&cache);
-      const IkResult first = arm.inverseKinematics(scratch.get(), target, seed);
-      const IkResult again = arm.inverseKinematics(scratch.get(), target, seed);
+      const robot::IkResult first = arm.inverseKinematics(scratch.get(), target, seed);
+      const robot::IkResult again = arm.inverseKinematics(scratch.get(), target, seed);
       SCOPED_TRACE(what);
       expectSameResult(first, direct);
       expectSameResult(again, direct);
@@ -261,14 +261,14 @@ TEST_F(ArmReachTest, CacheAnswersAsSolvingDoes) {
 // answers as solving does.
 TEST_F(ArmReachTest, CacheKeysOnEverythingASolveReads) {
   const ArmModel a = shippedArm();
-  Arm arm(a.model.get(), a.meta);
+  robot::Arm arm(a.model.get(), a.meta);
   DataPtr scratch(mj_makeData(a.model.get()));
   std::mt19937 rng(31);
-  const Pose target = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng, 0.5));
+  const robot::Pose target = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng, 0.5));
   const Eigen::VectorXd seed = randomJoints(arm, rng, 0.5);
   Eigen::VectorXd other_seed = seed;
   other_seed[0] = std::nextafter(seed[0], 10.0);
-  IkCache cache;
+  robot::IkCache cache;
   arm.setIkCache(&cache);
   const int finger = a.model->jnt_qposadr[mj_name2id(a.model.get(), mjOBJ_JOINT, a.meta.finger_joints[0].c_str())];
   struct Variant {
@@ -277,15 +277,15 @@ TEST_F(ArmReachTest, CacheKeysOnEverythingASolveReads) {
     int attempts;
     double finger;
   };
-  const std::vector<Variant> variants{{seed, false, Arm::kIkAttempts, 0.0},
-                                      {other_seed, false, Arm::kIkAttempts, 0.0},
-                                      {seed, true, Arm::kIkAttempts, 0.0},
+  const std::vector<Variant> variants{{seed, false, robot::Arm::kIkAttempts, 0.0},
+                                      {other_seed, false, robot::Arm::kIkAttempts, 0.0},
+                                      {seed, true, robot::Arm::kIkAttempts, 0.0},
                                       {seed, false, 8, 0.0},
-                                      {seed, false, Arm::kIkAttempts, 0.02}};
+                                      {seed, false, robot::Arm::kIkAttempts, 0.02}};
   long expected_requests = 0;
   for (const Variant& v : variants) {
     scratch->qpos[finger] = v.finger;
-    const IkResult cached = arm.inverseKinematics(scratch.get(), target, v.seed, v.position_only, v.attempts);
+    const robot::IkResult cached = arm.inverseKinematics(scratch.get(), target, v.seed, v.position_only, v.attempts);
     ++expected_requests;
     EXPECT_EQ(cache.counts().hits, 0);
     arm.setIkCache(nullptr);
@@ -294,26 +294,26 @@ TEST_F(ArmReachTest, CacheKeysOnEverythingASolveReads) {
   }
   EXPECT_EQ(cache.counts().requests, expected_requests);
   // the last one again: a hit
-  arm.inverseKinematics(scratch.get(), target, seed, false, Arm::kIkAttempts);
+  arm.inverseKinematics(scratch.get(), target, seed, false, robot::Arm::kIkAttempts);
   EXPECT_EQ(cache.counts().hits, 1);
 }
 
 // Tests that a cache that only counts never answers from memory, and that clear() forgets.
 TEST_F(ArmReachTest, CountingCacheSolvesEveryTime) {
   const ArmModel a = shippedArm();
-  Arm arm(a.model.get(), a.meta);
+  robot::Arm arm(a.model.get(), a.meta);
   DataPtr scratch(mj_makeData(a.model.get()));
   std::mt19937 rng(37);
-  const Pose target = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng, 0.5));
+  const robot::Pose target = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng, 0.5));
   const Eigen::VectorXd seed = randomJoints(arm, rng, 0.5);
-  IkCache counting(false);
+  robot::IkCache counting(false);
   arm.setIkCache(&counting);
   arm.inverseKinematics(scratch.get(), target, seed);
   arm.inverseKinematics(scratch.get(), target, seed);
   EXPECT_EQ(counting.counts().requests, 2);
   EXPECT_EQ(counting.counts().hits, 0);
   EXPECT_GT(counting.counts().iterations, 0);
-  IkCache remembering;
+  robot::IkCache remembering;
   arm.setIkCache(&remembering);
   arm.inverseKinematics(scratch.get(), target, seed);
   EXPECT_EQ(remembering.size(), 1u);
@@ -329,29 +329,29 @@ TEST_F(ArmReachTest, RestartsArePaidOncePerMissedTarget) {
   // a 4-joint arm points its tool only along the axes its structure allows: a reached position with a
   // random tool axis is inside the reach envelope, and most such targets no attempt reaches
   const ArmModel a = compileChain(chainUrdf(fourJoints(), true));
-  Arm arm(a.model.get(), a.meta);
+  robot::Arm arm(a.model.get(), a.meta);
   DataPtr scratch(mj_makeData(a.model.get()));
   std::mt19937 rng(41);
-  std::optional<Pose> missed;
+  std::optional<robot::Pose> missed;
   for (int n = 0; n < 40 && !missed; ++n) {
-    const Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
-    const Pose turned{reached.position, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), randomUnit(rng))};
-    const IkResult direct = arm.inverseKinematics(scratch.get(), turned, randomJoints(arm, rng));
+    const robot::Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
+    const robot::Pose turned{reached.position, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), randomUnit(rng))};
+    const robot::IkResult direct = arm.inverseKinematics(scratch.get(), turned, randomJoints(arm, rng));
     if (!direct.ok && direct.iterations > 0) missed = turned;
   }
   ASSERT_TRUE(missed.has_value()) << "no target among 40 that the restarts miss";
-  IkCache cache;
+  robot::IkCache cache;
   arm.setIkCache(&cache);
-  const IkResult first = arm.inverseKinematics(scratch.get(), *missed, randomJoints(arm, rng));
+  const robot::IkResult first = arm.inverseKinematics(scratch.get(), *missed, randomJoints(arm, rng));
   EXPECT_FALSE(first.ok);
   EXPECT_GT(first.iterations, 300);  // the restarts ran
   EXPECT_EQ(cache.counts().restarts_skipped, 0);
   for (int n = 0; n < 5; ++n) {
     const Eigen::VectorXd seed = randomJoints(arm, rng);
-    const IkResult budgeted = arm.inverseKinematics(scratch.get(), *missed, seed);
+    const robot::IkResult budgeted = arm.inverseKinematics(scratch.get(), *missed, seed);
     arm.setIkCache(nullptr);
-    const IkResult full = arm.inverseKinematics(scratch.get(), *missed, seed);
-    const IkResult own = arm.inverseKinematics(scratch.get(), *missed, seed, false, 1);  // the seed's attempt
+    const robot::IkResult full = arm.inverseKinematics(scratch.get(), *missed, seed);
+    const robot::IkResult own = arm.inverseKinematics(scratch.get(), *missed, seed, false, 1);  // the seed's attempt
     arm.setIkCache(&cache);
     EXPECT_EQ(budgeted.ok, full.ok);
     EXPECT_FALSE(budgeted.ok);
@@ -374,21 +374,21 @@ TEST_F(ArmReachTest, RestartsArePaidOncePerMissedTarget) {
 TEST_F(ArmReachTest, BudgetNeverChangesWhetherASolveSucceeds) {
   for (const auto& [what, a] : allArms()) {
     if (what != "shipped 6-joint" && what != "7-joint" && what != "4-joint") continue;
-    Arm arm(a.model.get(), a.meta);
+    robot::Arm arm(a.model.get(), a.meta);
     DataPtr scratch(mj_makeData(a.model.get()));
     std::mt19937 rng(43);
-    IkCache cache;
+    robot::IkCache cache;
     for (int n = 0; n < 12; ++n) {
-      const Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
-      const Pose target{reached.position, n % 2 == 0 ? reached.orientation
+      const robot::Pose reached = arm.forwardKinematics(scratch.get(), randomJoints(arm, rng));
+      const robot::Pose target{reached.position, n % 2 == 0 ? reached.orientation
                                                      : reached.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(
                                                                                  M_PI, Eigen::Vector3d::UnitX()))};
       for (int s = 0; s < 3; ++s) {
         const Eigen::VectorXd seed = randomJoints(arm, rng);
         arm.setIkCache(&cache);
-        const IkResult budgeted = arm.inverseKinematics(scratch.get(), target, seed);
+        const robot::IkResult budgeted = arm.inverseKinematics(scratch.get(), target, seed);
         arm.setIkCache(nullptr);
-        const IkResult full = arm.inverseKinematics(scratch.get(), target, seed);
+        const robot::IkResult full = arm.inverseKinematics(scratch.get(), target, seed);
         SCOPED_TRACE(what + " target " + std::to_string(n) + " seed " + std::to_string(s));
         ASSERT_EQ(budgeted.ok, full.ok);
         // a success is the full solve's, bit for bit

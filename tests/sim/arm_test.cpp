@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "../support/mujoco_test.hpp"
-#include "workcell/sim/arm.hpp"
-#include "workcell/sim/joint_planner.hpp"
+#include "workcell/robot/arm.hpp"
+#include "workcell/robot/joint_planner.hpp"
 #include "workcell/sim/primitives.hpp"
 #include "workcell/sim/scene.hpp"
 
@@ -31,13 +31,13 @@ class ArmTest : public workcell::testing::MujocoTest {
     data_.reset(mj_makeData(scene_.model.get()));
     scratch_.reset(mj_makeData(scene_.model.get()));
     mj_forward(scene_.model.get(), data_.get());
-    arm_ = std::make_unique<Arm>(scene_.model.get(), scene_.arms[0]);
+    arm_ = std::make_unique<robot::Arm>(scene_.model.get(), scene_.arms[0]);
     // start from a ready pose, the tool pointing down 0.35 m above the table in front of the base
-    Pose ready;
+    robot::Pose ready;
     ready.position = {-0.45, 0.1, 1.1};
     ready.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
     mj_copyData(scratch_.get(), scene_.model.get(), data_.get());
-    const IkResult ik = arm_->inverseKinematics(scratch_.get(), ready, arm_->jointPositions(data_.get()));
+    const robot::IkResult ik = arm_->inverseKinematics(scratch_.get(), ready, arm_->jointPositions(data_.get()));
     ASSERT_TRUE(ik.ok) << ik.reason;
     for (int k = 0; k < arm_->dofs(); ++k) {
       const std::string& joint = scene_.arms[0].arm_joints[static_cast<std::size_t>(k)];
@@ -61,7 +61,7 @@ class ArmTest : public workcell::testing::MujocoTest {
 
   Scene scene_;
   DataPtr data_, scratch_;
-  std::unique_ptr<Arm> arm_;
+  std::unique_ptr<robot::Arm> arm_;
 };
 
 // Tests that IK reaches 20 random reachable poses within 2 mm and 1 degree, from the starting pose.
@@ -72,10 +72,10 @@ TEST_F(ArmTest, IkReachesRandomReachablePoses) {
   for (int n = 0; n < 20; ++n) {
     Eigen::VectorXd q(arm_->dofs());
     for (int k = 0; k < arm_->dofs(); ++k) q[k] = std::uniform_real_distribution<double>(0.6 * lo[k], 0.6 * hi[k])(rng);
-    const Pose target = arm_->forwardKinematics(scratch_.get(), q);
-    const IkResult ik = arm_->inverseKinematics(scratch_.get(), target, seed);
+    const robot::Pose target = arm_->forwardKinematics(scratch_.get(), q);
+    const robot::IkResult ik = arm_->inverseKinematics(scratch_.get(), target, seed);
     ASSERT_TRUE(ik.ok) << ik.reason;
-    const Pose reached = arm_->forwardKinematics(scratch_.get(), ik.q);
+    const robot::Pose reached = arm_->forwardKinematics(scratch_.get(), ik.q);
     EXPECT_LT((reached.position - target.position).norm(), 2e-3);
     EXPECT_LT(reached.orientation.angularDistance(target.orientation), M_PI / 180);
     EXPECT_TRUE((ik.q.array() >= lo.array() - 1e-9).all() && (ik.q.array() <= hi.array() + 1e-9).all());
@@ -84,9 +84,9 @@ TEST_F(ArmTest, IkReachesRandomReachablePoses) {
 
 // Tests that a pose far out of reach is a result value with a reason, not an exception.
 TEST_F(ArmTest, UnreachableTargetIsAResult) {
-  Pose far;
+  robot::Pose far;
   far.position = {3.0, 3.0, 3.0};
-  const IkResult ik = arm_->inverseKinematics(scratch_.get(), far, arm_->jointPositions(data_.get()));
+  const robot::IkResult ik = arm_->inverseKinematics(scratch_.get(), far, arm_->jointPositions(data_.get()));
   EXPECT_FALSE(ik.ok);
   EXPECT_THAT(ik.reason, ::testing::HasSubstr("no IK solution"));
   PrimitiveRunner runner(*arm_, {job::MovePrimitive{.position = job::Vec3{3, 3, 3}}});
@@ -107,12 +107,12 @@ TEST_F(ArmTest, TrajectoriesRespectVelocityLimits) {
       a[k] = std::uniform_real_distribution<double>(0.5 * lo[k], 0.5 * hi[k])(rng);
       b[k] = std::uniform_real_distribution<double>(0.5 * lo[k], 0.5 * hi[k])(rng);
     }
-    const JointPath path = arm_->planJointMove(a, b);
+    const robot::JointPath path = arm_->planJointMove(a, b);
     EXPECT_LE(path.velocityRatio(arm_->velocityLimits()), 1.0 + 1e-6);
     EXPECT_LT((path.points.back() - b).norm(), 1e-9) << path.points.back().transpose() << " vs " << b.transpose();
   }
   const Eigen::VectorXd q0 = arm_->jointPositions(data_.get());
-  Pose target = arm_->forwardKinematics(scratch_.get(), q0);
+  robot::Pose target = arm_->forwardKinematics(scratch_.get(), q0);
   target.position += Eigen::Vector3d(0.1, 0.15, -0.1);
   auto line = arm_->planLinearMove(scratch_.get(), q0, target, 0.5);
   ASSERT_TRUE(line.has_value());
@@ -277,7 +277,7 @@ TEST_F(ArmTest, PlannerFindsAWayRoundWhereTheDirectPathCollides) {
     }
   }
   ASSERT_EQ(q1.size(), arm_->dofs()) << "no blocked pair found";
-  const JointPlan plan = planCollisionFree(*arm_, scratch_.get(), q0, q1);
+  const robot::JointPlan plan = robot::planCollisionFree(*arm_, scratch_.get(), q0, q1);
   ASSERT_TRUE(plan.ok()) << plan.reason;
   ASSERT_GE(plan.waypoints.size(), 3u);  // a way round, not the straight path
   EXPECT_TRUE(plan.waypoints.front().isApprox(q0));
@@ -286,19 +286,19 @@ TEST_F(ArmTest, PlannerFindsAWayRoundWhereTheDirectPathCollides) {
     const auto hit = arm_->pathCollision(scratch_.get(), arm_->planJointMove(plan.waypoints[k - 1], plan.waypoints[k]));
     EXPECT_FALSE(hit) << "leg " << k << ": " << *hit;
   }
-  const JointPlan again = planCollisionFree(*arm_, scratch_.get(), q0, q1);
+  const robot::JointPlan again = robot::planCollisionFree(*arm_, scratch_.get(), q0, q1);
   ASSERT_EQ(again.waypoints.size(), plan.waypoints.size());
   for (std::size_t k = 0; k < plan.waypoints.size(); ++k) EXPECT_EQ(again.waypoints[k], plan.waypoints[k]);
 }
 
 // Tests that a goal inside a fixture is refused at once with the pair named.
 TEST_F(ArmTest, PlannerNamesACollidingGoal) {
-  Pose into;
+  robot::Pose into;
   into.position = {-0.45, 0.1, 0.70};  // below the table top
   into.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-  const IkResult ik = arm_->inverseKinematics(scratch_.get(), into, arm_->jointPositions(data_.get()), true);
+  const robot::IkResult ik = arm_->inverseKinematics(scratch_.get(), into, arm_->jointPositions(data_.get()), true);
   ASSERT_TRUE(ik.ok) << ik.reason;
-  const JointPlan plan = planCollisionFree(*arm_, scratch_.get(), arm_->jointPositions(data_.get()), ik.q);
+  const robot::JointPlan plan = robot::planCollisionFree(*arm_, scratch_.get(), arm_->jointPositions(data_.get()), ik.q);
   EXPECT_THAT(plan.reason, ::testing::HasSubstr("the goal collides ("));
   EXPECT_THAT(plan.reason, ::testing::HasSubstr("table_top"));
 }

@@ -164,19 +164,19 @@ class TwoArmsTest : public ::testing::Test {
     data_.reset(mj_makeData(scene_.model.get()));
     scratch_.reset(mj_makeData(scene_.model.get()));
     mj_forward(scene_.model.get(), data_.get());
-    left_ = std::make_unique<Arm>(scene_.model.get(), scene_.arms[0]);
-    right_ = std::make_unique<Arm>(scene_.model.get(), scene_.arms[1]);
+    left_ = std::make_unique<robot::Arm>(scene_.model.get(), scene_.arms[0]);
+    right_ = std::make_unique<robot::Arm>(scene_.model.get(), scene_.arms[1]);
     pose(*left_, 0, {-0.45, 0.1, 1.1});
     pose(*right_, 1, {0.45, 0.1, 1.1});
   }
 
   // puts an arm's tool at `at`, pointing down
-  void pose(const Arm& arm, std::size_t index, const Eigen::Vector3d& at) {
-    Pose p;
+  void pose(const robot::Arm& arm, std::size_t index, const Eigen::Vector3d& at) {
+    robot::Pose p;
     p.position = at;
     p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
     mj_copyData(scratch_.get(), scene_.model.get(), data_.get());
-    const IkResult ik = arm.inverseKinematics(scratch_.get(), p, arm.jointPositions(data_.get()));
+    const robot::IkResult ik = arm.inverseKinematics(scratch_.get(), p, arm.jointPositions(data_.get()));
     ASSERT_TRUE(ik.ok) << ik.reason;
     for (int k = 0; k < arm.dofs(); ++k) {
       const std::string& joint = scene_.arms[index].arm_joints[static_cast<std::size_t>(k)];
@@ -196,7 +196,7 @@ class TwoArmsTest : public ::testing::Test {
 
   Scene scene_;
   DataPtr data_, scratch_;
-  std::unique_ptr<Arm> left_, right_;
+  std::unique_ptr<robot::Arm> left_, right_;
 };
 
 // Tests that a move that would take the tool into the table fails before it runs, with a reason that
@@ -223,12 +223,12 @@ TEST_F(TwoArmsTest, AMoveThroughTheOtherArmGoesRoundIt) {
   ASSERT_EQ(plan->size(), 2u) << "expected the move to be re-planned through a waypoint above";
   EXPECT_GT((*plan)[0].target.z(), 1.1 + 0.1);  // above the higher end (the ready pose, 1.1 m)
   // the direct joint path does collide with the right arm
-  Pose target;
+  robot::Pose target;
   target.position = {-0.1, -0.15, 0.9};
   target.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
   mj_copyData(scratch_.get(), scene_.model.get(), data_.get());
   const Eigen::VectorXd q0 = left_->jointPositions(data_.get());
-  const IkResult ik = left_->inverseKinematics(scratch_.get(), target, q0);
+  const robot::IkResult ik = left_->inverseKinematics(scratch_.get(), target, q0);
   ASSERT_TRUE(ik.ok);
   const auto hit = left_->pathCollision(scratch_.get(), left_->planJointMove(q0, ik.q));
   ASSERT_TRUE(hit.has_value());

@@ -14,7 +14,7 @@
 #include "workcell/sim/physics_executor.hpp"
 #include "../support/physics_registry.hpp"
 #include "workcell/sim/registration.hpp"
-#include "workcell/sim/robot_report.hpp"
+#include "workcell/robot/report.hpp"
 
 namespace workcell::sim {
 namespace {
@@ -101,7 +101,7 @@ TEST(OwnRobotsTest, MixedArmsPlacesEveryPart) {
 
 struct ModelCase {
   const char* name;
-  RobotModelSpec spec;
+  robot::RobotModelSpec spec;
   int dofs;
   double reach_lo, reach_hi;  // plausible farthest tcp from the first joint [m]
 };
@@ -110,42 +110,42 @@ struct ModelCase {
 TEST(OwnRobotsTest, RobotCheckOnEveryModel) {
   const std::string models = WORKCELL_MODELS_DIR_FOR_OWN_ROBOTS;
   const std::string fixtures = WORKCELL_FIXTURES_DIR "/robots";
-  RobotModelSpec arm6;
+  robot::RobotModelSpec arm6;
   arm6.urdf = models + "/arm6.urdf";
   arm6.tool = "tcp";
-  arm6.gripper = GripperMode::kOwn;
+  arm6.gripper = robot::GripperMode::kOwn;
   arm6.fingers = {"finger_left_joint", "finger_right_joint"};
-  RobotModelSpec arm7;
+  robot::RobotModelSpec arm7;
   arm7.urdf = models + "/arm7.urdf";
   arm7.tool = "flange";
-  RobotModelSpec ur5;
+  robot::RobotModelSpec ur5;
   ur5.urdf = fixtures + "/ur_description/urdf/ur5.urdf";
   ur5.tool = "tool0";
   ur5.packages = {{"ur_description", fixtures + "/ur_description"}};
-  RobotModelSpec panda;
+  robot::RobotModelSpec panda;
   panda.urdf = fixtures + "/franka_description/robots/panda.urdf";
   panda.tool = "panda_hand";
   panda.tcp_offset = {0, 0, 0.1034};
-  panda.gripper = GripperMode::kOwn;
+  panda.gripper = robot::GripperMode::kOwn;
   panda.fingers = {"panda_finger_joint1", "panda_finger_joint2"};
   panda.packages = {{"franka_description", fixtures + "/franka_description"}};
   for (const ModelCase& c : {ModelCase{"arm6", arm6, 6, 0.8, 1.2}, ModelCase{"arm7", arm7, 7, 0.7, 1.3},
                              ModelCase{"ur5", ur5, 6, 0.8, 1.2}, ModelCase{"panda", panda, 7, 0.8, 1.2}}) {
     SCOPED_TRACE(c.name);
-    const RobotReport r = checkRobot(c.spec, models, 2000);
+    const robot::RobotReport r = robot::checkRobot(c.spec, models, 2000);
     EXPECT_EQ(static_cast<int>(r.robot.arm_joints.size()), c.dofs);
     EXPECT_GT(r.mass, 1.0);
     EXPECT_GT(r.reach_max, c.reach_lo);
     EXPECT_LT(r.reach_max, c.reach_hi);
     EXPECT_EQ(r.samples, 2000);
     EXPECT_FALSE(r.robot.finger_joints.empty());
-    const std::string text = formatRobotReport(r);
+    const std::string text = robot::formatRobotReport(r);
     EXPECT_THAT(text, ::testing::HasSubstr("degrees of freedom: " + std::to_string(c.dofs)));
     // the same model and seed give the same figures
-    EXPECT_EQ(formatRobotReport(checkRobot(c.spec, models, 2000)), text);
+    EXPECT_EQ(robot::formatRobotReport(robot::checkRobot(c.spec, models, 2000)), text);
   }
   // the Panda's links without inertials are reported as repaired
-  const RobotReport p = checkRobot(panda, models, 10);
+  const robot::RobotReport p = robot::checkRobot(panda, models, 10);
   EXPECT_THAT(p.robot.warnings, ::testing::Contains(::testing::HasSubstr("no mass")));
 }
 

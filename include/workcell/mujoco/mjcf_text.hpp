@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-namespace workcell::sim::mjcf {
+namespace workcell::mujoco::mjcf {
 
 /// A number as MJCF text: up to 10 significant digits, always with a '.' decimal point.
 inline std::string num(double v) {
@@ -19,4 +19,4 @@ inline std::string num(double v) {
 /// Three numbers separated by spaces.
 inline std::string vec3(double x, double y, double z) { return num(x) + " " + num(y) + " " + num(z); }
 
-}  // namespace workcell::sim::mjcf
+}  // namespace workcell::mujoco::mjcf

@@ -10,7 +10,7 @@
 #include "workcell/mujoco/faults.hpp"
 #include "workcell/mujoco/scene_source.hpp"
 #include "workcell/job/job.hpp"
-#include "workcell/sim/arm.hpp"
+#include "workcell/robot/arm.hpp"
 #include "workcell/human/human_proxy.hpp"
 #include "workcell/sim/mujoco_handles.hpp"
 #include "workcell/sim/primitives.hpp"
@@ -23,7 +23,7 @@ namespace workcell::sim {
 
 /// Settings of the physics executor.
 /// The robot a job's worker asks for (job.yaml `model:` and `packages:`); the shipped arm without a model.
-RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker);
+robot::RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker);
 
 /// The scene an episode of the job simulates: the job's scene files, its robots at their mounts, its
 /// people and its parts.
@@ -46,8 +46,8 @@ struct PhysicsOptions {
   SceneCache* scenes = nullptr;  // where compiled scenes are shared; null: SceneCache::global()
   // planning shortcuts, on by default; off only to measure what they save (bench/plan_bench.cpp): the plans
   // and estimates are the same either way, only the reasons of refused targets differ
-  bool reach_envelope = true;  // refuse targets outside an arm's reach envelope before any solve (Arm::outOfReach)
-  bool ik_cache = true;        // solve each distinct IK problem once per episode (IkCache)
+  bool reach_envelope = true;  // refuse targets outside an arm's reach envelope before any solve (robot::Arm::outOfReach)
+  bool ik_cache = true;        // solve each distinct IK problem once per episode (robot::IkCache)
 };
 
 /// Runs robot tasks as motion primitives in MuJoCo: steps the physics at the model's timestep, drives every
@@ -104,7 +104,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   /// Wall time spent inside mj_step so far (for benchmarks; never part of an episode's results).
   double physicsSeconds() const { return physics_seconds_; }
   /// What inverse kinematics has cost so far: solves asked for, answered from the cache, refused (for benchmarks).
-  const IkCache::Counts& ikCounts() const { return ik_cache_.counts(); }
+  const robot::IkCache::Counts& ikCounts() const { return ik_cache_.counts(); }
 
  private:
   struct Running {
@@ -132,8 +132,8 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   DataPtr data_;
   DataPtr scratch_;
   DataPtr planning_;  // the scene as estimates see it: the parts as they are, the other arms at home
-  IkCache ik_cache_;  // the arms' solves (with options_.ik_cache off it only counts them)
-  std::map<std::string, std::unique_ptr<Arm>> arms_;    // by worker name
+  robot::IkCache ik_cache_;  // the arms' solves (with options_.ik_cache off it only counts them)
+  std::map<std::string, std::unique_ptr<robot::Arm>> arms_;    // by worker name
   std::map<std::string, std::unique_ptr<human::HumanProxy>> humans_;  // by worker name
   std::map<std::string, double> worked_;                       // seconds each person has worked
   std::map<std::pair<std::string, std::string>, int> repetitions_;
@@ -170,7 +170,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   void planAroundOthers(const std::string& person);
   // puts every arm at its ready pose (home_): the job's ready:, the model's home keyframe, or a clear IK
   // answer for the tool in front of the base; a ready pose that collides is a job error at its line
-  void placeArmsAtTheirReadyPoses(const SceneSpec& spec, const std::vector<RobotMjcf>& arms);
+  void placeArmsAtTheirReadyPoses(const SceneSpec& spec, const std::vector<robot::RobotMjcf>& arms);
   std::vector<human::Footprint> fixture_footprints_;
   SeparationMonitor monitor_;
   std::vector<std::string> arm_order_;  // the arms in ContactMonitor's order
@@ -213,13 +213,13 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   double expectedZoneWait(const job::Task& task, const std::string& worker) const;
   // the path of an idle arm back to its ready pose (home_) after a task
   struct Return {
-    JointPath path;
+    robot::JointPath path;
     double time = 0;
   };
   std::map<std::string, Return> returning_;
   // the path of an arm from where it is to its ready pose: direct, or up first when the direct one
   // collides (checked as motions are; when neither is clear, the direct one)
-  JointPath pathHome(const std::string& name);
+  robot::JointPath pathHome(const std::string& name);
   // MuJoCo's warnings since the last takeEvents, and the first fault (the episode ends on it)
   std::vector<std::pair<double, std::string>> warnings_;
   mujoco::WarningCounts seen_{};

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "workcell/job/job.hpp"
-#include "workcell/sim/arm.hpp"
+#include "workcell/robot/arm.hpp"
 
 namespace workcell::sim {
 
@@ -49,7 +49,7 @@ struct PrimitiveOutcome {
 /// while carrying, or a timeout. Works for arms of any supported number of joints (Arm::dofs()).
 class PrimitiveRunner {
  public:
-  PrimitiveRunner(const Arm& arm, std::vector<job::Primitive> primitives);
+  PrimitiveRunner(const robot::Arm& arm, std::vector<job::Primitive> primitives);
   ~PrimitiveRunner();
   PrimitiveRunner(PrimitiveRunner&&) noexcept;
   PrimitiveRunner& operator=(PrimitiveRunner&&) noexcept;
@@ -89,6 +89,6 @@ class PrimitiveRunner {
 };
 
 /// Holds an idle arm at joint angles q with gravity compensation.
-void holdArm(const Arm& arm, const PrimitiveWorld& world, const Eigen::VectorXd& q, double opening);
+void holdArm(const robot::Arm& arm, const PrimitiveWorld& world, const Eigen::VectorXd& q, double opening);
 
 }  // namespace workcell::sim

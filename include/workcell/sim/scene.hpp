@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "workcell/sim/mujoco_handles.hpp"
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/import.hpp"
 
 namespace workcell::sim {
 
@@ -16,7 +16,7 @@ struct ArmMount {
   std::string name;                          ///< e.g. "left" -> names "left_joint1", ...
   std::array<double, 3> pos{0.0, 0.0, 0.0};  ///< base position in the world [m]
   double yaw = 0;                            ///< base rotation about world z [rad]
-  RobotModelSpec model{};                    ///< which robot; default: the shipped arm
+  robot::RobotModelSpec model{};                    ///< which robot; default: the shipped arm
 };
 
 /// One free part: kind from partKinds(), optional name, and the position of its centre.
@@ -47,7 +47,7 @@ struct SceneSpec {
 /// A compiled scene with the metadata of each generated arm.
 struct Scene {
   ModelPtr model;                 ///< compiled model
-  std::vector<UrdfArmMjcf> arms;  ///< per arm, same order as SceneSpec::arms
+  std::vector<robot::UrdfArmMjcf> arms;  ///< per arm, same order as SceneSpec::arms
   std::vector<std::string> parts; ///< part body names, same order as SceneSpec::parts
   std::string xml;                ///< the full generated MJCF text
   std::vector<std::string> warnings;  ///< what importing the arms warned of, one line each
@@ -105,7 +105,7 @@ class ArmImportError : public std::runtime_error {
 
 /// The MJCF text of a scene and what it holds, before MuJoCo compiles it.
 struct SceneText {
-  std::vector<UrdfArmMjcf> arms;  ///< per arm, same order as SceneSpec::arms
+  std::vector<robot::UrdfArmMjcf> arms;  ///< per arm, same order as SceneSpec::arms
   std::vector<std::string> parts; ///< part body names, same order as SceneSpec::parts
   std::string xml;                ///< the generated MJCF, still with the template's <size>
   std::string template_path;      ///< the template it was built from, for messages

@@ -25,7 +25,7 @@ class SharedScene {
   /// The compiled model; nothing changes it after construction.
   const mjModel* model() const { return scene_.model.get(); }
   /// Per arm, same order as SceneSpec::arms.
-  const std::vector<UrdfArmMjcf>& arms() const { return scene_.arms; }
+  const std::vector<robot::UrdfArmMjcf>& arms() const { return scene_.arms; }
   /// Part body names, same order as SceneSpec::parts.
   const std::vector<std::string>& parts() const { return scene_.parts; }
   /// The full generated MJCF text, with its buffer sizes.

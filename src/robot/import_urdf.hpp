@@ -3,9 +3,9 @@
 // Importing any URDF arm (the general rules; urdfToMjcf keeps the shipped arm's).
 #include <string>
 
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/import.hpp"
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 
 /// Imports spec.urdf: the chain spec.base..spec.tool, fixed links merged, meshes into the VFS, the gripper
 /// spec.gripper asks for (models_dir/gripper.urdf for GripperMode::kWorkcell). Throws std::runtime_error
@@ -13,4 +13,4 @@ namespace workcell::sim::detail {
 RobotMjcf importUrdfRobot(const RobotModelSpec& spec, const std::string& prefix, const MountPose& mount,
                           const std::string& models_dir);
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail

@@ -10,13 +10,13 @@
 #include <utility>
 #include <vector>
 
-#include "robot_import_mjcf.hpp"
-#include "robot_import_urdf.hpp"
+#include "import_mjcf.hpp"
+#include "import_urdf.hpp"
 #include "workcell/mujoco/compile.hpp"
-#include "workcell/sim/robot_report.hpp"
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/report.hpp"
+#include "workcell/robot/import.hpp"
 
-namespace workcell::sim {
+namespace workcell::robot {
 
 namespace {
 
@@ -180,4 +180,4 @@ RobotMjcf importRobotModel(const RobotModelSpec& spec, const std::string& prefix
   return out;
 }
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

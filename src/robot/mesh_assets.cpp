@@ -1,5 +1,5 @@
 // Mesh files of an imported robot: lookup, format checks, ASCII STL conversion and VFS naming.
-#include "robot_fragments.hpp"
+#include "fragments.hpp"
 #include "mesh_assets.hpp"
 
 #include <algorithm>
@@ -21,7 +21,7 @@
 #include "collada.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 namespace fs = std::filesystem;
 
 namespace {
@@ -112,63 +112,6 @@ MeshBounds objBounds(const std::string& text) {
 }
 
 }  // namespace
-
-std::string meshProblem(const std::string& bytes, const std::string& path) {
-  if (bytes.empty()) return "is empty";
-  const std::string ext = lower(fs::path(path).extension().string());
-  if (ext != ".obj") return {};
-  // MuJoCo 2.2.2 trusts an OBJ's face indices (one out of range reads past its vertices): check them all
-  std::istringstream in(bytes);
-  in.imbue(std::locale::classic());
-  std::string line;
-  long vertices = 0, faces = 0;
-  int number = 0;
-  std::vector<long> pending;  // positive indices, checked against the final vertex count
-  std::vector<int> pending_line;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.size() < 2 || (line[1] != ' ' && line[1] != '\t')) continue;
-    std::istringstream ls(line.substr(2));
-    ls.imbue(std::locale::classic());
-    if (line[0] == 'v') {
-      double x = 0, y = 0, z = 0;
-      if (!(ls >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
-        return "line " + std::to_string(number) + ": a vertex needs three finite numbers";
-      }
-      ++vertices;
-    } else if (line[0] == 'f') {
-      std::string token;
-      int corners = 0;
-      while (ls >> token) {
-        long index = 0;
-        try {
-          index = std::stol(token.substr(0, token.find('/')));
-        } catch (const std::exception&) {
-          return "line " + std::to_string(number) + ": face index '" + token + "' is not a number";
-        }
-        if (index == 0 || (index < 0 && -index > vertices)) {
-          return "line " + std::to_string(number) + ": face index " + std::to_string(index) + " names no vertex";
-        }
-        if (index > 0) {
-          pending.push_back(index);
-          pending_line.push_back(number);
-        }
-        ++corners;
-      }
-      if (corners < 3) return "line " + std::to_string(number) + ": a face needs at least three vertices";
-      if (++faces > 200000) return "has more than 200000 faces";
-    }
-  }
-  for (std::size_t k = 0; k < pending.size(); ++k) {
-    if (pending[k] > vertices) {
-      return "line " + std::to_string(pending_line[k]) + ": face index " + std::to_string(pending[k]) + " names no vertex (" +
-             std::to_string(vertices) + " vertices)";
-    }
-  }
-  if (vertices < 4 || faces < 1) return "has " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
-                                        " faces; expected a solid (at least 4 vertices)";
-  return {};
-}
 
 namespace {
 
@@ -339,11 +282,11 @@ MeshLibrary::MeshLibrary(std::string prefix, std::string model_file)
 
 std::string MeshLibrary::add(const std::string& path, const std::array<double, 3>& scale, const std::string& link) {
   if (meshFormat(path).name == "COLLADA") return addCollada(path, scale, link, true).front().first;
-  const std::string key = path + "|" + mjcf::vec3(scale[0], scale[1], scale[2]);
+  const std::string key = path + "|" + mujoco::mjcf::vec3(scale[0], scale[1], scale[2]);
   if (const auto it = asset_by_key_.find(key); it != asset_by_key_.end()) return it->second;
   if (vfs_name_by_path_.count(path) != 0) return addAsset(path, path, scale);
   const std::string bytes = readBytes(path, model_file_, link);
-  if (const std::string problem = meshProblem(bytes, path); !problem.empty()) {
+  if (const std::string problem = mujoco::meshProblem(bytes, path); !problem.empty()) {
     throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path + "' " + problem);
   }
   std::string content = bytes;
@@ -381,7 +324,7 @@ std::vector<std::pair<std::string, std::optional<std::string>>> MeshLibrary::add
     const std::string stem = fs::path(path).stem().string() + (merge ? "" : "_" + std::to_string(k));
     const std::string as_obj = (fs::path(path).parent_path() / (stem + ".obj")).string();
     if (vfs_name_by_path_.count(key) == 0) {
-      if (const std::string problem = meshProblem(parts[k].obj, as_obj); !problem.empty()) {
+      if (const std::string problem = mujoco::meshProblem(parts[k].obj, as_obj); !problem.empty()) {
         throw std::runtime_error(model_file_ + ": link '" + link + "': mesh '" + path + "' " + problem);
       }
       const MeshBounds b = objBounds(parts[k].obj);
@@ -406,7 +349,7 @@ void MeshLibrary::addFile(const std::string& key, const std::string& named_as, c
 }
 
 std::string MeshLibrary::addAsset(const std::string& key, const std::string& named_as, const std::array<double, 3>& scale) {
-  const std::string scale_text = mjcf::vec3(scale[0], scale[1], scale[2]);
+  const std::string scale_text = mujoco::mjcf::vec3(scale[0], scale[1], scale[2]);
   const std::string asset_key = key + "|" + scale_text;
   if (const auto it = asset_by_key_.find(asset_key); it != asset_by_key_.end()) return it->second;
   std::string stem = fs::path(named_as).stem().string();
@@ -421,4 +364,4 @@ std::string MeshLibrary::addAsset(const std::string& key, const std::string& nam
   return asset;
 }
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail

@@ -1,5 +1,5 @@
 // RRT-Connect through OMPL, with MuJoCo as the collision checker, and a deterministic shortcut pass.
-#include "workcell/sim/joint_planner.hpp"
+#include "workcell/robot/joint_planner.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -16,9 +16,9 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
-#include "workcell/sim/arm.hpp"
+#include "workcell/robot/arm.hpp"
 
-namespace workcell::sim {
+namespace workcell::robot {
 
 namespace {
 
@@ -231,4 +231,4 @@ JointPlan planCollisionFree(const Arm& arm, mjData* scratch, const Eigen::Vector
   return plan;
 }
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

@@ -1,6 +1,6 @@
-#include "robot_fragments.hpp"
+#include "fragments.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/import.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -11,7 +11,7 @@
 #include <Eigen/Geometry>
 #include <urdf_parser/urdf_parser.h>
 
-namespace workcell::sim {
+namespace workcell::robot {
 namespace {
 
 // tuning that URDF cannot express; chosen for stability at a 2 ms step
@@ -26,9 +26,9 @@ constexpr const char* kPadSolimp = "0.95 0.99 0.001";
 constexpr const char* kTcpLink = "tcp";
 
 using detail::stripJointSuffix;
-using mjcf::num;
+using mujoco::mjcf::num;
 
-using mjcf::vec3;
+using mujoco::mjcf::vec3;
 
 // mujoco quaternions are w x y z
 std::string poseAttrs(const urdf::Pose& p) {
@@ -276,4 +276,4 @@ std::string urdfToMjcfBody(const std::string& urdf_xml, const std::string& prefi
   return urdfToMjcf(urdf_xml, prefix, mount).body;
 }
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

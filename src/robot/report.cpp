@@ -1,4 +1,4 @@
-#include "workcell/sim/robot_report.hpp"
+#include "workcell/robot/report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include <functional>
 #include <urdf_parser/urdf_parser.h>
 
-namespace workcell::sim {
+namespace workcell::robot {
 
 namespace {
 
@@ -116,7 +116,7 @@ RobotReport checkRobot(const RobotModelSpec& spec, const std::string& models_dir
   }
   const int site = require(m, mjOBJ_SITE, r.robot.tcp_site, "site");
   const int first = mj_name2id(m, mjOBJ_JOINT, r.robot.arm_joints.empty() ? "" : r.robot.arm_joints.front().c_str());
-  const DataPtr d = makeData(m);
+  const mujoco::DataPtr d = mujoco::makeData(m);
 
   auto tcpAt = [&](const std::vector<double>& q) {
     for (std::size_t k = 0; k < q.size(); ++k) d->qpos[qpos[k]] = q[k];
@@ -239,4 +239,4 @@ std::string formatRobotReport(const RobotReport& r) {
   return os.str();
 }
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

@@ -11,9 +11,9 @@
 #include <Eigen/Geometry>
 
 #include "workcell/mujoco/mjcf_text.hpp"
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/import.hpp"
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 
 /// A joint name without a trailing "_joint" ("finger_left_joint" -> "finger_left"), for actuator names.
 inline std::string stripJointSuffix(const std::string& name) {
@@ -58,7 +58,7 @@ inline std::string lower(std::string s) {
 /// its limits in out.
 inline void addArmJoint(RobotMjcf& out, std::ostream& actuators, std::ostream& sensors, const std::string& jname,
                         double velocity, double effort, double lower, double upper) {
-  using mjcf::num;
+  using mujoco::mjcf::num;
   actuators << "  <motor name=\"" << jname << "\" joint=\"" << jname << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\""
             << num(-effort) << " " << num(effort) << "\"/>\n";
   sensors << "  <jointpos name=\"" << jname << "_pos\" joint=\"" << jname << "\"/>\n";
@@ -73,4 +73,4 @@ inline void addArmJoint(RobotMjcf& out, std::ostream& actuators, std::ostream& s
   out.upper_limits.push_back(upper);
 }
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail

@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "workcell/sim/mujoco_handles.hpp"
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/mujoco/handles.hpp"
+#include "workcell/robot/import.hpp"
 
-namespace workcell::sim {
+namespace workcell::robot {
 
 /// A robot imported on its own, compiled, and sampled.
 struct RobotReport {
   RobotMjcf robot;              ///< the import (names without a prefix)
   std::string mjcf;             ///< a complete MJCF document of the robot alone (meshes by their VFS names)
-  ModelPtr model;               ///< that document compiled
+  mujoco::ModelPtr model;               ///< that document compiled
   double mass = 0;              ///< every body's mass [kg]
   std::array<double, 3> tool_at_zero{};  ///< the tcp at zero joint angles (clamped into the limits), base frame [m]
   /// The tcp frame's axes at zero joint angles, base frame: x, y and z (the approach axis).
@@ -51,4 +51,4 @@ RobotReport checkRobot(const RobotModelSpec& spec, const std::string& models_dir
 /// The report as text for a terminal, one fact per line.
 std::string formatRobotReport(const RobotReport& report);
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 
 namespace {
 
@@ -81,4 +81,4 @@ std::vector<ColladaPart> readCollada(const std::string& bytes, const std::string
   return parts;
 }
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail

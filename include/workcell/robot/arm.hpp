@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/import.hpp"
 
-namespace workcell::sim {
+namespace workcell::robot {
 
 /// A target for the tool centre point (site "<prefix>tcp"), in world coordinates.
 struct Pose {
@@ -285,4 +285,4 @@ class IkCache {
   Counts counts_;
 };
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

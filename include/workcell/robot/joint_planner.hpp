@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-namespace workcell::sim {
+namespace workcell::robot {
 
 class Arm;
 struct IkResult;
@@ -56,4 +56,4 @@ PlanningTime planningTime();
 /// Adds to the sequence-planning total (PrimitiveRunner); thread-safe.
 void addSequencePlanningTime(double seconds);
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

@@ -23,11 +23,11 @@
 
 #include "workcell/mujoco/compile.hpp"
 #include "workcell/mujoco/messages.hpp"
-#include "workcell/sim/arm.hpp"
-#include "workcell/sim/robot_report.hpp"
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/arm.hpp"
+#include "workcell/robot/report.hpp"
+#include "workcell/robot/import.hpp"
 
-namespace workcell::sim {
+namespace workcell::robot {
 namespace {
 
 namespace fs = std::filesystem;
@@ -1186,4 +1186,4 @@ TEST_F(RobotImportTest, SimulatorElementsAreIgnored) {
 }
 
 }  // namespace
-}  // namespace workcell::sim
+}  // namespace workcell::robot

@@ -5,14 +5,14 @@
 #include <random>
 #include <stdexcept>
 
-#include "workcell/sim/arm.hpp"
+#include "workcell/robot/arm.hpp"
 #include <iomanip>
 #include <sstream>
 #include "workcell/mujoco/geometry.hpp"
 #include "workcell/mujoco/names.hpp"
-#include "workcell/sim/mujoco_handles.hpp"
+#include "workcell/mujoco/handles.hpp"
 
-namespace workcell::sim {
+namespace workcell::robot {
 
 namespace {
 
@@ -182,7 +182,7 @@ void Arm::bind(const Binding& b) {
   // how far the tcp can ever be from the first joint's anchor: the distance between consecutive anchors
   // is fixed (both lie on the rigid body between the joints), and so is the last one's to the tcp, so
   // their sum bounds the reach whatever the joint angles (triangle inequality)
-  const DataPtr d = makeData(model_);
+  const mujoco::DataPtr d = mujoco::makeData(model_);
   mj_kinematics(model_, d.get());
   std::vector<Eigen::Vector3d> points;
   for (const std::string& joint : b.joints) {
@@ -235,7 +235,7 @@ void Arm::bind(const Binding& b) {
     }
     const Eigen::Vector3d anchor(d->xanchor + 3 * f.joint), axis(d->xaxis + 3 * f.joint);
     auto padOffAxis = [&](double q) {
-      const DataPtr probe = makeData(model_);
+      const mujoco::DataPtr probe = mujoco::makeData(model_);
       probe->qpos[f.qpos] = q;
       mj_kinematics(model_, probe.get());
       const Eigen::Vector3d p = pad >= 0 ? Eigen::Vector3d(probe->geom_xpos + 3 * pad) : anchor;
@@ -876,4 +876,4 @@ double Arm::gripperOpening(const mjData* d) const {
   return sum / static_cast<double>(fingers_.size());
 }
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

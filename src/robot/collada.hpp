@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 
 /// One mesh of a COLLADA file as OBJ text, in metres (the file's <unit>) and in the file's own axes
 /// (its <up_axis> is not applied, as ROS tools read a URDF's meshes), with its material's colour.
@@ -19,4 +19,4 @@ struct ColladaPart {
 /// triangles.
 std::vector<ColladaPart> readCollada(const std::string& bytes, const std::string& path, bool merge);
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail

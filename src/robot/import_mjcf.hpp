@@ -3,9 +3,9 @@
 // Importing an arm given as a MuJoCo model file (MJCF, as MuJoCo Menagerie ships them).
 #include <string>
 
-#include "workcell/sim/urdf_to_mjcf.hpp"
+#include "workcell/robot/import.hpp"
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 
 /// Default velocity limits MJCF cannot express (it has no velocity limits).
 inline constexpr double kMjcfDefaultHingeVelocity = 2.0;  ///< rad/s
@@ -19,4 +19,4 @@ inline constexpr double kMjcfDefaultSlideVelocity = 0.2;  ///< m/s
 RobotMjcf importMjcfRobot(const RobotModelSpec& spec, const std::string& prefix, const MountPose& mount,
                           const std::string& models_dir);
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail

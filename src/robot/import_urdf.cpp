@@ -1,5 +1,5 @@
 // Importing any URDF arm: chain, merged fixed links, meshes, mimic joints, fingers and tuned joints.
-#include "robot_import_urdf.hpp"
+#include "import_urdf.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -19,17 +19,17 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "mesh_assets.hpp"
-#include "robot_fragments.hpp"
+#include "fragments.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 namespace {
 
 using Eigen::Isometry3d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-using mjcf::num;
-using mjcf::vec3;
+using mujoco::mjcf::num;
+using mujoco::mjcf::vec3;
 
 // limits a URDF leaves out or gives as 0
 constexpr double kDefaultHingeVelocity = 2.0;  // rad/s
@@ -912,4 +912,4 @@ RobotMjcf importUrdfRobot(const RobotModelSpec& spec, const std::string& prefix,
   return UrdfImporter(spec, prefix, models_dir).run(mount);
 }
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail

@@ -12,7 +12,7 @@
 
 #include "workcell/mujoco/compile.hpp"
 
-namespace workcell::sim {
+namespace workcell::robot {
 
 /// Pose of an arm's root link in the world: position and rotation about world z.
 struct MountPose {
@@ -142,4 +142,4 @@ RobotMjcf urdfToMjcf(const std::string& urdf_xml, const std::string& prefix, con
 /// Returns only the MJCF <body> subtree of urdfToMjcf().
 std::string urdfToMjcfBody(const std::string& urdf_xml, const std::string& prefix, const MountPose& mount);
 
-}  // namespace workcell::sim
+}  // namespace workcell::robot

@@ -1,5 +1,5 @@
 // Importing an MJCF arm: includes, expanded default classes, radians, prefixed names, the chain, fingers.
-#include "robot_import_mjcf.hpp"
+#include "import_mjcf.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -20,16 +20,16 @@
 #include <tinyxml2.h>
 
 #include "mesh_assets.hpp"
-#include "robot_fragments.hpp"
+#include "fragments.hpp"
 #include "workcell/mujoco/mjcf_text.hpp"
 #include "workcell/mujoco/schema.hpp"
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 namespace {
 
 namespace fs = std::filesystem;
-using mjcf::num;
-using mjcf::vec3;
+using mujoco::mjcf::num;
+using mujoco::mjcf::vec3;
 
 constexpr int kMaxIncludeDepth = 8;
 constexpr double kDefaultHingeEffort = 100.0;  // N m
@@ -1416,4 +1416,4 @@ RobotMjcf importMjcfRobot(const RobotModelSpec& spec, const std::string& prefix,
   return MjcfImporter(spec, prefix, models_dir).run(mount);
 }
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail

@@ -11,8 +11,9 @@
 #include <vector>
 
 #include "workcell/mujoco/compile.hpp"
+#include "workcell/mujoco/mesh_check.hpp"
 
-namespace workcell::sim::detail {
+namespace workcell::robot::detail {
 
 /// 64-bit FNV-1a hash of some bytes.
 std::uint64_t fnv1a64(std::string_view bytes);
@@ -28,10 +29,6 @@ struct MeshFormat {
   bool readable = false;
   std::string name;  ///< "STL", "OBJ", "COLLADA", or "a '.ext' file"
 };
-
-/// What makes a mesh file's bytes unsafe to hand to MuJoCo 2.2.2 ("is empty", "line 9: face index 2000000000
-/// names no vertex", ...), or empty when nothing does. OBJ files are checked line by line.
-std::string meshProblem(const std::string& bytes, const std::string& path);
 
 /// The format of a mesh file, from its extension.
 MeshFormat meshFormat(const std::string& path);
@@ -86,4 +83,4 @@ class MeshLibrary {
   std::map<std::string, int> stem_uses_;
 };
 
-}  // namespace workcell::sim::detail
+}  // namespace workcell::robot::detail
