@@ -54,12 +54,17 @@ constexpr double kRepairRatio = 1e-4;
 //  - hinge damping (when the URDF gives none): 2/s times (carried inertia + armature);
 //  - slide armature 0.01 kg, as the shipped gripper;
 //  - finger servo kp: the finger's effort limit at 5 cm of error (800 N/m for the shipped 40 N fingers),
-//    and damping (when the URDF gives none) 2 sqrt(kp (carried mass + armature)), i.e. critical.
+//    and damping (when the URDF gives none) 2 sqrt(kp (carried mass + armature)), i.e. critical;
+//  - hinged finger servo kp: the finger's effort limit at 0.6 rad of error; its armature a tenth of the
+//    inertia it carries, at least 1e-4 kg m^2 (an arm joint's 0.01 would make a finger sluggish), and its
+//    damping critical as a sliding finger's.
 constexpr double kHingeArmatureShare = 0.1;
 constexpr double kMinHingeArmature = 0.01;   // kg m^2
 constexpr double kHingeDampingRate = 2.0;    // 1/s
 constexpr double kSlideArmature = 0.01;      // kg
 constexpr double kFingerForceTravel = 0.05;  // m
+constexpr double kFingerTorqueTurn = 0.6;    // rad
+constexpr double kMinFingerArmature = 1e-4;  // kg m^2
 
 constexpr const char* kPadFriction = "1.5 0.02 0.001";
 constexpr const char* kPadSolref = "0.004 1";
@@ -390,25 +395,25 @@ class UrdfImporter {
     } else if (spec_.gripper == GripperMode::kOwn) {
       src = &arm_;
       if (spec_.fingers.empty()) {
-        throw std::runtime_error(arm_.file + ": gripper 'own' needs its finger joints (fingers:); prismatic joints: " +
-                                 joinNames(prismaticNames()));
+        throw std::runtime_error(arm_.file + ": gripper 'own' needs its finger joints (fingers:); joints off the arm's chain: " +
+                                 joinNames(fingerCandidates()));
       }
       for (const auto& name : spec_.fingers) {
         const auto j = arm_.model->getJoint(name);
         if (!j) {
-          throw std::runtime_error(arm_.file + ": no joint '" + name + "' (a finger); prismatic joints: " +
-                                   joinNames(prismaticNames()));
-        }
-        if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
-          throw std::runtime_error(arm_.file + ": finger joint '" + name + "' is " + typeName(j->type) +
-                                   " (a hinge); only sliding (prismatic) fingers are supported");
-        }
-        if (j->type != urdf::Joint::PRISMATIC) {
-          throw std::runtime_error(arm_.file + ": finger joint '" + name + "' is " + typeName(j->type) +
-                                   "; fingers must be prismatic");
+          throw std::runtime_error(arm_.file + ": no joint '" + name + "' (a finger); joints off the arm's chain: " +
+                                   joinNames(fingerCandidates()));
         }
         if (role_.count(j.get()) != 0) {
           throw std::runtime_error(arm_.file + ": finger joint '" + name + "' is in the arm's chain");
+        }
+        if (j->type == urdf::Joint::CONTINUOUS) {
+          throw std::runtime_error(arm_.file + ": finger joint '" + name +
+                                   "' is continuous; a hinged finger must be revolute, with the limits it opens and closes between");
+        }
+        if (j->type != urdf::Joint::PRISMATIC && j->type != urdf::Joint::REVOLUTE) {
+          throw std::runtime_error(arm_.file + ": finger joint '" + name + "' is " + typeName(j->type) +
+                                   "; fingers must be prismatic (sliding) or revolute (hinged)");
         }
         // a finger moves with the hand: its parent link is the tool, lies below it, or is rigidly joined to it
         // (the links above the tool up to the last moving joint)
@@ -445,20 +450,30 @@ class UrdfImporter {
                                  "', which is not a driven finger");
       }
     }
-    // prismatic joints that mimic a driven finger follow it
-    for (const urdf::Joint* j : jointsOf(*src)) {
-      if (role_.count(j) != 0 || j->type != urdf::Joint::PRISMATIC || !j->mimic) continue;
-      const auto leader = src->model->getJoint(j->mimic->joint_name);
-      if (leader && role_.count(leader.get()) != 0 && role_.at(leader.get()) == Role::kFinger) {
-        role_[j] = Role::kFollower;
+    // sliding and hinged joints that mimic a driven finger, or a joint that follows one, follow it (a
+    // linkage's knuckles and tips)
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const urdf::Joint* j : jointsOf(*src)) {
+        if (role_.count(j) != 0 || !j->mimic) continue;
+        if (j->type != urdf::Joint::PRISMATIC && j->type != urdf::Joint::REVOLUTE) continue;
+        const auto leader = src->model->getJoint(j->mimic->joint_name);
+        if (!leader || role_.count(leader.get()) == 0) continue;
+        const Role r = role_.at(leader.get());
+        if (r == Role::kFinger || r == Role::kFollower) {
+          role_[j] = Role::kFollower;
+          grew = true;
+        }
       }
     }
   }
 
-  std::vector<std::string> prismaticNames() const {
+  // the joints a finger can be: sliding or hinged with limits, off the arm's chain
+  std::vector<std::string> fingerCandidates() const {
     std::vector<std::string> out;
     for (const urdf::Joint* j : jointsOf(arm_)) {
-      if (j->type == urdf::Joint::PRISMATIC) out.push_back(j->name);
+      const bool kind = j->type == urdf::Joint::PRISMATIC || j->type == urdf::Joint::REVOLUTE;
+      if (kind && role_.count(j) == 0) out.push_back(j->name);
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -779,8 +794,14 @@ class UrdfImporter {
     carried(body_of_.at(&j), body.frame.translation(), mass, inertia);
     const double urdf_damping = j.dynamics ? j.dynamics->damping : 0.0;
     double armature = kSlideArmature, damping = urdf_damping;
+    const auto role = role_.find(&j);
+    const bool finger = role != role_.end() && (role->second == Role::kFinger || role->second == Role::kFollower);
     if (slide) {
       if (!(damping > 0)) damping = 2 * std::sqrt(l.effort / kFingerForceTravel * (mass + armature));
+    } else if (finger) {
+      // a hinged finger: light armature, and its servo critically damped about what it carries
+      armature = std::max(kMinFingerArmature, kHingeArmatureShare * inertia);
+      if (!(damping > 0)) damping = 2 * std::sqrt(l.effort / kFingerTorqueTurn * (inertia + armature));
     } else {
       armature = std::max(kMinHingeArmature, kHingeArmatureShare * inertia);
       if (!(damping > 0)) damping = kHingeDampingRate * (inertia + armature);
@@ -842,11 +863,12 @@ class UrdfImporter {
            << contact_bits::kArm << "\" conaffinity=\"" << contact_bits::kArmAffinity << "\" group=\"3\" mass=\"0\" condim=\"3\" rgba=\"0.5 0.5 0.5 0.3\"/>\n";
       }
     }
-    if (body.finger) {
-      if (touch_site.empty()) {
-        throw std::runtime_error(body.source->file + ": finger link '" + body.head_link +
-                                 "' has no collision geometry for its pad");
-      }
+    if (body.finger && touch_site.empty() && !padBelow(body)) {
+      // a linkage's pad may sit on a link below the driven one (its tip); a finger needs one somewhere
+      throw std::runtime_error(body.source->file + ": finger link '" + body.head_link +
+                               "' has no collision geometry for its pad, nor a finger link below it that has");
+    }
+    if (!touch_site.empty()) {
       out_.touch_sensors.push_back(touch_site);
       touch_sensors_ << "  <touch name=\"" << touch_site << "\" site=\"" << touch_site << "\"/>\n";
     }
@@ -856,6 +878,15 @@ class UrdfImporter {
     }
     for (int c : body.children) emitBody(os, c, depth + 1);
     os << ind << "</body>\n";
+  }
+
+  // whether a finger body below `body` (a follower of its linkage) carries collision geometry
+  bool padBelow(const Body& body) const {
+    for (int c : body.children) {
+      const Body& child = bodies_[static_cast<std::size_t>(c)];
+      if (child.finger && (!child.collisions.empty() || padBelow(child))) return true;
+    }
+    return false;
   }
 
   // arm joint: raw torque motor, the controller does pd + gravity compensation
@@ -871,8 +902,9 @@ class UrdfImporter {
     const Limits& l = limits_.at(&j);
     const std::string jname = prefix_ + j.name;
     const std::string aname = prefix_ + stripJointSuffix(j.name);
+    const bool hinge = j.type == urdf::Joint::REVOLUTE;
     actuators_ << "  <position name=\"" << aname << "\" joint=\"" << jname << "\" kp=\""
-               << num(l.effort / kFingerForceTravel) << "\" ctrllimited=\"true\" ctrlrange=\"" << num(l.lower) << " "
+               << num(l.effort / (hinge ? kFingerTorqueTurn : kFingerForceTravel)) << "\" ctrllimited=\"true\" ctrlrange=\"" << num(l.lower) << " "
                << num(l.upper) << "\" forcelimited=\"true\" forcerange=\"" << num(-l.effort) << " " << num(l.effort)
                << "\"/>\n";
     out_.finger_joints.push_back(jname);

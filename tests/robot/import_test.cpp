@@ -562,20 +562,98 @@ TEST_F(RobotImportTest, UnknownToolLinkIsRejected) {
   EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": no link 'hand' (the tool); links: flange, link0"));
 }
 
-// Tests that hinge fingers are rejected with a message that only sliding fingers are supported.
-TEST_F(RobotImportTest, HingeFingersAreRejected) {
-  std::string fingers = slideFingers(false, "revolute");
-  RobotModelSpec s = spec(serialArm(6, fingers), GripperMode::kOwn);
-  s.fingers = {"finger_a_joint", "finger_b_joint"};
-  EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": finger joint 'finger_a_joint' is revolute (a hinge); only "
-                                                 "sliding (prismatic) fingers are supported"));
+// two hinged fingers on the flange, each a link whose pad hangs 5 cm below its axis; finger b turns the other
+// way round (axis -y) so that both open outwards; `b_mimic` makes b follow a through a mimic, and `tips`
+// hangs a tip link below each on a revolute joint that mimics its finger (a linkage as ROS writes one)
+std::string hingeFingers(bool b_mimic, bool tips = false) {
+  std::string s;
+  for (const char* f : {"a", "b"}) {
+    const bool a = f[0] == 'a';
+    const std::string name = std::string("finger_") + f;
+    const std::string pad = "<collision><origin xyz=\"0 0 0.05\"/><geometry><box size=\"0.01 0.02 0.02\"/></geometry></collision>";
+    s += "<link name=\"" + name + "_link\">" + inertial(0.02, 1e-5, "0 0 0.03") + (tips ? "" : pad) + "</link>\n" +
+         "<joint name=\"" + name + "_joint\" type=\"revolute\"><parent link=\"flange\"/><child link=\"" + name +
+         "_link\"/><origin xyz=\"" + (a ? "0.02" : "-0.02") + " 0 0.01\"/><axis xyz=\"" + (a ? "0 1 0" : "0 -1 0") +
+         "\"/><limit lower=\"0\" upper=\"0.785398\" effort=\"2\" velocity=\"2\"/>" +
+         (b_mimic && !a ? "<mimic joint=\"finger_a_joint\"/>" : "") + "</joint>\n";
+    if (tips) {
+      s += "<link name=\"" + name + "_tip\">" + inertial(0.01, 1e-6, "0 0 0.05") + pad + "</link>\n" +
+           "<joint name=\"" + name + "_tip_joint\" type=\"revolute\"><parent link=\"" + name + "_link\"/><child link=\"" +
+           name + "_tip\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"2\" velocity=\"2\"/>"
+           "<mimic joint=\"" + name + "_joint\" multiplier=\"0\"/></joint>\n";
+    }
+  }
+  return s;
 }
 
-// Tests that an unknown finger name lists the model's prismatic joints.
+// Tests that hinged URDF fingers are driven: a servo in radians per finger, pads on the finger links, and an
+// arm that opens them by the pads' arc, their closed end the one that brings the pads to the tool axis.
+TEST_F(RobotImportTest, HingedFingersAreDriven) {
+  RobotModelSpec s = spec(serialArm(6, hingeFingers(false)), GripperMode::kOwn);
+  s.fingers = {"finger_a_joint", "finger_b_joint"};
+  const RobotMjcf r = import(s);
+  EXPECT_THAT(r.finger_joints, ::testing::ElementsAre("p_finger_a_joint", "p_finger_b_joint"));
+  EXPECT_EQ(r.touch_sensors.size(), 2u);
+  EXPECT_NEAR(r.finger_upper_limits[0], std::numbers::pi / 4, 1e-6);
+  const auto m = compileAndStep(r, 0);
+  const int ja = mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_a_joint");
+  ASSERT_GE(ja, 0);
+  EXPECT_EQ(m->jnt_type[ja], mjJNT_HINGE);
+  // kp is the 2 N m effort at 0.6 rad; a finger's armature is light
+  const int act = mj_name2id(m.get(), mjOBJ_ACTUATOR, r.finger_actuators[0].c_str());
+  EXPECT_NEAR(m->actuator_gainprm[act * mjNGAIN], 2.0 / 0.6, 1e-6);
+  EXPECT_LT(m->dof_armature[m->jnt_dofadr[ja]], 1e-3);
+  const Arm arm(m.get(), r);
+  // 45 degrees at 5 cm: the pads' arc
+  EXPECT_NEAR(arm.maxOpening(), 0.05 * std::numbers::pi / 4, 1e-6);
+  for (const double target : {0.03, 0.01}) {
+    for (int k = 0; k < 1500; ++k) {
+      arm.control(m.get(), data_.get(), arm.jointPositions(data_.get()), Eigen::VectorXd::Zero(arm.dofs()));
+      arm.commandGripper(data_.get(), target);
+      mj_step(m.get(), data_.get());
+    }
+    EXPECT_NEAR(arm.gripperOpening(data_.get()), target, 2e-3) << target;
+  }
+}
+
+// Tests that a linkage written as ROS writes one is driven through its mimics: finger b and both tips follow
+// finger a, which alone has a servo, and the pads sit on the tips.
+TEST_F(RobotImportTest, HingedLinkageFollowsItsMimics) {
+  RobotModelSpec s = spec(serialArm(6, hingeFingers(true, true)), GripperMode::kOwn);
+  s.fingers = {"finger_a_joint", "finger_b_joint"};
+  const RobotMjcf r = import(s);
+  EXPECT_THAT(r.finger_joints, ::testing::ElementsAre("p_finger_a_joint"));
+  EXPECT_THAT(r.equalities, HasSubstr("joint1=\"p_finger_b_joint\" joint2=\"p_finger_a_joint\""));
+  EXPECT_THAT(r.equalities, HasSubstr("joint1=\"p_finger_a_tip_joint\" joint2=\"p_finger_a_joint\""));
+  const auto m = compileAndStep(r, 0);
+  const Arm arm(m.get(), r);
+  EXPECT_NEAR(arm.maxOpening(), 0.05 * std::numbers::pi / 4, 2e-3);
+  for (int k = 0; k < 1500; ++k) {
+    arm.control(m.get(), data_.get(), arm.jointPositions(data_.get()), Eigen::VectorXd::Zero(arm.dofs()));
+    arm.commandGripper(data_.get(), 0.02);
+    mj_step(m.get(), data_.get());
+  }
+  EXPECT_NEAR(arm.gripperOpening(data_.get()), 0.02, 2e-3);
+  const int qa = m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_a_joint")];
+  const int qb = m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, "p_finger_b_joint")];
+  // the mimic is a (soft) equality: b follows a to within a fifth of a degree
+  EXPECT_NEAR(data_->qpos[qb], data_->qpos[qa], 3e-3);
+}
+
+// Tests that a continuous joint named as a finger is refused: a hinged finger needs its limits.
+TEST_F(RobotImportTest, ContinuousFingerIsRejected) {
+  std::string fingers = slideFingers(false, "continuous");
+  RobotModelSpec s = spec(serialArm(6, fingers), GripperMode::kOwn);
+  s.fingers = {"finger_a_joint", "finger_b_joint"};
+  EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": finger joint 'finger_a_joint' is continuous; a hinged finger must "
+                                                 "be revolute, with the limits it opens and closes between"));
+}
+
+// Tests that an unknown finger name lists the joints a finger could be: those off the arm's chain.
 TEST_F(RobotImportTest, UnknownFingerListsPrismaticJoints) {
   RobotModelSpec s = spec(serialArm(6, slideFingers(false)), GripperMode::kOwn);
   s.fingers = {"thumb"};
-  EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": no joint 'thumb' (a finger); prismatic joints: finger_a_joint, "
+  EXPECT_THAT(expectThrow(s), HasSubstr(s.urdf + ": no joint 'thumb' (a finger); joints off the arm's chain: finger_a_joint, "
                                                  "finger_b_joint"));
 }
 

@@ -71,6 +71,70 @@ TEST(OwnRobotsTest, ThirdPartyStyleArmsEachPickAndPlace) {
   EXPECT_GT(m->nmesh, 5);
 }
 
+// the fixture UR5 with a hinged two-finger hand of its own on tool0: a palm, and two revolute fingers whose
+// pads, 8 cm below their axes, meet at the tool axis when closed; finger b mimics finger a (as ROS writes a
+// linkage hand)
+std::string ur5WithHingedHand() {
+  std::ifstream in(WORKCELL_FIXTURES_DIR "/robots/ur_description/urdf/ur5.urdf");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string urdf = ss.str();
+  const std::string hand = R"(
+  <link name="palm">
+    <inertial><origin xyz="0 0 0.015"/><mass value="0.3"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>
+    <collision><origin xyz="0 0 0.015"/><geometry><box size="0.04 0.06 0.03"/></geometry></collision>
+  </link>
+  <joint name="tool0-palm" type="fixed"><parent link="tool0"/><child link="palm"/></joint>
+  <link name="finger_a">
+    <inertial><origin xyz="0 0 0.05"/><mass value="0.03"/><inertia ixx="2e-5" ixy="0" ixz="0" iyy="2e-5" iyz="0" izz="2e-6"/></inertial>
+    <collision><origin xyz="0.005 0 0.08"/><geometry><box size="0.01 0.03 0.03"/></geometry></collision>
+  </link>
+  <joint name="finger_a_joint" type="revolute"><parent link="palm"/><child link="finger_a"/>
+    <origin xyz="0 0 0.03"/><axis xyz="0 1 0"/><limit lower="0" upper="0.5" effort="5" velocity="2"/></joint>
+  <link name="finger_b">
+    <inertial><origin xyz="0 0 0.05"/><mass value="0.03"/><inertia ixx="2e-5" ixy="0" ixz="0" iyy="2e-5" iyz="0" izz="2e-6"/></inertial>
+    <collision><origin xyz="-0.005 0 0.08"/><geometry><box size="0.01 0.03 0.03"/></geometry></collision>
+  </link>
+  <joint name="finger_b_joint" type="revolute"><parent link="palm"/><child link="finger_b"/>
+    <origin xyz="0 0 0.03"/><axis xyz="0 -1 0"/><limit lower="0" upper="0.5" effort="5" velocity="2"/>
+    <mimic joint="finger_a_joint"/></joint>
+</robot>)";
+  urdf.replace(urdf.rfind("</robot>"), 8, hand);
+  return urdf;
+}
+
+// Tests that a URDF arm with a hinged hand of its own picks and places its part: the fingers are driven in
+// radians, opened and closed by their pads' arc, the second through its mimic.
+TEST(OwnRobotsTest, HingedUrdfHandPicksAndPlaces) {
+  std::random_device rd;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("workcell_hinged_" + std::to_string(rd()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "ur5_hinged.urdf") << ur5WithHingedHand();
+  std::filesystem::copy_file(WORKCELL_FIXTURES_DIR "/robots/byo-job/tree.xml", dir / "tree.xml");
+  std::ofstream(dir / "job.yaml") << "job: hinged\ncosts: estimate\n"
+                                     "packages: {ur_description: " WORKCELL_FIXTURES_DIR "/robots/ur_description}\n"
+                                     "workers:\n"
+                                     "  - name: left\n    kind: robot\n    mount: [-0.45, -0.3, 0.75, 90]\n"
+                                     "    model: {urdf: ur5_hinged.urdf, tool: palm, tcp_offset: [0, 0, 0.11], gripper: own,"
+                                     " fingers: [finger_a_joint, finger_b_joint]}\n"
+                                     "  - {name: right, kind: robot, mount: [0.45, -0.3, 0.75, 90]}\n"
+                                     "parts:\n  - {name: box, kind: small_box, at: [-0.6, 0.10, 0.79], slot: slot_1}\n"
+                                     "  - {name: cube, kind: cube, at: [0.6, 0.15, 0.785], slot: slot_4}\n"
+                                     "tasks:\n"
+                                     "  - name: kit_box\n    duration: {left: 8}\n    primitives:\n"
+                                     "      - {type: pick, part: box}\n      - {type: place, slot: slot_1, height: 0.03}\n"
+                                     "  - name: kit_cube\n    duration: {right: 8}\n    primitives:\n"
+                                     "      - {type: pick, part: cube}\n      - {type: place, slot: slot_4, height: 0.025}\n"
+                                     "groups:\n  - [kit_box, kit_cube]\n";
+  const job::Job job = job::loadJob(dir.string());
+  const auto r = runJob(job);
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(r.success) << r.failure();
+  EXPECT_EQ(r.figures.parts_placed, 2);
+  EXPECT_EQ(r.figures.parts_lost, 0);
+  EXPECT_EQ(workersOf(r), (std::map<std::string, std::string>{{"kit_box", "left"}, {"kit_cube", "right"}}));
+}
+
 // Tests that an arm given as a MuJoCo model file (our 7-DoF arm, converted by robot check --mjcf) loads
 // with the workcell gripper and picks and places its part beside the shipped arm.
 TEST(OwnRobotsTest, MjcfArmPicksAndPlaces) {

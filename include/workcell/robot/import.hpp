@@ -102,13 +102,13 @@ struct RobotMjcf {
   double mass = 0;                           ///< the arm's total mass with its gripper [kg]
 
   GripperMode gripper = GripperMode::kWorkcell;
-  std::vector<std::string> finger_joints;      ///< driven finger slide joints (mimic followers excluded)
+  std::vector<std::string> finger_joints;      ///< driven finger slide or hinge joints (mimic followers excluded)
   std::vector<std::string> finger_actuators;   ///< a position servo per driven finger, same order
   std::vector<std::string> touch_sensors;      ///< touch sensors (and their sites) on the pads
-  std::vector<double> finger_velocity_limits;  ///< per driven finger [m/s]
-  std::vector<double> finger_effort_limits;    ///< per driven finger [N] (= forcerange)
-  std::vector<double> finger_lower_limits;     ///< per driven finger: joint value when closed [m]
-  std::vector<double> finger_upper_limits;     ///< per driven finger: joint value when open [m]
+  std::vector<double> finger_velocity_limits;  ///< per driven finger [m/s or rad/s]
+  std::vector<double> finger_effort_limits;    ///< per driven finger [N or N m] (= forcerange)
+  std::vector<double> finger_lower_limits;     ///< per driven finger: joint value when closed [m or rad]
+  std::vector<double> finger_upper_limits;     ///< per driven finger: joint value when open [m or rad]
 };
 
 /// The former name of RobotMjcf.
