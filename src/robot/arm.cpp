@@ -125,6 +125,7 @@ Arm::Arm(const mjModel* model, const RobotMjcf& meta, double acceleration_limit)
     b.lower = meta.lower_limits;
     b.upper = meta.upper_limits;
   }
+  b.gravcomp = meta.gravcomp;
   b.source = where;
   bind(b);
   velocity_limits_ = Eigen::Map<const Eigen::VectorXd>(meta.velocity_limits.data(), dofs());
@@ -282,6 +283,16 @@ void Arm::bind(const Binding& b) {
     if (std::find(joints.begin(), joints.end(), j) != joints.end()) continue;
     const int size = model_->jnt_type[j] == mjJNT_FREE ? 7 : model_->jnt_type[j] == mjJNT_BALL ? 4 : 1;
     for (int k = 0; k < size; ++k) tree_qpos_.push_back(model_->jnt_qposadr[j] + k);
+  }
+  // the model's gravity compensation (MJCF gravcomp): bodies a gripper mode removed are gone
+  for (const auto& [body, share] : b.gravcomp) {
+    const int id = mj_name2id(model_, mjOBJ_BODY, body.c_str());
+    if (id >= 0) gravcomp_.emplace_back(id, share);
+  }
+  if (!gravcomp_.empty()) {
+    for (int v = 0; v < model_->nv; ++v) {
+      if (model_->body_rootid[model_->dof_bodyid[v]] == root) tree_dofs_.push_back(v);
+    }
   }
 }
 
@@ -811,9 +822,23 @@ void Arm::control(const mjModel* m, mjData* d, const Eigen::VectorXd& q, const E
     acc[static_cast<std::size_t>(dof_[k])] = kp * (q[i] - d->qpos[qpos_[k]]) + kd * (qd[i] - d->qvel[dof_[k]]);
   }
   mj_mulM(m, d, tau.data(), acc.data());
+  // the model's gravity compensation is a real force on its bodies (fingers included), as a newer MuJoCo
+  // applies gravcomp; the motors then supply only the rest of the gravity torque
+  thread_local std::vector<mjtNum> lift;
+  if (!gravcomp_.empty()) {
+    lift.assign(static_cast<std::size_t>(m->nv), 0.0);
+    const mjtNum no_torque[3] = {0, 0, 0};
+    for (const auto& [body, share] : gravcomp_) {
+      mjtNum force[3];
+      for (int r = 0; r < 3; ++r) force[r] = -share * m->body_mass[body] * m->opt.gravity[r];
+      mj_applyFT(m, d, force, no_torque, d->xipos + 3 * body, body, lift.data());
+    }
+    for (int v : tree_dofs_) d->qfrc_applied[v] = lift[static_cast<std::size_t>(v)];
+  }
   for (std::size_t k = 0; k < dof_.size(); ++k) {
     const int dof = dof_[k];
     double u = tau[static_cast<std::size_t>(dof)] + d->qfrc_bias[dof] + m->dof_damping[dof] * d->qvel[dof];
+    if (!gravcomp_.empty()) u -= lift[static_cast<std::size_t>(dof)];
     // the model's dry friction (frictionloss) is pushed through in the direction of the commanded motion,
     // or of the position error once the command stands still: without it the arm stops short of its target
     if (const double friction = m->dof_frictionloss[dof]; friction > 0) {

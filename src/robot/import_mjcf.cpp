@@ -731,8 +731,8 @@ class MjcfImporter {
   }
 
   // what the linked MuJoCo does not know, written for a newer one: attributes with a meaning here are
-  // translated (a joint's actuatorfrcrange is its effort limit; a body's gravcomp is what the controller's
-  // computed torque does for every link already), the rest is left out with one warning per attribute
+  // translated (a joint's actuatorfrcrange is its effort limit; a body's gravcomp becomes a force the arm's
+  // controller applies), the rest is left out with one warning per attribute
   // naming where it was first written
   void translateForThisMujoco(Node& n, const std::string& parent) {
     for (auto it = n.attrs.begin(); it != n.attrs.end();) {
@@ -748,7 +748,13 @@ class MjcfImporter {
         }
         joint_force_limit_[n.value("name")] = std::max(std::abs(r[0]), std::abs(r[1]));
       } else if (n.tag == "body" && key == "gravcomp") {
-        ++gravcomp_bodies_;
+        // applied by the arm's controller as a generalised force on this body (Arm::control)
+        const std::vector<double> g = numbers(it->second);
+        if (g.size() != 1 || !std::isfinite(g[0]) || g[0] < 0) {
+          fail(n, "gravcomp=\"" + it->second + "\": expected one finite number, at least 0");
+        }
+        if (n.get("name") == nullptr) fail(n, "a body with gravcomp needs a name, so that its compensation can be applied");
+        if (g[0] > 0) gravcomp_.emplace_back(n.value("name"), g[0]);
       } else if (key != "actuatorfrclimited" && key != "actuatorgravcomp") {
         const std::string what = n.tag + " " + key;
         if (dropped_attrs_.insert(what).second) {
@@ -1169,10 +1175,7 @@ class MjcfImporter {
       detail::addArmJoint(out_, actuators_, sensors_, jname, kMjcfDefaultHingeVelocity, effort, lo, hi);
     }
     warn("MJCF has no velocity limits; the arm joints use " + num(kMjcfDefaultHingeVelocity) + " rad/s");
-    if (gravcomp_bodies_ > 0) {
-      warn(std::to_string(gravcomp_bodies_) + " bodies have gravcomp, which MuJoCo 2.2.2 lacks: the controller's "
-           "computed torque compensates the gravity of every link of the arm");
-    }
+    for (const auto& [body, factor] : gravcomp_) out_.gravcomp.emplace_back(prefix_ + body, factor);
     if (!no_effort.empty()) {
       warn("no actuator gives the effort of joints " + joinNames(no_effort) + "; using " + num(kDefaultHingeEffort) +
            " N m");
@@ -1381,7 +1384,7 @@ class MjcfImporter {
   bool warned_autolimits_ = false;
   std::set<std::string> dropped_attrs_;              // "tag attribute" left out, warned once each
   std::map<std::string, double> joint_force_limit_;  // a joint's actuatorfrcrange [N m or N]
-  int gravcomp_bodies_ = 0;
+  std::vector<std::pair<std::string, double>> gravcomp_;  // bodies with gravcomp, unprefixed, and its factor
   // each named body's collision geoms' own (contype, conaffinity), before the workcell's bits replace them
   std::map<std::string, std::vector<std::pair<int, int>>> own_bits_;
   std::string eulerseq_ = "xyz";

@@ -1152,15 +1152,44 @@ TEST_F(MjcfImportTest, ActuatorFrcRangeIsTheEffortLimit) {
   compileAndStep(r);
 }
 
-// Tests that body gravcomp, which MuJoCo 2.2.2 lacks, is taken out with a warning that says what stands
-// for it (the controller's gravity compensation).
-TEST_F(MjcfImportTest, GravcompIsTakenOut) {
+// Tests that body gravcomp, which MuJoCo 2.2.2 lacks, becomes a force the arm's controller applies to exactly
+// that body: the motors then supply only the rest of the gravity torque, and the arm holds its pose.
+TEST_F(MjcfImportTest, GravcompIsAppliedToItsBody) {
   MjcfArm a;
   a.link3_attrs = "gravcomp=\"1\"";
   const RobotMjcf r = import(mjcfSpec(a, GripperMode::kNone));
   EXPECT_THAT(r.body, ::testing::Not(HasSubstr("gravcomp")));
-  EXPECT_TRUE(anyWarning(r, "1 bodies have gravcomp"));
-  compileAndStep(r);
+  EXPECT_THAT(r.gravcomp, ::testing::ElementsAre(std::make_pair(std::string("p_link3"), 1.0)));
+  const RobotMjcf plain = import(mjcfSpec(MjcfArm{}, GripperMode::kNone));
+  EXPECT_TRUE(plain.gravcomp.empty());
+
+  const auto m_plain = compileAndStep(plain, 0);
+  const mujoco::DataPtr d_plain(mj_makeData(m_plain.get()));
+  const auto m = compileAndStep(r, 0);
+  const Arm arm(m.get(), r), arm_plain(m_plain.get(), plain);
+  Eigen::VectorXd q(arm.dofs());
+  for (Eigen::Index k = 0; k < q.size(); ++k) q[k] = 0.3 * static_cast<double>(k % 3) - 0.2;
+  arm.setJointPositions(data_.get(), q);
+  arm_plain.setJointPositions(d_plain.get(), q);
+  mj_forward(m.get(), data_.get());
+  mj_forward(m_plain.get(), d_plain.get());
+  arm.control(m.get(), data_.get(), q, Eigen::VectorXd::Zero(arm.dofs()));
+  arm_plain.control(m_plain.get(), d_plain.get(), q, Eigen::VectorXd::Zero(arm.dofs()));
+  // link3 hangs below joints 1-3: they carry its weight, the joints beyond it none of it
+  double lifted = 0;
+  for (int k = 0; k < arm.dofs(); ++k) {
+    const int dof = m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, r.arm_joints[static_cast<std::size_t>(k)].c_str())];
+    const int act = mj_name2id(m.get(), mjOBJ_ACTUATOR, r.arm_actuators[static_cast<std::size_t>(k)].c_str());
+    EXPECT_NEAR(data_->ctrl[act] + data_->qfrc_applied[dof], d_plain->ctrl[act], 1e-9) << k;
+    if (k >= 3) EXPECT_EQ(data_->qfrc_applied[dof], 0.0) << k;
+    lifted += std::abs(data_->qfrc_applied[dof]);
+  }
+  EXPECT_GT(lifted, 0.1);
+  for (int k = 0; k < 500; ++k) {
+    arm.control(m.get(), data_.get(), q, Eigen::VectorXd::Zero(arm.dofs()));
+    mj_step(m.get(), data_.get());
+  }
+  EXPECT_LT((arm.jointPositions(data_.get()) - q).cwiseAbs().maxCoeff(), 1e-3);
 }
 
 // Tests that attributes MuJoCo 2.2.2 does not know (a camera's resolution and focal) are left out with

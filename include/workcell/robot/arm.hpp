@@ -178,6 +178,7 @@ class Arm {
     std::vector<std::string> finger_joints, finger_actuators;
     std::vector<double> finger_closed, finger_open;  // empty: the joint ranges
     std::vector<double> lower, upper;                // for joints without limits; empty: -pi..pi
+    std::vector<std::pair<std::string, double>> gravcomp;  // bodies and their share (RobotMjcf::gravcomp)
     std::string source;                              // for messages
   };
   struct Finger {
@@ -231,6 +232,8 @@ class Arm {
   double wrist_reach_ = 0;  // of the wrist anchor from envelope_origin_ [m]
   double wrist_slack_ = 0;
   std::vector<int> tree_qpos_;  // the other joints of the arm's kinematic tree (fingers): IK depends on them
+  std::vector<std::pair<int, double>> gravcomp_;  // bodies whose gravity the model compensates, and the share
+  std::vector<int> tree_dofs_;  // every dof of the arm's kinematic tree, when gravcomp_ is not empty
   IkCache* ik_cache_ = nullptr;
   Eigen::VectorXd lower_, upper_;
   Eigen::VectorXd velocity_limits_;

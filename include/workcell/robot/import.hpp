@@ -100,6 +100,9 @@ struct RobotMjcf {
   /// The arm joints' angles in the model's "home" keyframe (MJCF), same order; empty when it has none.
   std::vector<double> home;
   double mass = 0;                           ///< the arm's total mass with its gripper [kg]
+  /// Bodies (prefixed) whose gravity the model compensates (MJCF `gravcomp`, which MuJoCo 2.2.2 lacks), and
+  /// the share of it: the arm's controller applies it as a generalised force on exactly those bodies.
+  std::vector<std::pair<std::string, double>> gravcomp;
 
   GripperMode gripper = GripperMode::kWorkcell;
   std::vector<std::string> finger_joints;      ///< driven finger slide or hinge joints (mimic followers excluded)
