@@ -51,12 +51,6 @@ if(WORKCELL_WITH_SERVE)
   endif()
 endif()
 
-# before the areas: render/ registers its own tests, and ctest only sees the tests of a directory
-# added after enable_testing()
-if(WORKCELL_BUILD_TESTS)
-  enable_testing()
-endif()
-
 add_subdirectory(src/bt)
 add_subdirectory(src/alloc)
 add_subdirectory(src/report)
@@ -68,7 +62,7 @@ if(WORKCELL_WITH_SIM)
   add_subdirectory(src/robot)
   add_subdirectory(src/sim)
   # the only code that touches GL: offscreen rendering through OSMesa
-  add_subdirectory(render)
+  add_subdirectory(src/render)
 endif()
 if(HTTPLIB_FOUND)
   add_subdirectory(src/serve)

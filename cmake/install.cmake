@@ -47,12 +47,10 @@ endforeach()
 install(FILES ${PROJECT_BINARY_DIR}/include/workcell/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell)
 if(WORKCELL_WITH_SIM)
   _workcell_install_libs(workcellSimTargets _workcell_sim_areas)
-  foreach(_area IN ITEMS mujoco human robot sim)
+  foreach(_area IN ITEMS mujoco human robot sim render)
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/workcell/${_area}
       DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
   endforeach()
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/render/include/workcell/render
-    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 endif()
 
 # the program, the data it reads at run time, the documents

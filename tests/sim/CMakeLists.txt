@@ -7,11 +7,3 @@ target_compile_definitions(workcell_sim_tests PRIVATE WORKCELL_JOBS_DIR="${PROJE
   WORKCELL_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures" WORKCELL_MODELS_DIR_FOR_OWN_ROBOTS="${PROJECT_SOURCE_DIR}/models")
 workcell_warnings(workcell_sim_tests)
 gtest_discover_tests(workcell_sim_tests DISCOVERY_TIMEOUT 60)
-
-add_executable(workcell_render_cli_tests render_cli_test.cpp)
-target_link_libraries(workcell_render_cli_tests PRIVATE GTest::gtest_main GTest::gmock)
-target_compile_definitions(workcell_render_cli_tests PRIVATE
-  WORKCELL_BIN="$<TARGET_FILE:workcell>" WORKCELL_JOBS_DIR="${PROJECT_SOURCE_DIR}/jobs")
-add_dependencies(workcell_render_cli_tests workcell)
-workcell_warnings(workcell_render_cli_tests)
-gtest_discover_tests(workcell_render_cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,5 @@
 // Planning of a job's estimates with the shortcuts (the reach envelope, the IK cache) and without: the
-// same estimates, less work. Times are measured by bench/plan_bench.cpp, not here.
+// same estimates, less work. Times are measured by bench/sim/plan_bench.cpp, not here.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

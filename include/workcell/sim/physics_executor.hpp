@@ -44,7 +44,7 @@ struct PhysicsOptions {
   std::uint64_t seed = 0; // the episode's seed: human paces are drawn from it
   std::string models_dir;  // empty: modelsDir()
   SceneCache* scenes = nullptr;  // where compiled scenes are shared; null: SceneCache::global()
-  // planning shortcuts, on by default; off only to measure what they save (bench/plan_bench.cpp): the plans
+  // planning shortcuts, on by default; off only to measure what they save (bench/sim/plan_bench.cpp): the plans
   // and estimates are the same either way, only the reasons of refused targets differ
   bool reach_envelope = true;  // refuse targets outside an arm's reach envelope before any solve (robot::Arm::outOfReach)
   bool ik_cache = true;        // solve each distinct IK problem once per episode (robot::IkCache)

@@ -11,7 +11,7 @@ the loop count grows 1, 2, 5, 10, ... until one repeat lasts the minimum repeat 
 repeat divided by the loop count is reported. The objectives of SciPy, ours and the reference must
 agree within 1e-9 relative; the exit status is 1 when they do not, 2 on bad usage.
 
-    /usr/bin/python3 bench/lsap_vs_scipy.py [TIMER] [--quick] [--rounds ROUNDS]
+    /usr/bin/python3 bench/alloc/lsap_vs_scipy.py [TIMER] [--quick] [--rounds ROUNDS]
 
 TIMER defaults to build/bench/workcell_lsap_timer under the repository. Needs the Debian packages
 python3-scipy and python3-numpy (hence /usr/bin/python3, not a virtualenv's python).
@@ -30,7 +30,7 @@ try:
 except ImportError as error:  # pragma: no cover - environment problem, not a code path
     sys.exit(f"lsap_vs_scipy.py: {error}; install python3-scipy and python3-numpy and run with /usr/bin/python3")
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RELATIVE_TOLERANCE = 1e-9
 
 # name, cost kind, share of incapable pairs, sizes (workers x tasks); the same as alloc_solve_bench.cpp
