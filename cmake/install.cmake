@@ -44,7 +44,8 @@ foreach(_area IN LISTS _workcell_core_areas)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/workcell/${_area}
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 endforeach()
-install(FILES ${PROJECT_BINARY_DIR}/include/workcell/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell)
+install(FILES ${PROJECT_BINARY_DIR}/include/workcell/version.hpp ${PROJECT_SOURCE_DIR}/include/workcell/hash.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell)
 if(WORKCELL_WITH_SIM)
   _workcell_install_libs(workcellSimTargets _workcell_sim_areas)
   foreach(_area IN ITEMS mujoco human robot sim render)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "guard.hpp"
+#include "run_support.hpp"
 #include "workcell/alloc/availability_policy.hpp"
 #include "workcell/alloc/solver.hpp"
 #include "workcell/episode/optimum.hpp"
@@ -64,17 +65,6 @@ std::vector<std::string> parsePolicies(const std::string& text) {
     }
   }
   return policies;
-}
-
-// a seed is a whole number from 0 to 2^64 - 1, in decimal, as for run and compare
-std::uint64_t parseSeed(const std::string& text) {
-  std::uint64_t v = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc() || ptr != end) {
-    throw std::invalid_argument("--seed: expected a whole number from 0 to 18446744073709551615, found '" + text + "'");
-  }
-  return v;
 }
 
 std::string seconds(double v) {

@@ -1,7 +1,9 @@
 #include "run_support.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "guard.hpp"
 
@@ -22,6 +24,14 @@ std::uint64_t parseSeed(const std::string& text) {
     v = v * 10 + digit;
   }
   return v;
+}
+
+std::string executorProblem(const std::string& name) {
+  const std::vector<std::string> names = episode::ExecutorRegistry::global().names();
+  if (name == "auto" || std::find(names.begin(), names.end(), name) != names.end()) return {};
+  std::string expected = "auto";
+  for (const std::string& n : names) expected += ", " + n;
+  return "expected one of " + expected + " (the executors of this build), found '" + name + "'";
 }
 
 // WIDTHxHEIGHT, each from 16 to 4096

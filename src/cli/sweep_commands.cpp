@@ -19,10 +19,12 @@
 #include "arguments.hpp"
 #include "guard.hpp"
 #include "mpi_world.hpp"
+#include "run_support.hpp"
 #include "workcell/alloc/availability_policy.hpp"
 #include "workcell/bt/errors.hpp"
 #include "workcell/episode/episode.hpp"
 #include "workcell/episode/sweep.hpp"
+#include "workcell/hash.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/report/output_folder.hpp"
 #include "workcell/report/sweep_folder.hpp"
@@ -95,11 +97,11 @@ std::pair<int, int> parseShard(const std::string& text) {
 
 // FNV-1a of the job's files, so that a resume or a merge sees an edited job as another sweep
 std::string jobHash(const job::Job& job) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::uint64_t h = kFnv1aBasis;
   for (const fs::path& f : {job.file, job.dir / "tree.xml"}) {
     std::ifstream in(f, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    for (unsigned char c : f.filename().string() + "\n" + text) h = (h ^ c) * 0x100000001b3ULL;
+    h = fnv1a64(f.filename().string() + "\n" + text, h);
   }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
@@ -418,7 +420,7 @@ void addSweepCommands(CLI::App& app) {
   cmd->add_option("--seeds", a->seeds, "seeds: 1-200, 1,5,9 or 1-10,20-30")->capture_default_str();
   cmd->add_option("--executor", a->executor,
                   "how tasks are executed (auto: physics when the job has a physics workcell)")
-      ->check(CLI::IsMember({"auto", "nominal", "physics"}))
+      ->check(CLI::Validator([](std::string& v) { return executorProblem(v); }, "EXECUTOR"))
       ->capture_default_str();
   cmd->add_option("--solver", a->solver, "allocation solver")
       ->check(CLI::IsMember({"auto", "glpk", "lsap"}))

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "worker_rows.hpp"
+#include "workcell/hash.hpp"
 
 namespace workcell::episode {
 
@@ -19,11 +20,7 @@ std::uint64_t mix(std::uint64_t z) {
 }
 
 // FNV-1a of a name, so that the hash depends on the text, not on where the string lives
-std::uint64_t hashName(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
-  return h;
-}
+std::uint64_t hashName(std::string_view text) { return fnv1a64(text); }
 
 // a double in (0, 1] from the top 53 bits
 double unit(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 1.0) * 0x1.0p-53; }

@@ -13,6 +13,8 @@
 #include <system_error>
 #include <vector>
 
+#include "workcell/hash.hpp"
+
 namespace workcell::report::svg {
 
 /// Width estimate of one glyph, as a fraction of the font size (sans-serif, slightly generous).
@@ -160,14 +162,7 @@ inline std::string fitText(std::string_view text, double font_size, double max_w
 }
 
 /// 64-bit FNV-1a hash: stable across platforms and runs, unlike std::hash.
-inline std::uint64_t stableHash(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+inline std::uint64_t stableHash(std::string_view text) { return fnv1a64(text); }
 
 /// Opening tag of a standalone SVG 1.1 document of the given pixel size (with XML declaration).
 inline std::string documentStart(double width, double height) {

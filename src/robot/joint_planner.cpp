@@ -16,6 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include "workcell/hash.hpp"
 #include "workcell/robot/arm.hpp"
 
 namespace workcell::robot {
@@ -25,14 +26,14 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-// FNV-1a over the query's bytes: the planner's seed
+// FNV-1a over the query's bytes: the planner's seed. It starts from the basis the seeds were first drawn
+// with (a digit short of FNV's), so that plans, and the episodes that use them, stay the same.
+constexpr std::uint64_t kQuerySeedBasis = 1469598103934665603ULL;
 std::uint32_t querySeed(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = kQuerySeedBasis;
   for (const Eigen::VectorXd* q : {&q0, &q1}) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(q->data());
-    for (std::size_t k = 0; k < static_cast<std::size_t>(q->size()) * sizeof(double); ++k) {
-      h = (h ^ bytes[k]) * 1099511628211ULL;
-    }
+    const std::size_t size = static_cast<std::size_t>(q->size()) * sizeof(double);
+    h = fnv1a64(std::string_view(reinterpret_cast<const char*>(q->data()), size), h);
   }
   return static_cast<std::uint32_t>(h ^ (h >> 32));
 }

@@ -127,15 +127,6 @@ std::string safeBaseName(const std::string& path) {
 
 }  // namespace
 
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 namespace {
 
 // the <name> of a ROS package.xml, or empty when the file is not one

@@ -10,13 +10,12 @@
 #include <string_view>
 #include <vector>
 
+#include "workcell/hash.hpp"
 #include "workcell/mujoco/compile.hpp"
 #include "workcell/mujoco/mesh_check.hpp"
 
 namespace workcell::robot::detail {
 
-/// 64-bit FNV-1a hash of some bytes.
-std::uint64_t fnv1a64(std::string_view bytes);
 
 /// Resolves a URDF mesh URI (package://NAME/rest, file://path, absolute or relative to the model's folder)
 /// to an existing file. Throws std::runtime_error naming model_file, the link, the URI and every folder

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include "workcell/sim/scene.hpp"
 
+#include "workcell/hash.hpp"
 #include "workcell/human/human_proxy.hpp"
 #include "workcell/mujoco/compile.hpp"
 #include "workcell/mujoco/mesh_check.hpp"
@@ -62,13 +63,11 @@ void writeSizes(std::string& xml, const BufferSizes& sizes) {
 }
 
 // 64-bit FNV-1a of a file's bytes, in hex: part of a VFS name, so that the scene text (the cache key)
-// changes when a file it uses changes
+// changes when a file it uses changes. It starts from the basis these names were first made with (a
+// digit short of FNV's), so that exported scenes keep their names.
+constexpr std::uint64_t kContentHashBasis = 1469598103934665603ULL;
 std::string contentHash(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
+  const std::uint64_t h = fnv1a64(bytes, kContentHashBasis);
   std::ostringstream os;
   os << std::hex << std::setw(16) << std::setfill('0') << h;
   return os.str();
