@@ -19,12 +19,38 @@ source scripts/packages.sh
 installMissing setup "${packages[@]}"
 
 build_type="${BUILD_TYPE:-Release}"
+# what to build: the workcell program by default (the first command needs nothing else); scripts/test.sh
+# asks for everything (SETUP_TARGETS=all: the tests and the benchmarks too)
+targets="${SETUP_TARGETS:-workcell}"
 if [ ! -f build/CMakeCache.txt ]; then
-  cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+  launcher=()
+  # ccache when it is installed (never required): a rebuild of the same sources is then a lookup
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" "${launcher[@]}" >/dev/null
 fi
-echo "setup: building into ./build (log: build/build.log)"
-if ! cmake --build build -j"$(nproc)" >build/build.log 2>&1; then
+echo "setup: building ${targets} into ./build (log: build/build.log)"
+# on a terminal, the build's percentage on one line; elsewhere only the lines above and below
+progress() {
+  if [ -t 1 ]; then
+    local last=""
+    while IFS= read -r line; do
+      printf '%s\n' "$line" >>build/build.log
+      if [[ $line =~ ^\[\ *([0-9]+)%\] ]] && [ "${BASH_REMATCH[1]}" != "$last" ]; then
+        last=${BASH_REMATCH[1]}
+        printf '\rsetup: %3s%% built' "$last"
+      fi
+    done
+    printf '\r\033[K'
+  else
+    cat >>build/build.log
+  fi
+}
+: >build/build.log
+start=$SECONDS
+# shellcheck disable=SC2086  # targets is a list
+if ! cmake --build build -j"$(nproc)" --target ${targets} 2>&1 | progress; then  # pipefail: the build's status
   grep -E 'error|Error' -A5 build/build.log | head -60 >&2
   echo "setup: the build failed; see build/build.log" >&2
   exit 1
 fi
+echo "setup: built in $((SECONDS - start)) s"
