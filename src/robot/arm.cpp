@@ -275,6 +275,46 @@ void Arm::bind(const Binding& b) {
     // the shipped grippers open along x: exactly so
     finger_yaw_ = std::abs(yaw) < 1e-6 ? 0.0 : yaw;
   }
+  // the views of the model that solveIk and collisionAt compute on (see arm.hpp)
+  {
+    const int own = model_->body_rootid[model_->site_bodyid[tcp_site_]];
+    // solveIk's: no geoms, and no bodies after the arm's tree (bodies are numbered depth first, so the tree
+    // is contiguous and its subtree centre of mass sums only its own bodies, in the same order), and the
+    // sites up to the tcp
+    kin_model_ = *model_;
+    kin_model_.ngeom = 0;
+    int last = own;
+    for (int body = own; body < model_->nbody; ++body) {
+      if (model_->body_rootid[body] == own) last = body;
+    }
+    kin_model_.nbody = last + 1;
+    kin_model_.nsite = tcp_site_ + 1;
+    // collisionAt's: an obstacle geom (not of this arm's tree, not of a part or a person) collides only
+    // with the arm's geoms, by the bits both had, which move to the upper half for the conaffinity of the
+    // arm and the contype of the obstacle; no other pair passes the filter
+    coll_model_ = *model_;
+    bool fits = true;
+    for (int g = 0; g < model_->ngeom; ++g) {
+      fits = fits && model_->geom_contype[g] >= 0 && model_->geom_contype[g] < (1 << 15) &&
+             model_->geom_conaffinity[g] >= 0 && model_->geom_conaffinity[g] < (1 << 15);
+    }
+    if (fits && model_->ngeom > 0) {
+      coll_masks_ = std::make_shared<std::vector<int>>(2 * static_cast<std::size_t>(model_->ngeom), 0);
+      int* contype = coll_masks_->data();
+      int* conaffinity = contype + model_->ngeom;
+      for (int g = 0; g < model_->ngeom; ++g) {
+        const int root = model_->body_rootid[model_->geom_bodyid[g]];
+        const int ct = model_->geom_contype[g], ca = model_->geom_conaffinity[g];
+        if (root == own) {
+          contype[g] = ct | (ca << 16);
+        } else if (obstacleRoot(root)) {
+          conaffinity[g] = ca | (ct << 16);
+        }
+      }
+      coll_model_.geom_contype = contype;
+      coll_model_.geom_conaffinity = conaffinity;
+    }
+  }
   // what else of the arm's kinematic tree a solve reads (the fingers move the tree's centre of mass, which
   // the Jacobian is taken about): the cache keys on it
   const int root = model_->body_rootid[model_->site_bodyid[tcp_site_]];
@@ -460,6 +500,17 @@ Pose Arm::forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const {
   return p;
 }
 
+Pose Arm::tcpPose(mjData* scratch, const Eigen::VectorXd& q) const {
+  for (int k = 0; k < dofs(); ++k) scratch->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
+  mj_kinematics(&kin_model_, scratch);
+  Pose p;
+  p.position = Eigen::Map<const Eigen::Vector3d>(scratch->site_xpos + 3 * tcp_site_);
+  mjtNum quat[4];
+  mju_mat2Quat(quat, scratch->site_xmat + 9 * tcp_site_);
+  p.orientation = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]);
+  return p;
+}
+
 IkResult Arm::inverseKinematics(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed,
                                 bool position_only, int attempts) const {
   if (seed.size() != dofs()) throw std::invalid_argument("inverseKinematics: the seed has the wrong size");
@@ -527,6 +578,11 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
   };
   // restarts come from a fixed generator, so IK is deterministic
   std::mt19937 rng(12345);
+  Eigen::MatrixXd svd_input, svd_v;
+  Eigen::VectorXd svd_sigma;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  Eigen::Matrix<double, 6, 7> svd7_input;
+  Eigen::JacobiSVD<Eigen::Matrix<double, 6, 7>> svd7;
   // (the first 8 attempts are the ones the shipped arm always made, so what they solved is unchanged)
   for (int attempt = 0; attempt < std::clamp(attempts, 1, kIkAttempts); ++attempt) {
     Eigen::VectorXd q = seed;
@@ -539,7 +595,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
     double checkpoint = 0;  // the error at the last check of progress (later attempts)
     for (int iter = 0; iter < (late ? 600 : 300); ++iter) {
       ++iterations;
-      const Pose p = forwardKinematics(scratch, q);
+      const Pose p = tcpPose(scratch, q);
       Eigen::Matrix<double, 6, 1> e;
       e.head<3>() = target.position - p.position;
       if (position_only) e.tail<3>() = Eigen::Vector3d::Zero();
@@ -581,8 +637,8 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
         return done();
       }
       if (redundant && converged_at >= 0 && iter - converged_at >= kPostureIterations) return done();
-      mj_comPos(model_, scratch);
-      mj_jacSite(model_, scratch, jacp.data(), jacr.data(), tcp_site_);
+      mj_comPos(&kin_model_, scratch);
+      mj_jacSite(&kin_model_, scratch, jacp.data(), jacr.data(), tcp_site_);
       Eigen::Matrix<double, 6, Cols> j(6, n);
       for (int k = 0; k < n; ++k) {
         const std::size_t dof = static_cast<std::size_t>(dof_[static_cast<std::size_t>(k)]);
@@ -605,12 +661,30 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
         // posture: dq += (I - J+ J) k (q_mid - q). The projector is the exact one, from the SVD of J (a damped
         // J+ would leak the posture into the pose near singularities); directions J barely moves count as free
         const Eigen::VectorXd z = gain.cwiseProduct(mid - q);
-        const Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeFullV);
-        const Eigen::VectorXd& sigma = svd.singularValues();
+        // one decomposition object for the whole solve: compute() reuses its buffers (the same arithmetic)
+        // (a 7-joint arm's on fixed-size matrices: the same decomposition, bit for bit, without the
+        // dynamic-size overhead; its V and singular values are then used as before)
+        bool fixed = false;
+        if constexpr (Cols == Eigen::Dynamic) {
+          if (n == 7) {
+            svd7_input = j;
+            svd7.compute(svd7_input, Eigen::ComputeFullV);
+            svd_v = svd7.matrixV();
+            svd_sigma = svd7.singularValues();
+            fixed = true;
+          }
+        }
+        if (!fixed) {
+          svd_input = j;
+          svd.compute(svd_input, Eigen::ComputeFullV);
+          svd_v = svd.matrixV();
+          svd_sigma = svd.singularValues();
+        }
+        const Eigen::VectorXd& sigma = svd_sigma;
         Eigen::VectorXd pz = z;
         for (Eigen::Index c = 0; c < sigma.size(); ++c) {
           if (sigma[c] <= kFreeSingularValue) continue;
-          pz -= svd.matrixV().col(c) * svd.matrixV().col(c).dot(z);
+          pz -= svd_v.col(c) * svd_v.col(c).dot(z);
         }
         // the posture has settled: nothing left to gain
         if (converged_at >= 0 && pz.cwiseAbs().maxCoeff() < 1e-5) return done();
@@ -688,21 +762,24 @@ IkResult IkCache::solve(const Arm& arm, mjData* scratch, const Pose& target, con
   return r;
 }
 
+bool Arm::obstacleRoot(int other) const {
+  // parts (free bodies) and people (mocap bodies) are not obstacles
+  if (other != 0 && model_->body_mocapid[other] >= 0) return false;
+  if (other != 0 && model_->body_jntnum[other] > 0 && model_->jnt_type[model_->body_jntadr[other]] == mjJNT_FREE) {
+    return false;
+  }
+  return true;
+}
+
 std::optional<std::string> Arm::collisionAt(mjData* scratch, const Eigen::VectorXd& q, bool* with_arm) const {
   const int root = model_->body_rootid[model_->site_bodyid[tcp_site_]];
   auto obstacle = [this, root](int geom) {
     const int other = model_->body_rootid[model_->geom_bodyid[geom]];
-    if (other == root) return false;
-    // parts (free bodies) and people (mocap bodies) are not obstacles
-    if (other != 0 && model_->body_mocapid[other] >= 0) return false;
-    if (other != 0 && model_->body_jntnum[other] > 0 && model_->jnt_type[model_->body_jntadr[other]] == mjJNT_FREE) {
-      return false;
-    }
-    return true;
+    return other != root && obstacleRoot(other);
   };
   for (int k = 0; k < dofs(); ++k) scratch->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
   mj_kinematics(model_, scratch);
-  mj_collision(model_, scratch);
+  mj_collision(&coll_model_, scratch);
   for (int c = 0; c < scratch->ncon; ++c) {
     const mjContact& con = scratch->contact[c];
     if (con.dist >= 0) continue;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -207,7 +208,22 @@ class Arm {
   IkResult solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
                    int attempts, IkResult* restarts) const;
 
+  // forwardKinematics() on kin_model_: the same tool pose, bit for bit (solveIk's loop)
+  Pose tcpPose(mjData* scratch, const Eigen::VectorXd& q) const;
+  // whether a body of this root (not the arm's own) is an obstacle for collisionAt: not a part, not a person
+  bool obstacleRoot(int root) const;
+
   const mjModel* model_;
+  // a shallow copy of *model_ (the same arrays) without its geoms, the bodies after the arm's tree and the
+  // sites after the tcp: mj_kinematics and mj_comPos then compute the arm's bodies, its tcp and its
+  // subtree centre of mass exactly as on *model_ (nothing of them depends on what is left out). Only for
+  // solveIk (mj_kinematics, mj_comPos, mj_jacSite); never freed, it owns nothing
+  mjModel kin_model_{};
+  // a shallow copy of *model_ whose contact bitmasks keep only the pairs of one of this arm's geoms and an
+  // obstacle (what collisionAt looks for; the other contacts it skips), with their bits unchanged: those
+  // pairs are collided as on *model_, in the same order. Its bitmask arrays are in coll_masks_
+  mjModel coll_model_{};
+  std::shared_ptr<std::vector<int>> coll_masks_;
   std::string prefix_;
   std::vector<int> qpos_;
   std::vector<int> dof_;
