@@ -489,20 +489,13 @@ Eigen::VectorXd Arm::jointVelocities(const mjData* d) const {
   return qd;
 }
 
-Pose Arm::forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const {
-  for (int k = 0; k < dofs(); ++k) scratch->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
-  mj_kinematics(model_, scratch);
-  Pose p;
-  p.position = Eigen::Map<const Eigen::Vector3d>(scratch->site_xpos + 3 * tcp_site_);
-  mjtNum quat[4];
-  mju_mat2Quat(quat, scratch->site_xmat + 9 * tcp_site_);
-  p.orientation = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]);
-  return p;
-}
+Pose Arm::forwardKinematics(mjData* scratch, const Eigen::VectorXd& q) const { return tcpPoseOn(model_, scratch, q); }
 
-Pose Arm::tcpPose(mjData* scratch, const Eigen::VectorXd& q) const {
-  for (int k = 0; k < dofs(); ++k) scratch->qpos[qpos_[static_cast<std::size_t>(k)]] = q[k];
-  mj_kinematics(&kin_model_, scratch);
+Pose Arm::tcpPose(mjData* scratch, const Eigen::VectorXd& q) const { return tcpPoseOn(&kin_model_, scratch, q); }
+
+Pose Arm::tcpPoseOn(const mjModel* m, mjData* scratch, const Eigen::VectorXd& q) const {
+  setJointPositions(scratch, q);
+  mj_kinematics(m, scratch);
   Pose p;
   p.position = Eigen::Map<const Eigen::Vector3d>(scratch->site_xpos + 3 * tcp_site_);
   mjtNum quat[4];

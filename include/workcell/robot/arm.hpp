@@ -210,6 +210,8 @@ class Arm {
 
   // forwardKinematics() on kin_model_: the same tool pose, bit for bit (solveIk's loop)
   Pose tcpPose(mjData* scratch, const Eigen::VectorXd& q) const;
+  // the tcp's pose at q, the arm's joints set and mj_kinematics run on m (model_ or a view of it)
+  Pose tcpPoseOn(const mjModel* m, mjData* scratch, const Eigen::VectorXd& q) const;
   // whether a body of this root (not the arm's own) is an obstacle for collisionAt: not a part, not a person
   bool obstacleRoot(int root) const;
 
