@@ -265,7 +265,6 @@ void addRunOptions(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("JOB", a.job, "job folder (holding job.yaml and tree.xml)")->required()->check(CLI::ExistingPath);
   cmd.add_option("--executor", a.executor,
                  "how tasks are executed (auto: physics when the job has a physics workcell, else nominal)")
-      ->check(CLI::Validator([](std::string& v) { return executorProblem(v); }, "EXECUTOR"))
       ->capture_default_str();
   cmd.add_option("--solver", a.solver, "allocation solver (auto: the exact assignment fast path unless budgets)")
       ->check(CLI::IsMember({"auto", "glpk", "lsap"}))

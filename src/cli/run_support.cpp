@@ -26,14 +26,6 @@ std::uint64_t parseSeed(const std::string& text) {
   return v;
 }
 
-std::string executorProblem(const std::string& name) {
-  const std::vector<std::string> names = episode::ExecutorRegistry::global().names();
-  if (name == "auto" || std::find(names.begin(), names.end(), name) != names.end()) return {};
-  std::string expected = "auto";
-  for (const std::string& n : names) expected += ", " + n;
-  return "expected one of " + expected + " (the executors of this build), found '" + name + "'";
-}
-
 // WIDTHxHEIGHT, each from 16 to 4096
 std::pair<int, int> parseFrameSize(const std::string& text) {
   const std::string expected = "--size: expected WIDTHxHEIGHT, each from 16 to 4096, found '" + text + "'";

@@ -20,9 +20,6 @@ namespace workcell::cli {
 /// --seed: a whole number from 0 to 2^64 - 1, in decimal; anything else is an error.
 std::uint64_t parseSeed(const std::string& text);
 
-/// --executor: "" when `name` is auto or an executor of the registry, else what was expected instead.
-std::string executorProblem(const std::string& name);
-
 /// --size: WIDTHxHEIGHT, each from 16 to 4096.
 std::pair<int, int> parseFrameSize(const std::string& text);
 

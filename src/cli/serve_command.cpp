@@ -238,7 +238,6 @@ void addServeCommand(CLI::App& app) {
   cmd->add_option("--token", a->token, "a secret every request must carry (Authorization: Bearer T, or ?token=T)");
   cmd->add_option("--executor", a->executor,
                   "how tasks are executed (auto: physics when the job has a physics workcell, else nominal)")
-      ->check(CLI::Validator([](std::string& v) { return executorProblem(v); }, "EXECUTOR"))
       ->capture_default_str();
   cmd->add_option("--speed", a->speed, "simulated seconds per real second")
       ->check(finiteNumber() & CLI::Range(0.01, 1000.0))

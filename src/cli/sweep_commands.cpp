@@ -420,7 +420,6 @@ void addSweepCommands(CLI::App& app) {
   cmd->add_option("--seeds", a->seeds, "seeds: 1-200, 1,5,9 or 1-10,20-30")->capture_default_str();
   cmd->add_option("--executor", a->executor,
                   "how tasks are executed (auto: physics when the job has a physics workcell)")
-      ->check(CLI::Validator([](std::string& v) { return executorProblem(v); }, "EXECUTOR"))
       ->capture_default_str();
   cmd->add_option("--solver", a->solver, "allocation solver")
       ->check(CLI::IsMember({"auto", "glpk", "lsap"}))

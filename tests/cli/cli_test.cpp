@@ -195,11 +195,10 @@ TEST_F(CliTest, BadArguments) {
   EXPECT_THAT(r.out, HasSubstr("--policy"));
   EXPECT_EQ(workcell("compare " + q(dir_ / "job") + " --policies none,often").code, 2);
   EXPECT_EQ(workcell("frobnicate").code, 2);
-  // executors are the registry's: the message lists them
+  // executors are the registry's, checked by the episode library: the message lists them
   r = workcell("run " + q(dir_ / "job") + " --executor quantum");
   EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.out, HasSubstr("expected one of auto, nominal"));
-  EXPECT_THAT(r.out, HasSubstr("found 'quantum'"));
+  EXPECT_THAT(r.out, HasSubstr("--executor: 'quantum' is not available in this build; expected one of: nominal"));
   EXPECT_EQ(workcell("optimum " + q(dir_ / "job") + " --seed -1").code, 2);
   EXPECT_EQ(workcell("run --help").code, 0);
 }
