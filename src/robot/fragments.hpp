@@ -15,6 +15,11 @@
 
 namespace workcell::robot::detail {
 
+/// A finger servo's kp, in both importers: a sliding finger's is its force at 5 cm of error, a hinged
+/// finger's its torque at 0.6 rad.
+inline constexpr double kFingerForceTravel = 0.05;  // m
+inline constexpr double kFingerTorqueTurn = 0.6;    // rad
+
 /// A joint name without a trailing "_joint" ("finger_left_joint" -> "finger_left"), for actuator names.
 inline std::string stripJointSuffix(const std::string& name) {
   const std::string suffix = "_joint";

@@ -34,8 +34,6 @@ using mujoco::mjcf::vec3;
 constexpr int kMaxIncludeDepth = 8;
 constexpr double kDefaultHingeEffort = 100.0;  // N m
 constexpr double kDefaultSlideEffort = 100.0;  // N
-constexpr double kFingerForceTravel = 0.05;    // m: a finger servo's kp is its force at 5 cm of error
-constexpr double kFingerTorqueTurn = 0.6;      // rad: a hinged finger servo's kp is its torque at this error
 constexpr double kMjcfDefaultFingerTurnRate = 2.0;  // rad/s for hinged fingers
 constexpr double kDefaultDensity = 1000.0;     // kg/m^3, MuJoCo's
 constexpr const char* kPadFriction = "1.5 0.02 0.001";

@@ -62,8 +62,6 @@ constexpr double kHingeArmatureShare = 0.1;
 constexpr double kMinHingeArmature = 0.01;   // kg m^2
 constexpr double kHingeDampingRate = 2.0;    // 1/s
 constexpr double kSlideArmature = 0.01;      // kg
-constexpr double kFingerForceTravel = 0.05;  // m
-constexpr double kFingerTorqueTurn = 0.6;    // rad
 constexpr double kMinFingerArmature = 1e-4;  // kg m^2
 
 constexpr const char* kPadFriction = "1.5 0.02 0.001";
