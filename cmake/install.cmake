@@ -3,7 +3,7 @@
 # is defined (install(TARGETS) needs the targets to exist).
 #
 #   component  targets                                  export file
-#   core       workcell::bt alloc job episode report    workcellTargets.cmake (always)
+#   core       workcell::bt alloc job exec episode report    workcellTargets.cmake (always)
 #   sim        workcell::mujoco human robot sim render  workcellSimTargets.cmake (WORKCELL_WITH_SIM=ON)
 #
 # Two export sets so that a user of the MuJoCo-free core never needs MuJoCo, OSMesa or urdfdom installed:
@@ -16,7 +16,7 @@ set(WORKCELL_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/workcell" CACHE STR
     "Where workcellConfig.cmake is installed, relative to the prefix")
 mark_as_advanced(WORKCELL_INSTALL_CMAKEDIR)
 
-set(_workcell_core_areas bt alloc job episode report)
+set(_workcell_core_areas bt alloc job exec episode report)
 set(_workcell_sim_areas mujoco human robot sim render)
 set(_workcell_components core)
 if(WORKCELL_WITH_SIM)
@@ -45,6 +45,7 @@ foreach(_area IN LISTS _workcell_core_areas)
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 endforeach()
 install(FILES ${PROJECT_BINARY_DIR}/include/workcell/version.hpp ${PROJECT_SOURCE_DIR}/include/workcell/hash.hpp
+  ${PROJECT_SOURCE_DIR}/include/workcell/overloaded.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/workcell)
 if(WORKCELL_WITH_SIM)
   _workcell_install_libs(workcellSimTargets _workcell_sim_areas)

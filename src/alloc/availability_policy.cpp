@@ -190,4 +190,14 @@ std::unique_ptr<AvailabilityPolicy> makeAvailabilityPolicy(std::string_view name
 
 std::vector<std::string> availabilityPolicyNames() { return {"none", "binary", "remaining", "wait", "greedy"}; }
 
+PolicyChoice::PolicyChoice() : policy_(std::make_shared<RemainingPolicy>()) {}
+
+PolicyChoice::PolicyChoice(std::string_view name) : policy_(makeAvailabilityPolicy(name)) {
+  if (!policy_) throw std::invalid_argument("--policy: unknown availability policy '" + std::string(name) + "'");
+}
+
+PolicyChoice::PolicyChoice(std::shared_ptr<const AvailabilityPolicy> policy) : policy_(std::move(policy)) {
+  if (!policy_) throw std::invalid_argument("PolicyChoice: no policy");
+}
+
 }  // namespace workcell::alloc

@@ -237,7 +237,7 @@ int benchSweep(const SweepBenchArgs& a) {
   const Throughput two = sweepRate(job, "nominal", a.episodes, 2);
   printScaling("nominal", one, two, machine, ">= 1.8x");
   if (a.nominal_only) return 0;
-  if (!episode::ExecutorRegistry::global().has("physics")) {
+  if (!episode::defaultRegistry().has("physics")) {
     std::printf("physics: this build has no physics executor; skipped\n");
     return 0;
   }

@@ -26,6 +26,7 @@
 #include "workcell/job/job.hpp"
 #include "workcell/report/output_folder.hpp"
 #include "workcell/report/run_report.hpp"
+#include "workcell/report/text_channel.hpp"
 
 namespace workcell::cli {
 
@@ -107,7 +108,7 @@ int run(const RunArgs& a) {
   if (!a.video.empty() && a.render_dir.empty() && a.executor == "nominal") {
     throw std::invalid_argument("--video: rendering needs the physics executor (a job with a physics workcell)");
   }
-  const episode::OverlayMode overlay = parseOverlayMode(a.overlay);
+  const exec::OverlayMode overlay = parseOverlayMode(a.overlay);
   const job::Job job = job::loadJob(a.job);
   episode::RunSpec spec = specOf(a, job, a.policy);
   const std::string name = folderName(job);
@@ -120,7 +121,7 @@ int run(const RunArgs& a) {
   if (!a.render_dir.empty() || !a.video.empty()) {
     const auto [width, height] = parseFrameSize(a.size);
     frames.emplace(outputRequest(job, "--render", a.render_dir, fs::path("out") / (name + "-frames"), a.force));
-    episode::RecorderSpec rec;
+    exec::RecorderSpec rec;
     rec.dir = frames->path();
     rec.fps = a.fps;
     rec.width = width;
@@ -147,8 +148,9 @@ int run(const RunArgs& a) {
   std::unique_ptr<std::istream> in_file;
   std::ofstream out_file;
   CreatedFile created;
+  const std::ostream* human_out = nullptr;  // where the text channel writes, when there is one
   if (!a.human_in.empty()) {
-    episode::HumanChannel channel;
+    report::HumanChannel channel;
     if (a.human_in == "-") {
       channel.in = &std::cin;
       channel.interactive = isatty(STDIN_FILENO) != 0;
@@ -174,7 +176,8 @@ int run(const RunArgs& a) {
     } else {
       channel.out = &std::cout;
     }
-    spec.human = channel;
+    human_out = channel.out;
+    spec.wrap = report::textChannelWrap(job, channel);
   } else if (!a.human_out.empty()) {
     throw std::invalid_argument("--human-out: goes with --human-in (the text channel)");
   }
@@ -193,7 +196,7 @@ int run(const RunArgs& a) {
     video_guard.keep();
   }
   created.keep();
-  std::ostream& text = spec.human && spec.human->out == &std::cout ? std::cerr : std::cout;
+  std::ostream& text = human_out == &std::cout ? std::cerr : std::cout;
   report::printRun(text, r);
   text << "wrote " << (out.destination() / "events.jsonl").string() << ", summary.json, gantt.svg";
   if (frames) text << "; frames in " << frames->destination().string();

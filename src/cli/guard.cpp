@@ -10,7 +10,7 @@
 
 #include "workcell/bt/errors.hpp"
 #include "workcell/episode/run.hpp"
-#include "workcell/episode/text_channel.hpp"
+#include "workcell/report/text_channel.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/report/output_folder.hpp"
 
@@ -106,7 +106,7 @@ void guarded(const std::function<int()>& command) {
   } catch (const report::OutputRefused& e) {
     std::cerr << e.what() << "\n";
     code = 2;
-  } catch (const episode::TextChannelError& e) {
+  } catch (const report::TextChannelError& e) {
     std::cerr << e.what() << "\n";
     code = 2;
   } catch (const std::invalid_argument& e) {

@@ -28,17 +28,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void registerPhysics(episode::ExecutorRegistry& registry) {
+void registerPhysics(exec::ExecutorRegistry& registry) {
   sim::registerPhysicsExecutor(registry);
   render::registerFrameRecorder(registry);
 }
 
 // reads what the physics executor measured at the end of an episode
-class PhysicsProbe final : public episode::EpisodeObserver {
+class PhysicsProbe final : public exec::EpisodeObserver {
  public:
   // the episode is timed from its first tick: building the workcell (compiling the scene) is not part of it
-  void onStart(episode::Executor&) override { start = Clock::now(); }
-  std::vector<std::string> onEnd(episode::Executor& executor) override {
+  void onStart(exec::Executor&) override { start = Clock::now(); }
+  std::vector<std::string> onEnd(exec::Executor& executor) override {
     seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (auto* p = dynamic_cast<sim::PhysicsExecutor*>(&executor)) {
       steps = p->steps();
@@ -109,7 +109,7 @@ int benchRender(const std::string& job_path, double fps, const std::string& size
   const auto frames_dir =
       std::filesystem::temp_directory_path() / ("workcell_bench_render_" + std::to_string(::getpid()));
   std::filesystem::create_directories(frames_dir);
-  episode::RecorderSpec rec;
+  exec::RecorderSpec rec;
   rec.dir = frames_dir;
   rec.fps = fps;
   rec.width = size->first;
@@ -214,7 +214,7 @@ int exportSceneCommand(const std::string& job_path, const std::string& out_text,
 }  // namespace
 
 void addPhysics(CLI::App& app) {
-  registerPhysics(episode::ExecutorRegistry::global());
+  registerPhysics(episode::defaultRegistry());
   addRobotCommands(app);
   auto* bench = app.get_subcommand("bench");
   auto job_path = std::make_shared<std::string>("jobs/kitting");

@@ -39,10 +39,10 @@ std::pair<int, int> parseFrameSize(const std::string& text) {
   return {w, h};
 }
 
-episode::OverlayMode parseOverlayMode(const std::string& text) {
-  if (text == "none") return episode::OverlayMode::none;
-  if (text == "compact") return episode::OverlayMode::compact;
-  if (text == "full") return episode::OverlayMode::full;
+exec::OverlayMode parseOverlayMode(const std::string& text) {
+  if (text == "none") return exec::OverlayMode::none;
+  if (text == "compact") return exec::OverlayMode::compact;
+  if (text == "full") return exec::OverlayMode::full;
   throw std::invalid_argument("--overlay: expected none, compact or full, found '" + text + "'");
 }
 

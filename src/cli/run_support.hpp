@@ -24,7 +24,7 @@ std::uint64_t parseSeed(const std::string& text);
 std::pair<int, int> parseFrameSize(const std::string& text);
 
 /// --overlay: none, compact or full.
-episode::OverlayMode parseOverlayMode(const std::string& text);
+exec::OverlayMode parseOverlayMode(const std::string& text);
 
 /// An output folder of a command: `given`, or `fallback` when empty; the job's own files are protected.
 report::OutputRequest outputRequest(const job::Job& job, const std::string& option, const std::string& given,

@@ -117,10 +117,10 @@ std::string percentEncoded(const std::string& text) {
 }
 
 // says where the page is once every input has been checked, just before the first tick
-class Announce final : public episode::EpisodeObserver {
+class Announce final : public exec::EpisodeObserver {
  public:
   explicit Announce(std::string line) : line_(std::move(line)) {}
-  void onStart(episode::Executor&) override { std::cout << line_ << std::endl; }
+  void onStart(exec::Executor&) override { std::cout << line_ << std::endl; }
 
  private:
   std::string line_;
@@ -128,10 +128,10 @@ class Announce final : public episode::EpisodeObserver {
 
 int serve(const ServeArgs& a) {
   if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
-  const episode::OverlayMode overlay = parseOverlayMode(a.overlay);
+  const exec::OverlayMode overlay = parseOverlayMode(a.overlay);
   const job::Job job = job::loadJob(a.job);
   const std::set<std::string> people = browserPeople(job, a.humans);
-  const std::string executor = episode::ExecutorRegistry::global().resolve(a.executor, job);
+  const std::string executor = episode::defaultRegistry().resolve(a.executor, job);
   if (!people.empty() && executor != "nominal") {
     throw std::invalid_argument("--human: a person at the browser plays human workers of the nominal executor; in the "
                                 "physics workcell the people are simulated (use --executor nominal)");
@@ -153,7 +153,7 @@ int serve(const ServeArgs& a) {
   std::unique_ptr<ScratchFolder> scratch;
   if (executor == "physics") {
     const auto [width, height] = parseFrameSize(a.size);
-    episode::RecorderSpec rec;
+    exec::RecorderSpec rec;
     if (!a.render_dir.empty()) {
       frames.emplace(outputRequest(job, "--render", a.render_dir, fs::path("out") / (name + "-frames"), a.force));
       rec.dir = frames->path();
@@ -172,7 +172,7 @@ int serve(const ServeArgs& a) {
     throw std::invalid_argument("--render: rendering needs the physics executor (a job with a physics workcell)");
   }
   const double speed = a.speed;
-  spec.wrap = [&](std::unique_ptr<episode::Executor> inner) -> std::unique_ptr<episode::Executor> {
+  spec.wrap = [&](std::unique_ptr<exec::Executor> inner) -> std::unique_ptr<exec::Executor> {
     return std::make_unique<serve::LiveExecutor>(job, std::move(inner), board, speed, spec.time_limit, &cancelFlag());
   };
 
@@ -199,7 +199,7 @@ int serve(const ServeArgs& a) {
   spec.on_advance = [&progress](double t) { progress(t); };
   const episode::RunResult r = episode::run(spec);
   if (cancelFlag().load()) throw episode::Interrupted();
-  board.absorb(r.events.lines());
+  board.absorb(r.events);
   board.finish(r);
   report::writeRunOutputs(r, out);
   out.commit();

@@ -70,7 +70,7 @@ std::vector<AllocBenchPoint> runAllocBenchmark(const std::vector<std::string>& e
   struct Setup {
     job::Job job;
     bt::TreeDocument doc;
-    EpisodeOptions options;
+    RunSpec options;
     AllocBenchPoint point;
     double sum = 0, build_sum = 0;
   };

@@ -52,56 +52,58 @@ bt::Tree buildTree(const job::Job& job, const bt::TreeDocument& doc, EpisodeCont
 
 void checkJobTree(const job::Job& job, const bt::TreeDocument& tree) { (void)buildTree(job, tree, nullptr); }
 
+// what an episode keeps of its spec
+struct Settings {
+  alloc::PolicyChoice policy;
+  alloc::SolverChoice solver;
+  std::uint64_t seed;
+  double time_limit;  // resolved: never 0
+  std::function<void(double)> on_advance;
+  const std::atomic<bool>* cancel;
+};
+
 // what one episode owns, in the order it must be built and destroyed
 struct Episode::State {
-  State(const job::Job& j, const bt::TreeDocument& doc, const EpisodeOptions& o, std::unique_ptr<Executor> e)
+  State(const job::Job& j, const bt::TreeDocument& doc, const RunSpec& spec, std::unique_ptr<exec::Executor> e)
       : job(j),
-        options(o),
-        policy(alloc::makeAvailabilityPolicy(o.policy)),
-        owned_executor(e ? std::move(e) : makeNominal(j, o)),
+        options{spec.policy, spec.solver, spec.seed, spec.time_limit > 0 ? spec.time_limit : defaultTimeLimit(j),
+                spec.on_advance, spec.cancel},
+        owned_executor(e ? std::move(e) : makeNominal(j, spec)),
         executor(*owned_executor),
-        ctx(j, executor, *checked(policy, o), o.solver),
+        ctx(j, executor, options.policy.policy(), options.solver),
         tree(buildTree(j, doc, &ctx)) {
     tree.setClock(&executor.clock());
     ctx.board().attach(tree.rootBlackboard());
   }
-  static std::unique_ptr<Executor> makeNominal(const job::Job& j, const EpisodeOptions& o) {
-    if (o.executor != "nominal") throw std::invalid_argument("executor '" + o.executor + "' must be passed in");
-    return std::make_unique<NominalExecutor>(j, o.seed);
-  }
-  static const alloc::AvailabilityPolicy* checked(const std::unique_ptr<alloc::AvailabilityPolicy>& p,
-                                                  const EpisodeOptions& o) {
-    if (!p) throw std::invalid_argument("unknown availability policy '" + o.policy + "'");
-    return p.get();
+  static std::unique_ptr<exec::Executor> makeNominal(const job::Job& j, const RunSpec& spec) {
+    if (spec.executor != "nominal" && spec.executor != "auto") {
+      throw std::invalid_argument("executor '" + spec.executor + "' must be passed in");
+    }
+    return std::make_unique<NominalExecutor>(j, spec.seed);
   }
   const job::Job& job;
-  EpisodeOptions options;
-  std::unique_ptr<alloc::AvailabilityPolicy> policy;
-  std::unique_ptr<Executor> owned_executor;
-  Executor& executor;
+  Settings options;
+  std::unique_ptr<exec::Executor> owned_executor;
+  exec::Executor& executor;
   EpisodeContext ctx;
   bt::Tree tree;
   bt::NodeStatus status = bt::NodeStatus::kIdle;
 };
 
-Episode::Episode(const job::Job& job, const bt::TreeDocument& doc, const EpisodeOptions& options,
-                 std::unique_ptr<Executor> executor)
-    : state_(std::make_unique<State>(job, doc, options, std::move(executor))) {}
+Episode::Episode(const job::Job& job, const bt::TreeDocument& doc, const RunSpec& spec,
+                 std::unique_ptr<exec::Executor> executor)
+    : state_(std::make_unique<State>(job, doc, spec, std::move(executor))) {}
 Episode::~Episode() = default;
 
 void Episode::run() {
   const job::Job& job = state_->job;
-  const EpisodeOptions& options = state_->options;
-  Executor& executor = state_->executor;
+  const Settings& options = state_->options;
+  exec::Executor& executor = state_->executor;
   EpisodeContext& ctx = state_->ctx;
   bt::Tree& tree = state_->tree;
   {
-    auto e = ctx.events().add(0, "episode_start");
-    e["job"] = job.name;
-    e["policy"] = options.policy;
-    e["executor"] = std::string(executor.name());
-    e["solver"] = solverName(options.solver);
-    e["seed"] = static_cast<std::uint64_t>(options.seed);
+    ctx.events().add(0, exec::EpisodeStarted{job.name, options.policy.name(), std::string(executor.name()),
+                                             solverName(options.solver), options.seed});
   }
 
   // tick, then tick again at the same time while the tick changed something (a worker freed, a task
@@ -130,7 +132,7 @@ void Episode::run() {
       tree.haltTree();
       throw Interrupted();
     }
-    if (options.time_limit > 0 && next > options.time_limit) {
+    if (next > options.time_limit) {
       // the last stretch up to the limit is simulated, so the log shows what happened until then
       executor.advanceTo(options.time_limit);
       executor.takeEvents(ctx.events());
@@ -156,19 +158,19 @@ void Episode::run() {
   state_->status = status;
 }
 
-Executor& Episode::executor() { return state_->executor; }
+exec::Executor& Episode::executor() { return state_->executor; }
 
 RunResult Episode::result() {
   const job::Job& job = state_->job;
-  const EpisodeOptions& options = state_->options;
-  Executor& executor = state_->executor;
+  const Settings& options = state_->options;
+  exec::Executor& executor = state_->executor;
   EpisodeContext& ctx = state_->ctx;
   bt::Tree& tree = state_->tree;
   if (tree.rootNode()->status() == bt::NodeStatus::kRunning) tree.haltTree();
 
   RunResult r;
   r.job = job.name;
-  r.policy = options.policy;
+  r.policy = options.policy.name();
   r.executor = std::string(executor.name());
   r.solver = solverName(options.solver);
   r.seed = options.seed;
@@ -177,10 +179,7 @@ RunResult Episode::result() {
   for (const auto& t : ctx.records()) r.makespan = std::max(r.makespan, t.end);
   r.makespan = std::max(r.makespan, r.success ? 0.0 : ctx.now());
   {
-    auto e = ctx.events().add(ctx.now(), "episode_end");
-    e["status"] = r.success ? "success" : "failure";
-    e["makespan"] = r.makespan;
-    if (!r.success) e["reason"] = ctx.firstFailure();
+    ctx.events().add(ctx.now(), exec::EpisodeEnded{r.success, r.makespan, r.success ? std::string() : ctx.firstFailure()});
   }
   r.failures = ctx.failures();
   r.tasks = ctx.records();

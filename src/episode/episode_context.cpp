@@ -8,13 +8,13 @@
 
 namespace workcell::episode {
 
-EpisodeContext::EpisodeContext(const job::Job& job, Executor& executor, const alloc::AvailabilityPolicy& policy,
+EpisodeContext::EpisodeContext(const job::Job& job, exec::Executor& executor, const alloc::AvailabilityPolicy& policy,
                                alloc::SolverChoice solver)
     : job_(job), executor_(executor), policy_(policy), solver_(solver), board_(job) {
   const std::size_t n = job.workers.size();
   constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
   for (const auto& w : job.workers) {
-    estimated_.push_back(job.costs == "estimate" && w.kind == job::WorkerKind::kRobot ? 1 : 0);
+    estimated_.push_back(job.costs == job::CostSource::kEstimate && w.kind == job::WorkerKind::kRobot ? 1 : 0);
   }
   const detail::WorkerRows rows(job.workers);
   cost_table_.assign(job.tasks.size() * n, kNone);
@@ -74,11 +74,7 @@ std::optional<std::string> EpisodeContext::startTask(const std::string& task, co
   if (g != group_of_task.end()) r.group = g->second;
   record_of_task_[task] = records_.size();
   records_.push_back(r);
-  auto e = events_.add(now(), "start");
-  e["task"] = task;
-  e["worker"] = worker;
-  e["estimated"] = estimated;
-  e["node"] = node;
+  events_.add(now(), exec::TaskStarted{task, worker, estimated, node});
   return std::nullopt;
 }
 
@@ -92,8 +88,8 @@ std::string_view toString(TaskOutcome outcome) {
   return "failed";
 }
 
-TaskOutcome EpisodeContext::outcomeOf(const TaskProgress& progress) const {
-  if (progress.state == TaskState::kSucceeded) return TaskOutcome::kSucceeded;
+TaskOutcome EpisodeContext::outcomeOf(const exec::TaskProgress& progress) const {
+  if (progress.state == exec::TaskState::kSucceeded) return TaskOutcome::kSucceeded;
   if (progress.timed_out) return TaskOutcome::kTimedOut;
   if (progress.reason != "halted") return TaskOutcome::kFailed;
   // the episode records its time limit before it halts the tree, so a halt after it is the limit's doing
@@ -103,23 +99,21 @@ TaskOutcome EpisodeContext::outcomeOf(const TaskProgress& progress) const {
   return TaskOutcome::kHalted;
 }
 
-void EpisodeContext::endTask(const std::string& task, const TaskProgress& progress) {
+void EpisodeContext::endTask(const std::string& task, const exec::TaskProgress& progress) {
   auto it = record_of_task_.find(task);
   if (it == record_of_task_.end()) return;
   TaskRecord& r = records_[it->second];
   r.end = now();
-  r.measured = progress.state == TaskState::kSucceeded ? progress.measured : now() - r.start;
-  r.failed = progress.state != TaskState::kSucceeded;
+  r.measured = progress.state == exec::TaskState::kSucceeded ? progress.measured : now() - r.start;
+  r.failed = progress.state != exec::TaskState::kSucceeded;
   r.outcome = outcomeOf(progress);
   r.reason = progress.reason;
   board_.release(static_cast<std::size_t>(workerIndex(r.worker)));
   ++changes_;
-  auto e = events_.add(now(), r.failed ? "fail" : "finish");
-  e["task"] = task;
-  e["worker"] = r.worker;
-  e["measured"] = r.measured;
-  if (r.failed) {
-    e["reason"] = progress.reason;
+  if (!r.failed) {
+    events_.add(now(), exec::TaskFinished{task, r.worker, r.measured});
+  } else {
+    events_.add(now(), exec::TaskFailed{task, r.worker, r.measured, progress.reason});
     addFailure("task", "task '" + task + "' on '" + r.worker + "' failed: " + progress.reason, task, r.worker);
   }
 }

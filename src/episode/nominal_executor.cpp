@@ -5,48 +5,10 @@
 #include <limits>
 
 #include "worker_rows.hpp"
-#include "workcell/hash.hpp"
 
 namespace workcell::episode {
 
-namespace {
-
-// SplitMix64's finaliser: a bijection of 64-bit words that mixes every input bit into every output bit
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-// FNV-1a of a name, so that the hash depends on the text, not on where the string lives
-std::uint64_t hashName(std::string_view text) { return fnv1a64(text); }
-
-// a double in (0, 1] from the top 53 bits
-double unit(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 1.0) * 0x1.0p-53; }
-
-}  // namespace
-
-double humanNormal(std::uint64_t seed, std::string_view task, std::string_view worker, int repetition) {
-  std::uint64_t h = mix(seed);
-  h = mix(h ^ hashName(task));
-  h = mix(h ^ hashName(worker));
-  h = mix(h ^ static_cast<std::uint64_t>(static_cast<std::uint32_t>(repetition)));
-  const double u1 = unit(mix(h ^ 1)), u2 = unit(mix(h ^ 2));
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
-double humanPace(const job::Worker& worker, const job::Task& task, std::uint64_t seed, double worked_seconds,
-                 int repetition) {
-  double pace = 1;
-  const double spread = task.spread.value_or(worker.spread);
-  if (spread > 0) pace *= std::exp(spread * humanNormal(seed, task.name, worker.name, repetition));
-  pace *= 1 + worker.fatigue * worked_seconds / 3600;
-  if (worker.learning > 0) pace *= std::pow(static_cast<double>(repetition), -worker.learning);
-  return pace;
-}
-
-NominalExecutor::NominalExecutor(const job::Job& job, std::uint64_t seed) : NominalExecutor(job) { seed_ = seed; }
+NominalExecutor::NominalExecutor(const job::Job& job, std::uint64_t seed) : NominalExecutor(job) { pace_.emplace(seed); }
 
 NominalExecutor::NominalExecutor(const job::Job& job) : job_(job) {
   const std::size_t n = job.workers.size();
@@ -94,9 +56,9 @@ std::optional<std::string> NominalExecutor::start(const std::string& task, const
     return "task '" + task + "' is already running";
   }
   double duration = nominal;
-  if (i < job_.workers.size() && job_.workers[i].kind == job::WorkerKind::kHuman && seed_) {
+  if (i < job_.workers.size() && job_.workers[i].kind == job::WorkerKind::kHuman && pace_) {
     // a person takes what they take
-    duration *= humanPace(job_.workers[i], *t, *seed_, worked_[i], ++repetitions_[{worker, task}]);
+    duration *= pace_->next(job_.workers[i], *t, worked_[i]);
   }
   if (i < job_.workers.size()) worked_[i] += duration;
   Running& run = tasks_[task];
@@ -107,19 +69,19 @@ std::optional<std::string> NominalExecutor::start(const std::string& task, const
   return std::nullopt;
 }
 
-TaskProgress NominalExecutor::progress(const std::string& task) const {
+exec::TaskProgress NominalExecutor::progress(const std::string& task) const {
   auto it = tasks_.find(task);
   assert(it != tasks_.end());
   const Running& r = it->second;
-  TaskProgress p;
+  exec::TaskProgress p;
   // the allocator is told the nominal time; the person takes what they take
   p.expected = r.nominal;
   p.elapsed = std::min(clock_.now() - r.start, r.duration);
   if (r.halted) {
-    p.state = TaskState::kFailed;
+    p.state = exec::TaskState::kFailed;
     p.reason = "halted";
   } else if (clock_.now() >= r.start + r.duration) {
-    p.state = TaskState::kSucceeded;
+    p.state = exec::TaskState::kSucceeded;
     p.measured = r.duration;
   }
   return p;

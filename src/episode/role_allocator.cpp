@@ -63,7 +63,7 @@ void RoleAllocator::resolveTasks() {
     task_index_[k] = static_cast<std::size_t>(t);
     cost_rows_[k] = ctx_->costRow(task_index_[k]);
   }
-  if (job.costs == "estimate") {
+  if (job.costs == job::CostSource::kEstimate) {
     // a robot's c_ij is the executor's planned duration of the task, asked for at the group's start (in
     // the order of the task's cost entries)
     estimates_.resize(tasks_.size() * n);
@@ -93,9 +93,7 @@ void RoleAllocator::resolveTasks() {
 }
 
 NodeStatus RoleAllocator::fail(const std::string& reason) {
-  auto e = ctx_->events().add(ctx_->now(), "allocator_fail");
-  e["allocator"] = name();
-  e["reason"] = reason;
+  ctx_->events().add(ctx_->now(), exec::AllocatorFailed{name(), reason});
   resetChildren();
   started_.assign(children_.size(), kNotStarted);
   last_solve_time_ = -1;
@@ -146,8 +144,8 @@ bool RoleAllocator::allocate() {
     if (std::find(start_order_.begin(), start_order_.end(), k) == start_order_.end()) start_order_.push_back(k);
   }
 
-  auto e = ctx_->events().add(ctx_->now(), "allocate");
-  e["allocator"] = name();
+  exec::Allocated e;
+  e.allocator = name();
   if (!solution.uncoverable_tasks.empty()) {
     std::string names, why;
     for (int j : solution.uncoverable_tasks) {
@@ -155,24 +153,37 @@ bool RoleAllocator::allocate() {
       names += (names.empty() ? "'" : ", '") + task + "'";
       why += (why.empty() ? "" : "; ") + std::string("'") + task + "': " + whyNobody(task);
     }
-    e["status"] = "infeasible";
-    e["reason"] = "no worker present can do task " + names;
+    e.status = "infeasible";
+    e.reason = "no worker present can do task " + names;
+    ctx_->events().add(ctx_->now(), std::move(e));
     ctx_->addFailure("allocation",
                      "allocation infeasible: no worker present in the workcell can do task " + names + " (" + why + ")");
     return false;
   }
   if (solution.status == alloc::SolveStatus::kInfeasible) {
-    e["status"] = "infeasible";
-    e["reason"] = solution.message;
+    e.status = "infeasible";
+    e.reason = solution.message;
+    ctx_->events().add(ctx_->now(), std::move(e));
     ctx_->addFailure("allocation", "allocation infeasible: " + solution.message);
     return false;
   }
 
-  // record the choice with its cost terms, so a reader sees why a task waits
-  JsonWriter pairs;
-  pairs.beginArray();
-  std::vector<std::string> waiting;
-  int unassigned = 0;
+  applySolution(problem, solution, pending, availability, e);
+  ctx_->events().add(ctx_->now(), std::move(e));
+
+  return true;
+}
+
+// the workers the solution chose, put into the allocation and recorded in the event with their cost
+// terms, so a reader sees why a task waits
+void RoleAllocator::applySolution(const alloc::Problem& problem, const alloc::Solution& solution,
+                                  const std::vector<int>& pending,
+                                  const std::vector<alloc::WorkerAvailability>& availability, exec::Allocated& e) {
+  const job::Job& job = ctx_->job();
+  const int l = static_cast<int>(pending.size());
+  std::vector<exec::Allocated::Pair>& pairs = e.pairs;
+  std::vector<std::string>& waiting = e.waiting;
+  int& unassigned = e.unassigned;
   for (int j = 0; j < l; ++j) {
     const std::string& task = tasks_[static_cast<std::size_t>(pending[j])];
     const int i = solution.worker_of_task[static_cast<std::size_t>(j)];
@@ -186,37 +197,13 @@ bool RoleAllocator::allocate() {
     const std::string& w = job.workers[i].name;
     if (assigned != i) (*allocation_)[task] = w;
     assigned = i;
-    pairs.beginObject();
-    pairs.key("task");
-    pairs.value(task);
-    pairs.key("worker");
-    pairs.value(w);
-    pairs.key("c");
-    pairs.value(problem.cost(i, j));
-    pairs.key("g");
-    pairs.value(problem.availabilityCost(i));
-    pairs.key("busy");
-    pairs.value(!availability[i].available);
-    pairs.endObject();
+    pairs.push_back({task, w, problem.cost(i, j), problem.availabilityCost(i), !availability[i].available});
     if (!availability[i].available) waiting.push_back(task);
   }
-  pairs.endArray();
   // the availability term of every busy worker (a free worker's is 0)
-  JsonWriter terms;
-  terms.beginObject();
-  for (std::size_t i : marked_) {
-    terms.key(job.workers[i].name);
-    terms.value(problem.availabilityCost(static_cast<int>(i)));
-  }
-  terms.endObject();
-  e["status"] = solution.status == alloc::SolveStatus::kOptimal ? "optimal" : "partial";
-  e["pairs"] = RawJson{pairs.str()};
-  e["waiting"] = waiting;
-  e["unassigned"] = unassigned;
-  e["availability"] = RawJson{terms.str()};
-  e["objective"] = solution.objective;
-
-  return true;
+  for (std::size_t i : marked_) e.availability.emplace_back(job.workers[i].name, problem.availabilityCost(static_cast<int>(i)));
+  e.status = solution.status == alloc::SolveStatus::kOptimal ? "optimal" : "partial";
+  e.objective = solution.objective;
 }
 
 void RoleAllocator::buildProblem(const std::vector<int>& tasks, const std::vector<double>& limits) {
@@ -255,7 +242,7 @@ void RoleAllocator::updateAvailability() {
   std::sort(marked_.begin(), marked_.end());
   for (std::size_t i : marked_) {
     const std::string& current = board.currentTask(i);
-    const TaskProgress p = ctx_->executor().progress(current);
+    const exec::TaskProgress p = ctx_->executor().progress(current);
     alloc::WorkerAvailability& a = availability_[i];
     a = {false, p.elapsed, p.expected, 1.0};
     // the cost per second of the task at hand, for a policy that prices the wait ("wait")
@@ -298,9 +285,7 @@ NodeStatus RoleAllocator::tick() {
     last_solve_time_ = -1;
     for (const auto& t : tasks_) ctx_->group_of_task[t] = name();
     ctx_->groups().push_back({name(), ctx_->now(), -1});
-    auto e = ctx_->events().add(ctx_->now(), "group_start");
-    e["allocator"] = name();
-    e["tasks"] = tasks_;
+    ctx_->events().add(ctx_->now(), exec::GroupStarted{name(), tasks_});
   }
   setStatus(NodeStatus::kRunning);
 
@@ -328,8 +313,7 @@ NodeStatus RoleAllocator::tick() {
   for (auto& g : ctx_->groups()) {
     if (g.name == name() && g.end < 0) g.end = ctx_->now();
   }
-  auto e = ctx_->events().add(ctx_->now(), "group_end");
-  e["allocator"] = name();
+  ctx_->events().add(ctx_->now(), exec::GroupEnded{name()});
   resetChildren();
   started_.assign(children_.size(), kNotStarted);
   return NodeStatus::kSuccess;

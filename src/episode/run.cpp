@@ -9,7 +9,6 @@
 #include "workcell/episode/episode.hpp"
 #include "workcell/episode/nodes.hpp"
 #include "workcell/episode/nominal_executor.hpp"
-#include "workcell/episode/text_channel.hpp"
 
 namespace workcell::episode {
 
@@ -18,55 +17,13 @@ namespace fs = std::filesystem;
 // ---------------------------------------------------------------------------------------------------
 // the registry
 
-ExecutorRegistry& ExecutorRegistry::global() {
-  static ExecutorRegistry registry;
+exec::ExecutorRegistry& defaultRegistry() {
+  static exec::ExecutorRegistry registry = [] {
+    exec::ExecutorRegistry r;
+    r.add("nominal", [](const exec::ExecutorRequest& q) { return std::make_unique<NominalExecutor>(q.job, q.seed); });
+    return r;
+  }();
   return registry;
-}
-
-ExecutorRegistry::ExecutorRegistry() {
-  add("nominal", [](const ExecutorRequest& r) { return std::make_unique<NominalExecutor>(r.job, r.seed); });
-}
-
-void ExecutorRegistry::add(const std::string& name, Factory factory, Suits suits) {
-  for (auto& e : entries_) {
-    if (e.name == name) {
-      e = {name, std::move(factory), std::move(suits)};
-      return;
-    }
-  }
-  entries_.push_back({name, std::move(factory), std::move(suits)});
-}
-
-bool ExecutorRegistry::has(const std::string& name) const {
-  return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.name == name; });
-}
-
-std::vector<std::string> ExecutorRegistry::names() const {
-  std::vector<std::string> out;
-  for (const auto& e : entries_) out.push_back(e.name);
-  return out;
-}
-
-std::string ExecutorRegistry::resolve(const std::string& name, const job::Job& job) const {
-  if (name != "auto") return name;
-  for (const auto& e : entries_) {
-    if (e.suits && e.suits(job)) return e.name;
-  }
-  return "nominal";
-}
-
-std::unique_ptr<Executor> ExecutorRegistry::make(const std::string& name, const ExecutorRequest& request) const {
-  for (const auto& e : entries_) {
-    if (e.name == name) return e.factory(request);
-  }
-  std::string known;
-  for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.name;
-  throw std::invalid_argument("--executor: '" + name + "' is not available in this build; expected one of: " + known);
-}
-
-std::unique_ptr<EpisodeObserver> ExecutorRegistry::makeRecorder(Executor& executor, const RecorderSpec& spec) const {
-  if (!recorder_) throw std::invalid_argument("--render: this build of workcell has no renderer");
-  return recorder_(executor, spec);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -237,21 +194,15 @@ double defaultTimeLimit(const job::Job& job) {
   return 10 * total + 60;
 }
 
-RunResult run(const RunSpec& spec, const ExecutorRegistry& registry) {
+RunResult run(const RunSpec& spec, const exec::ExecutorRegistry& registry) {
   if (spec.job == nullptr) throw std::invalid_argument("run: the spec names no job");
   const job::Job& job = *spec.job;
-  if (!alloc::makeAvailabilityPolicy(spec.policy)) {
-    throw std::invalid_argument("--policy: unknown availability policy '" + spec.policy + "'");
-  }
   const std::string executor_name = registry.resolve(spec.executor, job);
   if (!registry.has(executor_name)) {
     std::string known;
     for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("--executor: '" + executor_name + "' is not available in this build; expected one of: " +
                                 known);
-  }
-  if (spec.human && executor_name != "nominal") {
-    throw std::invalid_argument("--human-in: the text channel works with the nominal executor only");
   }
   if (spec.recorder && executor_name == "nominal") {
     throw std::invalid_argument("--render: rendering needs the physics executor (a job with a physics workcell)");
@@ -260,29 +211,16 @@ RunResult run(const RunSpec& spec, const ExecutorRegistry& registry) {
   // every input is checked before the first step: the tree, the executor's scene, the recorder
   bt::TreeDocument tree = spec.tree ? *spec.tree : jobTree(job);
   checkTreeCoversJob(job, tree);
-  std::unique_ptr<Executor> executor = registry.make(executor_name, {job, spec.seed});
+  std::unique_ptr<exec::Executor> executor = registry.make(executor_name, {job, spec.seed});
   // the recorder renders the scene of the executor the registry made, whatever wraps it
-  std::vector<std::unique_ptr<EpisodeObserver>> observers;
+  std::vector<std::unique_ptr<exec::EpisodeObserver>> observers;
   if (spec.recorder) observers.push_back(registry.makeRecorder(*executor, *spec.recorder));
-  if (spec.human) {
-    auto channel = std::make_unique<TextChannelExecutor>(job, std::move(executor), *spec.human->in, *spec.human->out);
-    channel->setInputName(spec.human->in_name, spec.human->interactive);
-    executor = std::move(channel);
-  }
   if (spec.wrap) executor = spec.wrap(std::move(executor));
   if (!executor) throw std::invalid_argument("run: the spec's wrap returned no executor");
-  Executor& ex = *executor;
+  exec::Executor& ex = *executor;
 
-  EpisodeOptions options;
-  options.policy = spec.policy;
-  options.solver = spec.solver;
-  options.seed = spec.seed;
-  options.executor = executor_name;
-  options.on_advance = spec.on_advance;
-  options.time_limit = spec.time_limit > 0 ? spec.time_limit : defaultTimeLimit(job);
-  options.cancel = spec.cancel;
-  Episode episode(job, tree, options, std::move(executor));
-  std::vector<EpisodeObserver*> all = spec.observers;
+  Episode episode(job, tree, spec, std::move(executor));
+  std::vector<exec::EpisodeObserver*> all = spec.observers;
   for (auto& o : observers) all.push_back(o.get());
   for (auto* o : all) o->onStart(ex);
   episode.run();

@@ -75,7 +75,7 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text) {
   return seeds;
 }
 
-void checkSweep(const SweepSpec& spec, const ExecutorRegistry& registry) {
+void checkSweep(const SweepSpec& spec, const exec::ExecutorRegistry& registry) {
   if (spec.jobs.empty()) throw std::invalid_argument("sweep: expected at least one job");
   std::set<std::string> names;
   for (const job::Job* job : spec.jobs) {
@@ -173,7 +173,7 @@ SweepRow sweepRow(const RunResult& r, double optimum) {
 }
 
 void runSweep(const SweepSpec& spec, const std::vector<SweepKey>& todo,
-              const std::function<void(const SweepKey&, SweepRow)>& on_row, const ExecutorRegistry& registry) {
+              const std::function<void(const SweepKey&, SweepRow)>& on_row, const exec::ExecutorRegistry& registry) {
   checkSweep(spec, registry);
   std::vector<JobPlan> plans;
   for (const job::Job* job : spec.jobs) {

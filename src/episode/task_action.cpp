@@ -26,10 +26,7 @@ NodeStatus TaskAction::onStart() {
   const int index = ctx_->workerIndex(worker_);
   const job::Worker* worker = index < 0 ? nullptr : &ctx_->job().workers[static_cast<std::size_t>(index)];
   auto refuse = [&](const std::string& reason) {
-    auto e = ctx_->events().add(ctx_->now(), "fail");
-    e["task"] = task_;
-    e["worker"] = worker_;
-    e["reason"] = reason;
+    ctx_->events().add(ctx_->now(), exec::TaskFailed{task_, worker_, std::nullopt, reason});
     ctx_->addFailure("start", "task '" + task_ + "': " + reason, task_, worker_);
     return NodeStatus::kFailure;
   };
@@ -41,30 +38,29 @@ NodeStatus TaskAction::onStart() {
   if (kind_ == job::WorkerKind::kHuman) {
     // what the person is told; the channel that carries it to a person comes with the human proxy
     const job::Task* t = ctx_->findTask(task_);
-    auto e = ctx_->events().add(ctx_->now(), "message");
-    e["worker"] = worker_;
-    e["task"] = task_;
-    e["text"] = t != nullptr && !t->description.empty() ? t->description : "please do task " + task_;
+    ctx_->events().add(ctx_->now(), exec::Message{worker_, task_,
+                                                 t != nullptr && !t->description.empty() ? t->description
+                                                                                         : "please do task " + task_});
   }
   if (auto error = ctx_->startTask(task_, worker_, name())) return refuse(*error);
   return onRunning();
 }
 
 NodeStatus TaskAction::onRunning() {
-  const TaskProgress p = ctx_->executor().progress(task_);
-  if (p.state == TaskState::kRunning) return NodeStatus::kRunning;
+  const exec::TaskProgress p = ctx_->executor().progress(task_);
+  if (p.state == exec::TaskState::kRunning) return NodeStatus::kRunning;
   return finish(p);
 }
 
-NodeStatus TaskAction::finish(const TaskProgress& p) {
+NodeStatus TaskAction::finish(const exec::TaskProgress& p) {
   ctx_->endTask(task_, p);
-  return p.state == TaskState::kSucceeded ? NodeStatus::kSuccess : NodeStatus::kFailure;
+  return p.state == exec::TaskState::kSucceeded ? NodeStatus::kSuccess : NodeStatus::kFailure;
 }
 
 void TaskAction::onHalted() {
   ctx_->executor().halt(task_);
-  TaskProgress p = ctx_->executor().progress(task_);
-  p.state = TaskState::kFailed;
+  exec::TaskProgress p = ctx_->executor().progress(task_);
+  p.state = exec::TaskState::kFailed;
   p.reason = "halted";
   ctx_->endTask(task_, p);
 }

@@ -3,24 +3,12 @@
 #include <algorithm>
 #include <limits>
 #include <map>
-#include <string_view>
 
 namespace workcell::episode {
 
 namespace {
 
 constexpr double kForever = std::numeric_limits<double>::infinity();
-
-// the type of an event line without parsing it: lines start {"t":...,"type":"...", and an episode
-// writes many lines the timeline has no use for
-std::string_view typeOf(std::string_view line) {
-  constexpr std::string_view kKey = "\"type\":\"";
-  const auto at = line.find(kKey);
-  if (at == std::string_view::npos) return {};
-  const auto begin = at + kKey.size();
-  const auto end = line.find('"', begin);
-  return end == std::string_view::npos ? std::string_view() : line.substr(begin, end - begin);
-}
 
 // a stretch seen in the log, not yet cut to the tasks it overlaps
 struct Open {
@@ -47,7 +35,7 @@ std::string_view toString(IntervalKind kind) {
   return "slowdown";
 }
 
-std::vector<TaskInterval> taskIntervals(const EventLog& events, const std::vector<TaskRecord>& tasks) {
+std::vector<TaskInterval> taskIntervals(const exec::EventLog& events, const std::vector<TaskRecord>& tasks) {
   std::map<std::string, std::vector<const TaskRecord*>> by_worker;
   std::map<std::string, const TaskRecord*> by_task;
   for (const auto& r : tasks) {
@@ -78,45 +66,40 @@ std::vector<TaskInterval> taskIntervals(const EventLog& events, const std::vecto
   std::map<std::string, Open> speed_of;         // by worker
   std::map<std::string, Open> zone_of;          // by worker
   std::map<std::string, double> waiting_since;  // by task
-  for (const auto& line : events.lines()) {
-    const std::string_view type = typeOf(line);
-    const bool speed_event = type == "slowdown" || type == "stop" || type == "resume";
-    const bool zone_event = type == "wait_zone" || type == "enter_zone";
-    if (!speed_event && !zone_event && type != "allocate") continue;
-    const auto e = nlohmann::json::parse(line);
-    const double t = e.value("t", 0.0);
-    if (type == "allocate") {
-      for (const auto& task : e.value("waiting", nlohmann::json::array())) {
-        waiting_since.try_emplace(task.get<std::string>(), t);
-      }
+  for (const exec::Event& event : events) {
+    const double t = event.t;
+    if (const auto* a = exec::as<exec::Allocated>(event)) {
+      for (const auto& task : a->waiting) waiting_since.try_emplace(task, t);
       continue;
     }
-    const std::string worker = e.value("worker", "");
-    if (zone_event) {
-      auto open = zone_of.find(worker);
-      if (type == "enter_zone") {
+    if (const auto* z = exec::as<exec::ZoneChanged>(event)) {
+      if (z->kind == exec::ZoneChanged::Kind::kLeave) continue;
+      auto open = zone_of.find(z->worker);
+      if (z->kind == exec::ZoneChanged::Kind::kEnter) {
         if (open != zone_of.end()) {
-          closeZone(worker, open->second, t);
+          closeZone(z->worker, open->second, t);
           zone_of.erase(open);
         }
       } else if (open == zone_of.end()) {
-        zone_of[worker] = Open{IntervalKind::kZoneWait, t, 1.0, e.value("task", ""), e.value("zone", "")};
+        zone_of[z->worker] = Open{IntervalKind::kZoneWait, t, 1.0, z->task, z->zone};
       }
       continue;
     }
-    const double speed = e.value("speed", 1.0);
-    auto open = speed_of.find(worker);
-    const IntervalKind kind = type == "stop" ? IntervalKind::kStop : IntervalKind::kSlowdown;
-    if (open != speed_of.end() && (type == "resume" || open->second.kind != kind)) {
-      closeSpeed(worker, open->second, t);
+    const auto* s = exec::as<exec::SpeedChanged>(event);
+    if (s == nullptr) continue;
+    using Kind = exec::SpeedChanged::Kind;
+    auto open = speed_of.find(s->worker);
+    const IntervalKind kind = s->kind == Kind::kStop ? IntervalKind::kStop : IntervalKind::kSlowdown;
+    if (open != speed_of.end() && (s->kind == Kind::kResume || open->second.kind != kind)) {
+      closeSpeed(s->worker, open->second, t);
       speed_of.erase(open);
       open = speed_of.end();
     }
-    if (type == "resume") continue;
+    if (s->kind == Kind::kResume) continue;
     if (open == speed_of.end()) {
-      speed_of[worker] = Open{kind, t, speed, e.value("task", ""), {}};
+      speed_of[s->worker] = Open{kind, t, s->speed, s->task, {}};
     } else {
-      open->second.speed = std::min(open->second.speed, speed);
+      open->second.speed = std::min(open->second.speed, s->speed);
     }
   }
   // what the log left open ends with the tasks

@@ -14,6 +14,17 @@ namespace workcell::job {
 
 std::string_view toString(WorkerKind kind) { return kind == WorkerKind::kRobot ? "robot" : "human"; }
 
+std::string_view toString(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::kEuler: return "euler";
+    case Integrator::kImplicit: return "implicit";
+    case Integrator::kRk4: return "rk4";
+  }
+  return "euler";
+}
+
+std::string_view toString(CostSource costs) { return costs == CostSource::kEstimate ? "estimate" : "job"; }
+
 const Worker* Job::findWorker(std::string_view name) const {
   for (const auto& w : workers) {
     if (w.name == name) return &w;
@@ -137,21 +148,20 @@ class Reader : public YamlReader {
       expectMap(physics, "physics", "a map {integrator: euler|implicit|rk4, timestep: seconds}");
       onlyKeys(physics, "physics", {"integrator", "timestep"});
       if (const YAML::Node i = physics["integrator"]) {
-        job.physics.integrator = text(i, "physics.integrator");
-        if (job.physics.integrator != "euler" && job.physics.integrator != "implicit" &&
-            job.physics.integrator != "rk4") {
-          fail(i, "physics.integrator", unknownName("integrator", job.physics.integrator, {"euler", "implicit", "rk4"},
-                                                    "euler, implicit or rk4"));
-        }
+        const std::string name = text(i, "physics.integrator");
+        if (name == "euler") job.physics.integrator = Integrator::kEuler;
+        else if (name == "implicit") job.physics.integrator = Integrator::kImplicit;
+        else if (name == "rk4") job.physics.integrator = Integrator::kRk4;
+        else fail(i, "physics.integrator", unknownName("integrator", name, {"euler", "implicit", "rk4"}, "euler, implicit or rk4"));
       }
       // below 0.1 ms an episode takes hours; above 10 ms the finger pads' contacts are unstable
       if (physics["timestep"]) job.physics.timestep = inRange(physics["timestep"], "physics.timestep", 0.0001, 0.01, "seconds");
     }
     if (const YAML::Node costs = root["costs"]) {
-      job.costs = text(costs, "costs");
-      if (job.costs != "job" && job.costs != "estimate") {
-        fail(costs, "costs", "expected job (the cost tables) or estimate (planned physics durations)");
-      }
+      const std::string name = text(costs, "costs");
+      if (name == "job") job.costs = CostSource::kJob;
+      else if (name == "estimate") job.costs = CostSource::kEstimate;
+      else fail(costs, "costs", "expected job (the cost tables) or estimate (planned physics durations)");
     }
     if (const YAML::Node parts = root["parts"]) {
       if (!parts.IsSequence()) fail(parts, "parts", "expected a list of {name, kind, at: [x, y, z], slot}");

@@ -1,18 +1,12 @@
 // The typed steps of tasks: robot primitives and human skills, each checked where it is written.
 #include "yaml_reader.hpp"
+#include "workcell/overloaded.hpp"
 
 namespace workcell::job {
 
 namespace {
 
 constexpr double kMaxForce = 1000;  // newtons: beyond any tool of the workcell
-
-template <typename... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <typename... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 }  // namespace
 

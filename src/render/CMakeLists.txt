@@ -19,5 +19,5 @@ add_library(workcell_render renderer.cpp auto_camera.cpp contact_sheet.cpp frame
 add_library(workcell::render ALIAS workcell_render)
 target_include_directories(workcell_render PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(workcell_render PUBLIC workcell::mujoco workcell::episode PRIVATE workcell_osmesa PNG::PNG Threads::Threads)
+target_link_libraries(workcell_render PUBLIC workcell::mujoco workcell::exec PRIVATE workcell_osmesa PNG::PNG Threads::Threads)
 workcell_warnings(workcell_render)

@@ -18,9 +18,9 @@ namespace {
 
 // the frame recorder as an episode observer: frames on a fixed grid of simulation time, rendered on
 // the recorder's own thread, with simulation time and each worker's task overlaid
-class RecorderObserver final : public episode::EpisodeObserver {
+class RecorderObserver final : public exec::EpisodeObserver {
  public:
-  RecorderObserver(mujoco::SceneSource& scene, const episode::RecorderSpec& spec)
+  RecorderObserver(mujoco::SceneSource& scene, const exec::RecorderSpec& spec)
       : scene_(scene), mode_(spec.overlay), dir_(spec.dir.string()), fps_(spec.fps) {
     RecorderOptions ro;
     ro.width = spec.width;
@@ -60,8 +60,8 @@ class RecorderObserver final : public episode::EpisodeObserver {
       if (recorder_->due(t)) recorder_->offer(d, t, overlay(t));
     });
   }
-  void onStart(episode::Executor&) override { recorder_->offer(scene_.sceneData(), 0, overlay(0)); }
-  std::vector<std::string> onEnd(episode::Executor&) override {
+  void onStart(exec::Executor&) override { recorder_->offer(scene_.sceneData(), 0, overlay(0)); }
+  std::vector<std::string> onEnd(exec::Executor&) override {
     const double t = scene_.sceneTime();
     recorder_->finish(scene_.sceneData(), t, overlay(t));
     // the sheet goes into the same staging folder as the frames, so it appears with them or not at all
@@ -83,17 +83,17 @@ class RecorderObserver final : public episode::EpisodeObserver {
   }
   std::string overlay(double t) const {
     switch (mode_) {
-      case episode::OverlayMode::none:
+      case exec::OverlayMode::none:
         return {};
-      case episode::OverlayMode::compact:
+      case exec::OverlayMode::compact:
         return compactOverlay(t, scene_.activity());
-      case episode::OverlayMode::full:
+      case exec::OverlayMode::full:
         return fullOverlay(t, scene_.activity());
     }
     return {};
   }
   mujoco::SceneSource& scene_;
-  episode::OverlayMode mode_;
+  exec::OverlayMode mode_;
   std::string dir_;
   double fps_;
   std::unique_ptr<FrameRecorder> recorder_;
@@ -127,8 +127,8 @@ std::string compactOverlay(double t, const std::string& activity) {
   return out;
 }
 
-void registerFrameRecorder(episode::ExecutorRegistry& registry) {
-  registry.setRecorder([](episode::Executor& executor, const episode::RecorderSpec& spec) {
+void registerFrameRecorder(exec::ExecutorRegistry& registry) {
+  registry.setRecorder([](exec::Executor& executor, const exec::RecorderSpec& spec) {
     auto* scene = dynamic_cast<mujoco::SceneSource*>(&executor);
     if (scene == nullptr) throw std::invalid_argument("--render: rendering needs the physics executor");
     return std::make_unique<RecorderObserver>(*scene, spec);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "workcell/episode/timeline.hpp"
+#include "workcell/report/event_json.hpp"
 #include "workcell/version.hpp"
 
 namespace workcell::report {
@@ -46,6 +47,33 @@ MarkKind markKind(episode::IntervalKind kind) {
   }
   return MarkKind::kSlowdown;
 }
+
+// the executor's figures as fields of summary.json
+class JsonFigureWriter final : public exec::FigureWriter {
+ public:
+  explicit JsonFigureWriter(Json& root) : open_{&root} {}
+  void number(std::string_view key, double value) override { put(key, value); }
+  void integer(std::string_view key, long long value) override { put(key, value); }
+  void text(std::string_view key, std::string_view value) override { put(key, std::string(value)); }
+  void flag(std::string_view key, bool value) override { put(key, value); }
+  void numbers(std::string_view key, const std::vector<double>& values) override { put(key, values); }
+  void beginList(std::string_view key) override { open_.push_back(&(slot(key) = Json::array())); }
+  void beginRecord(std::string_view key) override { open_.push_back(&(slot(key) = Json::object())); }
+  void end() override { open_.pop_back(); }
+
+ private:
+  // where the next value goes: a new element of the open list, or the key of the open record
+  Json& slot(std::string_view key) {
+    Json& top = *open_.back();
+    if (top.is_array()) return top.emplace_back();
+    return top[std::string(key)];
+  }
+  template <typename T>
+  void put(std::string_view key, const T& value) {
+    slot(key) = value;
+  }
+  std::vector<Json*> open_;
+};
 
 }  // namespace
 
@@ -109,32 +137,9 @@ std::string summaryJson(const episode::RunResult& r) {
   s["solve_time_ms"] = r.solve_time_ms;
   // what the executor measured
   const auto& f = r.figures;
-  if (f.parts_placed) s["parts_placed"] = *f.parts_placed;
-  if (f.parts_expected) s["parts_expected"] = *f.parts_expected;
-  if (f.parts_lost) s["parts_lost"] = *f.parts_lost;
-  if (!f.parts.empty()) {
-    auto parts = Json::array();
-    for (const auto& p : f.parts) {
-      Json o;
-      o["part"] = p.part;
-      o["slot"] = p.slot;
-      o["placed"] = p.placed;
-      o["position"] = {p.position[0], p.position[1], p.position[2]};
-      parts.push_back(o);
-    }
-    s["parts"] = parts;
-  }
-  if (f.physics_steps) s["physics_steps"] = *f.physics_steps;
-  if (!f.contacts.empty()) {
-    Json contacts = Json::object();
-    for (const auto& c : f.contacts) {
-      Json o;
-      o["max_penetration"] = c.max_penetration;
-      o["steps"] = c.steps;
-      if (c.steps_while_moving) o["steps_while_moving"] = *c.steps_while_moving;
-      contacts[c.pair_class] = o;
-    }
-    s["contacts"] = contacts;
+  if (f.extension) {
+    JsonFigureWriter writer(s);
+    f.extension->write(writer);
   }
   if (!f.fault.empty()) s["fault"] = f.fault;
   return s.dump(2) + "\n";
@@ -142,8 +147,8 @@ std::string summaryJson(const episode::RunResult& r) {
 
 std::string eventsJsonl(const episode::RunResult& r) {
   std::string out;
-  for (const auto& line : r.events.lines()) {
-    out += line;
+  for (const auto& e : r.events) {
+    out += eventJson(e);
     out += '\n';
   }
   return out;
@@ -187,9 +192,8 @@ void printRun(std::ostream& out, const episode::RunResult& r) {
     out << line;
   }
   out << "  " << r.solves << " allocation solves in " << fixed(r.solve_time_ms, 3) << " ms\n";
-  if (r.figures.parts_expected) {
-    out << "  parts placed " << r.figures.parts_placed.value_or(0) << " of " << *r.figures.parts_expected << ", lost "
-        << r.figures.parts_lost.value_or(0) << "\n";
+  if (r.figures.extension) {
+    for (const auto& line : r.figures.extension->summaryLines()) out << "  " << line << "\n";
   }
   for (const auto& note : r.notes) out << note << "\n";
 }

@@ -1,5 +1,6 @@
 #include "workcell/serve/live_board.hpp"
 
+#include "workcell/report/event_json.hpp"
 #include "workcell/report/run_report.hpp"
 
 #include <nlohmann/json.hpp>
@@ -24,44 +25,52 @@ void LiveBoard::setTime(double t) {
   t_ = t;
 }
 
-void LiveBoard::absorb(const std::vector<std::string>& lines) {
+void LiveBoard::absorb(const exec::EventLog& log) {
   std::lock_guard lock(mutex_);
-  for (std::size_t k = events_.size(); k < lines.size(); ++k) {
-    events_.push_back(lines[k]);
-    absorbLine(lines[k]);
+  for (std::size_t k = events_.size(); k < log.size(); ++k) {
+    const exec::Event& e = log.events()[k];
+    events_.push_back(e);
+    lines_.push_back(report::eventJson(e));
+    absorbEvent(e);
   }
 }
 
-// the task table follows the log: a start, then a finish or a fail; a line it cannot read changes nothing
-void LiveBoard::absorbLine(const std::string& line) {
-  const Json e = Json::parse(line, nullptr, false);
-  if (!e.is_object()) return;
-  const std::string type = e.value("type", "");
-  const double t = e.value("t", 0.0);
-  if (type == "group_start") {
-    group_starts_.push_back(t);
+// the task table follows the log: a start, then a finish or a fail
+void LiveBoard::absorbEvent(const exec::Event& e) {
+  if (exec::as<exec::GroupStarted>(e) != nullptr) {
+    group_starts_.push_back(e.t);
     return;
   }
-  if (type != "start" && type != "finish" && type != "fail") return;
-  const std::string task = e.value("task", "");
-  auto it = rows_.find(task);
+  if (const auto* start = exec::as<exec::TaskStarted>(e)) {
+    auto it = rows_.find(start->task);
+    if (it == rows_.end()) return;
+    Row& r = it->second;
+    r.worker = start->worker;
+    r.state = "running";
+    r.start = e.t;
+    r.end = -1;
+    r.estimated = start->estimated;
+    return;
+  }
+  const auto* finish = exec::as<exec::TaskFinished>(e);
+  const auto* fail = exec::as<exec::TaskFailed>(e);
+  if (finish == nullptr && fail == nullptr) return;
+  auto it = rows_.find(finish != nullptr ? finish->task : fail->task);
   if (it == rows_.end()) return;
   Row& r = it->second;
-  if (type == "start") {
-    r.worker = e.value("worker", "");
-    r.state = "running";
-    r.start = t;
-    r.end = -1;
-    r.estimated = e.value("estimated", 0.0);
-    return;
+  // a task refused at its start has a fail event and no start event
+  if (r.start < 0) r.start = e.t;
+  if (r.worker.empty()) r.worker = finish != nullptr ? finish->worker : fail->worker;
+  r.end = e.t;
+  if (finish != nullptr) {
+    r.measured = finish->measured;
+    r.state = "done";
+    r.reason.clear();
+  } else {
+    r.measured = fail->measured.value_or(e.t - r.start);
+    r.state = "failed";
+    r.reason = fail->reason;
   }
-  // a task refused at its start has a fail line and no start line
-  if (r.start < 0) r.start = t;
-  if (r.worker.empty()) r.worker = e.value("worker", "");
-  r.end = t;
-  r.measured = e.value("measured", t - r.start);
-  r.state = type == "finish" ? "done" : "failed";
-  r.reason = e.value("reason", "");
 }
 
 void LiveBoard::noteStart(const std::string& task, const std::string& worker, double t, double estimated) {
@@ -180,8 +189,8 @@ std::string LiveBoard::stateJson() const {
 
 std::vector<std::string> LiveBoard::eventsFrom(std::size_t from) const {
   std::lock_guard lock(mutex_);
-  if (from >= events_.size()) return {};
-  return {events_.begin() + static_cast<std::ptrdiff_t>(from), events_.end()};
+  if (from >= lines_.size()) return {};
+  return {lines_.begin() + static_cast<std::ptrdiff_t>(from), lines_.end()};
 }
 
 report::GanttPanel LiveBoard::gantt() const {
@@ -207,7 +216,7 @@ report::GanttPanel LiveBoard::gantt() const {
   }
   std::sort(r.tasks.begin(), r.tasks.end(), [](const auto& a, const auto& b) { return a.start < b.start; });
   for (double g : group_starts_) r.groups.push_back({"", g, -1});
-  for (const auto& line : events_) r.events.append(line);
+  for (const auto& e : events_) r.events.add(e);
   return report::ganttPanel(r, "job " + job_.name + ", so far");
 }
 

@@ -4,7 +4,7 @@ add_library(workcell_sim scene.cpp primitives.cpp physics_executor.cpp separatio
 add_library(workcell::sim ALIAS workcell_sim)
 target_include_directories(workcell_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(workcell_sim PUBLIC workcell::robot workcell::mujoco workcell::human workcell::episode workcell::job
+target_link_libraries(workcell_sim PUBLIC workcell::robot workcell::mujoco workcell::human workcell::exec workcell::job
   PRIVATE tinyxml2::tinyxml2)
 # models are found at run time (sim::modelsDir): these are only the last places it looks
 include(GNUInstallDirs)

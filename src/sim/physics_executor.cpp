@@ -2,7 +2,6 @@
 
 #include <set>
 
-#include "workcell/episode/nominal_executor.hpp"
 #include "workcell/mujoco/names.hpp"
 #include "workcell/robot/joint_planner.hpp"
 #include "workcell/sim/scene_check.hpp"
@@ -18,16 +17,16 @@ namespace {
 
 constexpr double kSlotTolerance = 0.025;  // a part within this horizontal distance of its slot is in it
 constexpr std::string_view kZonePrefix = "zone_";  // box sites of this name are shared zones
-constexpr double kZoneWaitLimit = 60;
-constexpr double kStopLimit = 60;
-constexpr double kHomeClearance = 0.15;  // metres an arm rises first when its direct way home collides  // seconds an arm may be held stopped by a person before its task fails
+constexpr double kZoneWaitLimit = 60;  // seconds a motion may wait for a shared zone before its task fails
+constexpr double kStopLimit = 60;  // seconds an arm may be held stopped by a person before its task fails
+constexpr double kHomeClearance = 0.15;  // metres an arm rises first when its direct way home collides
 // seconds an arm whose task ends in a shared zone is expected to take to leave it on its way home
 constexpr double kReturnAllowance = 1.0;
-constexpr double kAtStation = 0.05;
+constexpr double kAtStation = 0.05;  // metres: a person this close to their mount is at their station
 // metres: another person on the floor map, a square this half size that the map's clearance (0.35 m)
 // grows: 0.6 m from their root, room for both bodies and a hand carried in front
-constexpr double kPersonHalf = 0.25;  // metres: a person this close to their mount is at their station
-constexpr double kReachRadius = 0.04;  // metres: the person's reaching arm, shoulder to hand  // seconds a motion may wait for a shared zone before its task fails
+constexpr double kPersonHalf = 0.25;
+constexpr double kReachRadius = 0.04;  // metres: the person's reaching arm, shoulder to hand
 
 std::size_t armIndex(const SceneSpec& spec, const std::string& name) {
   for (std::size_t k = 0; k < spec.arms.size(); ++k) {
@@ -43,16 +42,6 @@ double heldOpening(const robot::Arm& arm, const mjData* d) {
 }
 
 }  // namespace
-
-PhysicsExecutor::PendingEvent PhysicsExecutor::pendingEvent(double t, std::string type, std::string worker,
-                                                            std::string task) {
-  PendingEvent e;
-  e.t = t;
-  e.type = std::move(type);
-  e.worker = std::move(worker);
-  e.task = std::move(task);
-  return e;
-}
 
 robot::RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
   robot::RobotModelSpec spec;
@@ -102,7 +91,7 @@ ExportedScene exportScene(const job::Job& job, const std::string& models_dir) {
 }
 
 PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
-    : job_(job), options_(std::move(options)), ik_cache_(options_.ik_cache) {
+    : job_(job), options_(std::move(options)), ik_cache_(options_.ik_cache), pace_(options_.seed) {
   // every problem of the job is a job error at its line, found before any scene is built
   try {
     checkJobBeforeScene(job, options_.models_dir, options_.scenes);
@@ -113,28 +102,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     job.fail(job.source.at("scene"), e.what());
   }
   const SceneSpec spec = episodeSceneSpec(job, options_.models_dir);
-  // one compile per distinct scene in the process; this episode simulates a private copy of it
-  SceneCache& scenes = options_.scenes != nullptr ? *options_.scenes : SceneCache::global();
-  std::shared_ptr<const SharedScene> scene;
-  try {
-    scene = scenes.get(spec);
-  } catch (const ArmImportError& e) {
-    // a robot model that cannot be imported is an error of the worker that names it
-    const job::Worker* w = job.findWorker(e.arm());
-    job.fail(w != nullptr && w->model ? w->model->source : job.source, std::string(e.what()) +
-                                                                        "; expected a model workcell can import");
-  } catch (const std::runtime_error& e) {
-    // MuJoCo refused the assembled scene: the fault is in a robot model when MuJoCo names one of its
-    // elements (they carry the worker's prefix), else in the scene files; either way bad input
-    const std::string what = e.what();
-    for (const auto& w : job.workers) {
-      if (w.kind != job::WorkerKind::kRobot) continue;
-      if (what.find("'" + w.name + "_") != std::string::npos || what.find("= " + w.name + "_") != std::string::npos) {
-        job.fail(w.model ? w.model->source : w.source, what + "; expected a model MuJoCo accepts");
-      }
-    }
-    job.fail(job.scene.empty() ? job.source : job.source.at("scene"), what + "; expected scene files MuJoCo accepts");
-  }
+  std::shared_ptr<const SharedScene> scene = compileScene(job, spec);
   model_ = scene->copyModel();
   applyPhysics(job.physics, model_.get());
   const mjModel* m = model_.get();
@@ -153,12 +121,49 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
   for (const auto& h : spec.humans) {
     humans_[h.name] = std::make_unique<human::HumanProxy>(m, h.name, job.findWorker(h.name)->walk_speed);
   }
+  setUpMonitors(spec, *scene);
+  placeArmsAtTheirReadyPoses(spec, scene->arms());
+  findZones();
+  clock_.set(data_->time);
+}
+
+PhysicsExecutor::~PhysicsExecutor() = default;
+
+// the job's scene, compiled once per distinct scene in the process (this episode simulates a private
+// copy of it); what MuJoCo or the importer refuses is a job error at the line that brought it in
+std::shared_ptr<const SharedScene> PhysicsExecutor::compileScene(const job::Job& job, const SceneSpec& spec) const {
+  SceneCache& scenes = options_.scenes != nullptr ? *options_.scenes : SceneCache::global();
+  try {
+    return scenes.get(spec);
+  } catch (const ArmImportError& e) {
+    // a robot model that cannot be imported is an error of the worker that names it
+    const job::Worker* w = job.findWorker(e.arm());
+    job.fail(w != nullptr && w->model ? w->model->source : job.source, std::string(e.what()) +
+                                                                        "; expected a model workcell can import");
+  } catch (const std::runtime_error& e) {
+    // MuJoCo refused the assembled scene: the fault is in a robot model when MuJoCo names one of its
+    // elements (they carry the worker's prefix), else in the scene files; either way bad input
+    const std::string what = e.what();
+    for (const auto& w : job.workers) {
+      if (w.kind != job::WorkerKind::kRobot) continue;
+      if (what.find("'" + w.name + "_") != std::string::npos || what.find("= " + w.name + "_") != std::string::npos) {
+        job.fail(w.model ? w.model->source : w.source, what + "; expected a model MuJoCo accepts");
+      }
+    }
+    job.fail(job.scene.empty() ? job.source : job.source.at("scene"), what + "; expected scene files MuJoCo accepts");
+  }
+}
+
+// the contact tally per class of pair, separation monitoring, and the geoms both measure
+void PhysicsExecutor::setUpMonitors(const SceneSpec& spec, const SharedScene& scene) {
+  const mjModel* m = model_.get();
+  const job::Job& job = job_;
   // contacts are tallied per class of pair: each arm's tree, each person's bodies, each part
   {
     std::vector<int> robots, people, parts;
     for (std::size_t k = 0; k < spec.arms.size(); ++k) {
       arm_order_.push_back(spec.arms[k].name);
-      robots.push_back(m->body_rootid[mj_name2id(m, mjOBJ_BODY, scene->arms()[k].base_body.c_str())]);
+      robots.push_back(m->body_rootid[mj_name2id(m, mjOBJ_BODY, scene.arms()[k].base_body.c_str())]);
     }
     for (const auto& [name, proxy] : humans_) {
       for (int body : proxy->bodies()) people.push_back(body);
@@ -190,8 +195,11 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     }
     if (contacts_->role(g) == ContactMonitor::Role::kRobot) arm_geoms_[arm_order_[static_cast<std::size_t>(contacts_->armOf(g))]].push_back(g);
   }
-  placeArmsAtTheirReadyPoses(spec, scene->arms());
-  // shared zones: box sites named zone_NAME, fixed in the world
+}
+
+// shared zones: box sites named zone_NAME, fixed in the world
+void PhysicsExecutor::findZones() {
+  const mjModel* m = model_.get();
   for (int site = 0; site < m->nsite; ++site) {
     const char* name = mj_id2name(m, mjOBJ_SITE, site);
     if (name == nullptr || std::string_view(name).rfind(kZonePrefix, 0) != 0 || m->site_type[site] != mjGEOM_BOX) continue;
@@ -202,10 +210,7 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
     z.half = Eigen::Vector3d(m->site_size + 3 * site);
     zones_.push_back(std::move(z));
   }
-  clock_.set(data_->time);
 }
-
-PhysicsExecutor::~PhysicsExecutor() = default;
 
 void PhysicsExecutor::placeArmsAtTheirReadyPoses(const SceneSpec& spec, const std::vector<robot::RobotMjcf>& arms) {
   const mjModel* m = model_.get();
@@ -301,7 +306,7 @@ void PhysicsExecutor::stepBack(const std::string& person, const std::string& tas
   job::GotoSkill home;
   home.position = job::Vec3{(*w.mount)[0], (*w.mount)[1], 0.0};
   stepping_back_[person] = std::make_unique<human::HumanSkillRunner>(proxy, std::vector<job::Skill>{home});
-  pending_.push_back(pendingEvent(clock_.now(), "step_back", person, task));
+  pending_.push_back({clock_.now(), exec::SteppedBack{person, task}});
 }
 
 robot::JointPath PhysicsExecutor::pathHome(const std::string& name) {
@@ -389,20 +394,15 @@ bool PhysicsExecutor::passZone(const std::string& worker, const std::string& tas
     if (z.holder.empty()) {
       z.holder = worker;
       z.since = clock_.now();
-      PendingEvent e = pendingEvent(clock_.now(), "enter_zone", worker, task);
-      e.zone = z.name;
-      e.waited = waiting != waiting_.end() ? clock_.now() - waiting->second.second : 0.0;
-      pending_.push_back(std::move(e));
+      const double waited = waiting != waiting_.end() ? clock_.now() - waiting->second.second : 0.0;
+      pending_.push_back({clock_.now(), exec::ZoneChanged{exec::ZoneChanged::Kind::kEnter, worker, task, z.name, {}, waited}});
     }
     if (waiting != waiting_.end()) waiting_.erase(waiting);
     return true;
   }
   if (waiting == waiting_.end() || waiting->second.first != z.name) {
     waiting_[worker] = {z.name, clock_.now()};
-    PendingEvent e = pendingEvent(clock_.now(), "wait_zone", worker, task);
-    e.zone = z.name;
-    e.holder = z.holder;
-    pending_.push_back(std::move(e));
+    pending_.push_back({clock_.now(), exec::ZoneChanged{exec::ZoneChanged::Kind::kWait, worker, task, z.name, z.holder, 0}});
   }
   return false;
 }
@@ -426,9 +426,8 @@ void PhysicsExecutor::releaseZones(const mjData* d) {
       const Eigen::Vector3d* heading = r.runner ? r.runner->heading() : r.human->heading();
       if (heading != nullptr && zoneAt(*heading) == k) continue;
     }
-    PendingEvent e = pendingEvent(clock_.now(), "leave_zone", z.holder, busy != busy_.end() ? busy->second : std::string());
-    e.zone = z.name;
-    pending_.push_back(std::move(e));
+    pending_.push_back({clock_.now(), exec::ZoneChanged{exec::ZoneChanged::Kind::kLeave, z.holder,
+                                                        busy != busy_.end() ? busy->second : std::string(), z.name, {}, 0}});
     z.holder.clear();
   }
 }
@@ -556,7 +555,7 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
   if (auto human = humans_.find(worker); human != humans_.end()) {
     if (!t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
     const job::Worker& w = *job_.findWorker(worker);
-    const double pace = episode::humanPace(w, *t, options_.seed, worked_[worker], ++repetitions_[{worker, task}]);
+    const double pace = pace_.next(w, *t, worked_[worker]);
     std::vector<job::Skill> skills = t->skills;
     // a task with no skills is manual work in place, for its nominal time
     if (skills.empty()) skills.push_back(job::WorkSkill{t->duration.at(worker), t->source});
@@ -589,12 +588,12 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
   return std::nullopt;
 }
 
-episode::TaskProgress PhysicsExecutor::progress(const std::string& task) const {
+exec::TaskProgress PhysicsExecutor::progress(const std::string& task) const {
   const Running& r = tasks_.at(task);
-  episode::TaskProgress p;
+  exec::TaskProgress p;
   p.state = r.state;
   p.expected = std::isfinite(r.expected) ? r.expected : 0;
-  p.elapsed = (r.state == episode::TaskState::kRunning ? clock_.now() : r.end) - r.start;
+  p.elapsed = (r.state == exec::TaskState::kRunning ? clock_.now() : r.end) - r.start;
   p.measured = p.elapsed;
   p.reason = r.reason;
   p.timed_out = r.timed_out;
@@ -603,8 +602,8 @@ episode::TaskProgress PhysicsExecutor::progress(const std::string& task) const {
 
 void PhysicsExecutor::halt(const std::string& task) {
   auto it = tasks_.find(task);
-  if (it == tasks_.end() || it->second.state != episode::TaskState::kRunning) return;
-  it->second.state = episode::TaskState::kFailed;
+  if (it == tasks_.end() || it->second.state != exec::TaskState::kRunning) return;
+  it->second.state = exec::TaskState::kFailed;
   it->second.reason = "halted";
   it->second.end = clock_.now();
   busy_.erase(it->second.worker);
@@ -630,86 +629,115 @@ void PhysicsExecutor::stepOnce() {
   for (auto& [name, arm] : arms_) {
     auto busy = busy_.find(name);
     if (busy == busy_.end()) {
-      // an idle arm goes back to its ready pose, clear of the shared zones, and holds it there
-      auto back = returning_.find(name);
-      if (back == returning_.end()) {
-        holdArm(*arm, w, home_[name], heldOpening(*arm, d));
-        continue;
-      }
-      const double speed = people.empty() ? 1.0 : monitor_.scale(closestPair(people, armCapsules(name, d)).distance);
-      Eigen::VectorXd q(arm->dofs()), qd(arm->dofs());
-      back->second.path.sample(back->second.time, q, qd);
-      back->second.time += m->opt.timestep * speed;
-      arm->control(m, d, q, qd * speed);
-      arm->commandGripper(d, heldOpening(*arm, d));
-      if (back->second.time > back->second.path.duration()) returning_.erase(back);
-      continue;
-    }
-    Running& r = tasks_.at(busy->second);
-    // a motion that has waited too long for a shared zone fails: the holder may itself be waiting
-    if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
-      r.state = episode::TaskState::kFailed;
-      r.timed_out = true;
-      r.reason = "waited " + std::to_string(static_cast<int>(kZoneWaitLimit)) + " s for zone '" + wait->second.first +
-                 "'";
-      r.end = clock_.now();
-      waiting_.erase(wait);
-      busy_.erase(busy);
-      returning_[name] = Return{pathHome(name), 0.0};
-      continue;
-    }
-    // speed and separation monitoring: slow down near a person, stop close to one
-    double speed = 1.0;
-    if (!people.empty()) {
-      const std::vector<Capsule> robot = armCapsules(name, d, r.runner->held());
-      const ClosestPair near = closestPair(people, robot);
-      const double distance = near.distance;
-      speed = monitor_.scale(distance);
-      double& reported = reported_scale_.try_emplace(name, 1.0).first->second;
-      // log a change of state (full, slowed, stopped), or a change of more than a quarter while slowed
-      const auto state = [](double s) { return s >= 1 ? 2 : (s <= 0 ? 0 : 1); };
-      if (state(speed) != state(reported) || std::abs(speed - reported) > 0.25) {
-        PendingEvent e = pendingEvent(clock_.now(), speed >= 1 ? "resume" : (speed <= 0 ? "stop" : "slowdown"), name, busy->second);
-        e.scale = speed;
-        e.distance = distance;
-        e.human_geom = geomName(people[static_cast<std::size_t>(near.first)].geom);
-        e.robot_geom = geomName(robot[static_cast<std::size_t>(near.second)].geom);
-        pending_.push_back(std::move(e));
-        reported = speed;
-      }
-    }
-    // an arm kept stopped by a person for too long fails its task (the person may stay for good)
-    if (speed <= 0) {
-      const double since = stopped_since_.try_emplace(name, clock_.now()).first->second;
-      if (clock_.now() - since > kStopLimit) {
-        r.state = episode::TaskState::kFailed;
-        r.timed_out = true;
-        r.reason = "stopped " + std::to_string(static_cast<int>(kStopLimit)) + " s by a person within " +
-                   std::to_string(monitor_.minimum) + " m";
-        r.end = clock_.now();
-        stopped_since_.erase(name);
-        waiting_.erase(name);
-        busy_.erase(busy);
-        returning_[name] = Return{pathHome(name), 0.0};
-        continue;
-      }
+      stepIdleArm(name, *arm, w, people);
     } else {
-      stopped_since_.erase(name);
-    }
-    if (auto outcome = r.runner->step(w, clock_.now(), m->opt.timestep, speed)) {
-      r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
-      r.reason = outcome->reason;
-      r.timed_out = outcome->timed_out;
-      r.end = clock_.now();
-      busy_.erase(busy);
-      waiting_.erase(name);
-      // back to the ready pose, out of the shared zones
-      returning_[name] = Return{pathHome(name), 0.0};
-      holdArm(*arm, w, arm->jointPositions(d), heldOpening(*arm, d));
+      stepArmTask(name, *arm, w, people, busy);
     }
   }
   releaseZones(d);
-  // people: their skills move the mocap bodies
+  stepPeople();
+  std::optional<mujoco::SimFault> fault = stepPhysics();
+  ++steps_;
+  measurePeopleOverlap();
+  contacts_->observe(d, moving_);
+  clock_.set(static_cast<double>(steps_) * m->opt.timestep);
+  for (const auto& observer : observers_) observer(d, clock_.now());
+  if (!fault) fault = mujoco::checkData(m, d, seen_);
+  if (fault) fail(fault->message);
+}
+
+// an idle arm goes back to its ready pose, clear of the shared zones, and holds it there
+void PhysicsExecutor::stepIdleArm(const std::string& name, robot::Arm& arm, const PrimitiveWorld& w,
+                                  const std::vector<Capsule>& people) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  auto back = returning_.find(name);
+  if (back == returning_.end()) {
+    holdArm(arm, w, home_[name], heldOpening(arm, d));
+    return;
+  }
+  const double speed = people.empty() ? 1.0 : monitor_.scale(closestPair(people, armCapsules(name, d)).distance);
+  Eigen::VectorXd q(arm.dofs()), qd(arm.dofs());
+  back->second.path.sample(back->second.time, q, qd);
+  back->second.time += m->opt.timestep * speed;
+  arm.control(m, d, q, qd * speed);
+  arm.commandGripper(d, heldOpening(arm, d));
+  if (back->second.time > back->second.path.duration()) returning_.erase(back);
+}
+
+// one step of the task an arm runs: its zone wait and stop limits, speed and separation monitoring,
+// and its primitive
+void PhysicsExecutor::stepArmTask(const std::string& name, robot::Arm& arm, const PrimitiveWorld& w,
+                                  const std::vector<Capsule>& people, std::map<std::string, std::string>::iterator busy) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  Running& r = tasks_.at(busy->second);
+  // a motion that has waited too long for a shared zone fails: the holder may itself be waiting
+  if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
+    r.state = exec::TaskState::kFailed;
+    r.timed_out = true;
+    r.reason = "waited " + std::to_string(static_cast<int>(kZoneWaitLimit)) + " s for zone '" + wait->second.first +
+               "'";
+    r.end = clock_.now();
+    waiting_.erase(wait);
+    busy_.erase(busy);
+    returning_[name] = Return{pathHome(name), 0.0};
+    return;
+  }
+  // speed and separation monitoring: slow down near a person, stop close to one
+  double speed = 1.0;
+  if (!people.empty()) {
+    const std::vector<Capsule> robot = armCapsules(name, d, r.runner->held());
+    const ClosestPair near = closestPair(people, robot);
+    const double distance = near.distance;
+    speed = monitor_.scale(distance);
+    double& reported = reported_scale_.try_emplace(name, 1.0).first->second;
+    // log a change of state (full, slowed, stopped), or a change of more than a quarter while slowed
+    const auto state = [](double s) { return s >= 1 ? 2 : (s <= 0 ? 0 : 1); };
+    if (state(speed) != state(reported) || std::abs(speed - reported) > 0.25) {
+      using Kind = exec::SpeedChanged::Kind;
+      const Kind kind = speed >= 1 ? Kind::kResume : (speed <= 0 ? Kind::kStop : Kind::kSlowdown);
+      pending_.push_back({clock_.now(), exec::SpeedChanged{kind, name, busy->second, speed, distance,
+                                                           geomName(people[static_cast<std::size_t>(near.first)].geom),
+                                                           geomName(robot[static_cast<std::size_t>(near.second)].geom)}});
+      reported = speed;
+    }
+  }
+  // an arm kept stopped by a person for too long fails its task (the person may stay for good)
+  if (speed <= 0) {
+    const double since = stopped_since_.try_emplace(name, clock_.now()).first->second;
+    if (clock_.now() - since > kStopLimit) {
+      r.state = exec::TaskState::kFailed;
+      r.timed_out = true;
+      r.reason = "stopped " + std::to_string(static_cast<int>(kStopLimit)) + " s by a person within " +
+                 std::to_string(monitor_.minimum) + " m";
+      r.end = clock_.now();
+      stopped_since_.erase(name);
+      waiting_.erase(name);
+      busy_.erase(busy);
+      returning_[name] = Return{pathHome(name), 0.0};
+      return;
+    }
+  } else {
+    stopped_since_.erase(name);
+  }
+  if (auto outcome = r.runner->step(w, clock_.now(), m->opt.timestep, speed)) {
+    r.state = outcome->ok ? exec::TaskState::kSucceeded : exec::TaskState::kFailed;
+    r.reason = outcome->reason;
+    r.timed_out = outcome->timed_out;
+    r.end = clock_.now();
+    busy_.erase(busy);
+    waiting_.erase(name);
+    // back to the ready pose, out of the shared zones
+    returning_[name] = Return{pathHome(name), 0.0};
+    holdArm(arm, w, arm.jointPositions(d), heldOpening(arm, d));
+  }
+}
+
+// people: their skills move the mocap bodies
+void PhysicsExecutor::stepPeople() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
   for (auto& [name, proxy] : humans_) {
     auto busy = busy_.find(name);
     if (busy == busy_.end()) {
@@ -722,7 +750,7 @@ void PhysicsExecutor::stepOnce() {
     }
     Running& r = tasks_.at(busy->second);
     if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
-      r.state = episode::TaskState::kFailed;
+      r.state = exec::TaskState::kFailed;
       r.timed_out = true;
       r.reason = "waited " + std::to_string(static_cast<int>(kZoneWaitLimit)) + " s for zone '" + wait->second.first + "'";
       r.end = clock_.now();
@@ -734,7 +762,7 @@ void PhysicsExecutor::stepOnce() {
       continue;
     }
     if (auto outcome = r.human->step(model_.get(), d, clock_.now(), m->opt.timestep)) {
-      r.state = outcome->ok ? episode::TaskState::kSucceeded : episode::TaskState::kFailed;
+      r.state = outcome->ok ? exec::TaskState::kSucceeded : exec::TaskState::kFailed;
       r.reason = outcome->reason;
       r.end = clock_.now();
       worked_[name] += r.end - r.start;
@@ -743,6 +771,12 @@ void PhysicsExecutor::stepOnce() {
       stepBack(name, task);
     }
   }
+}
+
+// mj_step, timed; a full buffer or an unstable state is the fault it returns
+std::optional<mujoco::SimFault> PhysicsExecutor::stepPhysics() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
   // a full buffer or an unstable state ends the episode instead of going on from what MuJoCo silently
   // dropped or reset (its messages go to the episode through the scope of advanceTo, never to a file)
   std::optional<mujoco::SimFault> fault;
@@ -756,7 +790,13 @@ void PhysicsExecutor::stepOnce() {
     }
     physics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  ++steps_;
+  return fault;
+}
+
+// which arms ran tasks this step, and how deep the people overlap each other
+void PhysicsExecutor::measurePeopleOverlap() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
   // the contacts mj_step found at the start of the step, with the arms that were running tasks; people
   // are mocap bodies, which MuJoCo never collides with each other: their overlap is measured here
   for (std::size_t k = 0; k < arm_order_.size(); ++k) moving_[k] = busy_.count(arm_order_[k]) != 0;
@@ -779,11 +819,6 @@ void PhysicsExecutor::stepOnce() {
       }
     }
   }
-  contacts_->observe(d, moving_);
-  clock_.set(static_cast<double>(steps_) * m->opt.timestep);
-  for (const auto& observer : observers_) observer(d, clock_.now());
-  if (!fault) fault = mujoco::checkData(m, d, seen_);
-  if (fault) fail(fault->message);
 }
 
 void PhysicsExecutor::advanceTo(double t) {
@@ -811,37 +846,18 @@ void PhysicsExecutor::fail(const std::string& why) {
   if (!fault_.empty()) return;
   fault_ = why;
   for (auto& [task, r] : tasks_) {
-    if (r.state != episode::TaskState::kRunning) continue;
-    r.state = episode::TaskState::kFailed;
+    if (r.state != exec::TaskState::kRunning) continue;
+    r.state = exec::TaskState::kFailed;
     r.reason = fault_;
     r.end = clock_.now();
   }
   busy_.clear();
 }
 
-void PhysicsExecutor::takeEvents(episode::EventLog& log) {
-  for (const auto& [t, text] : warnings_) {
-    auto e = log.add(t, "mujoco_warning");
-    e["text"] = text;
-  }
+void PhysicsExecutor::takeEvents(exec::EventLog& log) {
+  for (const auto& [t, text] : warnings_) log.add(t, exec::MujocoWarning{text});
   warnings_.clear();
-  for (const auto& p : pending_) {
-    auto e = log.add(p.t, p.type);
-    e["worker"] = p.worker;
-    if (!p.task.empty()) e["task"] = p.task;
-    if (p.type == "step_back") continue;
-    if (p.type == "wait_zone" || p.type == "enter_zone" || p.type == "leave_zone") {
-      e["zone"] = p.zone;
-      if (p.type == "wait_zone") e["holder"] = p.holder;
-      if (p.type == "enter_zone") e["waited"] = p.waited;
-      continue;
-    }
-    e["speed"] = p.scale;
-    e["separation"] = p.distance;
-    // the closest pair of geoms: the person's and the robot's
-    e["human_geom"] = p.human_geom;
-    e["robot_geom"] = p.robot_geom;
-  }
+  for (auto& e : pending_) log.add(std::move(e));
   pending_.clear();
 }
 
@@ -855,8 +871,51 @@ std::string PhysicsExecutor::activity() const {
   return out;
 }
 
-episode::ExecutorFigures PhysicsExecutor::figures() const {
-  episode::ExecutorFigures f;
+void PhysicsFigures::write(exec::FigureWriter& out) const {
+  if (parts_placed) out.integer("parts_placed", *parts_placed);
+  if (parts_expected) out.integer("parts_expected", *parts_expected);
+  if (parts_lost) out.integer("parts_lost", *parts_lost);
+  if (!parts.empty()) {
+    out.beginList("parts");
+    for (const auto& p : parts) {
+      out.beginRecord("");
+      out.text("part", p.part);
+      out.text("slot", p.slot);
+      out.flag("placed", p.placed);
+      out.numbers("position", {p.position[0], p.position[1], p.position[2]});
+      out.end();
+    }
+    out.end();
+  }
+  out.integer("physics_steps", physics_steps);
+  if (!contacts.empty()) {
+    out.beginRecord("contacts");
+    for (const auto& c : contacts) {
+      out.beginRecord(c.pair_class);
+      out.number("max_penetration", c.max_penetration);
+      out.integer("steps", c.steps);
+      if (c.steps_while_moving) out.integer("steps_while_moving", *c.steps_while_moving);
+      out.end();
+    }
+    out.end();
+  }
+}
+
+std::vector<std::string> PhysicsFigures::summaryLines() const {
+  if (!parts_expected) return {};
+  return {"parts placed " + std::to_string(parts_placed.value_or(0)) + " of " + std::to_string(*parts_expected) +
+          ", lost " + std::to_string(parts_lost.value_or(0))};
+}
+
+const PhysicsFigures& physicsFigures(const exec::ExecutorFigures& figures) {
+  const auto* f = figures.as<PhysicsFigures>();
+  if (f == nullptr) throw std::logic_error("the episode's executor measured no physics figures");
+  return *f;
+}
+
+exec::ExecutorFigures PhysicsExecutor::figures() const {
+  auto owned = std::make_shared<PhysicsFigures>();
+  PhysicsFigures& f = *owned;
   const mjModel* m = model_.get();
   int placed = 0, expected = 0, lost = 0;
   for (const auto& p : job_.parts) {
@@ -888,12 +947,14 @@ episode::ExecutorFigures PhysicsExecutor::figures() const {
   for (int c = 0; c < kContactClasses; ++c) {
     const ContactClass cls = static_cast<ContactClass>(c);
     const ContactFigure& figure = contacts_->figure(cls);
-    episode::ExecutorFigures::Contacts out{std::string(toString(cls)), figure.max_penetration, figure.steps, {}};
+    PhysicsFigures::Contacts out{std::string(toString(cls)), figure.max_penetration, figure.steps, {}};
     if (cls == ContactClass::kRobotHuman) out.steps_while_moving = figure.steps_while_moving;
     f.contacts.push_back(out);
   }
-  f.fault = fault_;
-  return f;
+  exec::ExecutorFigures figures;
+  figures.fault = fault_;
+  figures.extension = std::move(owned);
+  return figures;
 }
 
 }  // namespace workcell::sim

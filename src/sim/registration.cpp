@@ -4,10 +4,10 @@
 
 namespace workcell::sim {
 
-void registerPhysicsExecutor(episode::ExecutorRegistry& registry) {
+void registerPhysicsExecutor(exec::ExecutorRegistry& registry) {
   registry.add(
       "physics",
-      [](const episode::ExecutorRequest& r) {
+      [](const exec::ExecutorRequest& r) {
         PhysicsOptions options;
         options.seed = r.seed;
         return std::make_unique<PhysicsExecutor>(r.job, options);

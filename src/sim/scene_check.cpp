@@ -70,9 +70,13 @@ struct Fixtures {
 }  // namespace
 
 void applyPhysics(const job::Physics& physics, mjModel* model) {
-  if (physics.integrator == "euler") model->opt.integrator = mjINT_EULER;
-  if (physics.integrator == "implicit") model->opt.integrator = mjINT_IMPLICIT;
-  if (physics.integrator == "rk4") model->opt.integrator = mjINT_RK4;
+  if (physics.integrator) {
+    switch (*physics.integrator) {
+      case job::Integrator::kEuler: model->opt.integrator = mjINT_EULER; break;
+      case job::Integrator::kImplicit: model->opt.integrator = mjINT_IMPLICIT; break;
+      case job::Integrator::kRk4: model->opt.integrator = mjINT_RK4; break;
+    }
+  }
   if (physics.timestep) model->opt.timestep = *physics.timestep;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "workcell/alloc/availability_policy.hpp"
+#include "../support/parsed_events.hpp"
 #include "workcell/episode/episode_context.hpp"
 #include "workcell/episode/nominal_executor.hpp"
 #include "workcell/episode/run.hpp"
@@ -136,7 +137,7 @@ groups: [[x, y, z]]
   const RunResult r = run(spec);
   ASSERT_TRUE(r.success) << r.failure();
   std::vector<std::string> solves;
-  for (const auto& e : r.events.parsed()) {
+  for (const auto& e : test::parsedEvents(r.events)) {
     if (e["type"] == "allocate") solves.push_back(e["pairs"].dump() + " " + e["availability"].dump());
   }
   ASSERT_EQ(solves.size(), 3u);

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "workcell/episode/episode.hpp"
+#include "../support/parsed_events.hpp"
+#include "workcell/report/event_json.hpp"
 #include "workcell/episode/nodes.hpp"
 #include "workcell/episode/run.hpp"
 
@@ -36,7 +38,7 @@ const TaskRecord& taskOf(const RunResult& r, const std::string& task) {
 
 std::string eventsText(const RunResult& r) {
   std::ostringstream out;
-  r.events.write(out);
+  report::writeEventsJsonl(r.events, out);
   return out.str();
 }
 
@@ -78,7 +80,7 @@ TEST_F(PaperJobTest, GroupsRunInSequence) {
 TEST_F(PaperJobTest, RemainingWaitsForANearlyDoneWorker) {
   const auto r = runJob(job_, "remaining");
   bool saw_wait = false;
-  for (const auto& e : r.events.parsed()) {
+  for (const auto& e : test::parsedEvents(r.events)) {
     if (e["type"] != "allocate" || e["t"].get<double>() != 61.0) continue;
     ASSERT_EQ(e["pairs"].size(), 1u);
     EXPECT_EQ(e["pairs"][0]["task"], "a12");
@@ -137,7 +139,7 @@ groups: [[weld, inspect]]
   const auto r = runJob(job, "remaining");
   ASSERT_TRUE(r.success) << r.failure();
   int messages = 0;
-  for (const auto& e : r.events.parsed()) {
+  for (const auto& e : test::parsedEvents(r.events)) {
     if (e["type"] == "message") {
       ++messages;
       EXPECT_EQ(e["worker"], "h");
@@ -165,13 +167,13 @@ budgets:
   EXPECT_THAT(r.failure(), HasSubstr("infeasible"));
   ASSERT_FALSE(r.failures.empty());
   EXPECT_EQ(r.failures.front().kind, "allocation");
-  EXPECT_EQ(r.events.parsed().back()["type"], "episode_end");
+  EXPECT_EQ(test::parsedEvents(r.events).back()["type"], "episode_end");
 }
 
 // an executor that finds no way for robot "arm" to do any task, and says why
-class NoPlanExecutor final : public Executor {
+class NoPlanExecutor final : public exec::Executor {
  public:
-  explicit NoPlanExecutor(std::unique_ptr<Executor> inner) : inner_(std::move(inner)) {}
+  explicit NoPlanExecutor(std::unique_ptr<exec::Executor> inner) : inner_(std::move(inner)) {}
   std::string_view name() const override { return inner_->name(); }
   const bt::Clock& clock() const override { return inner_->clock(); }
   double estimate(const std::string& task, const std::string& worker) const override {
@@ -183,13 +185,13 @@ class NoPlanExecutor final : public Executor {
   std::optional<std::string> start(const std::string& task, const std::string& worker) override {
     return inner_->start(task, worker);
   }
-  TaskProgress progress(const std::string& task) const override { return inner_->progress(task); }
+  exec::TaskProgress progress(const std::string& task) const override { return inner_->progress(task); }
   void halt(const std::string& task) override { inner_->halt(task); }
   double nextEventTime() const override { return inner_->nextEventTime(); }
   void advanceTo(double t) override { inner_->advanceTo(t); }
 
  private:
-  std::unique_ptr<Executor> inner_;
+  std::unique_ptr<exec::Executor> inner_;
 };
 
 // Tests that an infeasible allocation names, per worker, why it cannot do the task: the executor's
@@ -207,7 +209,7 @@ groups: [[x]]
   spec.tree = standardTree(job);
   spec.executor = "nominal";
   spec.policy = "none";
-  spec.wrap = [](std::unique_ptr<Executor> inner) { return std::make_unique<NoPlanExecutor>(std::move(inner)); };
+  spec.wrap = [](std::unique_ptr<exec::Executor> inner) { return std::make_unique<NoPlanExecutor>(std::move(inner)); };
   const RunResult r = run(spec);
   EXPECT_FALSE(r.success);
   EXPECT_THAT(r.failure(), HasSubstr("no worker present in the workcell can do task 'x' ('x': arm: pick: out of reach "
@@ -383,9 +385,13 @@ TEST(EpisodeTest, UnknownExecutorOrPolicyIsRejected) {
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("'quantum' is not available in this build; expected one of: nominal"));
   }
-  spec.executor = "nominal";
-  spec.policy = "often";
-  EXPECT_THROW((void)run(spec), std::invalid_argument);
+  // an unknown policy is refused where the spec is made, with the names there are
+  try {
+    spec.policy = "often";
+    FAIL() << "an unknown policy was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--policy: unknown availability policy 'often'"));
+  }
 }
 
 // Tests that the worker board alone keeps busy state and mirrors it into busy_<worker>.

@@ -17,12 +17,10 @@ TaskRecord record(const std::string& task, const std::string& worker, double sta
   return r;
 }
 
-void speedEvent(EventLog& log, double t, const char* type, const char* worker, const char* task, double speed) {
-  auto e = log.add(t, type);
-  e["worker"] = worker;
-  e["task"] = task;
-  e["speed"] = speed;
-  e["separation"] = 0.5;
+void speedEvent(exec::EventLog& log, double t, std::string_view type, const char* worker, const char* task, double speed) {
+  using Kind = exec::SpeedChanged::Kind;
+  const Kind kind = type == "stop" ? Kind::kStop : type == "resume" ? Kind::kResume : Kind::kSlowdown;
+  log.add(t, exec::SpeedChanged{kind, worker, task, speed, 0.5, {}, {}});
 }
 
 std::vector<TaskInterval> ofKind(const std::vector<TaskInterval>& all, IntervalKind kind) {
@@ -36,7 +34,7 @@ std::vector<TaskInterval> ofKind(const std::vector<TaskInterval>& all, IntervalK
 // Tests that a slowdown runs to the next resume, keeps its lowest speed, and is cut to the tasks it
 // overlaps when the monitor's state outlasts a task.
 TEST(TaskIntervals, SlowdownRunsToResumeCutToTasks) {
-  EventLog log;
+  exec::EventLog log;
   speedEvent(log, 1, "slowdown", "arm", "a", 0.8);
   speedEvent(log, 2, "slowdown", "arm", "a", 0.4);
   speedEvent(log, 12, "resume", "arm", "b", 1.0);
@@ -54,7 +52,7 @@ TEST(TaskIntervals, SlowdownRunsToResumeCutToTasks) {
 
 // Tests that a stop ends a slowdown and runs to the resume, and that a stretch never resumed ends with its task.
 TEST(TaskIntervals, StopFollowsSlowdownAndOpenStretchesEndWithTheTask) {
-  EventLog log;
+  exec::EventLog log;
   speedEvent(log, 1, "slowdown", "arm", "a", 0.5);
   speedEvent(log, 3, "stop", "arm", "a", 0.0);
   speedEvent(log, 4, "resume", "arm", "a", 1.0);
@@ -74,21 +72,9 @@ TEST(TaskIntervals, StopFollowsSlowdownAndOpenStretchesEndWithTheTask) {
 
 // Tests that a zone wait runs from wait_zone to enter_zone and names its zone.
 TEST(TaskIntervals, ZoneWaitRunsFromWaitToEnter) {
-  EventLog log;
-  {
-    auto e = log.add(2, "wait_zone");
-    e["worker"] = "left";
-    e["task"] = "kit";
-    e["zone"] = "tray";
-    e["holder"] = "right";
-  }
-  {
-    auto e = log.add(5, "enter_zone");
-    e["worker"] = "left";
-    e["task"] = "kit";
-    e["zone"] = "tray";
-    e["waited"] = 3.0;
-  }
+  exec::EventLog log;
+  log.add(2, exec::ZoneChanged{exec::ZoneChanged::Kind::kWait, "left", "kit", "tray", "right", 0});
+  log.add(5, exec::ZoneChanged{exec::ZoneChanged::Kind::kEnter, "left", "kit", "tray", {}, 3.0});
   const auto waits = ofKind(taskIntervals(log, {record("kit", "left", 0, 9)}), IntervalKind::kZoneWait);
   ASSERT_EQ(waits.size(), 1U);
   EXPECT_EQ(waits[0].worker, "left");

@@ -40,7 +40,7 @@ std::vector<double> durations(const job::Job& job, std::uint64_t seed) {
     EXPECT_DOUBLE_EQ(ex.progress(t.name).expected, 10);  // the allocator keeps seeing the nominal time
     ex.advanceTo(ex.nextEventTime());
     const auto p = ex.progress(t.name);
-    EXPECT_EQ(p.state, TaskState::kSucceeded);
+    EXPECT_EQ(p.state, exec::TaskState::kSucceeded);
     out.push_back(p.measured);
   }
   return out;

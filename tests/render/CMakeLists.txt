@@ -1,7 +1,7 @@
 # the offscreen renderer, the frame recorder and the contact sheet; the tests read PNGs back with libpng
 find_package(PNG REQUIRED)
 add_executable(workcell_render_tests render_test.cpp)
-target_link_libraries(workcell_render_tests PRIVATE workcell::render workcell::sim PNG::PNG GTest::gtest_main)
+target_link_libraries(workcell_render_tests PRIVATE workcell::render workcell::sim workcell::episode PNG::PNG GTest::gtest_main)
 workcell_warnings(workcell_render_tests)
 gtest_discover_tests(workcell_render_tests DISCOVERY_TIMEOUT 60)
 

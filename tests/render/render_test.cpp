@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "workcell/bt/clock.hpp"
-#include "workcell/episode/executor.hpp"
+#include "workcell/exec/executor.hpp"
 #include "workcell/episode/run.hpp"
 #include "workcell/mujoco/handles.hpp"
 #include "workcell/mujoco/scene_source.hpp"
@@ -531,14 +531,14 @@ TEST(ContactSheet, PicksTwelveEvenlySpacedFrames) {
 }
 
 /// A still MuJoCo scene posing as the physics executor: the test drives its steps and its cube.
-class StillCell final : public workcell::episode::Executor, public workcell::mujoco::SceneSource {
+class StillCell final : public workcell::exec::Executor, public workcell::mujoco::SceneSource {
  public:
   explicit StillCell(const Fixture& f) : f_(f) {}
   std::string_view name() const override { return "still"; }
   const workcell::bt::Clock& clock() const override { return clock_; }
   double estimate(const std::string&, const std::string&) const override { return 1; }
   std::optional<std::string> start(const std::string&, const std::string&) override { return std::nullopt; }
-  workcell::episode::TaskProgress progress(const std::string&) const override { return {}; }
+  workcell::exec::TaskProgress progress(const std::string&) const override { return {}; }
   void halt(const std::string&) override {}
   double nextEventTime() const override { return 1e9; }
   void advanceTo(double t) override { clock_.set(t); }
@@ -564,8 +564,8 @@ class StillCell final : public workcell::episode::Executor, public workcell::muj
 };
 
 /// Runs a StillCell episode of `seconds` at 10 fps through the registered recorder.
-void recordStill(Fixture& f, const workcell::episode::RecorderSpec& spec, double seconds) {
-  workcell::episode::ExecutorRegistry registry;
+void recordStill(Fixture& f, const workcell::exec::RecorderSpec& spec, double seconds) {
+  workcell::exec::ExecutorRegistry registry;
   workcell::render::registerFrameRecorder(registry);
   StillCell cell(f);
   auto observer = registry.makeRecorder(cell, spec);
@@ -574,8 +574,8 @@ void recordStill(Fixture& f, const workcell::episode::RecorderSpec& spec, double
   observer->onEnd(cell);
 }
 
-workcell::episode::RecorderSpec stillSpec(const fs::path& dir, workcell::episode::OverlayMode overlay) {
-  workcell::episode::RecorderSpec spec;
+workcell::exec::RecorderSpec stillSpec(const fs::path& dir, workcell::exec::OverlayMode overlay) {
+  workcell::exec::RecorderSpec spec;
   spec.dir = dir;
   spec.fps = 10;
   spec.width = 160;
@@ -606,9 +606,9 @@ TEST(Overlay, NoneDrawsNothing) {
     r.render(f.d(), plain);
   }
   const fs::path none = scratchDir("overlay_none"), compact = scratchDir("overlay_compact");
-  recordStill(f, stillSpec(none, workcell::episode::OverlayMode::none), 0.2);
+  recordStill(f, stillSpec(none, workcell::exec::OverlayMode::none), 0.2);
   Fixture g;
-  recordStill(g, stillSpec(compact, workcell::episode::OverlayMode::compact), 0.2);
+  recordStill(g, stillSpec(compact, workcell::exec::OverlayMode::compact), 0.2);
   int w = 0, h = 0;
   EXPECT_EQ(readRgb(none / "frame_000000.png", w, h), plain);
   EXPECT_NE(readRgb(compact / "frame_000000.png", w, h), plain);
@@ -619,7 +619,7 @@ TEST(Overlay, NoneDrawsNothing) {
 TEST(ContactSheet, TwelveLabelledThumbnailsInAGrid) {
   Fixture f;
   const fs::path dir = scratchDir("contact");
-  recordStill(f, stillSpec(dir, workcell::episode::OverlayMode::compact), 3.0);
+  recordStill(f, stillSpec(dir, workcell::exec::OverlayMode::compact), 3.0);
   int w = 0, h = 0;
   const std::vector<unsigned char> sheet = readRgb(dir / "contact.png", w, h);
   // 160x120 frames give 160x120 thumbnails (never larger than the frame), 4 px apart
@@ -649,7 +649,7 @@ TEST(ContactSheet, TwelveLabelledThumbnailsInAGrid) {
 TEST(ContactSheet, FewFramesUseThemAll) {
   Fixture f;
   const fs::path dir = scratchDir("contact_few");
-  recordStill(f, stillSpec(dir, workcell::episode::OverlayMode::none), 0.5);  // frames 0..5
+  recordStill(f, stillSpec(dir, workcell::exec::OverlayMode::none), 0.5);  // frames 0..5
   int w = 0, h = 0;
   (void)readRgb(dir / "contact.png", w, h);
   EXPECT_EQ(w, 4 + 4 * (160 + 4));

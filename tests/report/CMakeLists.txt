@@ -1,10 +1,12 @@
 add_executable(workcell_report_tests
+  event_json_test.cpp
   gantt_test.cpp
   plot_test.cpp
   output_folder_test.cpp
   statistics_test.cpp
   sweep_report_test.cpp
   run_report_test.cpp
+  text_channel_test.cpp
 )
 # tinyxml2 parses the generated SVG back; the library itself does not need it
 target_link_libraries(workcell_report_tests PRIVATE workcell::report tinyxml2::tinyxml2 nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock)

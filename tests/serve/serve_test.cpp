@@ -55,11 +55,13 @@ TEST(LiveBoardTest, TakesOneReportPerWaitingTask) {
 TEST(LiveBoardTest, TaskTableFollowsTheLog) {
   const auto job = paperJob();
   LiveBoard board(job, {});
-  board.absorb({R"({"t":0.0,"type":"group_start","allocator":"group1","tasks":["a1"]})",
-                R"({"t":0.0,"type":"start","task":"a1","worker":"w2","estimated":13.0,"node":"x"})",
-                R"({"t":2.0,"type":"start","task":"a3","worker":"w1","estimated":10.0,"node":"x"})",
-                R"({"t":13.0,"type":"finish","task":"a1","worker":"w2","measured":13.0})",
-                R"({"t":14.0,"type":"fail","task":"a3","worker":"w1","measured":12.0,"reason":"dropped"})"});
+  workcell::exec::EventLog log;
+  log.add(0, workcell::exec::GroupStarted{"group1", {"a1"}});
+  log.add(0, workcell::exec::TaskStarted{"a1", "w2", 13.0, "x"});
+  log.add(2, workcell::exec::TaskStarted{"a3", "w1", 10.0, "x"});
+  log.add(13, workcell::exec::TaskFinished{"a1", "w2", 13.0});
+  log.add(14, workcell::exec::TaskFailed{"a3", "w1", 12.0, "dropped"});
+  board.absorb(log);
   board.setTime(14);
   const Json state = Json::parse(board.stateJson());
   EXPECT_EQ(state["events"], 5);
@@ -77,6 +79,8 @@ TEST(LiveBoardTest, TaskTableFollowsTheLog) {
   EXPECT_TRUE(gantt.bars[1].failed);
   EXPECT_EQ(gantt.group_starts, std::vector<double>{0.0});
   EXPECT_EQ(board.eventsFrom(3).size(), 2U);
+  // the events as events.jsonl writes them
+  EXPECT_EQ(board.eventsFrom(3)[0], R"({"t":13.0,"type":"finish","task":"a1","worker":"w2","measured":13.0})");
   EXPECT_TRUE(board.eventsFrom(9).empty());
 }
 
@@ -97,7 +101,7 @@ workcell::episode::RunResult liveRun(const workcell::job::Job& job, LiveBoard& b
   spec.job = &job;
   spec.executor = "nominal";
   spec.time_limit = workcell::episode::defaultTimeLimit(job);
-  spec.wrap = [&](std::unique_ptr<workcell::episode::Executor> inner) -> std::unique_ptr<workcell::episode::Executor> {
+  spec.wrap = [&](std::unique_ptr<workcell::exec::Executor> inner) -> std::unique_ptr<workcell::exec::Executor> {
     return std::make_unique<LiveExecutor>(job, std::move(inner), board, 2000.0, spec.time_limit);
   };
   std::atomic<bool> over{false};
@@ -128,7 +132,7 @@ TEST(LiveExecutorTest, PersonAtThePageFinishesTheJob) {
   }
   EXPECT_GT(mine, 0);
   // the board followed the whole episode
-  board.absorb(r.events.lines());
+  board.absorb(r.events);
   const Json state = Json::parse(board.stateJson());
   for (const auto& t : state["tasks"]) EXPECT_EQ(t["state"], "done") << t["task"];
 }
@@ -154,7 +158,7 @@ TEST(LiveExecutorTest, ReportedFailureCarriesTheReason) {
 TEST(LiveExecutorTest, KeepsThePace) {
   const auto job = paperJob();
   LiveBoard board(job, {});
-  auto inner = workcell::episode::ExecutorRegistry::global().make("nominal", {job, 0});
+  auto inner = workcell::episode::defaultRegistry().make("nominal", {job, 0});
   LiveExecutor live(job, std::move(inner), board, 20.0, 1000);
   const auto start = std::chrono::steady_clock::now();
   live.advanceTo(2.0);
@@ -176,7 +180,7 @@ TEST(LiveExecutorTest, PersonWhoNeverReportsMeetsTheTimeLimit) {
   spec.job = &job;
   spec.executor = "nominal";
   spec.time_limit = 30;
-  spec.wrap = [&](std::unique_ptr<workcell::episode::Executor> inner) -> std::unique_ptr<workcell::episode::Executor> {
+  spec.wrap = [&](std::unique_ptr<workcell::exec::Executor> inner) -> std::unique_ptr<workcell::exec::Executor> {
     return std::make_unique<LiveExecutor>(job, std::move(inner), board, 1000.0, spec.time_limit);
   };
   const auto r = workcell::episode::run(spec);
@@ -190,7 +194,7 @@ TEST(LiveExecutorTest, PersonWhoNeverReportsMeetsTheTimeLimit) {
 TEST(LiveExecutorTest, HaltedTaskLeavesThePage) {
   const auto job = paperJob();
   LiveBoard board(job, {"w4"});
-  auto inner = workcell::episode::ExecutorRegistry::global().make("nominal", {job, 0});
+  auto inner = workcell::episode::defaultRegistry().make("nominal", {job, 0});
   LiveExecutor live(job, std::move(inner), board, 100.0, 1000);
   ASSERT_FALSE(live.start("a2", "w4").has_value());
   EXPECT_EQ(Json::parse(board.stateJson())["waiting"].size(), 1U);
@@ -198,7 +202,7 @@ TEST(LiveExecutorTest, HaltedTaskLeavesThePage) {
   EXPECT_TRUE(Json::parse(board.stateJson())["waiting"].empty());
   EXPECT_EQ(board.report("a2", {}).value().status, 409);
   const auto p = live.progress("a2");
-  EXPECT_EQ(p.state, workcell::episode::TaskState::kFailed);
+  EXPECT_EQ(p.state, workcell::exec::TaskState::kFailed);
   EXPECT_EQ(p.reason, "halted");
 }
 

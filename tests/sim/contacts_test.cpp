@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "workcell/mujoco/compile.hpp"
+#include "../support/parsed_events.hpp"
 #include "workcell/sim/contact_monitor.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #include "workcell/sim/primitives.hpp"
@@ -115,7 +116,7 @@ TEST(ContactMonitorTest, SelfContactsHaveTheirOwnClass) {
 // them keeps the scene's own (implicit, 2 ms in the shipped workcell).
 TEST(PhysicsSettingsTest, TheJobsIntegratorAndTimestepAreSimulated) {
   const job::Job euler = kittingWith("physics: {integrator: euler, timestep: 0.001}\n");
-  EXPECT_EQ(euler.physics.integrator, "euler");
+  EXPECT_EQ(euler.physics.integrator, job::Integrator::kEuler);
   const PhysicsExecutor a(euler);
   EXPECT_EQ(a.model()->opt.integrator, mjINT_EULER);
   EXPECT_DOUBLE_EQ(a.model()->opt.timestep, 0.001);
@@ -123,7 +124,7 @@ TEST(PhysicsSettingsTest, TheJobsIntegratorAndTimestepAreSimulated) {
   EXPECT_EQ(b.model()->opt.integrator, mjINT_RK4);
   EXPECT_DOUBLE_EQ(b.model()->opt.timestep, 0.002);
   const job::Job none = job::parseJob(kittingText(), WORKCELL_JOBS_DIR "/kitting/job.yaml");
-  EXPECT_TRUE(none.physics.integrator.empty());
+  EXPECT_FALSE(none.physics.integrator.has_value());
   EXPECT_FALSE(none.physics.timestep);
   const PhysicsExecutor c(none);
   EXPECT_EQ(c.model()->opt.integrator, mjINT_IMPLICIT);
@@ -278,18 +279,18 @@ groups:
   PhysicsExecutor ex(job);
   ASSERT_FALSE(ex.start("reach_left", "left").has_value());
   ASSERT_FALSE(ex.start("reach_right", "right").has_value());
-  for (int k = 0; k < 2000 && (ex.progress("reach_left").state == episode::TaskState::kRunning ||
-                               ex.progress("reach_right").state == episode::TaskState::kRunning);
+  for (int k = 0; k < 2000 && (ex.progress("reach_left").state == exec::TaskState::kRunning ||
+                               ex.progress("reach_right").state == exec::TaskState::kRunning);
        ++k) {
     ex.advanceTo(ex.nextEventTime());
   }
-  EXPECT_EQ(ex.progress("reach_left").state, episode::TaskState::kSucceeded) << ex.progress("reach_left").reason;
-  EXPECT_EQ(ex.progress("reach_right").state, episode::TaskState::kSucceeded) << ex.progress("reach_right").reason;
+  EXPECT_EQ(ex.progress("reach_left").state, exec::TaskState::kSucceeded) << ex.progress("reach_left").reason;
+  EXPECT_EQ(ex.progress("reach_right").state, exec::TaskState::kSucceeded) << ex.progress("reach_right").reason;
   ex.advanceTo(ex.clock().now() + 3);  // both back home, out of the zone
-  episode::EventLog log;
+  exec::EventLog log;
   ex.takeEvents(log);
   std::vector<std::string> zone_events;
-  for (const auto& e : log.parsed()) {
+  for (const auto& e : test::parsedEvents(log)) {
     if (!e.contains("zone")) continue;
     EXPECT_EQ(e["zone"], "tray");
     zone_events.push_back(e["type"].get<std::string>() + " " + e["worker"].get<std::string>());
@@ -300,8 +301,8 @@ groups:
   const std::string second = first == "left" ? "right" : "left";
   EXPECT_EQ(zone_events, (std::vector<std::string>{"enter_zone " + first, "wait_zone " + second, "leave_zone " + first,
                                                    "enter_zone " + second, "leave_zone " + second}));
-  const episode::ExecutorFigures f = ex.figures();
-  for (const auto& c : f.contacts) {
+  const exec::ExecutorFigures f = ex.figures();
+  for (const auto& c : physicsFigures(f).contacts) {
     if (c.pair_class == "robot_robot") {
       EXPECT_EQ(c.steps, 0);
     }
@@ -392,13 +393,13 @@ groups:
   PhysicsExecutor ex(job);
   ASSERT_FALSE(ex.start("lean_in", "ana").has_value());
   ASSERT_FALSE(ex.start("reach", "left").has_value());
-  for (int k = 0; k < 5000 && ex.progress("reach").state == episode::TaskState::kRunning; ++k) ex.advanceTo(ex.nextEventTime());
-  ASSERT_EQ(ex.progress("lean_in").state, episode::TaskState::kSucceeded) << ex.progress("lean_in").reason;
-  ASSERT_EQ(ex.progress("reach").state, episode::TaskState::kSucceeded) << ex.progress("reach").reason;
-  episode::EventLog log;
+  for (int k = 0; k < 5000 && ex.progress("reach").state == exec::TaskState::kRunning; ++k) ex.advanceTo(ex.nextEventTime());
+  ASSERT_EQ(ex.progress("lean_in").state, exec::TaskState::kSucceeded) << ex.progress("lean_in").reason;
+  ASSERT_EQ(ex.progress("reach").state, exec::TaskState::kSucceeded) << ex.progress("reach").reason;
+  exec::EventLog log;
   ex.takeEvents(log);
   double stepped_back = -1, stopped = -1, resumed = -1;
-  for (const auto& e : log.parsed()) {
+  for (const auto& e : test::parsedEvents(log)) {
     const std::string type = e["type"];
     if (type == "step_back" && e["worker"] == "ana") stepped_back = e["t"];
     if (type == "stop" && stopped < 0) stopped = e["t"];
@@ -454,15 +455,16 @@ groups:
   const int ben = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "ben")];
   ASSERT_FALSE(ex.start("cross", "ana").has_value());
   double closest = 1e9;
-  for (int k = 0; k < 20000 && ex.progress("cross").state == episode::TaskState::kRunning; ++k) {
+  for (int k = 0; k < 20000 && ex.progress("cross").state == exec::TaskState::kRunning; ++k) {
     ex.advanceTo(ex.clock().now() + 0.002);
     const mjtNum* a = ex.data()->mocap_pos + 3 * ana;
     const mjtNum* b = ex.data()->mocap_pos + 3 * ben;
     closest = std::min(closest, std::hypot(a[0] - b[0], a[1] - b[1]));
   }
-  ASSERT_EQ(ex.progress("cross").state, episode::TaskState::kSucceeded) << ex.progress("cross").reason;
+  ASSERT_EQ(ex.progress("cross").state, exec::TaskState::kSucceeded) << ex.progress("cross").reason;
   EXPECT_GE(closest, 0.59);
-  for (const auto& c : ex.figures().contacts) {
+  const exec::ExecutorFigures figures = ex.figures();
+  for (const auto& c : physicsFigures(figures).contacts) {
     if (c.pair_class == "human_human") {
       EXPECT_EQ(c.steps, 0);
     }

@@ -1,5 +1,5 @@
 # human proxy tests (included from tests/sim/CMakeLists.txt)
 add_executable(workcell_human_tests ${CMAKE_CURRENT_LIST_DIR}/human_test.cpp)
-target_link_libraries(workcell_human_tests PRIVATE workcell::sim GTest::gtest_main GTest::gmock)
+target_link_libraries(workcell_human_tests PRIVATE workcell::sim workcell::episode GTest::gtest_main GTest::gmock)
 workcell_warnings(workcell_human_tests)
 gtest_discover_tests(workcell_human_tests DISCOVERY_TIMEOUT 60)

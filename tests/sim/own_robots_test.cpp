@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "workcell/report/event_json.hpp"
 #include "workcell/episode/run.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #include "../support/physics_registry.hpp"
@@ -19,7 +20,7 @@
 namespace workcell::sim {
 namespace {
 
-const episode::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
+const exec::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
 
 episode::RunResult runJob(const job::Job& job) {
   episode::RunSpec spec;
@@ -30,7 +31,7 @@ episode::RunResult runJob(const job::Job& job) {
 
 std::string eventsOf(const episode::RunResult& r) {
   std::ostringstream out;
-  r.events.write(out);
+  report::writeEventsJsonl(r.events, out);
   return out.str();
 }
 
@@ -48,9 +49,9 @@ TEST(OwnRobotsTest, ThirdPartyStyleArmsEachPickAndPlace) {
   const job::Job job = job::loadJob(WORKCELL_FIXTURES_DIR "/robots/byo-job");
   const auto first = runJob(job);
   ASSERT_TRUE(first.success) << first.failure();
-  EXPECT_EQ(first.figures.parts_expected, 2);
-  EXPECT_EQ(first.figures.parts_placed, 2);
-  EXPECT_EQ(first.figures.parts_lost, 0);
+  EXPECT_EQ(physicsFigures(first.figures).parts_expected, 2);
+  EXPECT_EQ(physicsFigures(first.figures).parts_placed, 2);
+  EXPECT_EQ(physicsFigures(first.figures).parts_lost, 0);
   EXPECT_EQ(workersOf(first), (std::map<std::string, std::string>{{"kit_box", "left"}, {"kit_cube", "right"}}));
   EXPECT_EQ(eventsOf(first), eventsOf(runJob(job)));
 
@@ -130,8 +131,8 @@ TEST(OwnRobotsTest, HingedUrdfHandPicksAndPlaces) {
   const auto r = runJob(job);
   std::filesystem::remove_all(dir);
   ASSERT_TRUE(r.success) << r.failure();
-  EXPECT_EQ(r.figures.parts_placed, 2);
-  EXPECT_EQ(r.figures.parts_lost, 0);
+  EXPECT_EQ(physicsFigures(r.figures).parts_placed, 2);
+  EXPECT_EQ(physicsFigures(r.figures).parts_lost, 0);
   EXPECT_EQ(workersOf(r), (std::map<std::string, std::string>{{"kit_box", "left"}, {"kit_cube", "right"}}));
 }
 
@@ -141,7 +142,7 @@ TEST(OwnRobotsTest, MjcfArmPicksAndPlaces) {
   const job::Job job = job::loadJob(WORKCELL_FIXTURES_DIR "/robots/mjcf-job");
   const auto r = runJob(job);
   ASSERT_TRUE(r.success) << r.failure();
-  EXPECT_EQ(r.figures.parts_placed, 2);
+  EXPECT_EQ(physicsFigures(r.figures).parts_placed, 2);
   EXPECT_EQ(workersOf(r), (std::map<std::string, std::string>{{"kit_box", "left"}, {"kit_cube", "right"}}));
   PhysicsExecutor executor(job);
   EXPECT_GE(mj_name2id(executor.model(), mjOBJ_JOINT, "left_joint7"), 0);
@@ -155,9 +156,9 @@ TEST(OwnRobotsTest, MixedArmsPlacesEveryPart) {
   ASSERT_FALSE(job.scene.empty());
   const auto r = runJob(job);
   ASSERT_TRUE(r.success) << r.failure();
-  EXPECT_GT(r.figures.parts_expected, 0);
-  EXPECT_EQ(r.figures.parts_placed, r.figures.parts_expected);
-  EXPECT_EQ(r.figures.parts_lost, 0);
+  EXPECT_GT(physicsFigures(r.figures).parts_expected, 0);
+  EXPECT_EQ(physicsFigures(r.figures).parts_placed, physicsFigures(r.figures).parts_expected);
+  EXPECT_EQ(physicsFigures(r.figures).parts_lost, 0);
   std::set<std::string> workers;
   for (const auto& t : r.tasks) workers.insert(t.worker);
   EXPECT_EQ(workers.size(), job.workers.size());
@@ -275,8 +276,8 @@ TEST(ReadyPoseTest, GivenReadyPoseIsWhereTheArmWaits) {
   EXPECT_NEAR(qpos("left_joint4"), -2.0, 1e-9);
   const episode::RunResult r = runJob(job);
   EXPECT_TRUE(r.success);
-  ASSERT_TRUE(r.figures.parts_placed);
-  EXPECT_EQ(*r.figures.parts_placed, 2);
+  ASSERT_TRUE(physicsFigures(r.figures).parts_placed);
+  EXPECT_EQ(*physicsFigures(r.figures).parts_placed, 2);
   fs::remove_all(dir);
 }
 
@@ -299,8 +300,8 @@ TEST(ReadyPoseTest, ArmWithFrictionlossSettles) {
   const episode::RunResult r = runJob(job);
   fs::remove_all(dir);
   EXPECT_TRUE(r.success) << (r.failures.empty() ? "" : r.failures.front().message);
-  ASSERT_TRUE(r.figures.parts_placed);
-  EXPECT_EQ(*r.figures.parts_placed, 2);
+  ASSERT_TRUE(physicsFigures(r.figures).parts_placed);
+  EXPECT_EQ(*physicsFigures(r.figures).parts_placed, 2);
 }
 
 }  // namespace

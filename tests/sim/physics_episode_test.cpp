@@ -8,7 +8,9 @@
 #include <set>
 #include <sstream>
 
+#include "workcell/report/event_json.hpp"
 #include "workcell/episode/run.hpp"
+#include "../support/parsed_events.hpp"
 #include "workcell/episode/timeline.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #include "../support/physics_registry.hpp"
@@ -17,7 +19,7 @@
 namespace workcell::sim {
 namespace {
 
-const episode::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
+const exec::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
 
 episode::RunResult runJob(const job::Job& job, const std::string& policy, std::uint64_t seed) {
   episode::RunSpec spec;
@@ -35,7 +37,7 @@ episode::RunResult runKitting() {
 
 std::string eventsOf(const episode::RunResult& r) {
   std::ostringstream out;
-  r.events.write(out);
+  report::writeEventsJsonl(r.events, out);
   return out.str();
 }
 
@@ -44,16 +46,16 @@ std::string eventsOf(const episode::RunResult& r) {
 TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
   const auto first = runKitting();
   ASSERT_TRUE(first.success) << first.failure();
-  EXPECT_EQ(first.figures.parts_expected, 4);
-  EXPECT_EQ(first.figures.parts_placed, 4);
-  EXPECT_EQ(first.figures.parts_lost, 0);
+  EXPECT_EQ(physicsFigures(first.figures).parts_expected, 4);
+  EXPECT_EQ(physicsFigures(first.figures).parts_placed, 4);
+  EXPECT_EQ(physicsFigures(first.figures).parts_lost, 0);
   EXPECT_EQ(first.executor, "physics");
   EXPECT_TRUE(first.figures.fault.empty()) << first.figures.fault;
   // the shared zones: one holder at a time, and the seconds each task waited for one
   std::map<std::string, double> waited;
   std::map<std::string, std::string> holder;
   int turns = 0;
-  for (const auto& e : first.events.parsed()) {
+  for (const auto& e : test::parsedEvents(first.events)) {
     const std::string type = e["type"];
     if (type == "enter_zone") {
       EXPECT_EQ(holder[e["zone"]], "") << "two workers in zone " << e["zone"] << " at t=" << e["t"];
@@ -75,7 +77,7 @@ TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
     EXPECT_NEAR(t.measured - waited[t.task], t.estimated, 0.2 * t.estimated) << t.task << " waited " << waited[t.task];
   }
   // full collisions: no robot went into another or into a fixture by 2 mm or more
-  for (const auto& c : first.figures.contacts) {
+  for (const auto& c : physicsFigures(first.figures).contacts) {
     if (c.pair_class == "robot_robot" || c.pair_class == "robot_fixture") {
       EXPECT_LT(c.max_penetration, 0.002) << c.pair_class;
     }
@@ -83,7 +85,7 @@ TEST(PhysicsEpisodeTest, KittingPlacesAllPartsDeterministically) {
   // both arms work, the allocation following who is closer, and the person does the human tasks
   EXPECT_EQ(workers, (std::set<std::string>{"left", "right", "ana"}));
   // the person walked round, picked the cap and set it down by the tray
-  for (const auto& p : first.figures.parts) {
+  for (const auto& p : physicsFigures(first.figures).parts) {
     if (p.part != "cap") continue;
     EXPECT_NEAR(p.position[0], 0.0, 0.03);
     EXPECT_NEAR(p.position[1], 0.12, 0.03);
@@ -134,9 +136,9 @@ TEST(PhysicsEpisodeTest, TwoPeopleAndTwoArmsShareTheTray) {
   const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting-2p");
   const auto r = runJob(job, "remaining", 0);
   ASSERT_TRUE(r.success) << r.failure();
-  EXPECT_EQ(r.figures.parts_placed, 4);
-  EXPECT_EQ(r.figures.parts_lost, 0);
-  for (const auto& c : r.figures.contacts) {
+  EXPECT_EQ(physicsFigures(r.figures).parts_placed, 4);
+  EXPECT_EQ(physicsFigures(r.figures).parts_lost, 0);
+  for (const auto& c : physicsFigures(r.figures).contacts) {
     if (c.pair_class == "robot_robot" || c.pair_class == "robot_fixture") {
       EXPECT_LT(c.max_penetration, 0.002) << c.pair_class;
     }
@@ -146,7 +148,7 @@ TEST(PhysicsEpisodeTest, TwoPeopleAndTwoArmsShareTheTray) {
   }
   std::set<std::string> stepped_back, workers;
   int waits = 0;
-  for (const auto& e : r.events.parsed()) {
+  for (const auto& e : test::parsedEvents(r.events)) {
     if (e["type"] == "step_back") stepped_back.insert(e["worker"].get<std::string>());
     if (e["type"] == "wait_zone") ++waits;
   }
@@ -166,15 +168,15 @@ TEST(PhysicsEpisodeTest, InstabilityFailsTheRunningTask) {
   executor.data()->qvel[0] = std::nan("");
   executor.advanceTo(0.2);
   const auto p = executor.progress("stage_box");
-  EXPECT_EQ(p.state, episode::TaskState::kFailed);
+  EXPECT_EQ(p.state, exec::TaskState::kFailed);
   EXPECT_THAT(p.reason, ::testing::HasSubstr("unstable"));
   EXPECT_THAT(executor.fault(), ::testing::HasSubstr("unstable"));
   EXPECT_EQ(executor.figures().fault, executor.fault());
   // MuJoCo's own warning reaches the episode's log (and no MUJOCO_LOG.TXT)
-  episode::EventLog log;
+  exec::EventLog log;
   executor.takeEvents(log);
   std::ostringstream text;
-  log.write(text);
+  report::writeEventsJsonl(log, text);
   EXPECT_THAT(text.str(), ::testing::HasSubstr("\"type\":\"mujoco_warning\""));
   EXPECT_THAT(text.str(), ::testing::HasSubstr("QVEL"));
 }
@@ -195,7 +197,7 @@ TEST(PhysicsEpisodeTest, ContactBufferOverflowIsAReportedFailure) {
   EXPECT_THAT(executor.fault(), ::testing::HasSubstr("contact buffer"));
   EXPECT_THAT(executor.fault(), ::testing::HasSubstr("nconmax = " + std::to_string(executor.model()->nconmax)));
   const auto p = executor.progress("stage_box");
-  EXPECT_EQ(p.state, episode::TaskState::kFailed);
+  EXPECT_EQ(p.state, exec::TaskState::kFailed);
   EXPECT_THAT(p.reason, ::testing::HasSubstr("contact buffer"));
 }
 
@@ -218,8 +220,8 @@ namespace {
 // runs one task to its end on a fresh executor; its measured duration
 double runTask(PhysicsExecutor& ex, const std::string& task, const std::string& worker) {
   EXPECT_FALSE(ex.start(task, worker).has_value());
-  while (ex.progress(task).state == episode::TaskState::kRunning) ex.advanceTo(ex.nextEventTime());
-  EXPECT_EQ(ex.progress(task).state, episode::TaskState::kSucceeded) << ex.progress(task).reason;
+  while (ex.progress(task).state == exec::TaskState::kRunning) ex.advanceTo(ex.nextEventTime());
+  EXPECT_EQ(ex.progress(task).state, exec::TaskState::kSucceeded) << ex.progress(task).reason;
   return ex.progress(task).measured;
 }
 
@@ -237,10 +239,10 @@ TEST(SeparationTest, ArmSlowsStopsAndResumes) {
   });
   const double slowed = runTask(shared, "stage_box", "left");
   EXPECT_GT(slowed, free_run + 0.5);
-  episode::EventLog log;
+  exec::EventLog log;
   shared.takeEvents(log);
   std::vector<std::string> types;
-  for (const auto& e : log.parsed()) {
+  for (const auto& e : test::parsedEvents(log)) {
     // the speed changes; the shared zones the arm went through log events of their own
     if (e.contains("speed")) types.push_back(e["type"]);
   }
@@ -277,8 +279,8 @@ TEST(PhysicsEpisodeTest, EveryPolicyPlacesAllPartsAndSeedsVaryThePerson) {
   for (const char* policy : {"none", "binary", "remaining"}) {
     const auto r = runJob(job, policy, seed++);
     ASSERT_TRUE(r.success) << policy << ": " << r.failure();
-    EXPECT_EQ(r.figures.parts_placed, 4) << policy;
-    EXPECT_EQ(r.figures.parts_lost, 0) << policy;
+    EXPECT_EQ(physicsFigures(r.figures).parts_placed, 4) << policy;
+    EXPECT_EQ(physicsFigures(r.figures).parts_lost, 0) << policy;
     for (const auto& t : r.tasks) {
       if (t.task == "place_cap") cap_times.insert(t.measured);
     }
@@ -308,10 +310,10 @@ TEST(SeparationTest, ProxyApproachingSlowsTheArm) {
   PhysicsExecutor shared(job);
   ASSERT_FALSE(shared.start("visit", "ana").has_value());
   const double slowed = runTask(shared, "stage_box", "left");
-  episode::EventLog log;
+  exec::EventLog log;
   shared.takeEvents(log);
   std::set<std::string> types;
-  for (const auto& e : log.parsed()) types.insert(e["type"].get<std::string>());
+  for (const auto& e : test::parsedEvents(log)) types.insert(e["type"].get<std::string>());
   EXPECT_TRUE(types.count("slowdown") == 1 || types.count("stop") == 1);
   EXPECT_EQ(types.count("resume"), 1u);
   EXPECT_GT(slowed, free_run + 0.2);

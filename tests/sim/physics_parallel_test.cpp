@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "workcell/report/event_json.hpp"
 #include "workcell/episode/run.hpp"
 #include "workcell/sim/physics_executor.hpp"
 #include "../support/physics_registry.hpp"
@@ -24,7 +25,7 @@
 namespace workcell::sim {
 namespace {
 
-const episode::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
+const exec::ExecutorRegistry& registry() { return workcell::testing::physicsRegistry(); }
 
 const job::Job& kitting() {
   static const job::Job job = job::loadJob(WORKCELL_JOBS_DIR "/kitting");
@@ -55,7 +56,7 @@ std::string kittingEvents(std::uint64_t seed) {
   const episode::RunResult r = episode::run(spec, registry());
   if (!r.success) throw std::runtime_error("seed " + std::to_string(seed) + ": " + r.failure());
   std::ostringstream out;
-  r.events.write(out);
+  report::writeEventsJsonl(r.events, out);
   return out.str();
 }
 
@@ -136,7 +137,7 @@ TEST(SceneCacheTest, CarryingAPartChangesOnlyTheEpisodesOwnModel) {
   };
   ASSERT_EQ(activeWelds(carrying.model()), 0);
   ASSERT_FALSE(carrying.start("place_cap", "ana").has_value());
-  while (activeWelds(carrying.model()) == 0 && carrying.progress("place_cap").state == episode::TaskState::kRunning) {
+  while (activeWelds(carrying.model()) == 0 && carrying.progress("place_cap").state == exec::TaskState::kRunning) {
     carrying.advanceTo(carrying.nextEventTime());
   }
   ASSERT_EQ(activeWelds(carrying.model()), 1) << carrying.progress("place_cap").reason;

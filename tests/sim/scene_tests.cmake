@@ -1,6 +1,6 @@
 # scene / urdf converter tests (included from tests/sim/CMakeLists.txt)
 add_executable(workcell_scene_tests ${CMAKE_CURRENT_LIST_DIR}/scene_test.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_check_test.cpp)
-target_link_libraries(workcell_scene_tests PRIVATE workcell::sim GTest::gtest_main)
+target_link_libraries(workcell_scene_tests PRIVATE workcell::sim workcell::episode GTest::gtest_main)
 target_compile_definitions(workcell_scene_tests PRIVATE WORKCELL_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
 workcell_warnings(workcell_scene_tests)
 gtest_discover_tests(workcell_scene_tests DISCOVERY_TIMEOUT 60)

@@ -7,9 +7,9 @@
 namespace workcell::testing {
 
 /// One registry for the test process with the physics executor registered.
-inline const episode::ExecutorRegistry& physicsRegistry() {
-  static const episode::ExecutorRegistry r = [] {
-    episode::ExecutorRegistry out;
+inline const exec::ExecutorRegistry& physicsRegistry() {
+  static const exec::ExecutorRegistry r = [] {
+    exec::ExecutorRegistry out;
     sim::registerPhysicsExecutor(out);
     return out;
   }();

@@ -54,4 +54,24 @@ std::unique_ptr<AvailabilityPolicy> makeAvailabilityPolicy(std::string_view name
 /// The names makeAvailabilityPolicy accepts, in a stable order: none, binary, remaining, wait, greedy.
 std::vector<std::string> availabilityPolicyNames();
 
+/// An availability policy chosen for an episode, resolved when it is chosen: an unknown name is an
+/// error where it is given (std::invalid_argument naming --policy and the names there are), and the
+/// episode never parses it again. Copies share the one policy object, which is immutable.
+class PolicyChoice {
+ public:
+  /// "remaining", the method's default.
+  PolicyChoice();
+  /// The policy of this name (see availabilityPolicyNames()).
+  PolicyChoice(std::string_view name);  // NOLINT(google-explicit-constructor): a name is a choice
+  PolicyChoice(const std::string& name) : PolicyChoice(std::string_view(name)) {}  // NOLINT
+  PolicyChoice(const char* name) : PolicyChoice(std::string_view(name)) {}         // NOLINT
+  /// A policy of the caller's own.
+  explicit PolicyChoice(std::shared_ptr<const AvailabilityPolicy> policy);
+  const AvailabilityPolicy& policy() const { return *policy_; }
+  std::string name() const { return std::string(policy_->name()); }
+
+ private:
+  std::shared_ptr<const AvailabilityPolicy> policy_;
+};
+
 }  // namespace workcell::alloc

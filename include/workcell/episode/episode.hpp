@@ -12,25 +12,12 @@
 #include "workcell/alloc/solver.hpp"
 #include "workcell/bt/tree_document.hpp"
 #include "workcell/episode/episode_context.hpp"
-#include "workcell/episode/event_log.hpp"
-#include "workcell/episode/executor.hpp"
+#include "workcell/exec/event.hpp"
+#include "workcell/episode/run_spec.hpp"
+#include "workcell/exec/executor.hpp"
 #include "workcell/job/job.hpp"
 
 namespace workcell::episode {
-
-/// How to run an episode.
-struct EpisodeOptions {
-  std::string policy = "remaining";  // none | binary | remaining
-  alloc::SolverChoice solver = alloc::SolverChoice::kAuto;
-  std::uint64_t seed = 0;
-  std::string executor = "nominal";
-  /// Called with the simulation time each time it advances (progress display; it must not change anything).
-  std::function<void(double)> on_advance;
-  /// Simulated seconds after which the episode fails (0: no limit).
-  double time_limit = 0;
-  /// When it becomes true, run() stops and throws Interrupted.
-  const std::atomic<bool>* cancel = nullptr;
-};
 
 struct RunResult;
 
@@ -42,9 +29,11 @@ void checkJobTree(const job::Job& job, const bt::TreeDocument& tree);
 /// run() ticks it to its end in simulated time, result() assembles the results.
 class Episode {
  public:
-  /// With no executor, the one options.executor names is made (the episode library knows "nominal").
-  Episode(const job::Job& job, const bt::TreeDocument& tree, const EpisodeOptions& options,
-          std::unique_ptr<Executor> executor = nullptr);
+  /// Runs the tree with the spec's policy, solver, seed, time limit, progress callback and cancel flag
+  /// (its job, tree, recorder, observers and wrap are run()'s business). With no executor, a nominal one
+  /// is made; then the spec must name "nominal" or "auto".
+  Episode(const job::Job& job, const bt::TreeDocument& tree, const RunSpec& spec,
+          std::unique_ptr<exec::Executor> executor = nullptr);
   ~Episode();
   Episode(const Episode&) = delete;
   Episode& operator=(const Episode&) = delete;
@@ -53,7 +42,7 @@ class Episode {
   /// The typed result; call once, after run().
   RunResult result();
   /// The executor the episode runs on.
-  Executor& executor();
+  exec::Executor& executor();
 
  private:
   struct State;

@@ -9,8 +9,8 @@
 #include "workcell/alloc/availability_policy.hpp"
 #include "workcell/alloc/solver.hpp"
 #include "workcell/bt/blackboard.hpp"
-#include "workcell/episode/event_log.hpp"
-#include "workcell/episode/executor.hpp"
+#include "workcell/exec/event.hpp"
+#include "workcell/exec/executor.hpp"
 #include "workcell/episode/worker_board.hpp"
 #include "workcell/job/job.hpp"
 
@@ -60,15 +60,15 @@ struct GroupRecord {
 /// event log, each worker's availability (one blackboard entry per worker) and the records.
 class EpisodeContext {
  public:
-  EpisodeContext(const job::Job& job, Executor& executor, const alloc::AvailabilityPolicy& policy,
+  EpisodeContext(const job::Job& job, exec::Executor& executor, const alloc::AvailabilityPolicy& policy,
                  alloc::SolverChoice solver);
 
   const job::Job& job() const { return job_; }
-  Executor& executor() { return executor_; }
+  exec::Executor& executor() { return executor_; }
   const alloc::AvailabilityPolicy& policy() const { return policy_; }
   alloc::SolverChoice solver() const { return solver_; }
-  EventLog& events() { return events_; }
-  const EventLog& events() const { return events_; }
+  exec::EventLog& events() { return events_; }
+  const exec::EventLog& events() const { return events_; }
   double now() const { return executor_.clock().now(); }
 
   /// Who is busy with what; it shows each worker's state as the root blackboard entry busy_<worker>.
@@ -100,7 +100,7 @@ class EpisodeContext {
   /// Starts a task through the executor and marks the worker busy; an error message when it cannot.
   std::optional<std::string> startTask(const std::string& task, const std::string& worker, const std::string& node);
   /// Records the end of a task and frees its worker.
-  void endTask(const std::string& task, const TaskProgress& progress);
+  void endTask(const std::string& task, const exec::TaskProgress& progress);
   /// The task a busy worker is doing ("" when free).
   const std::string& currentTask(const std::string& worker) const { return board_.currentTask(worker); }
 
@@ -127,12 +127,12 @@ class EpisodeContext {
   std::map<std::string, std::string> group_of_task;
 
  private:
-  TaskOutcome outcomeOf(const TaskProgress& progress) const;
+  TaskOutcome outcomeOf(const exec::TaskProgress& progress) const;
   const job::Job& job_;
-  Executor& executor_;
+  exec::Executor& executor_;
   const alloc::AvailabilityPolicy& policy_;
   alloc::SolverChoice solver_;
-  EventLog events_;
+  exec::EventLog events_;
   WorkerBoard board_;
   std::unordered_map<std::string, std::size_t> task_index_;
   // the job's per-pair maps read once into task-major tables, so that an allocation indexes

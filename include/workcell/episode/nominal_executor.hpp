@@ -9,27 +9,16 @@
 #include <unordered_map>
 #include <vector>
 
-#include "workcell/episode/executor.hpp"
+#include "workcell/exec/executor.hpp"
+#include "workcell/exec/human_pace.hpp"
 #include "workcell/job/job.hpp"
 
 namespace workcell::episode {
 
-/// A standard normal draw that is a function of (seed, task, worker, repetition) alone, never of the order
-/// in which draws are made: common random numbers, so that under one seed every policy sees the same
-/// person take the same time for the same task. Computed from a SplitMix64 hash of its arguments and a
-/// Box-Muller transform, so it is the same on every platform.
-double humanNormal(std::uint64_t seed, std::string_view task, std::string_view worker, int repetition);
-
-/// How much longer than nominal a person takes for a task: a lognormal factor of median 1 (the task's
-/// spread, else the worker's; exp(spread x humanNormal(...))), times 1 + fatigue x hours already worked,
-/// times n^-learning for the n-th repetition (1-based) of this task by this worker.
-double humanPace(const job::Worker& worker, const job::Task& task, std::uint64_t seed, double worked_seconds,
-                 int repetition);
-
 /// Runs each task for its nominal duration from the job, jumping from event to event; the fast mode for
 /// large studies. Robots take exactly the nominal time; a human takes it times humanPace() of the
 /// episode's seed, so the same seed gives the same durations, whatever the policy.
-class NominalExecutor final : public Executor {
+class NominalExecutor final : public exec::Executor {
  public:
   /// Every worker takes exactly the nominal time.
   explicit NominalExecutor(const job::Job& job);
@@ -42,7 +31,7 @@ class NominalExecutor final : public Executor {
   const bt::Clock& clock() const override { return clock_; }
   double estimate(const std::string& task, const std::string& worker) const override;
   std::optional<std::string> start(const std::string& task, const std::string& worker) override;
-  TaskProgress progress(const std::string& task) const override;
+  exec::TaskProgress progress(const std::string& task) const override;
   void halt(const std::string& task) override;
   double nextEventTime() const override;
   void advanceTo(double t) override;
@@ -83,9 +72,8 @@ class NominalExecutor final : public Executor {
   // and past entries are dropped when they reach the top
   mutable std::priority_queue<End, std::vector<End>, std::greater<End>> ends_;
   std::uint64_t starts_ = 0;
-  std::optional<std::uint64_t> seed_;  // none: people take the nominal time
+  std::optional<exec::HumanPace> pace_;  // none: people take the nominal time
   std::vector<double> worked_;  // seconds each worker (job order) has worked so far
-  std::map<std::pair<std::string, std::string>, int> repetitions_;  // (worker, task) -> times done
 };
 
 }  // namespace workcell::episode

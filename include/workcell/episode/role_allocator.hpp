@@ -44,6 +44,8 @@ class RoleAllocator : public bt::ControlNode {
   // for each worker of the job, why it cannot do task: not capable, or the executor's reason
   std::string whyNobody(const std::string& task) const;
   // builds problem_ for the children `tasks` with these budget limits
+  void applySolution(const alloc::Problem& problem, const alloc::Solution& solution, const std::vector<int>& pending,
+                     const std::vector<alloc::WorkerAvailability>& availability, exec::Allocated& e);
   void buildProblem(const std::vector<int>& tasks, const std::vector<double>& limits);
   // sets availability_ from the worker board and the executor's observed progress
   void updateAvailability();

@@ -64,7 +64,7 @@ struct SweepSpec {
 /// ascending without repeats, an executor the registry has for each job, threads >= 1, a valid shard,
 /// and each job's tree against the job. Throws std::invalid_argument (job::JobError, bt::ParseError for a
 /// job's own files) naming the option or file.
-void checkSweep(const SweepSpec& spec, const ExecutorRegistry& registry = ExecutorRegistry::global());
+void checkSweep(const SweepSpec& spec, const exec::ExecutorRegistry& registry = defaultRegistry());
 
 /// This shard's episodes, in row order.
 std::vector<SweepKey> sweepKeys(const SweepSpec& spec);
@@ -78,7 +78,7 @@ SweepRow sweepRow(const RunResult& result, double optimum);
 /// and is rethrown here. The episode's events are not kept: a sweep's memory does not grow with its size.
 void runSweep(const SweepSpec& spec, const std::vector<SweepKey>& todo,
               const std::function<void(const SweepKey&, SweepRow)>& on_row,
-              const ExecutorRegistry& registry = ExecutorRegistry::global());
+              const exec::ExecutorRegistry& registry = defaultRegistry());
 
 /// Seeds written as a list: "1-200", "1,5,9", "1-10,20-30"; ascending after sorting, no repeats. Throws
 /// std::invalid_argument naming --seeds.

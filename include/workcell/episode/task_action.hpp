@@ -22,7 +22,7 @@ class TaskAction : public bt::StatefulActionNode {
   void onHalted() override;
 
  private:
-  bt::NodeStatus finish(const TaskProgress& p);
+  bt::NodeStatus finish(const exec::TaskProgress& p);
   EpisodeContext* ctx_;
   job::WorkerKind kind_;
   std::string task_;

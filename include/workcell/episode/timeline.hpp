@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "workcell/episode/episode_context.hpp"
-#include "workcell/episode/event_log.hpp"
+#include "workcell/exec/event.hpp"
 
 namespace workcell::episode {
 
@@ -36,6 +36,6 @@ struct TaskInterval {
 /// resume or the task's end, whichever comes first; a zone wait from wait_zone to enter_zone; a worker
 /// wait from the first allocation that left the task waiting for its busy worker to the task's start.
 /// In start order.
-std::vector<TaskInterval> taskIntervals(const EventLog& events, const std::vector<TaskRecord>& tasks);
+std::vector<TaskInterval> taskIntervals(const exec::EventLog& events, const std::vector<TaskRecord>& tasks);
 
 }  // namespace workcell::episode

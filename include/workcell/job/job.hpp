@@ -194,9 +194,18 @@ struct Budget {
   std::map<std::pair<std::string, std::string>, double> usage;  // (worker, task) -> amount
 };
 
+/// MuJoCo's integrator, as `physics.integrator` names it: euler, implicit or rk4.
+enum class Integrator { kEuler, kImplicit, kRk4 };
+std::string_view toString(Integrator integrator);
+
+/// Where robot costs c_ij come from (`costs:`): kJob, the job's cost and duration tables; kEstimate, the
+/// physics executor's planned duration of the task's primitives.
+enum class CostSource { kJob, kEstimate };
+std::string_view toString(CostSource costs);
+
 /// How the physics workcell steps (`physics:`); an unset field keeps the scene's own <option>.
 struct Physics {
-  std::string integrator;           ///< "euler", "implicit" or "rk4"; empty: the scene's
+  std::optional<Integrator> integrator;  ///< unset: the scene's
   std::optional<double> timestep;   ///< seconds per step; unset: the scene's
 };
 
@@ -212,9 +221,8 @@ struct Job {
   std::vector<Budget> budgets;
   /// The parts of the physics workcell (empty for jobs run only nominally).
   std::vector<Part> parts;
-  /// Where robot costs c_ij come from: "job" (the cost/duration tables) or "estimate" (the physics
-  /// executor's planned duration of the task's primitives).
-  std::string costs = "job";
+  /// Where robot costs c_ij come from (`costs:`).
+  CostSource costs = CostSource::kJob;
   /// Speed and separation monitoring: full robot speed at or beyond protective metres from a person,
   /// stopped at or within minimum metres.
   double separation_protective = 1.0;

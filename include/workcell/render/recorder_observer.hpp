@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "workcell/episode/run.hpp"
+#include "workcell/exec/registry.hpp"
 
 namespace workcell::render {
 
@@ -12,7 +12,7 @@ namespace workcell::render {
 /// (mujoco::SceneSource), and at the end DIR/contact.png (writeContactSheet). Camera "auto" is
 /// autoCamera() of the episode's start state. A bad camera, size or video setting is
 /// std::invalid_argument, before any step.
-void registerFrameRecorder(episode::ExecutorRegistry& registry);
+void registerFrameRecorder(exec::ExecutorRegistry& registry);
 
 /// The full overlay: "t = 12.34 s", then the activity lines ("left: kit_box"), one per worker, with
 /// no newline at the end.

@@ -39,8 +39,8 @@ class LiveBoard {
 
   // the episode's side
   void setTime(double t);
-  /// The episode's whole event log so far; lines not seen before are taken into the task table.
-  void absorb(const std::vector<std::string>& lines);
+  /// The episode's whole event log so far; events not seen before are taken into the task table.
+  void absorb(const exec::EventLog& log);
   /// A task started now (the event line confirms it at the next step).
   void noteStart(const std::string& task, const std::string& worker, double t, double estimated);
   /// A task given to a person at the browser; it waits for their report.
@@ -89,7 +89,7 @@ class LiveBoard {
     double nominal = 0;
     std::optional<HumanReport> report;
   };
-  void absorbLine(const std::string& line);
+  void absorbEvent(const exec::Event& e);
   bool reportPending() const;  // with the lock held
 
   const job::Job& job_;
@@ -100,7 +100,8 @@ class LiveBoard {
   std::string status_ = "running";
   double makespan_ = 0;
   std::string reason_;
-  std::vector<std::string> events_;
+  std::vector<exec::Event> events_;
+  std::vector<std::string> lines_;  // the same events as events.jsonl writes them
   std::vector<std::string> task_order_;  // job order
   std::map<std::string, Row> rows_;
   std::map<std::string, Waiting> waiting_;

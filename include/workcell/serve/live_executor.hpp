@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "workcell/episode/executor.hpp"
+#include "workcell/exec/person_in_the_loop.hpp"
 #include "workcell/job/job.hpp"
 #include "workcell/serve/live_board.hpp"
 
@@ -25,52 +25,30 @@ namespace workcell::serve {
 ///   report cuts the wait for the next event short);
 /// - the board gets the time as it passes and the episode's new event lines.
 /// Every other task is left to the wrapped executor.
-class LiveExecutor final : public episode::Executor {
+class LiveExecutor final : public exec::PersonInTheLoop {
  public:
   /// time_limit: the episode's (no step goes past it); cancel: stops a wait at once when it becomes true.
-  LiveExecutor(const job::Job& job, std::unique_ptr<episode::Executor> inner, LiveBoard& board, double speed,
+  LiveExecutor(const job::Job& job, std::unique_ptr<exec::Executor> inner, LiveBoard& board, double speed,
                double time_limit, const std::atomic<bool>* cancel = nullptr);
-  std::string_view name() const override { return inner_->name(); }
-  const bt::Clock& clock() const override { return clock_; }
-  double estimate(const std::string& task, const std::string& worker) const override;
-  std::string cannotDo(const std::string& task, const std::string& worker) const override;
-  std::optional<std::string> start(const std::string& task, const std::string& worker) override;
-  episode::TaskProgress progress(const std::string& task) const override;
-  void halt(const std::string& task) override;
   double nextEventTime() const override;
   void advanceTo(double t) override;
-  void takeEvents(episode::EventLog& log) override;
-  episode::ExecutorFigures figures() const override { return inner_->figures(); }
-  std::string fault() const override { return inner_->fault(); }
-  /// The wrapped executor.
-  episode::Executor& inner() { return *inner_; }
+  void takeEvents(exec::EventLog& log) override;
 
  private:
-  struct PersonTask {
-    std::string worker;
-    double start = 0;
-    double nominal = 0;
-    std::optional<double> end;
-    bool failed = false;
-    bool announced = false;  // its end has been offered once as an event time
-    std::string reason;
-  };
+  bool playedByPerson(const std::string& worker) const override;
+  void innerStarted(const std::string& task, const std::string& worker) override;
+  std::optional<std::string> tell(const std::string& task, const PersonTask& p, const job::Task& t) override;
+  void halted(const std::string& task) override;
   // takes the reports that came in since the last look; true when one did
   bool collectReports() const;
-  // a person at the page has a task they have not reported yet
-  bool personBusy() const;
   // the simulated time the wall clock stands for now
   double paceTime() const;
 
-  const job::Job& job_;
-  std::unique_ptr<episode::Executor> inner_;
   LiveBoard& board_;
   double speed_;
   double time_limit_;
   const std::atomic<bool>* cancel_;
-  const episode::EventLog* log_ = nullptr;  // the episode's, known from the first takeEvents
-  bt::ManualClock clock_;
-  mutable std::map<std::string, PersonTask> people_tasks_;
+  const exec::EventLog* log_ = nullptr;  // the episode's, known from the first takeEvents
   std::optional<std::chrono::steady_clock::time_point> wall_start_;
 };
 

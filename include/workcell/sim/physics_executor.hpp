@@ -1,12 +1,16 @@
 #pragma once
 
+#include <array>
 #include <functional>
+#include <optional>
+#include <vector>
 #include <map>
 #include <random>
 #include <memory>
 #include <string>
 
-#include "workcell/episode/executor.hpp"
+#include "workcell/exec/executor.hpp"
+#include "workcell/exec/human_pace.hpp"
 #include "workcell/mujoco/faults.hpp"
 #include "workcell/mujoco/scene_source.hpp"
 #include "workcell/job/job.hpp"
@@ -20,6 +24,38 @@
 #include "workcell/sim/separation.hpp"
 
 namespace workcell::sim {
+
+/// Where a part of the physics workcell ended.
+struct PartOutcome {
+  std::string part;
+  std::string slot;  // the slot it was meant for ("" for none)
+  bool placed = false;
+  std::array<double, 3> position{};
+};
+
+/// What the physics executor measured of an episode, beyond the task times.
+struct PhysicsFigures final : exec::FiguresExtension {
+  std::optional<int> parts_placed;
+  std::optional<int> parts_expected;
+  std::optional<int> parts_lost;  // fell off the table, or ended outside every slot
+  std::vector<PartOutcome> parts;
+  long physics_steps = 0;
+  /// Contacts per class of pair ("robot_robot", "robot_fixture", "robot_human", "human_human",
+  /// "part_fixture", "robot_self"): the deepest penetration [m] and the steps with such a contact.
+  struct Contacts {
+    std::string pair_class;
+    double max_penetration = 0;
+    long steps = 0;
+    std::optional<long> steps_while_moving;  // robot_human: steps at which the robot ran a task
+  };
+  std::vector<Contacts> contacts;
+
+  void write(exec::FigureWriter& out) const override;
+  std::vector<std::string> summaryLines() const override;
+};
+
+/// The physics figures of an episode's result; throws std::logic_error when its executor gave none.
+const PhysicsFigures& physicsFigures(const exec::ExecutorFigures& figures);
 
 /// Settings of the physics executor.
 /// The robot a job's worker asks for (job.yaml `model:` and `packages:`); the shipped arm without a model.
@@ -54,7 +90,7 @@ struct PhysicsOptions {
 /// arm's primitives in parallel, and lets the tree tick at a fixed rate in simulation time. Durations are
 /// what the physics took. Any MuJoCo instability warning fails the running tasks with a clear message,
 /// instead of going on from the state MuJoCo silently reset.
-class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSource {
+class PhysicsExecutor final : public exec::Executor, public mujoco::SceneSource {
  public:
   /// Checks the job against the workcell first (job::JobError at the job.yaml line: mounts, part kinds,
   /// names, slots, targets), then builds it (its robots at their mounts, its parts, its people): the
@@ -69,12 +105,12 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   double estimate(const std::string& task, const std::string& worker) const override;
   std::string cannotDo(const std::string& task, const std::string& worker) const override;
   std::optional<std::string> start(const std::string& task, const std::string& worker) override;
-  episode::TaskProgress progress(const std::string& task) const override;
+  exec::TaskProgress progress(const std::string& task) const override;
   void halt(const std::string& task) override;
   double nextEventTime() const override;
   void advanceTo(double t) override;
   /// Parts placed, expected and lost, where each part ended, and the physics steps taken.
-  episode::ExecutorFigures figures() const override;
+  exec::ExecutorFigures figures() const override;
   /// The first fault of the simulation (a buffer overflow, an instability, a MuJoCo error), as a sentence.
   std::string fault() const override { return fault_; }
 
@@ -92,7 +128,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   void setHumanPoints(HumanPoints points) { human_points_ = std::move(points); }
   /// The distances of speed and separation monitoring.
   void setSeparation(SeparationMonitor monitor) { monitor_ = monitor; }
-  void takeEvents(episode::EventLog& log) override;
+  void takeEvents(exec::EventLog& log) override;
   /// What each worker is doing now, one line per worker ("left: kit_box"), for overlays.
   std::string activity() const override;
 
@@ -113,7 +149,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
     double expected = 0;
     std::unique_ptr<PrimitiveRunner> runner;
     std::unique_ptr<human::HumanSkillRunner> human;
-    episode::TaskState state = episode::TaskState::kRunning;
+    exec::TaskState state = exec::TaskState::kRunning;
     double end = 0;
     std::string reason;
     bool timed_out = false;  // failed on a time limit (its motion's, a zone wait's, a stop's)
@@ -122,7 +158,19 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   // the planned duration of the task's primitives from the ready pose (cached), NaN when it cannot be
   // planned; a person's nominal time
   double plannedDuration(const std::string& task, const std::string& worker) const;
+  // the steps of the constructor
+  std::shared_ptr<const SharedScene> compileScene(const job::Job& job, const SceneSpec& spec) const;
+  void setUpMonitors(const SceneSpec& spec, const SharedScene& scene);
+  void findZones();
+  // one physics step: the arms, the zones, the people, mj_step, the contacts; then the clock and the
+  // observers
   void stepOnce();
+  void stepIdleArm(const std::string& name, robot::Arm& arm, const PrimitiveWorld& w, const std::vector<Capsule>& people);
+  void stepArmTask(const std::string& name, robot::Arm& arm, const PrimitiveWorld& w, const std::vector<Capsule>& people,
+                   std::map<std::string, std::string>::iterator busy);
+  void stepPeople();
+  std::optional<mujoco::SimFault> stepPhysics();
+  void measurePeopleOverlap();
   // ends the episode: the running tasks fail with why, and nothing more is simulated
   void fail(const std::string& why);
 
@@ -136,7 +184,7 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::map<std::string, std::unique_ptr<robot::Arm>> arms_;    // by worker name
   std::map<std::string, std::unique_ptr<human::HumanProxy>> humans_;  // by worker name
   std::map<std::string, double> worked_;                       // seconds each person has worked
-  std::map<std::pair<std::string, std::string>, int> repetitions_;
+  exec::HumanPace pace_;                                       // the people's pace, from the seed
   std::map<std::string, Eigen::VectorXd> home_;         // each arm's starting joint angles
   std::map<std::string, std::string> busy_;             // worker -> running task
   std::map<std::string, Running> tasks_;
@@ -176,20 +224,11 @@ class PhysicsExecutor final : public episode::Executor, public mujoco::SceneSour
   std::vector<std::string> arm_order_;  // the arms in ContactMonitor's order
   std::vector<bool> moving_;            // per arm of arm_order_: running a task this step
   std::unique_ptr<ContactMonitor> contacts_;
-  // per arm: the speed scale last reported (1 full, 0 stopped), and what is waiting to be logged
+  // per arm: the speed scale last reported (1 full, 0 stopped)
   std::map<std::string, double> reported_scale_;
-  // what happened since the last takeEvents, in time order: speed changes near a person ("slowdown",
-  // "stop", "resume") and the shared zones' "wait_zone", "enter_zone" and "leave_zone"
-  struct PendingEvent {
-    double t = 0;
-    std::string type, worker, task;
-    double scale = 0, distance = 0;  // speed changes
-    std::string human_geom, robot_geom;  // speed changes: the closest pair
-    std::string zone, holder;        // zones: the zone, and who holds it (wait_zone)
-    double waited = 0;               // enter_zone: seconds waited for it
-  };
-  static PendingEvent pendingEvent(double t, std::string type, std::string worker, std::string task);
-  std::vector<PendingEvent> pending_;
+  // what happened since the last takeEvents, in time order: speed changes near a person, the shared
+  // zones' waits, entries and exits, and people stepping back
+  std::vector<exec::Event> pending_;
 
   // a shared zone: a box site "zone_NAME" of the scene, held by one worker at a time
   struct Zone {

@@ -7,9 +7,14 @@
 #include "workcell/episode/nodes.hpp"
 #include "workcell/episode/nominal_executor.hpp"
 #include "workcell/episode/run.hpp"
-#include "workcell/episode/text_channel.hpp"
+#include <nlohmann/json.hpp>
 
-namespace workcell::episode {
+#include "workcell/report/text_channel.hpp"
+
+namespace workcell::report {
+using episode::RunResult;
+using episode::RunSpec;
+using episode::run;
 namespace {
 
 using ::testing::HasSubstr;
@@ -36,7 +41,7 @@ RunResult runWith(const std::string& input, std::ostringstream& out, bool intera
   channel.out = &out;
   channel.in_name = "reports.jsonl";
   channel.interactive = interactive;
-  spec.human = channel;
+  spec.wrap = textChannelWrap(mixedJob(), channel);
   return run(spec);
 }
 
@@ -131,4 +136,4 @@ TEST(TextChannelTest, ClosedOutputIsAReportedFailure) {
 }
 
 }  // namespace
-}  // namespace workcell::episode
+}  // namespace workcell::report

@@ -1,17 +1,17 @@
 #pragma once
 
-#include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "workcell/bt/clock.hpp"
-#include "workcell/episode/event_log.hpp"
+#include "workcell/exec/event.hpp"
 
-namespace workcell::episode {
+// The interface between an episode and what runs its tasks.
+namespace workcell::exec {
 
 /// Where a started task is.
 enum class TaskState { kRunning, kSucceeded, kFailed };
@@ -26,31 +26,45 @@ struct TaskProgress {
   bool timed_out = false;  // it failed because a time limit ran out (a motion's timeout, a wait for a zone)
 };
 
-/// Where a part of the physics workcell ended.
-struct PartOutcome {
-  std::string part;
-  std::string slot;  // the slot it was meant for ("" for none)
-  bool placed = false;
-  std::array<double, 3> position{};
+/// Writes an executor's own figures as named fields. report writes summary.json through it, so that
+/// neither exec nor report needs the executor's types.
+class FigureWriter {
+ public:
+  virtual ~FigureWriter() = default;
+  virtual void number(std::string_view key, double value) = 0;
+  virtual void integer(std::string_view key, long long value) = 0;
+  virtual void text(std::string_view key, std::string_view value) = 0;
+  virtual void flag(std::string_view key, bool value) = 0;
+  virtual void numbers(std::string_view key, const std::vector<double>& values) = 0;
+  /// Opens a list of records under key; each record in it is opened with beginRecord("").
+  virtual void beginList(std::string_view key) = 0;
+  /// Opens a record under key (or the next record of the open list when key is "").
+  virtual void beginRecord(std::string_view key) = 0;
+  /// Closes the innermost open list or record.
+  virtual void end() = 0;
 };
 
-/// What an executor measured beyond the task times; the physics executor fills it in.
+/// What an executor measured of its own kind, in its own type (sim::PhysicsFigures: the parts, the
+/// physics steps, the contacts).
+class FiguresExtension {
+ public:
+  virtual ~FiguresExtension() = default;
+  /// The fields of summary.json, in their order.
+  virtual void write(FigureWriter& out) const = 0;
+  /// The lines the printed summary adds ("parts placed 4 of 4, lost 0").
+  virtual std::vector<std::string> summaryLines() const { return {}; }
+};
+
+/// What an executor measured beyond the task times: the fault that ended the episode, if one did, and
+/// the executor's own figures.
 struct ExecutorFigures {
-  std::optional<int> parts_placed;
-  std::optional<int> parts_expected;
-  std::optional<int> parts_lost;  // fell off the table, or ended outside every slot
-  std::vector<PartOutcome> parts;
-  std::optional<long> physics_steps;
-  std::string fault;              // the simulation fault that ended the episode, when one did
-  /// Contacts per class of pair ("robot_robot", "robot_fixture", "robot_human", "human_human",
-  /// "part_fixture", "robot_self"): the deepest penetration [m] and the steps with such a contact.
-  struct Contacts {
-    std::string pair_class;
-    double max_penetration = 0;
-    long steps = 0;
-    std::optional<long> steps_while_moving;  // robot_human: steps at which the robot ran a task
-  };
-  std::vector<Contacts> contacts;
+  std::string fault;  // the simulation fault that ended the episode, when one did
+  std::shared_ptr<const FiguresExtension> extension;
+  /// The extension as its type, or null when the executor gave none of that type.
+  template <typename T>
+  const T* as() const {
+    return dynamic_cast<const T*>(extension.get());
+  }
 };
 
 /// Runs tasks on workers in simulated time; the BT's action nodes talk to it. Implementations: the
@@ -84,11 +98,11 @@ class Executor {
   /// Moves what happened inside the executor since the last call (robots slowing for a person, say) into
   /// the episode's log; called after each advanceTo, so the log stays in time order.
   virtual void takeEvents(EventLog& log) { (void)log; }
-  /// What this executor measured of the episode (parts placed, physics steps).
+  /// What this executor measured of the episode (the physics executor: parts placed, physics steps).
   virtual ExecutorFigures figures() const { return {}; }
   /// A fault of the executor itself that ends the episode (an overflowing contact buffer, an
   /// unstable simulation), as a sentence; "" while there is none.
   virtual std::string fault() const { return {}; }
 };
 
-}  // namespace workcell::episode
+}  // namespace workcell::exec

@@ -1,82 +1,42 @@
-#include "workcell/episode/text_channel.hpp"
+#include "workcell/report/text_channel.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "workcell/episode/event_log.hpp"
+#include <nlohmann/json.hpp>
 
-namespace workcell::episode {
+#include "workcell/report/json_writer.hpp"
 
-TextChannelExecutor::TextChannelExecutor(const job::Job& job, std::unique_ptr<Executor> robots, std::istream& in,
+namespace workcell::report {
+
+TextChannelExecutor::TextChannelExecutor(const job::Job& job, std::unique_ptr<exec::Executor> robots, std::istream& in,
                                          std::ostream& out)
-    : job_(job), robots_(std::move(robots)), in_(in), out_(out) {}
+    : PersonInTheLoop(job, std::move(robots)), in_(in), out_(out) {}
 
-double TextChannelExecutor::estimate(const std::string& task, const std::string& worker) const {
-  return robots_->estimate(task, worker);
-}
-
-std::string TextChannelExecutor::cannotDo(const std::string& task, const std::string& worker) const {
-  return robots_->cannotDo(task, worker);
-}
-
-std::optional<std::string> TextChannelExecutor::start(const std::string& task, const std::string& worker) {
+bool TextChannelExecutor::playedByPerson(const std::string& worker) const {
   const job::Worker* w = job_.findWorker(worker);
-  if (w == nullptr || w->kind != job::WorkerKind::kHuman) return robots_->start(task, worker);
-  const job::Task* t = job_.findTask(task);
-  if (t == nullptr || !t->capable(worker)) return "worker '" + worker + "' cannot do task '" + task + "'";
-  HumanTask h;
-  h.worker = worker;
-  h.start = clock_.now();
-  h.nominal = t->duration.at(worker);
-  humans_[task] = h;
+  return w != nullptr && w->kind == job::WorkerKind::kHuman;
+}
+
+std::optional<std::string> TextChannelExecutor::tell(const std::string& task, const PersonTask& p, const job::Task& t) {
   // the message: who, what, and how long it should take
   JsonWriter msg;
   msg.beginObject();
   msg.key("type");
   msg.value("task");
   msg.key("t");
-  msg.value(clock_.now());
+  msg.value(p.start);
   msg.key("worker");
-  msg.value(worker);
+  msg.value(p.worker);
   msg.key("task");
   msg.value(task);
   msg.key("what");
-  msg.value(t->description.empty() ? "do task " + task : t->description);
+  msg.value(t.description.empty() ? "do task " + task : t.description);
   msg.key("nominal");
-  msg.value(h.nominal);
+  msg.value(p.nominal);
   msg.endObject();
-  if (!say(msg.str())) {
-    humans_.erase(task);
-    return std::string("the text channel's output is closed, so the worker cannot be told the task");
-  }
+  if (!say(msg.str())) return std::string("the text channel's output is closed, so the worker cannot be told the task");
   return std::nullopt;
-}
-
-TaskProgress TextChannelExecutor::progress(const std::string& task) const {
-  auto it = humans_.find(task);
-  if (it == humans_.end()) return robots_->progress(task);
-  const HumanTask& h = it->second;
-  TaskProgress p;
-  p.expected = h.nominal;
-  const bool ended = h.end && clock_.now() >= *h.end;
-  p.elapsed = (ended ? *h.end : clock_.now()) - h.start;
-  if (ended) {
-    p.state = h.failed ? TaskState::kFailed : TaskState::kSucceeded;
-    p.measured = *h.end - h.start;
-    p.reason = h.reason;
-  }
-  return p;
-}
-
-void TextChannelExecutor::halt(const std::string& task) {
-  auto it = humans_.find(task);
-  if (it == humans_.end()) {
-    robots_->halt(task);
-    return;
-  }
-  it->second.end = clock_.now();
-  it->second.failed = true;
-  it->second.reason = "halted";
 }
 
 bool TextChannelExecutor::say(const std::string& json) const {
@@ -124,12 +84,12 @@ bool TextChannelExecutor::readReport() const {
       continue;
     }
     const std::string task = task_it->get<std::string>();
-    auto it = humans_.find(task);
-    if (it == humans_.end() || it->second.end) {
+    auto it = people_tasks_.find(task);
+    if (it == people_tasks_.end() || it->second.end) {
       badLine("no human task named '" + task + "' is waiting for a report");
       continue;
     }
-    HumanTask& h = it->second;
+    PersonTask& h = it->second;
     std::string status = "done";
     if (const auto s = report.find("status"); s != report.end()) {
       if (!s->is_string() || (*s != "done" && *s != "failed")) {
@@ -163,15 +123,12 @@ bool TextChannelExecutor::readReport() const {
 }
 
 double TextChannelExecutor::nextEventTime() const {
-  double next = robots_->nextEventTime();
+  double next = inner().nextEventTime();
   // a human task with no report yet: wait for one (the input decides the timing)
-  auto waiting = [&] {
-    return std::any_of(humans_.begin(), humans_.end(), [](const auto& kv) { return !kv.second.end.has_value(); });
-  };
-  while (waiting()) {
+  while (personBusy()) {
     if (!readReport()) {
       // the input ended: every waiting task fails now
-      for (auto& [task, h] : humans_) {
+      for (auto& [task, h] : people_tasks_) {
         if (h.end) continue;
         h.end = clock_.now();
         h.failed = true;
@@ -180,20 +137,28 @@ double TextChannelExecutor::nextEventTime() const {
     }
   }
   // each reported end is offered once as an event, even one that is now (a zero duration, or a failure)
-  for (auto& [task, h] : humans_) {
-    if (!h.end || h.announced) continue;
-    if (*h.end <= clock_.now() + 1e-12) {
-      h.announced = true;
-      return clock_.now();
-    }
-    next = std::min(next, *h.end);
+  if (announceEnd()) return clock_.now();
+  for (const auto& [task, h] : people_tasks_) {
+    if (h.end && !h.announced) next = std::min(next, *h.end);
   }
   return next;
 }
 
 void TextChannelExecutor::advanceTo(double t) {
-  robots_->advanceTo(t);
+  inner().advanceTo(t);
   clock_.set(t);
 }
 
-}  // namespace workcell::episode
+std::function<std::unique_ptr<exec::Executor>(std::unique_ptr<exec::Executor>)> textChannelWrap(const job::Job& job,
+                                                                                               HumanChannel channel) {
+  return [&job, channel](std::unique_ptr<exec::Executor> inner) -> std::unique_ptr<exec::Executor> {
+    if (inner->name() != "nominal") {
+      throw std::invalid_argument("--human-in: the text channel works with the nominal executor only");
+    }
+    auto wrapped = std::make_unique<TextChannelExecutor>(job, std::move(inner), *channel.in, *channel.out);
+    wrapped->setInputName(channel.in_name, channel.interactive);
+    return wrapped;
+  };
+}
+
+}  // namespace workcell::report

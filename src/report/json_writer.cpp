@@ -1,10 +1,10 @@
-#include "workcell/episode/event_log.hpp"
+#include "workcell/report/json_writer.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-namespace workcell::episode {
+namespace workcell::report {
 
 void JsonWriter::separate() {
   if (comma_) out_ += ',';
@@ -110,29 +110,4 @@ void JsonWriter::raw(std::string_view json) {
   comma_ = true;
 }
 
-EventLog::Builder::Builder(EventLog& log, double t, std::string_view type) : log_(log) {
-  writer_.reserve(256);
-  writer_.beginObject();
-  writer_.key("t");
-  writer_.value(t);
-  writer_.key("type");
-  writer_.value(type);
-}
-
-EventLog::Builder::~Builder() {
-  writer_.endObject();
-  log_.lines_.push_back(std::move(writer_).take());
-}
-
-std::vector<nlohmann::ordered_json> EventLog::parsed() const {
-  std::vector<nlohmann::ordered_json> out;
-  out.reserve(lines_.size());
-  for (const auto& l : lines_) out.push_back(nlohmann::ordered_json::parse(l));
-  return out;
-}
-
-void EventLog::write(std::ostream& out) const {
-  for (const auto& l : lines_) out << l << '\n';
-}
-
-}  // namespace workcell::episode
+}  // namespace workcell::report
