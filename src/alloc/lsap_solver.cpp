@@ -885,6 +885,209 @@ class DenseLsap {
   std::vector<int> freeArg_;     // and the row giving it
 };
 
+/// The shape of one solve: the smaller side of the problem becomes the search's rows.
+struct Orientation {
+  int n;           // workers
+  int l;           // tasks
+  bool transpose;  // tasks are the rows
+  int rows;
+  int cols;
+  std::size_t pairs;
+  bool allCapable;
+  double tol;  // the uniqueness test's tie tolerance
+};
+
+/// What the row-by-row search found: whether it matched every row, and whether that answer is
+/// provably the only optimum (then the tie rule has nothing to do).
+struct SearchOutcome {
+  bool solved = false;
+  bool unique = false;
+};
+
+// Every pair capable: the search reads the problem's matrix as it is. Workers the rows (every worker is
+// matched), g_i is a row constant folded into u; tasks the rows, read down the worker-major matrix, it is
+// a column constant folded into v.
+template <bool kColumnMajor>
+SearchOutcome searchInPlace(Workspace& ws, const Problem& problem, const Orientation& o) {
+  const double* g = problem.availabilityData();
+  std::vector<double>& dual = kColumnMajor ? ws.v : ws.u;
+  const auto lines = static_cast<std::size_t>(kColumnMajor ? o.cols : o.rows);
+  SearchOutcome out;
+  for (std::size_t i = 0; i < lines; ++i) dual[i] = -g[i];
+  const Matrix<kColumnMajor> a{problem.costData(), static_cast<std::size_t>(kColumnMajor ? o.rows : o.cols)};
+  out.solved = rowByRow(ws, a, o.rows, o.cols);
+  if (out.solved) {
+    if constexpr (kColumnMajor) {
+      out.unique = provablyUnique(ws, a, o.rows, o.cols, o.tol, g);
+    } else {
+      out.unique = provablyUniqueRows(ws, a, o.rows, o.cols, o.tol);
+    }
+  }
+  for (std::size_t i = 0; i < lines; ++i) dual[i] += g[i];
+  return out;
+}
+
+// Fills ws.cost with the dense copy in the search's orientation (c + g, the penalty for an incapable
+// pair) and returns max(1, the largest capable c + g).
+double copyForSearch(Workspace& ws, const Problem& problem, const Orientation& o, double penalty) {
+  ws.cost.resize(o.pairs);
+  const double* c = problem.costData();
+  const double* g = problem.availabilityData();
+  const unsigned char* capable = problem.capableData();
+  const auto lu = static_cast<std::size_t>(o.l);
+  const auto nu = static_cast<std::size_t>(o.n);
+  double largest = 1;
+  if (o.transpose && o.allCapable) {
+    largest = copyTransposed(ws.cost.data(), c, g, nu, lu);
+  } else if (o.transpose) {
+    for (std::size_t i = 0; i < nu; ++i) {
+      for (std::size_t j = 0; j < lu; ++j) {
+        const std::size_t k = i * lu + j;
+        const double value = capable[k] != 0 ? c[k] + g[i] : penalty;
+        if (value < penalty) largest = std::max(largest, value);
+        ws.cost[j * nu + i] = value;
+      }
+    }
+  } else {
+    largest = copyWithPenalty(ws.cost.data(), c, capable, g, nu, lu, penalty);
+  }
+  return largest;
+}
+
+// A dense copy in the search's orientation, c + g, and for an incapable pair a finite penalty larger
+// than any assignment of capable pairs costs: the searches then never meet +inf (whose scattered
+// comparisons cost as much as the search), and an answer that avoids every penalty is the optimum of
+// the problem itself. One that needs a penalty means capability limits the cardinality: the general
+// method solves that, with +inf back in place.
+SearchOutcome searchDenseCopy(Workspace& ws, const Problem& problem, const Orientation& o) {
+  const auto ru = static_cast<std::size_t>(o.rows);
+  const auto cu = static_cast<std::size_t>(o.cols);
+  const double penalty = 2.0 * (static_cast<double>(o.rows) + 1.0) * std::max(1.0, problem.pairCostBound());
+  const double largest = copyForSearch(ws, problem, o, penalty);
+  SearchOutcome out;
+  const Matrix<false> a{ws.cost.data(), cu};
+  out.solved = rowByRow(ws, a, o.rows, o.cols);
+  ws.largest = largest;
+  for (std::size_t r = 0; r < ru && out.solved; ++r) {
+    out.solved = ws.cost[r * cu + static_cast<std::size_t>(ws.rowCol[r])] < penalty;
+  }
+  if (out.solved) {
+    out.unique = provablyUniqueRows(ws, a, o.rows, o.cols, o.tol);
+  } else {
+    std::replace(ws.cost.begin(), ws.cost.end(), penalty, kInf);
+  }
+  return out;
+}
+
+/// Network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0, in the thread's
+/// buffers, with the matching they belong to.
+struct SearchDuals {
+  std::vector<int> denseRowCol;  // the general method's answer; the search's stays in the workspace
+  double sinkPi = 0;
+};
+
+// The potentials of a solved search (only when the tie rule will need them), or else the general
+// method's answer and potentials.
+SearchDuals dualsOrGeneralMethod(Workspace& ws, AnswerBuffers& answer, const Orientation& o,
+                                 const SearchOutcome& search) {
+  const auto ru = static_cast<std::size_t>(o.rows);
+  const auto cu = static_cast<std::size_t>(o.cols);
+  std::vector<double>& rowPi = answer.rowPi;
+  std::vector<double>& colPi = answer.colPi;
+  SearchDuals duals;
+  if (search.solved) {
+    if (!search.unique) {
+      // every row is matched: shift so that pi(S) = 0 stays below every row's potential
+      const double top = *std::max_element(ws.u.begin(), ws.u.end());
+      rowPi.resize(ru);
+      colPi.resize(cu);
+      for (std::size_t r = 0; r < ru; ++r) rowPi[r] = top - ws.u[r];
+      for (std::size_t col = 0; col < cu; ++col) colPi[col] = ws.v[col] + top;
+      duals.sinkPi = top;
+    }
+  } else {
+    DenseLsap lsap(o.rows, o.cols, ws.cost.data());
+    lsap.solve();
+    duals.denseRowCol = lsap.rowCol();
+    rowPi = lsap.rowPi();
+    colPi = lsap.colPi();
+    duals.sinkPi = lsap.sinkPi();
+  }
+  return duals;
+}
+
+// The matching read back in the problem's orientation: the worker of each task, -1 when none.
+std::vector<int> workersOfTasks(const std::vector<int>& rowCol, const Orientation& o) {
+  std::vector<int> workerOfTask(static_cast<std::size_t>(o.l), -1);
+  for (std::size_t r = 0; r < static_cast<std::size_t>(o.rows); ++r) {
+    const int col = rowCol[r];
+    if (col < 0) continue;
+    if (o.transpose) {
+      workerOfTask[r] = col;
+    } else {
+      workerOfTask[static_cast<std::size_t>(col)] = static_cast<int>(r);
+    }
+  }
+  return workerOfTask;
+}
+
+// The search's potentials in the problem's orientation, workers on the source side.
+void orientPotentials(detail::Potentials& potentials, AnswerBuffers& answer, const Orientation& o, double sinkPi) {
+  std::vector<double>& rowPi = answer.rowPi;
+  std::vector<double>& colPi = answer.colPi;
+  if (o.transpose) {
+    // reversing every arc of the network negates the potentials and swaps S and T
+    potentials.worker.resize(static_cast<std::size_t>(o.n));
+    potentials.task.resize(static_cast<std::size_t>(o.l));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(o.cols); ++i) potentials.worker[i] = -colPi[i];
+    for (std::size_t j = 0; j < static_cast<std::size_t>(o.rows); ++j) potentials.task[j] = -rowPi[j];
+    potentials.source = -sinkPi;
+    potentials.sink = 0;
+  } else {
+    potentials.worker.swap(rowPi);
+    potentials.task.swap(colPi);
+    potentials.source = 0;
+    potentials.sink = sinkPi;
+  }
+}
+
+// What the uniqueness test learnt about the tight graph, handed on so the canonical step need not
+// find it again.
+void passTightGraph(detail::Potentials& potentials, const Workspace& ws, const Orientation& o,
+                    const std::vector<int>& workerOfTask) {
+  // a task off every tight cycle keeps its worker under the tie rule: its node is a row of the
+  // test's graph (tasks the rows), or folds into its worker's row, or into T when it is free
+  potentials.on_cycle.resize(static_cast<std::size_t>(o.l));
+  for (std::size_t j = 0; j < static_cast<std::size_t>(o.l); ++j) {
+    const int node = o.transpose ? static_cast<int>(j) : workerOfTask[j] >= 0 ? workerOfTask[j] : o.rows;
+    potentials.on_cycle[j] = ws.onCycle[static_cast<std::size_t>(node)];
+  }
+  // and the test saw every tight unmatched pair: the canonical step need not look for them
+  const std::size_t rowArcs = ws.tightCol.size();
+  potentials.tight_pairs.resize(rowArcs);
+  for (std::size_t k = 0; k < rowArcs; ++k) {
+    const int r = ws.tightFrom[k], col = ws.tightCol[k];
+    potentials.tight_pairs[k] = o.transpose ? std::make_pair(col, r) : std::make_pair(r, col);
+  }
+  potentials.tight_pairs_complete = true;
+}
+
+// An answer not shown unique goes through the tie rule, with the potentials that prove it optimal.
+void applyTieRule(const Problem& problem, const Workspace& ws, AnswerBuffers& answer, const Orientation& o, bool solved,
+                  double sinkPi, std::vector<int>& workerOfTask) {
+  detail::Potentials& potentials = answer.potentials;
+  potentials.on_cycle.clear();
+  potentials.tight_pairs.clear();
+  potentials.tight_pairs_complete = false;
+  orientPotentials(potentials, answer, o, sinkPi);
+  // the duals of either search satisfy every reduced cost >= 0 by construction
+  potentials.exact = true;
+  // the tie tolerance's scale: read in the copy when one was made, else here, only now that it is needed
+  potentials.largest = solved && ws.largest == 0 ? detail::largestPairCost(problem, o.allCapable) : ws.largest;
+  if (solved && ws.onCycleValid) passTightGraph(potentials, ws, o, workerOfTask);
+  detail::canonicalise(problem, workerOfTask, &potentials);
+}
+
 }  // namespace
 
 Solution LsapSolver::solve(const Problem& problem) const {
@@ -893,162 +1096,36 @@ Solution LsapSolver::solve(const Problem& problem) const {
                                 " budget constraint(s); budgets need the MILP solver (glpk), lsap handles only "
                                 "problems without budgets");
   }
-  const int n = problem.workers();
-  const int l = problem.tasks();
+  Orientation o{};
+  o.n = problem.workers();
+  o.l = problem.tasks();
   // the smaller side becomes the rows
-  const bool transpose = n > l;
-  const int rows = transpose ? l : n;
-  const int cols = transpose ? n : l;
-  if (rows == 0) return detail::makeSolution(problem, std::vector<int>(static_cast<std::size_t>(l), -1));
+  o.transpose = o.n > o.l;
+  o.rows = o.transpose ? o.l : o.n;
+  o.cols = o.transpose ? o.n : o.l;
+  if (o.rows == 0) return detail::makeSolution(problem, std::vector<int>(static_cast<std::size_t>(o.l), -1));
 
   Workspace& ws = workspace();
-  ws.reset(rows, cols);
+  ws.reset(o.rows, o.cols);
   ws.largest = 0;  // known where a copy reads every pair; else found only when the tie rule needs it
-  const std::size_t pairs = static_cast<std::size_t>(n) * static_cast<std::size_t>(l);
-  const double* c = problem.costData();
-  const double* g = problem.availabilityData();
-  const bool allCapable = std::memchr(problem.capableData(), 0, pairs) == nullptr;
+  o.pairs = static_cast<std::size_t>(o.n) * static_cast<std::size_t>(o.l);
+  o.allCapable = std::memchr(problem.capableData(), 0, o.pairs) == nullptr;
   // at least canonical.cpp's tolerance, so the uniqueness test never skips a tie it would see
-  const double tol = kRelativeTolerance * std::max(1.0, problem.pairCostBound());
-  const auto ru = static_cast<std::size_t>(rows);
-  const auto cu = static_cast<std::size_t>(cols);
+  o.tol = kRelativeTolerance * std::max(1.0, problem.pairCostBound());
 
-  bool solved = false;
-  bool unique = false;
-  if (allCapable && !transpose) {
-    // workers are the rows and every worker is matched, so g_i is a row constant folded into u
-    for (std::size_t r = 0; r < ru; ++r) ws.u[r] = -g[r];
-    const Matrix<false> a{c, cu};
-    solved = rowByRow(ws, a, rows, cols);
-    if (solved) {
-      unique = provablyUniqueRows(ws, a, rows, cols, tol);
-    }
-    for (std::size_t r = 0; r < ru; ++r) ws.u[r] += g[r];
-  } else if (allCapable && pairs <= kStridedLimit) {
-    // tasks are the rows, read down the worker-major matrix; g_i is a column constant folded into v
-    for (std::size_t col = 0; col < cu; ++col) ws.v[col] = -g[col];
-    const Matrix<true> a{c, ru};
-    solved = rowByRow(ws, a, rows, cols);
-    if (solved) unique = provablyUnique(ws, a, rows, cols, tol, g);
-    for (std::size_t col = 0; col < cu; ++col) ws.v[col] += g[col];
+  SearchOutcome search;
+  if (o.allCapable && !o.transpose) {
+    search = searchInPlace<false>(ws, problem, o);
+  } else if (o.allCapable && o.pairs <= kStridedLimit) {
+    search = searchInPlace<true>(ws, problem, o);
   } else {
-    // A dense copy in the search's orientation, c + g, and for an incapable pair a finite penalty
-    // larger than any assignment of capable pairs costs: the searches then never meet +inf (whose
-    // scattered comparisons cost as much as the search), and an answer that avoids every penalty is
-    // the optimum of the problem itself. One that needs a penalty means capability limits the
-    // cardinality: the general method solves that, with +inf back in place.
-    ws.cost.resize(pairs);
-    const unsigned char* capable = problem.capableData();
-    const auto lu = static_cast<std::size_t>(l);
-    const auto nu = static_cast<std::size_t>(n);
-    const double penalty = 2.0 * (static_cast<double>(rows) + 1.0) * std::max(1.0, problem.pairCostBound());
-    double largest = 1;
-    if (transpose && allCapable) {
-      largest = copyTransposed(ws.cost.data(), c, g, nu, lu);
-    } else if (transpose) {
-      for (std::size_t i = 0; i < nu; ++i) {
-        for (std::size_t j = 0; j < lu; ++j) {
-          const std::size_t k = i * lu + j;
-          const double value = capable[k] != 0 ? c[k] + g[i] : penalty;
-          if (value < penalty) largest = std::max(largest, value);
-          ws.cost[j * nu + i] = value;
-        }
-      }
-    } else {
-      largest = copyWithPenalty(ws.cost.data(), c, capable, g, nu, lu, penalty);
-    }
-    const Matrix<false> a{ws.cost.data(), cu};
-    solved = rowByRow(ws, a, rows, cols);
-    ws.largest = largest;
-    for (std::size_t r = 0; r < ru && solved; ++r) {
-      solved = ws.cost[r * cu + static_cast<std::size_t>(ws.rowCol[r])] < penalty;
-    }
-    if (solved) {
-      unique = provablyUniqueRows(ws, a, rows, cols, tol);
-    } else {
-      std::replace(ws.cost.begin(), ws.cost.end(), penalty, kInf);
-    }
+    search = searchDenseCopy(ws, problem, o);
   }
 
-  // network potentials in the search's orientation: c + rowPi - colPi >= 0, pi(S) = 0, in the thread's
-  // buffers
   AnswerBuffers& answer = answerBuffers();
-  std::vector<int> denseRowCol;  // the general method's answer; the search's stays in the workspace
-  std::vector<double>& rowPi = answer.rowPi;
-  std::vector<double>& colPi = answer.colPi;
-  double sinkPi = 0;
-  if (solved) {
-    if (!unique) {
-      // every row is matched: shift so that pi(S) = 0 stays below every row's potential
-      const double top = *std::max_element(ws.u.begin(), ws.u.end());
-      rowPi.resize(ru);
-      colPi.resize(cu);
-      for (std::size_t r = 0; r < ru; ++r) rowPi[r] = top - ws.u[r];
-      for (std::size_t col = 0; col < cu; ++col) colPi[col] = ws.v[col] + top;
-      sinkPi = top;
-    }
-  } else {
-    DenseLsap lsap(rows, cols, ws.cost.data());
-    lsap.solve();
-    denseRowCol = lsap.rowCol();
-    rowPi = lsap.rowPi();
-    colPi = lsap.colPi();
-    sinkPi = lsap.sinkPi();
-  }
-
-  const std::vector<int>& rowCol = solved ? ws.rowCol : denseRowCol;
-  std::vector<int> workerOfTask(static_cast<std::size_t>(l), -1);
-  for (std::size_t r = 0; r < ru; ++r) {
-    const int col = rowCol[r];
-    if (col < 0) continue;
-    if (transpose) {
-      workerOfTask[r] = col;
-    } else {
-      workerOfTask[static_cast<std::size_t>(col)] = static_cast<int>(r);
-    }
-  }
-  if (!unique) {
-    detail::Potentials& potentials = answer.potentials;
-    potentials.on_cycle.clear();
-    potentials.tight_pairs.clear();
-    potentials.tight_pairs_complete = false;
-    if (transpose) {
-      // reversing every arc of the network negates the potentials and swaps S and T
-      potentials.worker.resize(static_cast<std::size_t>(n));
-      potentials.task.resize(static_cast<std::size_t>(l));
-      for (std::size_t i = 0; i < cu; ++i) potentials.worker[i] = -colPi[i];
-      for (std::size_t j = 0; j < ru; ++j) potentials.task[j] = -rowPi[j];
-      potentials.source = -sinkPi;
-      potentials.sink = 0;
-    } else {
-      potentials.worker.swap(rowPi);
-      potentials.task.swap(colPi);
-      potentials.source = 0;
-      potentials.sink = sinkPi;
-    }
-    // the duals of either search satisfy every reduced cost >= 0 by construction
-    potentials.exact = true;
-    // the tie tolerance's scale: read in the copy when one was made, else here, only now that it is needed
-    potentials.largest = solved && ws.largest == 0 ? detail::largestPairCost(problem, allCapable) : ws.largest;
-    if (solved && ws.onCycleValid) {
-      // a task off every tight cycle keeps its worker under the tie rule: its node is a row of the
-      // test's graph (tasks the rows), or folds into its worker's row, or into T when it is free
-      potentials.on_cycle.resize(static_cast<std::size_t>(l));
-      for (std::size_t j = 0; j < static_cast<std::size_t>(l); ++j) {
-        const int node = transpose ? static_cast<int>(j) : workerOfTask[j] >= 0 ? workerOfTask[j] : rows;
-        potentials.on_cycle[j] = ws.onCycle[static_cast<std::size_t>(node)];
-      }
-      // and the test saw every tight unmatched pair: the canonical step need not look for them
-      const std::size_t rowArcs = ws.tightCol.size();
-      potentials.tight_pairs.resize(rowArcs);
-      for (std::size_t k = 0; k < rowArcs; ++k) {
-        const int r = ws.tightFrom[k], col = ws.tightCol[k];
-        potentials.tight_pairs[k] = transpose ? std::make_pair(col, r) : std::make_pair(r, col);
-      }
-      potentials.tight_pairs_complete = true;
-    }
-    detail::canonicalise(problem, workerOfTask, &potentials);
-  }
+  const SearchDuals duals = dualsOrGeneralMethod(ws, answer, o, search);
+  std::vector<int> workerOfTask = workersOfTasks(search.solved ? ws.rowCol : duals.denseRowCol, o);
+  if (!search.unique) applyTieRule(problem, ws, answer, o, search.solved, duals.sinkPi, workerOfTask);
   return detail::makeSolution(problem, std::move(workerOfTask));
 }
 
