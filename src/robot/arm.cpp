@@ -132,6 +132,27 @@ Arm::Arm(const mjModel* model, const RobotMjcf& meta, double acceleration_limit)
 }
 
 void Arm::bind(const Binding& b) {
+  bindJoints(b);
+  bindFingers(b);
+  tcp_site_ = require(model_, mjOBJ_SITE, b.tcp_site, "site", b.source);
+  for (const std::string& link : b.chain_bodies) {
+    const int body = mj_name2id(model_, mjOBJ_BODY, link.c_str());
+    if (body < 0) throw std::runtime_error("the scene has no body '" + link + "'" + b.source);
+    chain_bodies_.push_back(body);
+  }
+  // the geometry below is read at the model's reference pose
+  const mujoco::DataPtr d = mujoco::makeData(model_);
+  mj_kinematics(model_, d.get());
+  std::vector<int> joints;
+  bindReach(b, d.get(), joints);
+  bindPalmClearance(b, d.get());
+  bindFingerGeometry(d.get());
+  bindFingerYaw(d.get());
+  bindModelViews();
+  bindTreeState(b, joints);
+}
+
+void Arm::bindJoints(const Binding& b) {
   const int n = static_cast<int>(b.joints.size());
   if (n < 4 || n > 7) {
     throw std::runtime_error("an arm needs 4 to 7 joints, not " + std::to_string(n) + b.source);
@@ -155,6 +176,9 @@ void Arm::bind(const Binding& b) {
       upper_[k] = b.upper.empty() ? M_PI : b.upper[i];
     }
   }
+}
+
+void Arm::bindFingers(const Binding& b) {
   if (b.finger_actuators.size() != b.finger_joints.size()) {
     throw std::runtime_error("a gripper needs one actuator per finger joint" + b.source);
   }
@@ -174,17 +198,12 @@ void Arm::bind(const Binding& b) {
     f.joint = j;
     fingers_.push_back(f);
   }
-  tcp_site_ = require(model_, mjOBJ_SITE, b.tcp_site, "site", b.source);
-  for (const std::string& link : b.chain_bodies) {
-    const int body = mj_name2id(model_, mjOBJ_BODY, link.c_str());
-    if (body < 0) throw std::runtime_error("the scene has no body '" + link + "'" + b.source);
-    chain_bodies_.push_back(body);
-  }
+}
+
+void Arm::bindReach(const Binding& b, const mjData* d, std::vector<int>& joints) {
   // how far the tcp can ever be from the first joint's anchor: the distance between consecutive anchors
   // is fixed (both lie on the rigid body between the joints), and so is the last one's to the tcp, so
   // their sum bounds the reach whatever the joint angles (triangle inequality)
-  const mujoco::DataPtr d = mujoco::makeData(model_);
-  mj_kinematics(model_, d.get());
   std::vector<Eigen::Vector3d> points;
   for (const std::string& joint : b.joints) {
     const int j = mj_name2id(model_, mjOBJ_JOINT, joint.c_str());
@@ -194,31 +213,35 @@ void Arm::bind(const Binding& b) {
   reach_origin_ = points.front();
   reach_bound_ = 0;
   for (std::size_t k = 1; k < points.size(); ++k) reach_bound_ += (points[k] - points[k - 1]).norm();
-  std::vector<int> joints;
   for (const std::string& joint : b.joints) joints.push_back(mj_name2id(model_, mjOBJ_JOINT, joint.c_str()));
-  bindReachEnvelope(d.get(), joints);
+  bindReachEnvelope(d, joints);
+}
+
+void Arm::bindPalmClearance(const Binding& b, const mjData* d) {
   // how far behind the tcp, along the approach axis, the hand's own geometry begins: the collision geoms
   // fixed to the last arm joint's body, fingers and what hangs from them excepted
-  {
-    const int wrist = model_->jnt_bodyid[mj_name2id(model_, mjOBJ_JOINT, b.joints.back().c_str())];
-    auto hand = [&](int body) {
-      for (int at = body; at > 0; at = model_->body_parentid[at]) {
-        for (int j = model_->body_jntadr[at]; j >= 0 && j < model_->body_jntadr[at] + model_->body_jntnum[at]; ++j) {
-          if (std::find(qpos_.begin(), qpos_.end(), model_->jnt_qposadr[j]) == qpos_.end()) return false;
-        }
-        if (at == wrist) return true;
+  const int wrist = model_->jnt_bodyid[mj_name2id(model_, mjOBJ_JOINT, b.joints.back().c_str())];
+  auto hand = [&](int body) {
+    for (int at = body; at > 0; at = model_->body_parentid[at]) {
+      for (int j = model_->body_jntadr[at]; j >= 0 && j < model_->body_jntadr[at] + model_->body_jntnum[at]; ++j) {
+        if (std::find(qpos_.begin(), qpos_.end(), model_->jnt_qposadr[j]) == qpos_.end()) return false;
       }
-      return false;
-    };
-    const double* tcp = d->site_xpos + 3 * tcp_site_;
-    const double z[3] = {d->site_xmat[9 * tcp_site_ + 2], d->site_xmat[9 * tcp_site_ + 5], d->site_xmat[9 * tcp_site_ + 8]};
-    double front = -std::numeric_limits<double>::infinity();
-    for (int g = 0; g < model_->ngeom; ++g) {
-      if ((model_->geom_contype[g] | model_->geom_conaffinity[g]) == 0 || !hand(model_->geom_bodyid[g])) continue;
-      front = std::max(front, mujoco::geomSupport(model_, d.get(), g, z) - (tcp[0] * z[0] + tcp[1] * z[1] + tcp[2] * z[2]));
+      if (at == wrist) return true;
     }
-    palm_clearance_ = -front;
+    return false;
+  };
+  const double* tcp = d->site_xpos + 3 * tcp_site_;
+  const double z[3] = {d->site_xmat[9 * tcp_site_ + 2], d->site_xmat[9 * tcp_site_ + 5],
+                       d->site_xmat[9 * tcp_site_ + 8]};
+  double front = -std::numeric_limits<double>::infinity();
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if ((model_->geom_contype[g] | model_->geom_conaffinity[g]) == 0 || !hand(model_->geom_bodyid[g])) continue;
+    front = std::max(front, mujoco::geomSupport(model_, d, g, z) - (tcp[0] * z[0] + tcp[1] * z[1] + tcp[2] * z[2]));
   }
+  palm_clearance_ = -front;
+}
+
+void Arm::bindFingerGeometry(const mjData* d) {
   // a hinged finger: its opening in metres is the pad's arc (its distance from the axis times the angle),
   // and its closed end is the one that brings the pad nearer the tool axis
   for (Finger& f : fingers_) {
@@ -254,67 +277,72 @@ void Arm::bind(const Binding& b) {
     if (padOffAxis(f.closed) > padOffAxis(f.open)) std::swap(f.closed, f.open);
     f.direction = f.open >= f.closed ? 1.0 : -1.0;
   }
+}
+
+void Arm::bindFingerYaw(const mjData* d) {
   // the direction the first finger opens in, as an angle about the tool axis from the tool frame's x:
   // a grasp's yaw is that of the fingers, whatever way the hand is mounted (modulo a half turn)
   finger_yaw_ = 0;
-  if (!fingers_.empty()) {
-    const int j = fingers_.front().joint;
-    Eigen::Vector3d axis(d->xaxis[3 * j], d->xaxis[3 * j + 1], d->xaxis[3 * j + 2]);
-    if (model_->jnt_type[j] == mjJNT_HINGE) {
-      // a hinged finger's pad moves round its axis: across it, at the tool centre point
-      const Eigen::Vector3d r = Eigen::Vector3d(d->site_xpos + 3 * tcp_site_) - Eigen::Vector3d(d->xanchor + 3 * j);
-      axis = axis.cross(r);
-      if (axis.norm() < 1e-9) axis = Eigen::Vector3d::UnitX();
-      axis.normalize();
-    }
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tcp(d->site_xmat + 9 * tcp_site_);
-    const Eigen::Vector3d local = tcp.transpose() * axis;
-    double yaw = std::atan2(local.y(), local.x());
-    if (yaw > M_PI / 2) yaw -= M_PI;
-    if (yaw <= -M_PI / 2) yaw += M_PI;
-    // the shipped grippers open along x: exactly so
-    finger_yaw_ = std::abs(yaw) < 1e-6 ? 0.0 : yaw;
+  if (fingers_.empty()) return;
+  const int j = fingers_.front().joint;
+  Eigen::Vector3d axis(d->xaxis[3 * j], d->xaxis[3 * j + 1], d->xaxis[3 * j + 2]);
+  if (model_->jnt_type[j] == mjJNT_HINGE) {
+    // a hinged finger's pad moves round its axis: across it, at the tool centre point
+    const Eigen::Vector3d r = Eigen::Vector3d(d->site_xpos + 3 * tcp_site_) - Eigen::Vector3d(d->xanchor + 3 * j);
+    axis = axis.cross(r);
+    if (axis.norm() < 1e-9) axis = Eigen::Vector3d::UnitX();
+    axis.normalize();
   }
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> tcp(d->site_xmat + 9 * tcp_site_);
+  const Eigen::Vector3d local = tcp.transpose() * axis;
+  double yaw = std::atan2(local.y(), local.x());
+  if (yaw > M_PI / 2) yaw -= M_PI;
+  if (yaw <= -M_PI / 2) yaw += M_PI;
+  // the shipped grippers open along x: exactly so
+  finger_yaw_ = std::abs(yaw) < 1e-6 ? 0.0 : yaw;
+}
+
+void Arm::bindModelViews() {
   // the views of the model that solveIk and collisionAt compute on (see arm.hpp)
-  {
-    const int own = model_->body_rootid[model_->site_bodyid[tcp_site_]];
-    // solveIk's: no geoms, and no bodies after the arm's tree (bodies are numbered depth first, so the tree
-    // is contiguous and its subtree centre of mass sums only its own bodies, in the same order), and the
-    // sites up to the tcp
-    kin_model_ = *model_;
-    kin_model_.ngeom = 0;
-    int last = own;
-    for (int body = own; body < model_->nbody; ++body) {
-      if (model_->body_rootid[body] == own) last = body;
-    }
-    kin_model_.nbody = last + 1;
-    kin_model_.nsite = tcp_site_ + 1;
-    // collisionAt's: an obstacle geom (not of this arm's tree, not of a part or a person) collides only
-    // with the arm's geoms, by the bits both had, which move to the upper half for the conaffinity of the
-    // arm and the contype of the obstacle; no other pair passes the filter
-    coll_model_ = *model_;
-    bool fits = true;
-    for (int g = 0; g < model_->ngeom; ++g) {
-      fits = fits && model_->geom_contype[g] >= 0 && model_->geom_contype[g] < (1 << 15) &&
-             model_->geom_conaffinity[g] >= 0 && model_->geom_conaffinity[g] < (1 << 15);
-    }
-    if (fits && model_->ngeom > 0) {
-      coll_masks_ = std::make_shared<std::vector<int>>(2 * static_cast<std::size_t>(model_->ngeom), 0);
-      int* contype = coll_masks_->data();
-      int* conaffinity = contype + model_->ngeom;
-      for (int g = 0; g < model_->ngeom; ++g) {
-        const int root = model_->body_rootid[model_->geom_bodyid[g]];
-        const int ct = model_->geom_contype[g], ca = model_->geom_conaffinity[g];
-        if (root == own) {
-          contype[g] = ct | (ca << 16);
-        } else if (obstacleRoot(root)) {
-          conaffinity[g] = ca | (ct << 16);
-        }
-      }
-      coll_model_.geom_contype = contype;
-      coll_model_.geom_conaffinity = conaffinity;
+  const int own = model_->body_rootid[model_->site_bodyid[tcp_site_]];
+  // solveIk's: no geoms, and no bodies after the arm's tree (bodies are numbered depth first, so the tree
+  // is contiguous and its subtree centre of mass sums only its own bodies, in the same order), and the
+  // sites up to the tcp
+  kin_model_ = *model_;
+  kin_model_.ngeom = 0;
+  int last = own;
+  for (int body = own; body < model_->nbody; ++body) {
+    if (model_->body_rootid[body] == own) last = body;
+  }
+  kin_model_.nbody = last + 1;
+  kin_model_.nsite = tcp_site_ + 1;
+  // collisionAt's: an obstacle geom (not of this arm's tree, not of a part or a person) collides only
+  // with the arm's geoms, by the bits both had, which move to the upper half for the conaffinity of the
+  // arm and the contype of the obstacle; no other pair passes the filter
+  coll_model_ = *model_;
+  bool fits = true;
+  for (int g = 0; g < model_->ngeom; ++g) {
+    fits = fits && model_->geom_contype[g] >= 0 && model_->geom_contype[g] < (1 << 15) &&
+           model_->geom_conaffinity[g] >= 0 && model_->geom_conaffinity[g] < (1 << 15);
+  }
+  if (!fits || model_->ngeom <= 0) return;
+  coll_masks_ = std::make_shared<std::vector<int>>(2 * static_cast<std::size_t>(model_->ngeom), 0);
+  int* contype = coll_masks_->data();
+  int* conaffinity = contype + model_->ngeom;
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const int root = model_->body_rootid[model_->geom_bodyid[g]];
+    const int ct = model_->geom_contype[g], ca = model_->geom_conaffinity[g];
+    if (root == own) {
+      contype[g] = ct | (ca << 16);
+    } else if (obstacleRoot(root)) {
+      conaffinity[g] = ca | (ct << 16);
     }
   }
+  coll_model_.geom_contype = contype;
+  coll_model_.geom_conaffinity = conaffinity;
+}
+
+void Arm::bindTreeState(const Binding& b, const std::vector<int>& joints) {
   // what else of the arm's kinematic tree a solve reads (the fingers move the tree's centre of mass, which
   // the Jacobian is taken about): the cache keys on it
   const int root = model_->body_rootid[model_->site_bodyid[tcp_site_]];
@@ -519,6 +547,122 @@ std::string noSolution(double position_error, double orientation_error) {
          std::to_string(orientation_error * 180 / M_PI) + " deg)";
 }
 
+// the posture task of a redundant arm: mid-range, and the gain per joint
+void postureGoal(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double posture_gain, Eigen::VectorXd& mid,
+                 Eigen::VectorXd& gain) {
+  mid = 0.5 * (lower + upper);
+  // gradient descent on the sum of squared distances to mid-range in units of each joint's range, scaled
+  // so that the narrowest range moves by posture_gain of its distance per iteration
+  const Eigen::VectorXd range = (upper - lower).cwiseMax(1e-3);
+  gain = posture_gain * range.cwiseInverse().cwiseAbs2() * (range.minCoeff() * range.minCoeff());
+}
+
+// the pose error of tool pose p from the target: position, then the part of the orientation solved for
+Eigen::Matrix<double, 6, 1> poseError(const Pose& target, const Pose& p, bool position_only, bool axis_only) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = target.position - p.position;
+  if (position_only)
+    e.tail<3>() = Eigen::Vector3d::Zero();
+  else if (axis_only)
+    e.tail<3>() = axisError(target.orientation, p.orientation);
+  else
+    e.tail<3>() = orientationError(target.orientation, p.orientation);
+  return e;
+}
+
+// keeps the iterate q when it is the closest so far (best, once ok, is kept), and the closest of the
+// restarts alone, as if attempt 0 had kept nothing
+void keepClosest(IkResult& best, IkResult* restarts, bool restart, const Eigen::VectorXd& q, double pe, double re) {
+  if (pe < best.position_error || (pe < 1e-3 && re < best.orientation_error)) {
+    if (!best.ok) {
+      best.q = q;
+      best.position_error = pe;
+      best.orientation_error = re;
+    }
+  }
+  if (restarts != nullptr && restart &&
+      (pe < restarts->position_error || (pe < 1e-3 && re < restarts->orientation_error))) {
+    restarts->q = q;
+    restarts->position_error = pe;
+    restarts->orientation_error = re;
+  }
+}
+
+// the tool Jacobian over the arm's joints, from mj_jacSite's rows (jacp, jacr: 3 x nv), in the rows the
+// error has: none for orientation when position_only, only what moves the tool axis when axis_only
+template <int Cols>
+Eigen::Matrix<double, 6, Cols> toolJacobian(const std::vector<mjtNum>& jacp, const std::vector<mjtNum>& jacr,
+                                            const std::vector<int>& dofs, int nv, bool position_only, bool axis_only,
+                                            const Eigen::Quaterniond& orientation) {
+  const int n = static_cast<int>(dofs.size());
+  Eigen::Matrix<double, 6, Cols> j(6, n);
+  for (int k = 0; k < n; ++k) {
+    const std::size_t dof = static_cast<std::size_t>(dofs[static_cast<std::size_t>(k)]);
+    for (int r = 0; r < 3; ++r) {
+      j(r, k) = jacp[static_cast<std::size_t>(r * nv) + dof];
+      j(r + 3, k) = position_only ? 0.0 : jacr[static_cast<std::size_t>(r * nv) + dof];
+    }
+  }
+  if (axis_only && !position_only) {
+    // turning about the tool axis does not move it: only the perpendicular part of the angular rows counts
+    const Eigen::Vector3d z = orientation * Eigen::Vector3d::UnitZ();
+    j.template bottomRows<3>() = (Eigen::Matrix3d::Identity() - z * z.transpose()) * j.template bottomRows<3>();
+  }
+  return j;
+}
+
+// damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e
+template <int Cols>
+Eigen::VectorXd dampedStep(const Eigen::Matrix<double, 6, Cols>& j, const Eigen::Matrix<double, 6, 1>& e,
+                           double lambda) {
+  Eigen::Matrix<double, 6, 6> jjt = j * j.transpose();
+  jjt.diagonal().array() += lambda * lambda;
+  Eigen::VectorXd dq = j.transpose() * jjt.ldlt().solve(e);
+  return dq;
+}
+
+// one decomposition object for the whole solve: compute() reuses its buffers (the same arithmetic)
+struct PostureSvd {
+  Eigen::MatrixXd input, v;
+  Eigen::VectorXd sigma;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  Eigen::Matrix<double, 6, 7> input7;
+  Eigen::JacobiSVD<Eigen::Matrix<double, 6, 7>> svd7;
+};
+
+// z projected onto the directions J leaves free: (I - J+ J) z. The projector is the exact one, from the
+// SVD of J (a damped J+ would leak the posture into the pose near singularities); directions J barely
+// moves (singular values up to free_singular_value) count as free
+template <int Cols>
+Eigen::VectorXd nullSpacePart(PostureSvd& s, const Eigen::Matrix<double, 6, Cols>& j, const Eigen::VectorXd& z,
+                              double free_singular_value) {
+  // (a 7-joint arm's on fixed-size matrices: the same decomposition, bit for bit, without the
+  // dynamic-size overhead; its V and singular values are then used as before)
+  bool fixed = false;
+  if constexpr (Cols == Eigen::Dynamic) {
+    if (j.cols() == 7) {
+      s.input7 = j;
+      s.svd7.compute(s.input7, Eigen::ComputeFullV);
+      s.v = s.svd7.matrixV();
+      s.sigma = s.svd7.singularValues();
+      fixed = true;
+    }
+  }
+  if (!fixed) {
+    s.input = j;
+    s.svd.compute(s.input, Eigen::ComputeFullV);
+    s.v = s.svd.matrixV();
+    s.sigma = s.svd.singularValues();
+  }
+  const Eigen::VectorXd& sigma = s.sigma;
+  Eigen::VectorXd pz = z;
+  for (Eigen::Index c = 0; c < sigma.size(); ++c) {
+    if (sigma[c] <= free_singular_value) continue;
+    pz -= s.v.col(c) * s.v.col(c).dot(z);
+  }
+  return pz;
+}
+
 }  // namespace
 
 IkResult Arm::solve(mjData* scratch, const Pose& target, const Eigen::VectorXd& seed, bool position_only,
@@ -546,13 +690,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
   const bool redundant = n > 6 && posture_gain_ > 0 && !position_only;
   std::vector<mjtNum> jacp(3 * static_cast<std::size_t>(nv)), jacr(3 * static_cast<std::size_t>(nv));
   Eigen::VectorXd mid, gain;
-  if (redundant) {
-    mid = 0.5 * (lower_ + upper_);
-    // gradient descent on the sum of squared distances to mid-range in units of each joint's range, scaled
-    // so that the narrowest range moves by posture_gain_ of its distance per iteration
-    const Eigen::VectorXd range = (upper_ - lower_).cwiseMax(1e-3);
-    gain = posture_gain_ * range.cwiseInverse().cwiseAbs2() * (range.minCoeff() * range.minCoeff());
-  }
+  if (redundant) postureGoal(lower_, upper_, posture_gain_, mid, gain);
   IkResult best;
   best.position_error = 1e9;
   if (restarts != nullptr) {
@@ -571,11 +709,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
   };
   // restarts come from a fixed generator, so IK is deterministic
   std::mt19937 rng(12345);
-  Eigen::MatrixXd svd_input, svd_v;
-  Eigen::VectorXd svd_sigma;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
-  Eigen::Matrix<double, 6, 7> svd7_input;
-  Eigen::JacobiSVD<Eigen::Matrix<double, 6, 7>> svd7;
+  PostureSvd svd;
   // (the first 8 attempts are the ones the shipped arm always made, so what they solved is unchanged)
   for (int attempt = 0; attempt < std::clamp(attempts, 1, kIkAttempts); ++attempt) {
     Eigen::VectorXd q = seed;
@@ -589,11 +723,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
     for (int iter = 0; iter < (late ? 600 : 300); ++iter) {
       ++iterations;
       const Pose p = tcpPose(scratch, q);
-      Eigen::Matrix<double, 6, 1> e;
-      e.head<3>() = target.position - p.position;
-      if (position_only) e.tail<3>() = Eigen::Vector3d::Zero();
-      else if (axis_only) e.tail<3>() = axisError(target.orientation, p.orientation);
-      else e.tail<3>() = orientationError(target.orientation, p.orientation);
+      const Eigen::Matrix<double, 6, 1> e = poseError(target, p, position_only, axis_only);
       const double pe = e.head<3>().norm(), re = e.tail<3>().norm();
       const bool reached = pe < kReachedPosition && re < kReachedAngle;
       if (late && !reached && iter % 50 == 0) {
@@ -610,20 +740,7 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
         best.ok = true;
         if (converged_at < 0) converged_at = iter;
       } else {
-        if (pe < best.position_error || (pe < 1e-3 && re < best.orientation_error)) {
-          if (!best.ok) {
-            best.q = q;
-            best.position_error = pe;
-            best.orientation_error = re;
-          }
-        }
-        // the same rule for the restarts alone, as if attempt 0 had kept nothing
-        if (restarts != nullptr && attempt > 0 &&
-            (pe < restarts->position_error || (pe < 1e-3 && re < restarts->orientation_error))) {
-          restarts->q = q;
-          restarts->position_error = pe;
-          restarts->orientation_error = re;
-        }
+        keepClosest(best, restarts, attempt > 0, q, pe, re);
       }
       if (reached && !redundant) {
         best.ok = true;
@@ -632,53 +749,14 @@ IkResult Arm::solveIk(mjData* scratch, const Pose& target, const Eigen::VectorXd
       if (redundant && converged_at >= 0 && iter - converged_at >= kPostureIterations) return done();
       mj_comPos(&kin_model_, scratch);
       mj_jacSite(&kin_model_, scratch, jacp.data(), jacr.data(), tcp_site_);
-      Eigen::Matrix<double, 6, Cols> j(6, n);
-      for (int k = 0; k < n; ++k) {
-        const std::size_t dof = static_cast<std::size_t>(dof_[static_cast<std::size_t>(k)]);
-        for (int r = 0; r < 3; ++r) {
-          j(r, k) = jacp[static_cast<std::size_t>(r * nv) + dof];
-          j(r + 3, k) = position_only ? 0.0 : jacr[static_cast<std::size_t>(r * nv) + dof];
-        }
-      }
-      if (axis_only && !position_only) {
-        // turning about the tool axis does not move it: only the perpendicular part of the angular rows counts
-        const Eigen::Vector3d z = p.orientation * Eigen::Vector3d::UnitZ();
-        j.template bottomRows<3>() = (Eigen::Matrix3d::Identity() - z * z.transpose()) * j.template bottomRows<3>();
-      }
-      // damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e, with steps capped for stability
+      const Eigen::Matrix<double, 6, Cols> j =
+          toolJacobian<Cols>(jacp, jacr, dof_, nv, position_only, axis_only, p.orientation);
+      // steps capped for stability
       const double lambda = late ? std::clamp(e.norm(), 0.005, 0.05) : 0.05;
-      Eigen::Matrix<double, 6, 6> jjt = j * j.transpose();
-      jjt.diagonal().array() += lambda * lambda;
-      Eigen::VectorXd dq = j.transpose() * jjt.ldlt().solve(e);
+      Eigen::VectorXd dq = dampedStep<Cols>(j, e, lambda);
       if (redundant) {
-        // posture: dq += (I - J+ J) k (q_mid - q). The projector is the exact one, from the SVD of J (a damped
-        // J+ would leak the posture into the pose near singularities); directions J barely moves count as free
-        const Eigen::VectorXd z = gain.cwiseProduct(mid - q);
-        // one decomposition object for the whole solve: compute() reuses its buffers (the same arithmetic)
-        // (a 7-joint arm's on fixed-size matrices: the same decomposition, bit for bit, without the
-        // dynamic-size overhead; its V and singular values are then used as before)
-        bool fixed = false;
-        if constexpr (Cols == Eigen::Dynamic) {
-          if (n == 7) {
-            svd7_input = j;
-            svd7.compute(svd7_input, Eigen::ComputeFullV);
-            svd_v = svd7.matrixV();
-            svd_sigma = svd7.singularValues();
-            fixed = true;
-          }
-        }
-        if (!fixed) {
-          svd_input = j;
-          svd.compute(svd_input, Eigen::ComputeFullV);
-          svd_v = svd.matrixV();
-          svd_sigma = svd.singularValues();
-        }
-        const Eigen::VectorXd& sigma = svd_sigma;
-        Eigen::VectorXd pz = z;
-        for (Eigen::Index c = 0; c < sigma.size(); ++c) {
-          if (sigma[c] <= kFreeSingularValue) continue;
-          pz -= svd_v.col(c) * svd_v.col(c).dot(z);
-        }
+        // posture: dq += (I - J+ J) k (q_mid - q)
+        const Eigen::VectorXd pz = nullSpacePart<Cols>(svd, j, gain.cwiseProduct(mid - q), kFreeSingularValue);
         // the posture has settled: nothing left to gain
         if (converged_at >= 0 && pz.cwiseAbs().maxCoeff() < 1e-5) return done();
         dq += pz;

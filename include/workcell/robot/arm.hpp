@@ -192,6 +192,22 @@ class Arm {
     double lever = 1;      // metres the pad travels per unit of the joint: 1 for a slide, the pad's radius for a hinge
   };
   void bind(const Binding& b);
+  // bind()'s steps, in order. The arm's joints: their addresses, actuators and limits
+  void bindJoints(const Binding& b);
+  // the fingers: their addresses, actuators and closed and open values
+  void bindFingers(const Binding& b);
+  // the reach ball and envelope from the reference pose d; joints receives the arm's joint ids
+  void bindReach(const Binding& b, const mjData* d, std::vector<int>& joints);
+  // how far behind the tcp the hand's own geometry begins (palm_clearance_)
+  void bindPalmClearance(const Binding& b, const mjData* d);
+  // each hinged finger's lever, and which of its ends closes
+  void bindFingerGeometry(const mjData* d);
+  // the direction the fingers open in about the tool axis (finger_yaw_)
+  void bindFingerYaw(const mjData* d);
+  // kin_model_ and coll_model_, the views of the model solveIk and collisionAt compute on
+  void bindModelViews();
+  // the rest of the arm's kinematic tree a solve reads, and its gravity compensation
+  void bindTreeState(const Binding& b, const std::vector<int>& joints);
   // the reach envelope's geometry, from the chain at its reference pose
   void bindReachEnvelope(const mjData* d, const std::vector<int>& joints);
   // why target cannot be solved (the reason, and how far beyond reach it is), or nullopt
