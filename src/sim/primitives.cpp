@@ -90,6 +90,23 @@ std::optional<Eigen::Vector3d> PrimitiveWorld::positionOf(const std::string& nam
 
 int PrimitiveWorld::partBody(const std::string& name) const { return mj_name2id(model, mjOBJ_BODY, name.c_str()); }
 
+namespace {
+
+// How starting the sequence went: started, holding while another arm blocks it, or failed.
+enum class Start { kStarted, kHolding, kFailed };
+// How far one physics step took the current step: still running, done, or failed.
+enum class Progress { kRunning, kDone, kFailed };
+
+// Where a body sits in the tool frame of the arm's tcp.
+Eigen::Vector3d inToolFrame(const PrimitiveWorld& world, const robot::Arm& arm, int body) {
+  const int site = arm.tcpSite();
+  Eigen::Map<const Eigen::Vector3d> tcp(world.data->site_xpos + 3 * site);
+  Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(world.data->site_xmat + 9 * site);
+  return rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
+}
+
+}  // namespace
+
 struct PrimitiveRunner::Impl {
   const robot::Arm& arm;
   std::vector<job::Primitive> specs;
@@ -358,6 +375,23 @@ struct PrimitiveRunner::Impl {
     }
     return out;
   }
+
+  // step()'s parts. Starts the sequence: plans it from where the arm is, or waits while another arm's
+  // pose blocks it; total receives the planned duration once it has started
+  Start start(const PrimitiveWorld& world, double now, double dt, std::string& why, double& total);
+  // the plan from the arm's pose, or, when another arm's pose alone blocks it, nullopt with the plan
+  // against the arms at rest kept to start once its paths are clear
+  std::optional<std::vector<Step>> planOrWait(const PrimitiveWorld& world, double now, std::string& why);
+  // the plan kept while blocked, when its paths are now clear
+  std::optional<std::vector<Step>> blockedPlanIfClear(const PrimitiveWorld& world);
+  // holds the arm where it was told to, a step that does not count to the sequence's own time
+  void holdAndWait(const PrimitiveWorld& world, double dt);
+  // the current step's part of one physics step, by its kind
+  Progress followPath(Step& s, const PrimitiveWorld& world, double now, double dt, double speed, std::string& why);
+  Progress moveFingers(const Step& s, const PrimitiveWorld& world, double now, double t, std::string& why);
+  Progress holdStill(const Step& s, const PrimitiveWorld& world, double t);
+  // on to the next step, with its own clock and finger watch
+  void nextStep(double now);
 };
 
 PrimitiveRunner::PrimitiveRunner(const robot::Arm& arm, std::vector<job::Primitive> primitives)
@@ -420,181 +454,215 @@ void PrimitiveRunner::hold(const PrimitiveWorld& world) const {
   holdArm(m.arm, world, m.last_q, m.last_opening);
 }
 
+Start PrimitiveRunner::Impl::start(const PrimitiveWorld& world, double now, double dt, std::string& why,
+                                   double& total) {
+  // the wall time of planning, for the benchmarks only
+  struct Tally {
+    std::chrono::steady_clock::time_point from = std::chrono::steady_clock::now();
+    ~Tally() {
+      robot::addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count());
+    }
+  } tally;
+  if (blocked_since >= 0 && now < replan_at) {
+    holdAndWait(world, dt);
+    return Start::kHolding;
+  }
+  // plan everything now, from where the arm is (while blocked, from where it was told to hold: the same
+  // plan is asked again until the way is clear)
+  if (blocked_since < 0) {
+    last_q = arm.jointPositions(world.data);
+    // keep squeezing what the fingers hold: the command stays, not the measured opening
+    last_opening = arm.gripperCommand(world.data);
+  }
+  mj_copyData(world.scratch, world.model, world.data);
+  std::optional<std::vector<Step>> planned =
+      blocked_since < 0 ? planOrWait(world, now, why) : blockedPlanIfClear(world);
+  if (!planned && blocked_since >= 0) {
+    if (now - blocked_since < kBlockedLimit) {
+      replan_at = now + kReplanInterval;
+      holdAndWait(world, dt);
+      return Start::kHolding;
+    }
+    why = blocked_why + " (another arm kept it from moving for " + std::to_string(static_cast<int>(kBlockedLimit)) +
+          " s)";
+  }
+  sequence_start = blocked_since >= 0 ? blocked_since : now;
+  blocked_since = -1;
+  if (!planned) return Start::kFailed;
+  steps = std::move(*planned);
+  total = 0;
+  for (const Step& s : steps) total += s.duration;
+  timeout = 3 * total + 3;
+  current = 0;
+  step_start = now;
+  return Start::kStarted;
+}
+
+std::optional<std::vector<Step>> PrimitiveRunner::Impl::planOrWait(const PrimitiveWorld& world, double now,
+                                                                   std::string& why) {
+  std::optional<std::vector<Step>> planned = plan(world, last_q, &why);
+  if (!planned && world.others_at_rest) {
+    // a sequence that only another arm's pose of the moment blocks waits for it to move, as a shared
+    // zone's does: planned with the other arms at rest it goes, and it starts once its paths are clear
+    world.others_at_rest(arm.name(), world.scratch);
+    // planned as an estimate is: the arms at rest are obstacles to plan round
+    PrimitiveWorld resting = world;
+    resting.others_at_rest = nullptr;
+    std::string ignored;
+    if (auto at_rest = plan(resting, last_q, &ignored)) {
+      blocked_since = now;
+      blocked_plan = std::move(*at_rest);
+      blocked_why = why;
+    }
+  }
+  return planned;
+}
+
+std::optional<std::vector<Step>> PrimitiveRunner::Impl::blockedPlanIfClear(const PrimitiveWorld& world) {
+  for (const Step& s : blocked_plan) {
+    if (s.kind == Step::kPath && arm.pathCollision(world.scratch, s.path)) return std::nullopt;
+  }
+  return std::move(blocked_plan);
+}
+
+void PrimitiveRunner::Impl::holdAndWait(const PrimitiveWorld& world, double dt) {
+  holdArm(arm, world, last_q, last_opening);
+  waited += dt;
+}
+
+Progress PrimitiveRunner::Impl::followPath(Step& s, const PrimitiveWorld& world, double now, double dt, double speed,
+                                           std::string& why) {
+  // a motion starts when its gate lets it (a shared zone is free); until then the arm holds
+  if (!s.gate_passed && gate && !gate(s.target)) {
+    holdAndWait(world, dt);
+    step_start = now;
+    return Progress::kRunning;
+  }
+  s.gate_passed = true;
+  // a path runs on its own clock, which slows and stops with the speed scale
+  Eigen::VectorXd q(arm.dofs()), qd(arm.dofs());
+  const double path_t = path_time;
+  path_time += dt * speed;
+  waited += dt * (1 - speed);  // held back by a person nearby: not the sequence's own time
+  s.path.sample(path_t, q, qd);
+  arm.control(world.model, world.data, q, qd * speed);
+  arm.commandGripper(world.data, last_opening);
+  last_q = s.path.points.back();
+  if (path_t < s.duration) return Progress::kRunning;
+  const Eigen::VectorXd err = arm.jointPositions(world.data) - last_q;
+  // settle at the end before the next step: on target, or at rest as close as the load lets the
+  // controller get; a move that does neither fails
+  const double moving = arm.jointVelocities(world.data).cwiseAbs().maxCoeff();
+  if (err.cwiseAbs().maxCoeff() < 2e-3 || (err.cwiseAbs().maxCoeff() < 2e-2 && moving < 5e-3)) return Progress::kDone;
+  if (path_t > s.duration + 1.5) {
+    why = s.what + ": did not settle at its target";
+    return Progress::kFailed;
+  }
+  return Progress::kRunning;
+}
+
+Progress PrimitiveRunner::Impl::moveFingers(const Step& s, const PrimitiveWorld& world, double now, double t,
+                                            std::string& why) {
+  const double opening = arm.gripperOpening(world.data);
+  if (open_from < 0) open_from = opening;
+  // open by ramping the command up from where the fingers are: both let go together, gently,
+  // instead of one pad kicking the part while the other still squeezes
+  const double target = s.kind == Step::kClose ? 0.0 : std::min(open_width, open_from + 0.08 * t);
+  arm.control(world.model, world.data, last_q, Eigen::VectorXd::Zero(arm.dofs()));
+  arm.commandGripper(world.data, target);
+  last_opening = s.kind == Step::kClose ? 0.0 : open_width;
+  // the fingers have stopped: closed on the part (or on nothing), or open
+  if (previous_opening >= 0 && std::abs(opening - previous_opening) < 1e-5) {
+    if (stable_since < 0) stable_since = now;
+  } else {
+    stable_since = -1;
+  }
+  previous_opening = opening;
+  auto failed = [&](const std::string& reason) {
+    why = s.what + ": " + reason;
+    return Progress::kFailed;
+  };
+  if (stable_since < 0 || now - stable_since < 0.1 || t < 0.15) {
+    return t > 3 ? failed("the fingers did not stop moving") : Progress::kRunning;
+  }
+  if (s.kind != Step::kClose) {
+    held.clear();
+    held_raise = 0;
+    return Progress::kDone;
+  }
+  if (opening < 0.003) return failed("the gripper closed on nothing");
+  const int body = world.partBody(s.part);
+  if (body < 0) return failed("no such part");
+  const Eigen::Vector3d offset = inToolFrame(world, arm, body);
+  if (offset.norm() > 0.05) return failed("the gripper closed on something else");
+  held = s.part;
+  held_offset = offset;
+  held_raise = s.raise;
+  return Progress::kDone;
+}
+
+Progress PrimitiveRunner::Impl::holdStill(const Step& s, const PrimitiveWorld& world, double t) {
+  arm.control(world.model, world.data, last_q, Eigen::VectorXd::Zero(arm.dofs()));
+  if (s.kind == Step::kPress) arm.addToolForce(world.model, world.data, Eigen::Vector3d(0, 0, -s.force));
+  arm.commandGripper(world.data, last_opening);
+  return t >= s.duration ? Progress::kDone : Progress::kRunning;
+}
+
+void PrimitiveRunner::Impl::nextStep(double now) {
+  ++current;
+  step_start = now;
+  stable_since = -1;
+  previous_opening = -1;
+  open_from = -1;
+  path_time = 0;
+}
+
 std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& world, double now, double dt,
                                                       double speed) {
   Impl& m = *impl_;
   auto failed = [&](const std::string& why) { return std::optional<PrimitiveOutcome>(PrimitiveOutcome{false, why}); };
   if (m.sequence_start < 0) {
-    // the wall time of planning, for the benchmarks only
-    struct Tally {
-      std::chrono::steady_clock::time_point from = std::chrono::steady_clock::now();
-      ~Tally() { robot::addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count()); }
-    } tally;
-    if (m.blocked_since >= 0 && now < m.replan_at) {
-      holdArm(m.arm, world, m.last_q, m.last_opening);
-      m.waited += dt;
-      return std::nullopt;
-    }
-    // plan everything now, from where the arm is (while blocked, from where it was told to hold: the same
-    // plan is asked again until the way is clear)
-    if (m.blocked_since < 0) {
-      m.last_q = m.arm.jointPositions(world.data);
-      // keep squeezing what the fingers hold: the command stays, not the measured opening
-      m.last_opening = m.arm.gripperCommand(world.data);
-    }
-    mj_copyData(world.scratch, world.model, world.data);
     std::string why;
-    std::optional<std::vector<Step>> steps;
-    if (m.blocked_since < 0) {
-      steps = m.plan(world, m.last_q, &why);
-      if (!steps && world.others_at_rest) {
-        // a sequence that only another arm's pose of the moment blocks waits for it to move, as a shared
-        // zone's does: planned with the other arms at rest it goes, and it starts once its paths are clear
-        world.others_at_rest(m.arm.name(), world.scratch);
-        // planned as an estimate is: the arms at rest are obstacles to plan round
-        PrimitiveWorld resting = world;
-        resting.others_at_rest = nullptr;
-        std::string ignored;
-        if (auto at_rest = m.plan(resting, m.last_q, &ignored)) {
-          m.blocked_since = now;
-          m.blocked_plan = std::move(*at_rest);
-          m.blocked_why = why;
-        }
-      }
-    } else {
-      bool clear = true;
-      for (const Step& s : m.blocked_plan) {
-        if (s.kind == Step::kPath && m.arm.pathCollision(world.scratch, s.path)) {
-          clear = false;
-          break;
-        }
-      }
-      if (clear) steps = std::move(m.blocked_plan);
-    }
-    if (!steps && m.blocked_since >= 0) {
-      if (now - m.blocked_since < kBlockedLimit) {
-        m.replan_at = now + kReplanInterval;
-        holdArm(m.arm, world, m.last_q, m.last_opening);
-        m.waited += dt;
-        return std::nullopt;
-      }
-      why = m.blocked_why + " (another arm kept it from moving for " +
-            std::to_string(static_cast<int>(kBlockedLimit)) + " s)";
-    }
-    m.sequence_start = m.blocked_since >= 0 ? m.blocked_since : now;
-    m.blocked_since = -1;
-    if (!steps) return failed(why);
-    m.steps = std::move(*steps);
     double total = 0;
-    for (const Step& s : m.steps) total += s.duration;
-    start_estimate_ = total;
-    m.timeout = 3 * total + 3;
-    m.current = 0;
-    m.step_start = now;
+    switch (m.start(world, now, dt, why, total)) {
+      case Start::kHolding:
+        return std::nullopt;
+      case Start::kFailed:
+        return failed(why);
+      case Start::kStarted:
+        start_estimate_ = total;
+        break;
+    }
   }
   if (now - m.sequence_start - m.waited > m.timeout) {
     return PrimitiveOutcome{false, "timeout after " + std::to_string(m.timeout) + " s of simulation time", true};
   }
-
   // a carried part must stay where it was grasped, in the tool frame
   if (!m.held.empty()) {
-    const int body = world.partBody(m.held);
-    const int site = m.arm.tcpSite();
-    Eigen::Map<const Eigen::Vector3d> tcp(world.data->site_xpos + 3 * site);
-    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(world.data->site_xmat + 9 * site);
-    const Eigen::Vector3d offset = rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
+    const Eigen::Vector3d offset = inToolFrame(world, m.arm, world.partBody(m.held));
     if ((offset - m.held_offset).norm() > kLostDistance) return failed("part " + m.held + " lost from the gripper");
   }
-
   while (m.current < m.steps.size()) {
     Step& s = m.steps[m.current];
     const double t = now - m.step_start;
-    bool done = false;
+    std::string why;
+    Progress progress = Progress::kRunning;
     switch (s.kind) {
-      case Step::kPath: {
-        // a motion starts when its gate lets it (a shared zone is free); until then the arm holds
-        if (!s.gate_passed && m.gate && !m.gate(s.target)) {
-          m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
-          m.arm.commandGripper(world.data, m.last_opening);
-          m.waited += dt;
-          m.step_start = now;
-          return std::nullopt;
-        }
-        s.gate_passed = true;
-        // a path runs on its own clock, which slows and stops with the speed scale
-        Eigen::VectorXd q(m.arm.dofs()), qd(m.arm.dofs());
-        const double path_t = m.path_time;
-        m.path_time += dt * speed;
-        m.waited += dt * (1 - speed);  // held back by a person nearby: not the sequence's own time
-        s.path.sample(path_t, q, qd);
-        m.arm.control(world.model, world.data, q, qd * speed);
-        m.arm.commandGripper(world.data, m.last_opening);
-        m.last_q = s.path.points.back();
-        if (path_t >= s.duration) {
-          const Eigen::VectorXd err = m.arm.jointPositions(world.data) - m.last_q;
-          // settle at the end before the next step: on target, or at rest as close as the load lets the
-          // controller get; a move that does neither fails
-          const double moving = m.arm.jointVelocities(world.data).cwiseAbs().maxCoeff();
-          if (err.cwiseAbs().maxCoeff() < 2e-3 || (err.cwiseAbs().maxCoeff() < 2e-2 && moving < 5e-3)) done = true;
-          else if (path_t > s.duration + 1.5) return failed(s.what + ": did not settle at its target");
-        }
+      case Step::kPath:
+        progress = m.followPath(s, world, now, dt, speed, why);
         break;
-      }
       case Step::kClose:
-      case Step::kOpen: {
-        const double opening = m.arm.gripperOpening(world.data);
-        if (m.open_from < 0) m.open_from = opening;
-        // open by ramping the command up from where the fingers are: both let go together, gently,
-        // instead of one pad kicking the part while the other still squeezes
-        const double target = s.kind == Step::kClose ? 0.0 : std::min(m.open_width, m.open_from + 0.08 * t);
-        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
-        m.arm.commandGripper(world.data, target);
-        m.last_opening = s.kind == Step::kClose ? 0.0 : m.open_width;
-        // the fingers have stopped: closed on the part (or on nothing), or open
-        if (m.previous_opening >= 0 && std::abs(opening - m.previous_opening) < 1e-5) {
-          if (m.stable_since < 0) m.stable_since = now;
-        } else {
-          m.stable_since = -1;
-        }
-        m.previous_opening = opening;
-        if (m.stable_since >= 0 && now - m.stable_since >= 0.1 && t >= 0.15) {
-          if (s.kind == Step::kClose) {
-            if (opening < 0.003) return failed(s.what + ": the gripper closed on nothing");
-            const int body = world.partBody(s.part);
-            if (body < 0) return failed(s.what + ": no such part");
-            const int site = m.arm.tcpSite();
-            Eigen::Map<const Eigen::Vector3d> tcp(world.data->site_xpos + 3 * site);
-            Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(world.data->site_xmat + 9 * site);
-            const Eigen::Vector3d offset = rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
-            if (offset.norm() > 0.05) return failed(s.what + ": the gripper closed on something else");
-            m.held = s.part;
-            m.held_offset = offset;
-            m.held_raise = s.raise;
-          } else {
-            m.held.clear();
-            m.held_raise = 0;
-          }
-          done = true;
-        } else if (t > 3) {
-          return failed(s.what + ": the fingers did not stop moving");
-        }
+      case Step::kOpen:
+        progress = m.moveFingers(s, world, now, t, why);
         break;
-      }
       case Step::kWait:
       case Step::kPress:
-        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
-        if (s.kind == Step::kPress) m.arm.addToolForce(world.model, world.data, Eigen::Vector3d(0, 0, -s.force));
-        m.arm.commandGripper(world.data, m.last_opening);
-        done = t >= s.duration;
+        progress = m.holdStill(s, world, t);
         break;
     }
-    if (!done) return std::nullopt;
-    ++m.current;
-    m.step_start = now;
-    m.stable_since = -1;
-    m.previous_opening = -1;
-    m.open_from = -1;
-    m.path_time = 0;
+    if (progress == Progress::kFailed) return failed(why);
+    if (progress == Progress::kRunning) return std::nullopt;
+    m.nextStep(now);
   }
   return PrimitiveOutcome{true, ""};
 }
