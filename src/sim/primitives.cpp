@@ -105,6 +105,240 @@ Eigen::Vector3d inToolFrame(const PrimitiveWorld& world, const robot::Arm& arm, 
   return rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
 }
 
+// the highest point of a part's geoms as they are now (-infinity for an unknown part)
+double partTop(const PrimitiveWorld& w, const std::string& part) {
+  const int body = w.partBody(part);
+  double top = -std::numeric_limits<double>::infinity();
+  const double up[3] = {0, 0, 1};
+  for (int g = 0; body >= 0 && g < w.model->ngeom; ++g) {
+    if (w.model->geom_bodyid[g] == body) top = std::max(top, mujoco::geomSupport(w.model, w.data, g, up));
+  }
+  return top;
+}
+
+// One plan in progress: the steps so far and the joint angles the last one ends at. A primitive that
+// cannot be planned says why in *reason, when reason is given.
+struct SequencePlanner {
+  const robot::Arm& arm;
+  const PrimitiveWorld& w;
+  Eigen::VectorXd q;
+  std::string* reason;
+  std::vector<Step> out;
+  double held_raise;  // how much higher than its job says the part held was taken
+
+  // false, with why as the reason
+  bool refuse(const std::string& why) {
+    if (reason != nullptr) *reason = why;
+    return false;
+  }
+
+  // a joint-space motion along path, ending with the tool at target
+  void motion(robot::JointPath path, const Eigen::Vector3d& target, const std::string& what) {
+    Step s;
+    s.kind = Step::kPath;
+    s.path = std::move(path);
+    s.duration = s.path.duration();
+    s.what = what;
+    s.target = target;
+    out.push_back(std::move(s));
+  }
+
+  // a motion to target, in joint space; round a collision when the direct path has one
+  bool jointMoveTo(const robot::Pose& target, const std::string& what) {
+    // an answer that puts a link into a fixture is no answer when another one is clear
+    robot::IkResult ik = robot::clearInverseKinematics(arm, w.scratch, target, q);
+    if (!ik.ok) return refuse(what + ": " + ik.reason);
+    robot::JointPath path = arm.planJointMove(q, ik.q);
+    bool with_arm = false;
+    const std::optional<std::string> hit = arm.pathCollision(w.scratch, path, 0.04, &with_arm);
+    if (!hit) {
+      motion(std::move(path), target.position, what);
+      q = ik.q;
+      return true;
+    }
+    if (roundAbove(target, what)) return true;
+    // another arm in the way while arms move: the sequence waits for it (PrimitiveRunner::step)
+    if (with_arm && w.others_at_rest) {
+      return refuse(what + ": the path collides (" + *hit + ") and no way round above it is clear");
+    }
+    // neither: a sampling-based planner looks for a way round in joint space
+    std::string planner_reason;
+    if (roundByPlanner(ik.q, target, what, planner_reason)) return true;
+    return refuse(what + ": the path collides (" + *hit + "), no way round above it is clear, and the planner found " +
+                  "none (" + planner_reason + ")");
+  }
+
+  // the direct path collides: go round above, the tool raised clear of both ends: over to above the
+  // target and straight down onto it, else first straight up from where it is
+  bool roundAbove(const robot::Pose& target, const std::string& what) {
+    const robot::Pose from = arm.forwardKinematics(w.scratch, q);
+    const double clear = std::max(from.position.z(), target.position.z()) + kClearance;
+    robot::Pose over = target, up = from;
+    over.position.z() = clear;
+    up.position.z() = clear;
+    for (const std::vector<robot::Pose>& route :
+         {std::vector<robot::Pose>{over, target}, std::vector<robot::Pose>{up, over, target}}) {
+      std::vector<std::pair<robot::JointPath, Eigen::Vector3d>> legs;
+      Eigen::VectorXd at = q;
+      bool ok = true;
+      for (const robot::Pose& via : route) {
+        const robot::IkResult leg = arm.inverseKinematics(w.scratch, via, at);
+        if (!leg.ok) {
+          ok = false;
+          break;
+        }
+        robot::JointPath p = arm.planJointMove(at, leg.q);
+        if (arm.pathCollision(w.scratch, p)) {
+          ok = false;
+          break;
+        }
+        legs.emplace_back(std::move(p), via.position);
+        at = leg.q;
+      }
+      if (!ok) continue;
+      for (std::size_t k = 0; k < legs.size(); ++k) {
+        motion(std::move(legs[k].first), legs[k].second, k + 1 < legs.size() ? what + " (round a collision)" : what);
+      }
+      q = at;
+      return true;
+    }
+    return false;
+  }
+
+  // a way round to goal (the joint angles of target) from the sampling-based planner, when it finds one
+  // whose legs are clear; planner_reason receives why it found none
+  bool roundByPlanner(const Eigen::VectorXd& goal, const robot::Pose& target, const std::string& what,
+                      std::string& planner_reason) {
+    const robot::JointPlan round = robot::planCollisionFree(arm, w.scratch, q, goal);
+    if (round.ok()) {
+      std::vector<robot::JointPath> legs;
+      for (std::size_t k = 1; k < round.waypoints.size(); ++k) {
+        legs.push_back(arm.planJointMove(round.waypoints[k - 1], round.waypoints[k]));
+        if (arm.pathCollision(w.scratch, legs.back())) {
+          legs.clear();
+          break;
+        }
+      }
+      if (!legs.empty()) {
+        for (std::size_t k = 0; k < legs.size(); ++k) {
+          const Eigen::Vector3d at = arm.forwardKinematics(w.scratch, round.waypoints[k + 1]).position;
+          motion(std::move(legs[k]), k + 1 < legs.size() ? at : target.position,
+                 k + 1 < legs.size() ? what + " (round a collision)" : what);
+        }
+        q = goal;
+        return true;
+      }
+    }
+    planner_reason = round.reason;
+    return false;
+  }
+
+  // a straight-line motion of the tool to target
+  bool lineTo(const robot::Pose& target, const std::string& what) {
+    std::string why;
+    auto path = arm.planLinearMove(w.scratch, q, target, kLinearSpeed, &why);
+    if (!path) return refuse(what + ": " + why);
+    // a straight approach or retreat has no way round: one that collides fails
+    if (const auto hit = arm.pathCollision(w.scratch, *path))
+      return refuse(what + ": the path collides (" + *hit + ")");
+    Step s;
+    s.kind = Step::kPath;
+    s.path = std::move(*path);
+    s.duration = s.path.duration();
+    s.what = what;
+    s.target = target.position;
+    q = s.path.points.back();
+    out.push_back(std::move(s));
+    return true;
+  }
+
+  // a gripper step: kClose on part, or kOpen
+  void gripper(Step::Kind kind, const std::string& part, const std::string& what) {
+    Step s;
+    s.kind = kind;
+    s.duration = kind == Step::kClose ? 0.6 : 0.4;
+    s.part = part;
+    s.what = what;
+    out.push_back(std::move(s));
+  }
+
+  // a step that keeps the pose for a time: kWait, or kPress pushing down with force
+  void keepPose(Step::Kind kind, double duration, double force, const std::string& what) {
+    Step s;
+    s.kind = kind;
+    s.duration = duration;
+    s.force = force;
+    s.what = what;
+    out.push_back(std::move(s));
+  }
+
+  std::string noGripper() const { return "robot '" + arm.name() + "' has no gripper"; }
+
+  bool pick(const job::PickPrimitive& pk) {
+    if (!arm.hasGripper()) return refuse("pick " + pk.part + ": " + noGripper());
+    const auto at = w.positionOf(pk.part);
+    if (!at) return refuse("pick: unknown part '" + pk.part + "'");
+    // the open fingers must reach round the part: when they would go into a fixture at the grasp, the
+    // grasp turned a quarter about the tool axis is taken if its fingers are clear
+    auto [above, grasp] = pickPoses(*at, pk, arm.fingerYaw());
+    // a part taller than the fingers reach up from the grasp is taken higher, the palm clear of its top
+    const double top = partTop(w, pk.part);
+    const double raised = std::max(0.0, top + kPalmMargin - arm.palmClearance() - grasp.position.z());
+    grasp.position.z() += raised;
+    gripper(Step::kOpen, "", "open");
+    if (!jointMoveTo(above, "pick: approach " + pk.part)) return false;
+    if (!lineTo(grasp, "pick: descend to " + pk.part)) return false;
+    gripper(Step::kClose, pk.part, "grasp " + pk.part);
+    out.back().raise = raised;
+    if (!lineTo(above, "pick: lift " + pk.part)) return false;
+    held_raise = raised;
+    return true;
+  }
+
+  bool place(const job::PlacePrimitive& pl) {
+    std::optional<Eigen::Vector3d> at;
+    if (!pl.slot.empty()) {
+      at = w.positionOf(pl.slot);
+      if (!at) return refuse("place: unknown slot '" + pl.slot + "'");
+    } else if (pl.position) {
+      at = toEigen(*pl.position);
+    }
+    if (!at) return refuse("place: expected 'slot: NAME' or 'position: \"x y z\"'");
+    auto [above, down] = placePoses(*at, pl, arm.fingerYaw());
+    // a part taken higher up is let go as much higher, so that it meets the slot as planned
+    above.position.z() += held_raise;
+    down.position.z() += held_raise;
+    if (!jointMoveTo(above, "place: approach slot")) return false;
+    if (!lineTo(down, "place: descend into slot")) return false;
+    gripper(Step::kOpen, "", "release");
+    return lineTo(above, "place: retreat");
+  }
+
+  // the steps of one primitive
+  bool add(const job::Primitive& step) {
+    if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
+      robot::Pose target;
+      if (!mv->to.empty() && !w.positionOf(mv->to)) return refuse("move: unknown body or site '" + mv->to + "'");
+      if (!moveTarget(w, *mv, target)) return refuse("move: expected 'to: NAME' or 'position: \"x y z\"'");
+      return jointMoveTo(target, "move");
+    }
+    if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) return pick(*pk);
+    if (const auto* pl = std::get_if<job::PlacePrimitive>(&step)) return place(*pl);
+    if (const auto* gr = std::get_if<job::GraspPrimitive>(&step)) {
+      if (!arm.hasGripper()) return refuse("grasp " + gr->part + ": " + noGripper());
+      gripper(Step::kClose, gr->part, "grasp " + gr->part);
+    } else if (std::holds_alternative<job::ReleasePrimitive>(step)) {
+      gripper(Step::kOpen, "", "release");
+    } else if (const auto* hd = std::get_if<job::HoldPrimitive>(&step)) {
+      keepPose(Step::kWait, hd->duration, 0, "hold");
+    } else if (const auto* pr = std::get_if<job::PressPrimitive>(&step)) {
+      // keep the pose and push straight down with a force, for a time
+      keepPose(Step::kPress, pr->duration, pr->force, "press");
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 struct PrimitiveRunner::Impl {
@@ -169,211 +403,21 @@ struct PrimitiveRunner::Impl {
     return std::nullopt;
   }
 
-  // the highest point of a part's geoms as they are now (-infinity for an unknown part)
-  static double partTop(const PrimitiveWorld& w, const std::string& part) {
-    const int body = w.partBody(part);
-    double top = -std::numeric_limits<double>::infinity();
-    const double up[3] = {0, 0, 1};
-    for (int g = 0; body >= 0 && g < w.model->ngeom; ++g) {
-      if (w.model->geom_bodyid[g] == body) top = std::max(top, mujoco::geomSupport(w.model, w.data, g, up));
-    }
-    return top;
-  }
-
   // expands the primitives into steps from q0; nullopt with a reason when one cannot be planned
   std::optional<std::vector<Step>> plan(const PrimitiveWorld& w, Eigen::VectorXd q, std::string* reason) const {
-    std::vector<Step> out;
-    auto fail = [&](const std::string& why) -> std::optional<std::vector<Step>> {
-      if (reason != nullptr) *reason = why;
-      return std::nullopt;
-    };
-    auto motion = [&](robot::JointPath path, const Eigen::Vector3d& target, const std::string& what) {
-      Step s;
-      s.kind = Step::kPath;
-      s.path = std::move(path);
-      s.duration = s.path.duration();
-      s.what = what;
-      s.target = target;
-      out.push_back(std::move(s));
-    };
-    auto jointMoveTo = [&](const robot::Pose& target, const std::string& what) -> bool {
-      // an answer that puts a link into a fixture is no answer when another one is clear
-      robot::IkResult ik = robot::clearInverseKinematics(arm, w.scratch, target, q);
-      if (!ik.ok) {
-        if (reason != nullptr) *reason = what + ": " + ik.reason;
-        return false;
-      }
-      robot::JointPath path = arm.planJointMove(q, ik.q);
-      bool with_arm = false;
-      const std::optional<std::string> hit = arm.pathCollision(w.scratch, path, 0.04, &with_arm);
-      if (!hit) {
-        motion(std::move(path), target.position, what);
-        q = ik.q;
-        return true;
-      }
-      // the direct path collides: go round above, the tool raised clear of both ends: over to above the
-      // target and straight down onto it, else first straight up from where it is
-      const robot::Pose from = arm.forwardKinematics(w.scratch, q);
-      const double clear = std::max(from.position.z(), target.position.z()) + kClearance;
-      robot::Pose over = target, up = from;
-      over.position.z() = clear;
-      up.position.z() = clear;
-      for (const std::vector<robot::Pose>& route : {std::vector<robot::Pose>{over, target}, std::vector<robot::Pose>{up, over, target}}) {
-        std::vector<std::pair<robot::JointPath, Eigen::Vector3d>> legs;
-        Eigen::VectorXd at = q;
-        bool ok = true;
-        for (const robot::Pose& via : route) {
-          const robot::IkResult leg = arm.inverseKinematics(w.scratch, via, at);
-          if (!leg.ok) { ok = false; break; }
-          robot::JointPath p = arm.planJointMove(at, leg.q);
-          if (arm.pathCollision(w.scratch, p)) { ok = false; break; }
-          legs.emplace_back(std::move(p), via.position);
-          at = leg.q;
-        }
-        if (!ok) continue;
-        for (std::size_t k = 0; k < legs.size(); ++k) {
-          motion(std::move(legs[k].first), legs[k].second, k + 1 < legs.size() ? what + " (round a collision)" : what);
-        }
-        q = at;
-        return true;
-      }
-      // another arm in the way while arms move: the sequence waits for it (PrimitiveRunner::step)
-      if (with_arm && w.others_at_rest) {
-        if (reason != nullptr) *reason = what + ": the path collides (" + *hit + ") and no way round above it is clear";
-        return false;
-      }
-      // neither: a sampling-based planner looks for a way round in joint space
-      const robot::JointPlan round = robot::planCollisionFree(arm, w.scratch, q, ik.q);
-      if (round.ok()) {
-        std::vector<robot::JointPath> legs;
-        for (std::size_t k = 1; k < round.waypoints.size(); ++k) {
-          legs.push_back(arm.planJointMove(round.waypoints[k - 1], round.waypoints[k]));
-          if (arm.pathCollision(w.scratch, legs.back())) {
-            legs.clear();
-            break;
-          }
-        }
-        if (!legs.empty()) {
-          for (std::size_t k = 0; k < legs.size(); ++k) {
-            const Eigen::Vector3d at = arm.forwardKinematics(w.scratch, round.waypoints[k + 1]).position;
-            motion(std::move(legs[k]), k + 1 < legs.size() ? at : target.position,
-                   k + 1 < legs.size() ? what + " (round a collision)" : what);
-          }
-          q = ik.q;
-          return true;
-        }
-      }
-      if (reason != nullptr) {
-        *reason = what + ": the path collides (" + *hit + "), no way round above it is clear, and the planner found " +
-                  "none (" + round.reason + ")";
-      }
-      return false;
-    };
-    auto lineTo = [&](const robot::Pose& target, const std::string& what) -> bool {
-      std::string why;
-      auto path = arm.planLinearMove(w.scratch, q, target, kLinearSpeed, &why);
-      if (!path) {
-        if (reason != nullptr) *reason = what + ": " + why;
-        return false;
-      }
-      // a straight approach or retreat has no way round: one that collides fails
-      if (const auto hit = arm.pathCollision(w.scratch, *path)) {
-        if (reason != nullptr) *reason = what + ": the path collides (" + *hit + ")";
-        return false;
-      }
-      Step s;
-      s.kind = Step::kPath;
-      s.path = std::move(*path);
-      s.duration = s.path.duration();
-      s.what = what;
-      s.target = target.position;
-      q = s.path.points.back();
-      out.push_back(std::move(s));
-      return true;
-    };
-    auto gripper = [&](Step::Kind kind, const std::string& part, const std::string& what) {
-      Step s;
-      s.kind = kind;
-      s.duration = kind == Step::kClose ? 0.6 : 0.4;
-      s.part = part;
-      s.what = what;
-      out.push_back(std::move(s));
-    };
     // every pose the plan goes through must be within the arm's reach envelope: one that is not fails the
     // plan before any solve (a plan that would have failed at a pose before it fails here instead)
     if (arm.reachEnvelope()) {
-      if (auto why = outOfReach(w)) return fail(*why);
-    }
-    std::string held_part = held;
-    double held_raise = this->held_raise;
-    const std::string no_gripper = "robot '" + arm.name() + "' has no gripper";
-    for (const job::Primitive& step : specs) {
-      if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
-        robot::Pose target;
-        if (!mv->to.empty() && !w.positionOf(mv->to)) return fail("move: unknown body or site '" + mv->to + "'");
-        if (!moveTarget(w, *mv, target)) return fail("move: expected 'to: NAME' or 'position: \"x y z\"'");
-        if (!jointMoveTo(target, "move")) return std::nullopt;
-      } else if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) {
-        if (!arm.hasGripper()) return fail("pick " + pk->part + ": " + no_gripper);
-        const auto at = w.positionOf(pk->part);
-        if (!at) return fail("pick: unknown part '" + pk->part + "'");
-        // the open fingers must reach round the part: when they would go into a fixture at the grasp, the
-        // grasp turned a quarter about the tool axis is taken if its fingers are clear
-        auto [above, grasp] = pickPoses(*at, *pk, arm.fingerYaw());
-        // a part taller than the fingers reach up from the grasp is taken higher, the palm clear of its top
-        const double top = partTop(w, pk->part);
-        const double raised = std::max(0.0, top + kPalmMargin - arm.palmClearance() - grasp.position.z());
-        grasp.position.z() += raised;
-        gripper(Step::kOpen, "", "open");
-        if (!jointMoveTo(above, "pick: approach " + pk->part)) return std::nullopt;
-        if (!lineTo(grasp, "pick: descend to " + pk->part)) return std::nullopt;
-        gripper(Step::kClose, pk->part, "grasp " + pk->part);
-        out.back().raise = raised;
-        if (!lineTo(above, "pick: lift " + pk->part)) return std::nullopt;
-        held_part = pk->part;
-        held_raise = raised;
-      } else if (const auto* pl = std::get_if<job::PlacePrimitive>(&step)) {
-        std::optional<Eigen::Vector3d> at;
-        if (!pl->slot.empty()) {
-          at = w.positionOf(pl->slot);
-          if (!at) return fail("place: unknown slot '" + pl->slot + "'");
-        } else if (pl->position) {
-          at = toEigen(*pl->position);
-        }
-        if (!at) return fail("place: expected 'slot: NAME' or 'position: \"x y z\"'");
-        auto [above, down] = placePoses(*at, *pl, arm.fingerYaw());
-        // a part taken higher up is let go as much higher, so that it meets the slot as planned
-        above.position.z() += held_raise;
-        down.position.z() += held_raise;
-        if (!jointMoveTo(above, "place: approach slot")) return std::nullopt;
-        if (!lineTo(down, "place: descend into slot")) return std::nullopt;
-        gripper(Step::kOpen, "", "release");
-        if (!lineTo(above, "place: retreat")) return std::nullopt;
-        held_part.clear();
-      } else if (const auto* gr = std::get_if<job::GraspPrimitive>(&step)) {
-        if (!arm.hasGripper()) return fail("grasp " + gr->part + ": " + no_gripper);
-        gripper(Step::kClose, gr->part, "grasp " + gr->part);
-        held_part = gr->part;
-      } else if (std::holds_alternative<job::ReleasePrimitive>(step)) {
-        gripper(Step::kOpen, "", "release");
-        held_part.clear();
-      } else if (const auto* hd = std::get_if<job::HoldPrimitive>(&step)) {
-        Step s;
-        s.kind = Step::kWait;
-        s.duration = hd->duration;
-        s.what = "hold";
-        out.push_back(std::move(s));
-      } else if (const auto* pr = std::get_if<job::PressPrimitive>(&step)) {
-        // keep the pose and push straight down with a force, for a time
-        Step s;
-        s.kind = Step::kPress;
-        s.duration = pr->duration;
-        s.force = pr->force;
-        s.what = "press";
-        out.push_back(std::move(s));
+      if (auto why = outOfReach(w)) {
+        if (reason != nullptr) *reason = *why;
+        return std::nullopt;
       }
     }
-    return out;
+    SequencePlanner planner{arm, w, std::move(q), reason, {}, held_raise};
+    for (const job::Primitive& step : specs) {
+      if (!planner.add(step)) return std::nullopt;
+    }
+    return std::move(planner.out);
   }
 
   // step()'s parts. Starts the sequence: plans it from where the arm is, or waits while another arm's
