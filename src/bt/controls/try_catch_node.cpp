@@ -5,45 +5,35 @@ namespace workcell::bt {
 NodeStatus TryCatchNode::tick() {
   const std::size_t count = children_.size();
   if (count < 2) throw RuntimeError("[" + name() + "]: TryCatch needs at least 2 children");
-  if (!isActive(status())) {
-    skipped_ = 0;
-    in_catch_ = false;
-  }
-  setStatus(NodeStatus::kRunning);
+  if (!isActive(status())) in_catch_ = false;
+  beginTick();
   const std::size_t tries = count - 1;
   while (!in_catch_ && current_child_ < tries) {
-    switch (children_[current_child_]->executeTick()) {
+    const NodeStatus child_status = children_[current_child_]->executeTick();
+    switch (child_status) {
       case NodeStatus::kRunning:
         return NodeStatus::kRunning;
       case NodeStatus::kFailure:
         // the catch block runs in the same tick
-        resetChildren();
-        current_child_ = 0;
+        rewind();
         in_catch_ = true;
         break;
       case NodeStatus::kSuccess:
         ++current_child_;
         break;
       case NodeStatus::kSkipped:
-        ++current_child_;
-        ++skipped_;
-        break;
       case NodeStatus::kIdle:
-        throw LogicError("[" + name() + "]: a child returned IDLE");
+        skipChild(child_status);
+        break;
     }
   }
   if (in_catch_) {
     if (children_[tries]->executeTick() == NodeStatus::kRunning) return NodeStatus::kRunning;
-    resetChildren();
-    current_child_ = 0;
+    rewind();
     in_catch_ = false;
     return NodeStatus::kFailure;
   }
-  const bool all_skipped = skipped_ == tries;
-  resetChildren();
-  current_child_ = 0;
-  skipped_ = 0;
-  return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+  return finishRun(tries, NodeStatus::kSuccess);
 }
 
 void TryCatchNode::halt() {
@@ -54,10 +44,8 @@ void TryCatchNode::halt() {
     // the catch block gets one tick to clean up; one still running then is halted
     if (children_[last]->executeTick() == NodeStatus::kRunning) haltChild(last);
   }
-  current_child_ = 0;
-  skipped_ = 0;
   in_catch_ = false;
-  ControlNode::halt();
+  OrderedControlNode::halt();
 }
 
 }  // namespace workcell::bt

@@ -1,22 +1,18 @@
 #pragma once
 
-#include "workcell/bt/tree_node.hpp"
+#include "workcell/bt/controls/ordered_control_node.hpp"
 
 namespace workcell::bt {
 
 /// Like Sequence, but after a failure it resumes from the failed child instead of the first one.
-class SequenceWithMemoryNode : public ControlNode {
+class SequenceWithMemoryNode : public OrderedControlNode {
  public:
-  using ControlNode::ControlNode;
+  using OrderedControlNode::OrderedControlNode;
   static PortsList providedPorts() { return {}; }
   void halt() override;
 
  protected:
   NodeStatus tick() override;
-
- private:
-  std::size_t current_child_ = 0;
-  std::size_t skipped_ = 0;
 };
 
 }  // namespace workcell::bt
