@@ -4,7 +4,7 @@ add_library(workcell_bt
   controls/sequence_node.cpp controls/sequence_with_memory_node.cpp controls/reactive_sequence_node.cpp
   controls/fallback_node.cpp controls/reactive_fallback_node.cpp controls/parallel_node.cpp
   controls/if_then_else_node.cpp controls/parallel_all_node.cpp controls/while_do_else_node.cpp
-  controls/try_catch_node.cpp controls/ordered_control_node.cpp
+  controls/try_catch_node.cpp controls/ordered_control_node.cpp controls/reactive_control_node.cpp
   decorators/inverter_node.cpp decorators/force_success_node.cpp decorators/force_failure_node.cpp
   decorators/retry_node.cpp decorators/repeat_node.cpp decorators/timeout_node.cpp decorators/delay_node.cpp
   decorators/keep_running_until_failure_node.cpp decorators/subtree_node.cpp decorators/entry_updated_node.cpp

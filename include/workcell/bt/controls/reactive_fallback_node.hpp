@@ -1,13 +1,13 @@
 #pragma once
 
-#include "workcell/bt/tree_node.hpp"
+#include "workcell/bt/controls/reactive_control_node.hpp"
 
 namespace workcell::bt {
 
 /// Re-ticks every child from the first at each tick; SUCCESS at the first success.
-class ReactiveFallbackNode : public ControlNode {
+class ReactiveFallbackNode : public ReactiveControlNode {
  public:
-  using ControlNode::ControlNode;
+  using ReactiveControlNode::ReactiveControlNode;
   static PortsList providedPorts() { return {}; }
 
  protected:

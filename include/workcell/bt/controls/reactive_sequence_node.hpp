@@ -1,13 +1,13 @@
 #pragma once
 
-#include "workcell/bt/tree_node.hpp"
+#include "workcell/bt/controls/reactive_control_node.hpp"
 
 namespace workcell::bt {
 
 /// Re-ticks every child from the first at each tick; a RUNNING child halts the others.
-class ReactiveSequenceNode : public ControlNode {
+class ReactiveSequenceNode : public ReactiveControlNode {
  public:
-  using ControlNode::ControlNode;
+  using ReactiveControlNode::ReactiveControlNode;
   static PortsList providedPorts() { return {}; }
 
  protected:
