@@ -2,15 +2,6 @@
 
 namespace workcell::bt {
 
-NodeStatus ForceFailureNode::tick() {
-  setStatus(NodeStatus::kRunning);
-  const NodeStatus s = child_->executeTick();
-  if (s == NodeStatus::kIdle) throw LogicError("[" + name() + "]: the child returned IDLE");
-  if (isCompleted(s)) {
-    resetChild();
-    return NodeStatus::kFailure;
-  }
-  return s;
-}
+NodeStatus ForceFailureNode::tick() { return tickMapped(NodeStatus::kFailure, NodeStatus::kFailure); }
 
 }  // namespace workcell::bt

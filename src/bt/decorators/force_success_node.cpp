@@ -2,15 +2,6 @@
 
 namespace workcell::bt {
 
-NodeStatus ForceSuccessNode::tick() {
-  setStatus(NodeStatus::kRunning);
-  const NodeStatus s = child_->executeTick();
-  if (s == NodeStatus::kIdle) throw LogicError("[" + name() + "]: the child returned IDLE");
-  if (isCompleted(s)) {
-    resetChild();
-    return NodeStatus::kSuccess;
-  }
-  return s;
-}
+NodeStatus ForceSuccessNode::tick() { return tickMapped(NodeStatus::kSuccess, NodeStatus::kSuccess); }
 
 }  // namespace workcell::bt

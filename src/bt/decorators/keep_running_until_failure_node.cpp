@@ -2,22 +2,6 @@
 
 namespace workcell::bt {
 
-NodeStatus KeepRunningUntilFailureNode::tick() {
-  setStatus(NodeStatus::kRunning);
-  switch (const NodeStatus s = child_->executeTick()) {
-    case NodeStatus::kFailure:
-      resetChild();
-      return NodeStatus::kFailure;
-    case NodeStatus::kSuccess:
-      resetChild();
-      return NodeStatus::kRunning;
-    case NodeStatus::kRunning:
-    case NodeStatus::kSkipped:
-      return s;
-    case NodeStatus::kIdle:
-      break;
-  }
-  throw LogicError("[" + name() + "]: the child returned IDLE");
-}
+NodeStatus KeepRunningUntilFailureNode::tick() { return tickMapped(NodeStatus::kRunning, NodeStatus::kFailure); }
 
 }  // namespace workcell::bt

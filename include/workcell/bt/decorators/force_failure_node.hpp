@@ -1,13 +1,13 @@
 #pragma once
 
-#include "workcell/bt/tree_node.hpp"
+#include "workcell/bt/decorators/result_mapping_node.hpp"
 
 namespace workcell::bt {
 
 /// A completed child gives FAILURE whatever its result.
-class ForceFailureNode : public DecoratorNode {
+class ForceFailureNode : public ResultMappingNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  using ResultMappingNode::ResultMappingNode;
   static PortsList providedPorts() { return {}; }
 
  protected:

@@ -1,13 +1,13 @@
 #pragma once
 
-#include "workcell/bt/tree_node.hpp"
+#include "workcell/bt/decorators/result_mapping_node.hpp"
 
 namespace workcell::bt {
 
 /// SUCCESS becomes FAILURE and FAILURE becomes SUCCESS; RUNNING and SKIPPED pass through.
-class InverterNode : public DecoratorNode {
+class InverterNode : public ResultMappingNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  using ResultMappingNode::ResultMappingNode;
   static PortsList providedPorts() { return {}; }
 
  protected:

@@ -1,13 +1,13 @@
 #pragma once
 
-#include "workcell/bt/tree_node.hpp"
+#include "workcell/bt/decorators/result_mapping_node.hpp"
 
 namespace workcell::bt {
 
 /// Restarts its child after each success and stays RUNNING; FAILURE when the child fails.
-class KeepRunningUntilFailureNode : public DecoratorNode {
+class KeepRunningUntilFailureNode : public ResultMappingNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  using ResultMappingNode::ResultMappingNode;
   static PortsList providedPorts() { return {}; }
 
  protected:
