@@ -8,7 +8,7 @@ add_library(workcell_bt
   decorators/inverter_node.cpp decorators/force_success_node.cpp decorators/force_failure_node.cpp
   decorators/retry_node.cpp decorators/repeat_node.cpp decorators/timeout_node.cpp decorators/delay_node.cpp
   decorators/keep_running_until_failure_node.cpp decorators/subtree_node.cpp decorators/entry_updated_node.cpp
-  decorators/result_mapping_node.cpp
+  decorators/result_mapping_node.cpp decorators/counting_decorator_node.cpp
   actions/set_blackboard_node.cpp actions/sleep_node.cpp actions/script_node.cpp)
 add_library(workcell::bt ALIAS workcell_bt)
 target_include_directories(workcell_bt PUBLIC

@@ -1,23 +1,19 @@
 #pragma once
 
-#include "workcell/bt/tree_node.hpp"
+#include "workcell/bt/decorators/counting_decorator_node.hpp"
 
 namespace workcell::bt {
 
 /// Ticks its child num_cycles times (-1: forever) while it succeeds; FAILURE at the first failure.
-class RepeatNode : public DecoratorNode {
+class RepeatNode : public CountingDecoratorNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  using CountingDecoratorNode::CountingDecoratorNode;
   static PortsList providedPorts() {
     return {InputPort<int>("num_cycles", "number of successful cycles (-1: forever)")};
   }
-  void halt() override;
 
  protected:
   NodeStatus tick() override;
-
- private:
-  int cycles_ = 0;
 };
 
 }  // namespace workcell::bt

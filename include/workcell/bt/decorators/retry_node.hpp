@@ -1,23 +1,19 @@
 #pragma once
 
-#include "workcell/bt/tree_node.hpp"
+#include "workcell/bt/decorators/counting_decorator_node.hpp"
 
 namespace workcell::bt {
 
 /// Ticks its child again after a failure, up to num_attempts times (-1: forever); SUCCESS at the first success.
-class RetryNode : public DecoratorNode {
+class RetryNode : public CountingDecoratorNode {
  public:
-  using DecoratorNode::DecoratorNode;
+  using CountingDecoratorNode::CountingDecoratorNode;
   static PortsList providedPorts() {
     return {InputPort<int>("num_attempts", "number of attempts before giving up (-1: forever)")};
   }
-  void halt() override;
 
  protected:
   NodeStatus tick() override;
-
- private:
-  int attempts_ = 0;
 };
 
 }  // namespace workcell::bt
