@@ -272,8 +272,10 @@ struct SequencePlanner {
     out.push_back(std::move(s));
   }
 
+  // why a gripper primitive cannot be planned for an arm without one
   std::string noGripper() const { return "robot '" + arm.name() + "' has no gripper"; }
 
+  // a pick: open, above the part, down to the grasp, close on it, and lift it
   bool pick(const job::PickPrimitive& pk) {
     if (!arm.hasGripper()) return refuse("pick " + pk.part + ": " + noGripper());
     const auto at = w.positionOf(pk.part);
@@ -295,6 +297,7 @@ struct SequencePlanner {
     return true;
   }
 
+  // a place: above the slot, down into it, let go, and retreat
   bool place(const job::PlacePrimitive& pl) {
     std::optional<Eigen::Vector3d> at;
     if (!pl.slot.empty()) {
