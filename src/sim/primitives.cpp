@@ -90,6 +90,260 @@ std::optional<Eigen::Vector3d> PrimitiveWorld::positionOf(const std::string& nam
 
 int PrimitiveWorld::partBody(const std::string& name) const { return mj_name2id(model, mjOBJ_BODY, name.c_str()); }
 
+namespace {
+
+// How starting the sequence went: started, holding while another arm blocks it, or failed.
+enum class Start { kStarted, kHolding, kFailed };
+// How far one physics step took the current step: still running, done, or failed.
+enum class Progress { kRunning, kDone, kFailed };
+
+// Where a body sits in the tool frame of the arm's tcp.
+Eigen::Vector3d inToolFrame(const PrimitiveWorld& world, const robot::Arm& arm, int body) {
+  const int site = arm.tcpSite();
+  Eigen::Map<const Eigen::Vector3d> tcp(world.data->site_xpos + 3 * site);
+  Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(world.data->site_xmat + 9 * site);
+  return rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
+}
+
+// the highest point of a part's geoms as they are now (-infinity for an unknown part)
+double partTop(const PrimitiveWorld& w, const std::string& part) {
+  const int body = w.partBody(part);
+  double top = -std::numeric_limits<double>::infinity();
+  const double up[3] = {0, 0, 1};
+  for (int g = 0; body >= 0 && g < w.model->ngeom; ++g) {
+    if (w.model->geom_bodyid[g] == body) top = std::max(top, mujoco::geomSupport(w.model, w.data, g, up));
+  }
+  return top;
+}
+
+// One plan in progress: the steps so far and the joint angles the last one ends at. A primitive that
+// cannot be planned says why in *reason, when reason is given.
+struct SequencePlanner {
+  const robot::Arm& arm;
+  const PrimitiveWorld& w;
+  Eigen::VectorXd q;
+  std::string* reason;
+  std::vector<Step> out;
+  double held_raise;  // how much higher than its job says the part held was taken
+
+  // false, with why as the reason
+  bool refuse(const std::string& why) {
+    if (reason != nullptr) *reason = why;
+    return false;
+  }
+
+  // a joint-space motion along path, ending with the tool at target
+  void motion(robot::JointPath path, const Eigen::Vector3d& target, const std::string& what) {
+    Step s;
+    s.kind = Step::kPath;
+    s.path = std::move(path);
+    s.duration = s.path.duration();
+    s.what = what;
+    s.target = target;
+    out.push_back(std::move(s));
+  }
+
+  // a motion to target, in joint space; round a collision when the direct path has one
+  bool jointMoveTo(const robot::Pose& target, const std::string& what) {
+    // an answer that puts a link into a fixture is no answer when another one is clear
+    robot::IkResult ik = robot::clearInverseKinematics(arm, w.scratch, target, q);
+    if (!ik.ok) return refuse(what + ": " + ik.reason);
+    robot::JointPath path = arm.planJointMove(q, ik.q);
+    bool with_arm = false;
+    const std::optional<std::string> hit = arm.pathCollision(w.scratch, path, 0.04, &with_arm);
+    if (!hit) {
+      motion(std::move(path), target.position, what);
+      q = ik.q;
+      return true;
+    }
+    if (roundAbove(target, what)) return true;
+    // another arm in the way while arms move: the sequence waits for it (PrimitiveRunner::step)
+    if (with_arm && w.others_at_rest) {
+      return refuse(what + ": the path collides (" + *hit + ") and no way round above it is clear");
+    }
+    // neither: a sampling-based planner looks for a way round in joint space
+    std::string planner_reason;
+    if (roundByPlanner(ik.q, target, what, planner_reason)) return true;
+    return refuse(what + ": the path collides (" + *hit + "), no way round above it is clear, and the planner found " +
+                  "none (" + planner_reason + ")");
+  }
+
+  // the direct path collides: go round above, the tool raised clear of both ends: over to above the
+  // target and straight down onto it, else first straight up from where it is
+  bool roundAbove(const robot::Pose& target, const std::string& what) {
+    const robot::Pose from = arm.forwardKinematics(w.scratch, q);
+    const double clear = std::max(from.position.z(), target.position.z()) + kClearance;
+    robot::Pose over = target, up = from;
+    over.position.z() = clear;
+    up.position.z() = clear;
+    for (const std::vector<robot::Pose>& route :
+         {std::vector<robot::Pose>{over, target}, std::vector<robot::Pose>{up, over, target}}) {
+      std::vector<std::pair<robot::JointPath, Eigen::Vector3d>> legs;
+      Eigen::VectorXd at = q;
+      bool ok = true;
+      for (const robot::Pose& via : route) {
+        const robot::IkResult leg = arm.inverseKinematics(w.scratch, via, at);
+        if (!leg.ok) {
+          ok = false;
+          break;
+        }
+        robot::JointPath p = arm.planJointMove(at, leg.q);
+        if (arm.pathCollision(w.scratch, p)) {
+          ok = false;
+          break;
+        }
+        legs.emplace_back(std::move(p), via.position);
+        at = leg.q;
+      }
+      if (!ok) continue;
+      for (std::size_t k = 0; k < legs.size(); ++k) {
+        motion(std::move(legs[k].first), legs[k].second, k + 1 < legs.size() ? what + " (round a collision)" : what);
+      }
+      q = at;
+      return true;
+    }
+    return false;
+  }
+
+  // a way round to goal (the joint angles of target) from the sampling-based planner, when it finds one
+  // whose legs are clear; planner_reason receives why it found none
+  bool roundByPlanner(const Eigen::VectorXd& goal, const robot::Pose& target, const std::string& what,
+                      std::string& planner_reason) {
+    const robot::JointPlan round = robot::planCollisionFree(arm, w.scratch, q, goal);
+    if (round.ok()) {
+      std::vector<robot::JointPath> legs;
+      for (std::size_t k = 1; k < round.waypoints.size(); ++k) {
+        legs.push_back(arm.planJointMove(round.waypoints[k - 1], round.waypoints[k]));
+        if (arm.pathCollision(w.scratch, legs.back())) {
+          legs.clear();
+          break;
+        }
+      }
+      if (!legs.empty()) {
+        for (std::size_t k = 0; k < legs.size(); ++k) {
+          const Eigen::Vector3d at = arm.forwardKinematics(w.scratch, round.waypoints[k + 1]).position;
+          motion(std::move(legs[k]), k + 1 < legs.size() ? at : target.position,
+                 k + 1 < legs.size() ? what + " (round a collision)" : what);
+        }
+        q = goal;
+        return true;
+      }
+    }
+    planner_reason = round.reason;
+    return false;
+  }
+
+  // a straight-line motion of the tool to target
+  bool lineTo(const robot::Pose& target, const std::string& what) {
+    std::string why;
+    auto path = arm.planLinearMove(w.scratch, q, target, kLinearSpeed, &why);
+    if (!path) return refuse(what + ": " + why);
+    // a straight approach or retreat has no way round: one that collides fails
+    if (const auto hit = arm.pathCollision(w.scratch, *path))
+      return refuse(what + ": the path collides (" + *hit + ")");
+    Step s;
+    s.kind = Step::kPath;
+    s.path = std::move(*path);
+    s.duration = s.path.duration();
+    s.what = what;
+    s.target = target.position;
+    q = s.path.points.back();
+    out.push_back(std::move(s));
+    return true;
+  }
+
+  // a gripper step: kClose on part, or kOpen
+  void gripper(Step::Kind kind, const std::string& part, const std::string& what) {
+    Step s;
+    s.kind = kind;
+    s.duration = kind == Step::kClose ? 0.6 : 0.4;
+    s.part = part;
+    s.what = what;
+    out.push_back(std::move(s));
+  }
+
+  // a step that keeps the pose for a time: kWait, or kPress pushing down with force
+  void keepPose(Step::Kind kind, double duration, double force, const std::string& what) {
+    Step s;
+    s.kind = kind;
+    s.duration = duration;
+    s.force = force;
+    s.what = what;
+    out.push_back(std::move(s));
+  }
+
+  // why a gripper primitive cannot be planned for an arm without one
+  std::string noGripper() const { return "robot '" + arm.name() + "' has no gripper"; }
+
+  // a pick: open, above the part, down to the grasp, close on it, and lift it
+  bool pick(const job::PickPrimitive& pk) {
+    if (!arm.hasGripper()) return refuse("pick " + pk.part + ": " + noGripper());
+    const auto at = w.positionOf(pk.part);
+    if (!at) return refuse("pick: unknown part '" + pk.part + "'");
+    // the open fingers must reach round the part: when they would go into a fixture at the grasp, the
+    // grasp turned a quarter about the tool axis is taken if its fingers are clear
+    auto [above, grasp] = pickPoses(*at, pk, arm.fingerYaw());
+    // a part taller than the fingers reach up from the grasp is taken higher, the palm clear of its top
+    const double top = partTop(w, pk.part);
+    const double raised = std::max(0.0, top + kPalmMargin - arm.palmClearance() - grasp.position.z());
+    grasp.position.z() += raised;
+    gripper(Step::kOpen, "", "open");
+    if (!jointMoveTo(above, "pick: approach " + pk.part)) return false;
+    if (!lineTo(grasp, "pick: descend to " + pk.part)) return false;
+    gripper(Step::kClose, pk.part, "grasp " + pk.part);
+    out.back().raise = raised;
+    if (!lineTo(above, "pick: lift " + pk.part)) return false;
+    held_raise = raised;
+    return true;
+  }
+
+  // a place: above the slot, down into it, let go, and retreat
+  bool place(const job::PlacePrimitive& pl) {
+    std::optional<Eigen::Vector3d> at;
+    if (!pl.slot.empty()) {
+      at = w.positionOf(pl.slot);
+      if (!at) return refuse("place: unknown slot '" + pl.slot + "'");
+    } else if (pl.position) {
+      at = toEigen(*pl.position);
+    }
+    if (!at) return refuse("place: expected 'slot: NAME' or 'position: \"x y z\"'");
+    auto [above, down] = placePoses(*at, pl, arm.fingerYaw());
+    // a part taken higher up is let go as much higher, so that it meets the slot as planned
+    above.position.z() += held_raise;
+    down.position.z() += held_raise;
+    if (!jointMoveTo(above, "place: approach slot")) return false;
+    if (!lineTo(down, "place: descend into slot")) return false;
+    gripper(Step::kOpen, "", "release");
+    return lineTo(above, "place: retreat");
+  }
+
+  // the steps of one primitive
+  bool add(const job::Primitive& step) {
+    if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
+      robot::Pose target;
+      if (!mv->to.empty() && !w.positionOf(mv->to)) return refuse("move: unknown body or site '" + mv->to + "'");
+      if (!moveTarget(w, *mv, target)) return refuse("move: expected 'to: NAME' or 'position: \"x y z\"'");
+      return jointMoveTo(target, "move");
+    }
+    if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) return pick(*pk);
+    if (const auto* pl = std::get_if<job::PlacePrimitive>(&step)) return place(*pl);
+    if (const auto* gr = std::get_if<job::GraspPrimitive>(&step)) {
+      if (!arm.hasGripper()) return refuse("grasp " + gr->part + ": " + noGripper());
+      gripper(Step::kClose, gr->part, "grasp " + gr->part);
+    } else if (std::holds_alternative<job::ReleasePrimitive>(step)) {
+      gripper(Step::kOpen, "", "release");
+    } else if (const auto* hd = std::get_if<job::HoldPrimitive>(&step)) {
+      keepPose(Step::kWait, hd->duration, 0, "hold");
+    } else if (const auto* pr = std::get_if<job::PressPrimitive>(&step)) {
+      // keep the pose and push straight down with a force, for a time
+      keepPose(Step::kPress, pr->duration, pr->force, "press");
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
 struct PrimitiveRunner::Impl {
   const robot::Arm& arm;
   std::vector<job::Primitive> specs;
@@ -152,212 +406,39 @@ struct PrimitiveRunner::Impl {
     return std::nullopt;
   }
 
-  // the highest point of a part's geoms as they are now (-infinity for an unknown part)
-  static double partTop(const PrimitiveWorld& w, const std::string& part) {
-    const int body = w.partBody(part);
-    double top = -std::numeric_limits<double>::infinity();
-    const double up[3] = {0, 0, 1};
-    for (int g = 0; body >= 0 && g < w.model->ngeom; ++g) {
-      if (w.model->geom_bodyid[g] == body) top = std::max(top, mujoco::geomSupport(w.model, w.data, g, up));
-    }
-    return top;
-  }
-
   // expands the primitives into steps from q0; nullopt with a reason when one cannot be planned
   std::optional<std::vector<Step>> plan(const PrimitiveWorld& w, Eigen::VectorXd q, std::string* reason) const {
-    std::vector<Step> out;
-    auto fail = [&](const std::string& why) -> std::optional<std::vector<Step>> {
-      if (reason != nullptr) *reason = why;
-      return std::nullopt;
-    };
-    auto motion = [&](robot::JointPath path, const Eigen::Vector3d& target, const std::string& what) {
-      Step s;
-      s.kind = Step::kPath;
-      s.path = std::move(path);
-      s.duration = s.path.duration();
-      s.what = what;
-      s.target = target;
-      out.push_back(std::move(s));
-    };
-    auto jointMoveTo = [&](const robot::Pose& target, const std::string& what) -> bool {
-      // an answer that puts a link into a fixture is no answer when another one is clear
-      robot::IkResult ik = robot::clearInverseKinematics(arm, w.scratch, target, q);
-      if (!ik.ok) {
-        if (reason != nullptr) *reason = what + ": " + ik.reason;
-        return false;
-      }
-      robot::JointPath path = arm.planJointMove(q, ik.q);
-      bool with_arm = false;
-      const std::optional<std::string> hit = arm.pathCollision(w.scratch, path, 0.04, &with_arm);
-      if (!hit) {
-        motion(std::move(path), target.position, what);
-        q = ik.q;
-        return true;
-      }
-      // the direct path collides: go round above, the tool raised clear of both ends: over to above the
-      // target and straight down onto it, else first straight up from where it is
-      const robot::Pose from = arm.forwardKinematics(w.scratch, q);
-      const double clear = std::max(from.position.z(), target.position.z()) + kClearance;
-      robot::Pose over = target, up = from;
-      over.position.z() = clear;
-      up.position.z() = clear;
-      for (const std::vector<robot::Pose>& route : {std::vector<robot::Pose>{over, target}, std::vector<robot::Pose>{up, over, target}}) {
-        std::vector<std::pair<robot::JointPath, Eigen::Vector3d>> legs;
-        Eigen::VectorXd at = q;
-        bool ok = true;
-        for (const robot::Pose& via : route) {
-          const robot::IkResult leg = arm.inverseKinematics(w.scratch, via, at);
-          if (!leg.ok) { ok = false; break; }
-          robot::JointPath p = arm.planJointMove(at, leg.q);
-          if (arm.pathCollision(w.scratch, p)) { ok = false; break; }
-          legs.emplace_back(std::move(p), via.position);
-          at = leg.q;
-        }
-        if (!ok) continue;
-        for (std::size_t k = 0; k < legs.size(); ++k) {
-          motion(std::move(legs[k].first), legs[k].second, k + 1 < legs.size() ? what + " (round a collision)" : what);
-        }
-        q = at;
-        return true;
-      }
-      // another arm in the way while arms move: the sequence waits for it (PrimitiveRunner::step)
-      if (with_arm && w.others_at_rest) {
-        if (reason != nullptr) *reason = what + ": the path collides (" + *hit + ") and no way round above it is clear";
-        return false;
-      }
-      // neither: a sampling-based planner looks for a way round in joint space
-      const robot::JointPlan round = robot::planCollisionFree(arm, w.scratch, q, ik.q);
-      if (round.ok()) {
-        std::vector<robot::JointPath> legs;
-        for (std::size_t k = 1; k < round.waypoints.size(); ++k) {
-          legs.push_back(arm.planJointMove(round.waypoints[k - 1], round.waypoints[k]));
-          if (arm.pathCollision(w.scratch, legs.back())) {
-            legs.clear();
-            break;
-          }
-        }
-        if (!legs.empty()) {
-          for (std::size_t k = 0; k < legs.size(); ++k) {
-            const Eigen::Vector3d at = arm.forwardKinematics(w.scratch, round.waypoints[k + 1]).position;
-            motion(std::move(legs[k]), k + 1 < legs.size() ? at : target.position,
-                   k + 1 < legs.size() ? what + " (round a collision)" : what);
-          }
-          q = ik.q;
-          return true;
-        }
-      }
-      if (reason != nullptr) {
-        *reason = what + ": the path collides (" + *hit + "), no way round above it is clear, and the planner found " +
-                  "none (" + round.reason + ")";
-      }
-      return false;
-    };
-    auto lineTo = [&](const robot::Pose& target, const std::string& what) -> bool {
-      std::string why;
-      auto path = arm.planLinearMove(w.scratch, q, target, kLinearSpeed, &why);
-      if (!path) {
-        if (reason != nullptr) *reason = what + ": " + why;
-        return false;
-      }
-      // a straight approach or retreat has no way round: one that collides fails
-      if (const auto hit = arm.pathCollision(w.scratch, *path)) {
-        if (reason != nullptr) *reason = what + ": the path collides (" + *hit + ")";
-        return false;
-      }
-      Step s;
-      s.kind = Step::kPath;
-      s.path = std::move(*path);
-      s.duration = s.path.duration();
-      s.what = what;
-      s.target = target.position;
-      q = s.path.points.back();
-      out.push_back(std::move(s));
-      return true;
-    };
-    auto gripper = [&](Step::Kind kind, const std::string& part, const std::string& what) {
-      Step s;
-      s.kind = kind;
-      s.duration = kind == Step::kClose ? 0.6 : 0.4;
-      s.part = part;
-      s.what = what;
-      out.push_back(std::move(s));
-    };
     // every pose the plan goes through must be within the arm's reach envelope: one that is not fails the
     // plan before any solve (a plan that would have failed at a pose before it fails here instead)
     if (arm.reachEnvelope()) {
-      if (auto why = outOfReach(w)) return fail(*why);
-    }
-    std::string held_part = held;
-    double held_raise = this->held_raise;
-    const std::string no_gripper = "robot '" + arm.name() + "' has no gripper";
-    for (const job::Primitive& step : specs) {
-      if (const auto* mv = std::get_if<job::MovePrimitive>(&step)) {
-        robot::Pose target;
-        if (!mv->to.empty() && !w.positionOf(mv->to)) return fail("move: unknown body or site '" + mv->to + "'");
-        if (!moveTarget(w, *mv, target)) return fail("move: expected 'to: NAME' or 'position: \"x y z\"'");
-        if (!jointMoveTo(target, "move")) return std::nullopt;
-      } else if (const auto* pk = std::get_if<job::PickPrimitive>(&step)) {
-        if (!arm.hasGripper()) return fail("pick " + pk->part + ": " + no_gripper);
-        const auto at = w.positionOf(pk->part);
-        if (!at) return fail("pick: unknown part '" + pk->part + "'");
-        // the open fingers must reach round the part: when they would go into a fixture at the grasp, the
-        // grasp turned a quarter about the tool axis is taken if its fingers are clear
-        auto [above, grasp] = pickPoses(*at, *pk, arm.fingerYaw());
-        // a part taller than the fingers reach up from the grasp is taken higher, the palm clear of its top
-        const double top = partTop(w, pk->part);
-        const double raised = std::max(0.0, top + kPalmMargin - arm.palmClearance() - grasp.position.z());
-        grasp.position.z() += raised;
-        gripper(Step::kOpen, "", "open");
-        if (!jointMoveTo(above, "pick: approach " + pk->part)) return std::nullopt;
-        if (!lineTo(grasp, "pick: descend to " + pk->part)) return std::nullopt;
-        gripper(Step::kClose, pk->part, "grasp " + pk->part);
-        out.back().raise = raised;
-        if (!lineTo(above, "pick: lift " + pk->part)) return std::nullopt;
-        held_part = pk->part;
-        held_raise = raised;
-      } else if (const auto* pl = std::get_if<job::PlacePrimitive>(&step)) {
-        std::optional<Eigen::Vector3d> at;
-        if (!pl->slot.empty()) {
-          at = w.positionOf(pl->slot);
-          if (!at) return fail("place: unknown slot '" + pl->slot + "'");
-        } else if (pl->position) {
-          at = toEigen(*pl->position);
-        }
-        if (!at) return fail("place: expected 'slot: NAME' or 'position: \"x y z\"'");
-        auto [above, down] = placePoses(*at, *pl, arm.fingerYaw());
-        // a part taken higher up is let go as much higher, so that it meets the slot as planned
-        above.position.z() += held_raise;
-        down.position.z() += held_raise;
-        if (!jointMoveTo(above, "place: approach slot")) return std::nullopt;
-        if (!lineTo(down, "place: descend into slot")) return std::nullopt;
-        gripper(Step::kOpen, "", "release");
-        if (!lineTo(above, "place: retreat")) return std::nullopt;
-        held_part.clear();
-      } else if (const auto* gr = std::get_if<job::GraspPrimitive>(&step)) {
-        if (!arm.hasGripper()) return fail("grasp " + gr->part + ": " + no_gripper);
-        gripper(Step::kClose, gr->part, "grasp " + gr->part);
-        held_part = gr->part;
-      } else if (std::holds_alternative<job::ReleasePrimitive>(step)) {
-        gripper(Step::kOpen, "", "release");
-        held_part.clear();
-      } else if (const auto* hd = std::get_if<job::HoldPrimitive>(&step)) {
-        Step s;
-        s.kind = Step::kWait;
-        s.duration = hd->duration;
-        s.what = "hold";
-        out.push_back(std::move(s));
-      } else if (const auto* pr = std::get_if<job::PressPrimitive>(&step)) {
-        // keep the pose and push straight down with a force, for a time
-        Step s;
-        s.kind = Step::kPress;
-        s.duration = pr->duration;
-        s.force = pr->force;
-        s.what = "press";
-        out.push_back(std::move(s));
+      if (auto why = outOfReach(w)) {
+        if (reason != nullptr) *reason = *why;
+        return std::nullopt;
       }
     }
-    return out;
+    SequencePlanner planner{arm, w, std::move(q), reason, {}, held_raise};
+    for (const job::Primitive& step : specs) {
+      if (!planner.add(step)) return std::nullopt;
+    }
+    return std::move(planner.out);
   }
+
+  // step()'s parts. Starts the sequence: plans it from where the arm is, or waits while another arm's
+  // pose blocks it; total receives the planned duration once it has started
+  Start start(const PrimitiveWorld& world, double now, double dt, std::string& why, double& total);
+  // the plan from the arm's pose, or, when another arm's pose alone blocks it, nullopt with the plan
+  // against the arms at rest kept to start once its paths are clear
+  std::optional<std::vector<Step>> planOrWait(const PrimitiveWorld& world, double now, std::string& why);
+  // the plan kept while blocked, when its paths are now clear
+  std::optional<std::vector<Step>> blockedPlanIfClear(const PrimitiveWorld& world);
+  // holds the arm where it was told to, a step that does not count to the sequence's own time
+  void holdAndWait(const PrimitiveWorld& world, double dt);
+  // the current step's part of one physics step, by its kind
+  Progress followPath(Step& s, const PrimitiveWorld& world, double now, double dt, double speed, std::string& why);
+  Progress moveFingers(const Step& s, const PrimitiveWorld& world, double now, double t, std::string& why);
+  Progress holdStill(const Step& s, const PrimitiveWorld& world, double t);
+  // on to the next step, with its own clock and finger watch
+  void nextStep(double now);
 };
 
 PrimitiveRunner::PrimitiveRunner(const robot::Arm& arm, std::vector<job::Primitive> primitives)
@@ -420,181 +501,215 @@ void PrimitiveRunner::hold(const PrimitiveWorld& world) const {
   holdArm(m.arm, world, m.last_q, m.last_opening);
 }
 
+Start PrimitiveRunner::Impl::start(const PrimitiveWorld& world, double now, double dt, std::string& why,
+                                   double& total) {
+  // the wall time of planning, for the benchmarks only
+  struct Tally {
+    std::chrono::steady_clock::time_point from = std::chrono::steady_clock::now();
+    ~Tally() {
+      robot::addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count());
+    }
+  } tally;
+  if (blocked_since >= 0 && now < replan_at) {
+    holdAndWait(world, dt);
+    return Start::kHolding;
+  }
+  // plan everything now, from where the arm is (while blocked, from where it was told to hold: the same
+  // plan is asked again until the way is clear)
+  if (blocked_since < 0) {
+    last_q = arm.jointPositions(world.data);
+    // keep squeezing what the fingers hold: the command stays, not the measured opening
+    last_opening = arm.gripperCommand(world.data);
+  }
+  mj_copyData(world.scratch, world.model, world.data);
+  std::optional<std::vector<Step>> planned =
+      blocked_since < 0 ? planOrWait(world, now, why) : blockedPlanIfClear(world);
+  if (!planned && blocked_since >= 0) {
+    if (now - blocked_since < kBlockedLimit) {
+      replan_at = now + kReplanInterval;
+      holdAndWait(world, dt);
+      return Start::kHolding;
+    }
+    why = blocked_why + " (another arm kept it from moving for " + std::to_string(static_cast<int>(kBlockedLimit)) +
+          " s)";
+  }
+  sequence_start = blocked_since >= 0 ? blocked_since : now;
+  blocked_since = -1;
+  if (!planned) return Start::kFailed;
+  steps = std::move(*planned);
+  total = 0;
+  for (const Step& s : steps) total += s.duration;
+  timeout = 3 * total + 3;
+  current = 0;
+  step_start = now;
+  return Start::kStarted;
+}
+
+std::optional<std::vector<Step>> PrimitiveRunner::Impl::planOrWait(const PrimitiveWorld& world, double now,
+                                                                   std::string& why) {
+  std::optional<std::vector<Step>> planned = plan(world, last_q, &why);
+  if (!planned && world.others_at_rest) {
+    // a sequence that only another arm's pose of the moment blocks waits for it to move, as a shared
+    // zone's does: planned with the other arms at rest it goes, and it starts once its paths are clear
+    world.others_at_rest(arm.name(), world.scratch);
+    // planned as an estimate is: the arms at rest are obstacles to plan round
+    PrimitiveWorld resting = world;
+    resting.others_at_rest = nullptr;
+    std::string ignored;
+    if (auto at_rest = plan(resting, last_q, &ignored)) {
+      blocked_since = now;
+      blocked_plan = std::move(*at_rest);
+      blocked_why = why;
+    }
+  }
+  return planned;
+}
+
+std::optional<std::vector<Step>> PrimitiveRunner::Impl::blockedPlanIfClear(const PrimitiveWorld& world) {
+  for (const Step& s : blocked_plan) {
+    if (s.kind == Step::kPath && arm.pathCollision(world.scratch, s.path)) return std::nullopt;
+  }
+  return std::move(blocked_plan);
+}
+
+void PrimitiveRunner::Impl::holdAndWait(const PrimitiveWorld& world, double dt) {
+  holdArm(arm, world, last_q, last_opening);
+  waited += dt;
+}
+
+Progress PrimitiveRunner::Impl::followPath(Step& s, const PrimitiveWorld& world, double now, double dt, double speed,
+                                           std::string& why) {
+  // a motion starts when its gate lets it (a shared zone is free); until then the arm holds
+  if (!s.gate_passed && gate && !gate(s.target)) {
+    holdAndWait(world, dt);
+    step_start = now;
+    return Progress::kRunning;
+  }
+  s.gate_passed = true;
+  // a path runs on its own clock, which slows and stops with the speed scale
+  Eigen::VectorXd q(arm.dofs()), qd(arm.dofs());
+  const double path_t = path_time;
+  path_time += dt * speed;
+  waited += dt * (1 - speed);  // held back by a person nearby: not the sequence's own time
+  s.path.sample(path_t, q, qd);
+  arm.control(world.model, world.data, q, qd * speed);
+  arm.commandGripper(world.data, last_opening);
+  last_q = s.path.points.back();
+  if (path_t < s.duration) return Progress::kRunning;
+  const Eigen::VectorXd err = arm.jointPositions(world.data) - last_q;
+  // settle at the end before the next step: on target, or at rest as close as the load lets the
+  // controller get; a move that does neither fails
+  const double moving = arm.jointVelocities(world.data).cwiseAbs().maxCoeff();
+  if (err.cwiseAbs().maxCoeff() < 2e-3 || (err.cwiseAbs().maxCoeff() < 2e-2 && moving < 5e-3)) return Progress::kDone;
+  if (path_t > s.duration + 1.5) {
+    why = s.what + ": did not settle at its target";
+    return Progress::kFailed;
+  }
+  return Progress::kRunning;
+}
+
+Progress PrimitiveRunner::Impl::moveFingers(const Step& s, const PrimitiveWorld& world, double now, double t,
+                                            std::string& why) {
+  const double opening = arm.gripperOpening(world.data);
+  if (open_from < 0) open_from = opening;
+  // open by ramping the command up from where the fingers are: both let go together, gently,
+  // instead of one pad kicking the part while the other still squeezes
+  const double target = s.kind == Step::kClose ? 0.0 : std::min(open_width, open_from + 0.08 * t);
+  arm.control(world.model, world.data, last_q, Eigen::VectorXd::Zero(arm.dofs()));
+  arm.commandGripper(world.data, target);
+  last_opening = s.kind == Step::kClose ? 0.0 : open_width;
+  // the fingers have stopped: closed on the part (or on nothing), or open
+  if (previous_opening >= 0 && std::abs(opening - previous_opening) < 1e-5) {
+    if (stable_since < 0) stable_since = now;
+  } else {
+    stable_since = -1;
+  }
+  previous_opening = opening;
+  auto failed = [&](const std::string& reason) {
+    why = s.what + ": " + reason;
+    return Progress::kFailed;
+  };
+  if (stable_since < 0 || now - stable_since < 0.1 || t < 0.15) {
+    return t > 3 ? failed("the fingers did not stop moving") : Progress::kRunning;
+  }
+  if (s.kind != Step::kClose) {
+    held.clear();
+    held_raise = 0;
+    return Progress::kDone;
+  }
+  if (opening < 0.003) return failed("the gripper closed on nothing");
+  const int body = world.partBody(s.part);
+  if (body < 0) return failed("no such part");
+  const Eigen::Vector3d offset = inToolFrame(world, arm, body);
+  if (offset.norm() > 0.05) return failed("the gripper closed on something else");
+  held = s.part;
+  held_offset = offset;
+  held_raise = s.raise;
+  return Progress::kDone;
+}
+
+Progress PrimitiveRunner::Impl::holdStill(const Step& s, const PrimitiveWorld& world, double t) {
+  arm.control(world.model, world.data, last_q, Eigen::VectorXd::Zero(arm.dofs()));
+  if (s.kind == Step::kPress) arm.addToolForce(world.model, world.data, Eigen::Vector3d(0, 0, -s.force));
+  arm.commandGripper(world.data, last_opening);
+  return t >= s.duration ? Progress::kDone : Progress::kRunning;
+}
+
+void PrimitiveRunner::Impl::nextStep(double now) {
+  ++current;
+  step_start = now;
+  stable_since = -1;
+  previous_opening = -1;
+  open_from = -1;
+  path_time = 0;
+}
+
 std::optional<PrimitiveOutcome> PrimitiveRunner::step(const PrimitiveWorld& world, double now, double dt,
                                                       double speed) {
   Impl& m = *impl_;
   auto failed = [&](const std::string& why) { return std::optional<PrimitiveOutcome>(PrimitiveOutcome{false, why}); };
   if (m.sequence_start < 0) {
-    // the wall time of planning, for the benchmarks only
-    struct Tally {
-      std::chrono::steady_clock::time_point from = std::chrono::steady_clock::now();
-      ~Tally() { robot::addSequencePlanningTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count()); }
-    } tally;
-    if (m.blocked_since >= 0 && now < m.replan_at) {
-      holdArm(m.arm, world, m.last_q, m.last_opening);
-      m.waited += dt;
-      return std::nullopt;
-    }
-    // plan everything now, from where the arm is (while blocked, from where it was told to hold: the same
-    // plan is asked again until the way is clear)
-    if (m.blocked_since < 0) {
-      m.last_q = m.arm.jointPositions(world.data);
-      // keep squeezing what the fingers hold: the command stays, not the measured opening
-      m.last_opening = m.arm.gripperCommand(world.data);
-    }
-    mj_copyData(world.scratch, world.model, world.data);
     std::string why;
-    std::optional<std::vector<Step>> steps;
-    if (m.blocked_since < 0) {
-      steps = m.plan(world, m.last_q, &why);
-      if (!steps && world.others_at_rest) {
-        // a sequence that only another arm's pose of the moment blocks waits for it to move, as a shared
-        // zone's does: planned with the other arms at rest it goes, and it starts once its paths are clear
-        world.others_at_rest(m.arm.name(), world.scratch);
-        // planned as an estimate is: the arms at rest are obstacles to plan round
-        PrimitiveWorld resting = world;
-        resting.others_at_rest = nullptr;
-        std::string ignored;
-        if (auto at_rest = m.plan(resting, m.last_q, &ignored)) {
-          m.blocked_since = now;
-          m.blocked_plan = std::move(*at_rest);
-          m.blocked_why = why;
-        }
-      }
-    } else {
-      bool clear = true;
-      for (const Step& s : m.blocked_plan) {
-        if (s.kind == Step::kPath && m.arm.pathCollision(world.scratch, s.path)) {
-          clear = false;
-          break;
-        }
-      }
-      if (clear) steps = std::move(m.blocked_plan);
-    }
-    if (!steps && m.blocked_since >= 0) {
-      if (now - m.blocked_since < kBlockedLimit) {
-        m.replan_at = now + kReplanInterval;
-        holdArm(m.arm, world, m.last_q, m.last_opening);
-        m.waited += dt;
-        return std::nullopt;
-      }
-      why = m.blocked_why + " (another arm kept it from moving for " +
-            std::to_string(static_cast<int>(kBlockedLimit)) + " s)";
-    }
-    m.sequence_start = m.blocked_since >= 0 ? m.blocked_since : now;
-    m.blocked_since = -1;
-    if (!steps) return failed(why);
-    m.steps = std::move(*steps);
     double total = 0;
-    for (const Step& s : m.steps) total += s.duration;
-    start_estimate_ = total;
-    m.timeout = 3 * total + 3;
-    m.current = 0;
-    m.step_start = now;
+    switch (m.start(world, now, dt, why, total)) {
+      case Start::kHolding:
+        return std::nullopt;
+      case Start::kFailed:
+        return failed(why);
+      case Start::kStarted:
+        start_estimate_ = total;
+        break;
+    }
   }
   if (now - m.sequence_start - m.waited > m.timeout) {
     return PrimitiveOutcome{false, "timeout after " + std::to_string(m.timeout) + " s of simulation time", true};
   }
-
   // a carried part must stay where it was grasped, in the tool frame
   if (!m.held.empty()) {
-    const int body = world.partBody(m.held);
-    const int site = m.arm.tcpSite();
-    Eigen::Map<const Eigen::Vector3d> tcp(world.data->site_xpos + 3 * site);
-    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(world.data->site_xmat + 9 * site);
-    const Eigen::Vector3d offset = rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
+    const Eigen::Vector3d offset = inToolFrame(world, m.arm, world.partBody(m.held));
     if ((offset - m.held_offset).norm() > kLostDistance) return failed("part " + m.held + " lost from the gripper");
   }
-
   while (m.current < m.steps.size()) {
     Step& s = m.steps[m.current];
     const double t = now - m.step_start;
-    bool done = false;
+    std::string why;
+    Progress progress = Progress::kRunning;
     switch (s.kind) {
-      case Step::kPath: {
-        // a motion starts when its gate lets it (a shared zone is free); until then the arm holds
-        if (!s.gate_passed && m.gate && !m.gate(s.target)) {
-          m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
-          m.arm.commandGripper(world.data, m.last_opening);
-          m.waited += dt;
-          m.step_start = now;
-          return std::nullopt;
-        }
-        s.gate_passed = true;
-        // a path runs on its own clock, which slows and stops with the speed scale
-        Eigen::VectorXd q(m.arm.dofs()), qd(m.arm.dofs());
-        const double path_t = m.path_time;
-        m.path_time += dt * speed;
-        m.waited += dt * (1 - speed);  // held back by a person nearby: not the sequence's own time
-        s.path.sample(path_t, q, qd);
-        m.arm.control(world.model, world.data, q, qd * speed);
-        m.arm.commandGripper(world.data, m.last_opening);
-        m.last_q = s.path.points.back();
-        if (path_t >= s.duration) {
-          const Eigen::VectorXd err = m.arm.jointPositions(world.data) - m.last_q;
-          // settle at the end before the next step: on target, or at rest as close as the load lets the
-          // controller get; a move that does neither fails
-          const double moving = m.arm.jointVelocities(world.data).cwiseAbs().maxCoeff();
-          if (err.cwiseAbs().maxCoeff() < 2e-3 || (err.cwiseAbs().maxCoeff() < 2e-2 && moving < 5e-3)) done = true;
-          else if (path_t > s.duration + 1.5) return failed(s.what + ": did not settle at its target");
-        }
+      case Step::kPath:
+        progress = m.followPath(s, world, now, dt, speed, why);
         break;
-      }
       case Step::kClose:
-      case Step::kOpen: {
-        const double opening = m.arm.gripperOpening(world.data);
-        if (m.open_from < 0) m.open_from = opening;
-        // open by ramping the command up from where the fingers are: both let go together, gently,
-        // instead of one pad kicking the part while the other still squeezes
-        const double target = s.kind == Step::kClose ? 0.0 : std::min(m.open_width, m.open_from + 0.08 * t);
-        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
-        m.arm.commandGripper(world.data, target);
-        m.last_opening = s.kind == Step::kClose ? 0.0 : m.open_width;
-        // the fingers have stopped: closed on the part (or on nothing), or open
-        if (m.previous_opening >= 0 && std::abs(opening - m.previous_opening) < 1e-5) {
-          if (m.stable_since < 0) m.stable_since = now;
-        } else {
-          m.stable_since = -1;
-        }
-        m.previous_opening = opening;
-        if (m.stable_since >= 0 && now - m.stable_since >= 0.1 && t >= 0.15) {
-          if (s.kind == Step::kClose) {
-            if (opening < 0.003) return failed(s.what + ": the gripper closed on nothing");
-            const int body = world.partBody(s.part);
-            if (body < 0) return failed(s.what + ": no such part");
-            const int site = m.arm.tcpSite();
-            Eigen::Map<const Eigen::Vector3d> tcp(world.data->site_xpos + 3 * site);
-            Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(world.data->site_xmat + 9 * site);
-            const Eigen::Vector3d offset = rot.transpose() * (Eigen::Vector3d(world.data->xpos + 3 * body) - tcp);
-            if (offset.norm() > 0.05) return failed(s.what + ": the gripper closed on something else");
-            m.held = s.part;
-            m.held_offset = offset;
-            m.held_raise = s.raise;
-          } else {
-            m.held.clear();
-            m.held_raise = 0;
-          }
-          done = true;
-        } else if (t > 3) {
-          return failed(s.what + ": the fingers did not stop moving");
-        }
+      case Step::kOpen:
+        progress = m.moveFingers(s, world, now, t, why);
         break;
-      }
       case Step::kWait:
       case Step::kPress:
-        m.arm.control(world.model, world.data, m.last_q, Eigen::VectorXd::Zero(m.arm.dofs()));
-        if (s.kind == Step::kPress) m.arm.addToolForce(world.model, world.data, Eigen::Vector3d(0, 0, -s.force));
-        m.arm.commandGripper(world.data, m.last_opening);
-        done = t >= s.duration;
+        progress = m.holdStill(s, world, t);
         break;
     }
-    if (!done) return std::nullopt;
-    ++m.current;
-    m.step_start = now;
-    m.stable_since = -1;
-    m.previous_opening = -1;
-    m.open_from = -1;
-    m.path_time = 0;
+    if (progress == Progress::kFailed) return failed(why);
+    if (progress == Progress::kRunning) return std::nullopt;
+    m.nextStep(now);
   }
   return PrimitiveOutcome{true, ""};
 }
