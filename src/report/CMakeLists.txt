@@ -1,13 +1,17 @@
 # writers of results: summary.json, events.jsonl, CSV tables, SVG charts, and output folders written all
 # or nothing
 add_library(workcell_report
+  chart.cpp
   gantt.cpp
   plot.cpp
   output_folder.cpp
   run_report.cpp
   statistics.cpp
-  sweep_report.cpp
+  sweep_charts.cpp
   sweep_folder.cpp
+  sweep_json.cpp
+  sweep_statistics.cpp
+  sweep_tables.cpp
 )
 add_library(workcell::report ALIAS workcell_report)
 target_include_directories(workcell_report PUBLIC

@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "svg.hpp"
+#include "workcell/report/chart.hpp"
 
 namespace workcell::report {
 namespace {
@@ -31,57 +31,32 @@ constexpr double kBarHeight = 18;
 constexpr double kRulerGap = 2;
 constexpr double kWaitLaneTop = 28;
 constexpr double kWaitLaneHeight = 5;
-constexpr double kLegendRow = 20;
-constexpr double kLegendFont = 11;
 constexpr double kLegendSwatch = 22;
 constexpr double kAxisHeight = 44;
 constexpr double kPanelGap = 18;
 constexpr double kMinLabelColumn = 72;
 constexpr double kMaxLabelColumn = 240;
 constexpr double kWorkerFont = 12;
-constexpr double kTitleFont = 14;
+constexpr double kPanelTitleFont = 14;
 constexpr double kBarFont = 11;
 constexpr double kSmallBarFont = 9;
-constexpr double kTickFont = 11;
 constexpr int kTargetTicks = 10;
 
-// soft, mutually distinct fills that keep dark label text readable; red is reserved for failures
-constexpr std::array<std::uint32_t, 10> kPalette = {
-    0x8ecae6, 0xffb703, 0x90be6d, 0xf4a261, 0xb8a1d9,
-    0x5fb3a8, 0xf7a8b8, 0xd4a373, 0xc9e4a6, 0x9fb4c7,
-};
+// red is reserved for failures, which is why tasks take their fills from the soft palette
+constexpr std::string_view kMutedColor = "#555d69";
 constexpr std::string_view kFailColor = "#c62828";
 constexpr std::string_view kTimeoutColor = "#6a1b9a";
-constexpr std::string_view kHaltColor = "#555d69";
+constexpr std::string_view kHaltColor = kMutedColor;
 constexpr std::string_view kSlowColor = "#e08a00";
 constexpr std::string_view kStopColor = "#263238";
 constexpr std::string_view kWaitColor = "#6b7480";
 constexpr std::string_view kEstimateColor = "#1b1f24";
-constexpr std::string_view kTextColor = "#1b1f24";
 constexpr std::string_view kHatchId = "workcell-gantt-hatch";
 constexpr std::string_view kTimeoutHatchId = "workcell-gantt-timeout-hatch";
 constexpr std::string_view kWaitHatchId = "workcell-gantt-wait-hatch";
 
-std::string hexColor(std::uint32_t rgb) {
-  constexpr std::string_view kDigits = "0123456789abcdef";
-  std::string out = "#";
-  for (int shift = 20; shift >= 0; shift -= 4) {
-    out += kDigits[(rgb >> static_cast<unsigned>(shift)) & 0xFU];
-  }
-  return out;
-}
-
-std::uint32_t darken(std::uint32_t rgb, double factor) {
-  std::uint32_t out = 0;
-  for (unsigned shift : {16U, 8U, 0U}) {
-    const auto channel = static_cast<double>((rgb >> shift) & 0xFFU);
-    out |= static_cast<std::uint32_t>(std::lround(channel * factor)) << shift;
-  }
-  return out;
-}
-
 std::uint32_t taskColor(std::string_view task) {
-  return kPalette[svg::stableHash(task) % kPalette.size()];
+  return chart::kSoftFills[chart::stableHash(task) % chart::kSoftFills.size()];
 }
 
 /// Row order of a panel: the given workers (duplicates dropped), then workers first seen in bars.
@@ -101,24 +76,13 @@ std::vector<std::string> rowOrder(const GanttPanel& panel) {
   return rows;
 }
 
-/// Maps seconds to pixels; shared by all panels.
-struct TimeScale {
-  double lo_ = 0;
-  double hi_ = 1;
-  double step_ = 1;
-  double left_ = 0;
-  double width_ = 1;
-
-  [[nodiscard]] double x(double t) const { return left_ + (t - lo_) / (hi_ - lo_) * width_; }
-};
-
-TimeScale makeScale(const std::vector<GanttPanel>& panels, double left, double width) {
-  double lo = 0;
-  double hi = 0;
-  auto include = [&lo, &hi](double t) {
+/// The time axis shared by all panels: seconds to pixels, from 0 (or the earliest time) to the latest.
+chart::Axis makeScale(const std::vector<GanttPanel>& panels, double left, double width) {
+  chart::Extent extent;
+  extent.include(0);
+  auto include = [&extent](double t) {
     if (std::isfinite(t)) {
-      lo = std::min(lo, t);
-      hi = std::max(hi, t);
+      extent.include(t);
     }
   };
   for (const auto& panel : panels) {
@@ -137,18 +101,10 @@ TimeScale makeScale(const std::vector<GanttPanel>& panels, double left, double w
       include(mark.end);
     }
   }
-  if (hi <= lo) {
-    hi = lo + 1;
-  }
-  TimeScale scale;
-  scale.step_ = svg::niceStep(hi - lo, kTargetTicks);
-  scale.lo_ = std::floor(lo / scale.step_ + 1e-9) * scale.step_;
-  scale.hi_ = std::ceil(hi / scale.step_ - 1e-9) * scale.step_;
-  if (scale.hi_ <= scale.lo_) {
-    scale.hi_ = scale.lo_ + scale.step_;
-  }
-  scale.left_ = left;
-  scale.width_ = width;
+  chart::Axis scale = chart::linearAxis(extent.lo, extent.hi > extent.lo ? extent.hi : extent.lo + 1, kTargetTicks);
+  // the width as given, not as the difference of two pixels, so that stacked panels line up exactly
+  scale.from = left;
+  scale.extent = width;
   return scale;
 }
 
@@ -156,7 +112,7 @@ double labelColumnWidth(const std::vector<std::vector<std::string>>& rows) {
   double widest = 0;
   for (const auto& panel_rows : rows) {
     for (const auto& name : panel_rows) {
-      widest = std::max(widest, svg::textWidth(name, kWorkerFont));
+      widest = std::max(widest, chart::textWidth(name, kWorkerFont));
     }
   }
   return std::clamp(widest + 20, kMinLabelColumn, kMaxLabelColumn);
@@ -168,7 +124,7 @@ std::string panelTitle(const GanttPanel& panel) {
     if (!title.empty()) {
       title += " \xE2\x80\x94 ";  // em dash
     }
-    title += "makespan " + svg::num(panel.makespan) + " s";
+    title += "makespan " + chart::num(panel.makespan) + " s";
   }
   return title;
 }
@@ -198,11 +154,6 @@ std::string outcomeText(const GanttBar& bar) {
   return " (" + name + ")";
 }
 
-std::string rectAttributes(double x, double y, double width, double height) {
-  return "x=\"" + svg::num(x) + "\" y=\"" + svg::num(y) + "\" width=\"" + svg::num(width) + "\" height=\"" +
-         svg::num(height) + "\"";
-}
-
 std::string hatchFill(std::string_view id) { return "url(#" + std::string(id) + ")"; }
 
 /// Where a bar is on screen.
@@ -212,9 +163,9 @@ struct BarBox {
   double y = 0;
 };
 
-BarBox barBox(const GanttBar& bar, double row_top, const TimeScale& scale) {
-  const double x0 = scale.x(std::min(bar.start, bar.end));
-  const double x1 = scale.x(std::max(bar.start, bar.end));
+BarBox barBox(const GanttBar& bar, double row_top, const chart::Axis& scale) {
+  const double x0 = scale.pixel(std::min(bar.start, bar.end));
+  const double x1 = scale.pixel(std::max(bar.start, bar.end));
   // zero-length bars stay visible as a sliver
   return {x0, std::max(x1 - x0, 1.0), row_top + kBarTop};
 }
@@ -222,22 +173,22 @@ BarBox barBox(const GanttBar& bar, double row_top, const TimeScale& scale) {
 // the bar itself, its outline telling how it ended; labels come later, above the marks
 void drawBarBody(std::string& out, const GanttBar& bar, const BarBox& box) {
   const std::uint32_t fill = taskColor(bar.task);
-  const std::string geometry = rectAttributes(box.x0, box.y, box.width, kBarHeight);
+  const std::string geometry = chart::rectAttributes(box.x0, box.y, box.width, kBarHeight);
   const std::string_view outcome = outcomeName(bar);
 
-  out += "<rect class=\"bar\" data-worker=\"" + svg::escape(bar.worker) + "\" data-task=\"" +
-         svg::escape(bar.task) + "\" data-start=\"" + svg::exact(bar.start) + "\" data-end=\"" +
-         svg::exact(bar.end) + "\"";
+  out += "<rect class=\"bar\" data-worker=\"" + chart::escape(bar.worker) + "\" data-task=\"" +
+         chart::escape(bar.task) + "\" data-start=\"" + chart::exact(bar.start) + "\" data-end=\"" +
+         chart::exact(bar.end) + "\"";
   if (bar.failed) {
     out += " data-failed=\"true\"";
   }
   out += " data-outcome=\"" + std::string(outcome) + "\"";
   if (std::isfinite(bar.estimate)) {
-    out += " data-estimate=\"" + svg::exact(bar.estimate) + "\"";
+    out += " data-estimate=\"" + chart::exact(bar.estimate) + "\"";
   }
-  out += " " + geometry + " rx=\"3\" fill=\"" + hexColor(fill) + "\"";
+  out += " " + geometry + " rx=\"3\" fill=\"" + chart::hexColor(fill) + "\"";
   if (!bar.failed) {
-    out += " stroke=\"" + hexColor(darken(fill, 0.65)) + "\" stroke-width=\"1\"";
+    out += " stroke=\"" + chart::hexColor(chart::darken(fill, 0.65)) + "\" stroke-width=\"1\"";
   } else if (bar.failure == BarFailure::kHalted) {
     out += " fill-opacity=\"0.45\" stroke=\"" + std::string(kHaltColor) +
            "\" stroke-width=\"1.5\" stroke-dasharray=\"4 2\"";
@@ -245,9 +196,9 @@ void drawBarBody(std::string& out, const GanttBar& bar, const BarBox& box) {
     const std::string_view color = bar.failure == BarFailure::kTimedOut ? kTimeoutColor : kFailColor;
     out += " stroke=\"" + std::string(color) + "\" stroke-width=\"2\"";
   }
-  out += "><title>" + svg::escape(bar.task) + " on " + svg::escape(bar.worker) + ": " + svg::num(bar.start) +
-         "\xE2\x80\x93" + svg::num(bar.end) + " s" +
-         (std::isfinite(bar.estimate) ? ", estimated " + svg::num(bar.estimate) + " s" : std::string()) +
+  out += "><title>" + chart::escape(bar.task) + " on " + chart::escape(bar.worker) + ": " + chart::num(bar.start) +
+         "\xE2\x80\x93" + chart::num(bar.end) + " s" +
+         (std::isfinite(bar.estimate) ? ", estimated " + chart::num(bar.estimate) + " s" : std::string()) +
          outcomeText(bar) + "</title></rect>\n";
 
   if (bar.failed && bar.failure != BarFailure::kHalted) {
@@ -260,19 +211,19 @@ void drawBarBody(std::string& out, const GanttBar& bar, const BarBox& box) {
 // the estimate as a ruler under the bar from its start to start + estimate, ending in a tick up into
 // the bar's lower half: a bar that overruns its tick took longer than planned, a ruler that outruns its
 // bar less; the tick stays short so that it does not cut through the next bar's label
-void drawEstimate(std::string& out, const GanttBar& bar, const BarBox& box, const TimeScale& scale) {
+void drawEstimate(std::string& out, const GanttBar& bar, const BarBox& box, const chart::Axis& scale) {
   if (!std::isfinite(bar.estimate)) {
     return;
   }
   const double at = bar.start + bar.estimate;
-  const double x = scale.x(at);
+  const double x = scale.pixel(at);
   const double ruler = box.y + kBarHeight + kRulerGap;
-  out += "<path class=\"estimate\" data-bar=\"" + svg::escape(bar.task) + "\" data-worker=\"" +
-         svg::escape(bar.worker) + "\" data-at=\"" + svg::exact(at) + "\" d=\"M" + svg::num(box.x0) + " " +
-         svg::num(ruler) + " H" + svg::num(x) + " V" + svg::num(box.y + kBarHeight * 0.35) +
+  out += "<path class=\"estimate\" data-bar=\"" + chart::escape(bar.task) + "\" data-worker=\"" +
+         chart::escape(bar.worker) + "\" data-at=\"" + chart::exact(at) + "\" d=\"M" + chart::num(box.x0) + " " +
+         chart::num(ruler) + " H" + chart::num(x) + " V" + chart::num(box.y + kBarHeight * 0.35) +
          "\" fill=\"none\" stroke=\"" + std::string(kEstimateColor) +
-         "\" stroke-width=\"1.5\" pointer-events=\"none\"><title>" + svg::escape(bar.task) + " estimated " +
-         svg::num(bar.estimate) + " s, took " + svg::num(bar.end - bar.start) + " s</title></path>\n";
+         "\" stroke-width=\"1.5\" pointer-events=\"none\"><title>" + chart::escape(bar.task) + " estimated " +
+         chart::num(bar.estimate) + " s, took " + chart::num(bar.end - bar.start) + " s</title></path>\n";
 }
 
 void drawBarLabel(std::string& out, const GanttBar& bar, const BarBox& box) {
@@ -280,120 +231,116 @@ void drawBarLabel(std::string& out, const GanttBar& bar, const BarBox& box) {
   std::string label = bar.task;
   double font = kBarFont;
   const double room = box.width - 6;
-  if (svg::textWidth(label, font) > room) {
+  if (chart::textWidth(label, font) > room) {
     font = kSmallBarFont;
-    label = svg::fitText(bar.task, font, room);
+    label = chart::fitText(bar.task, font, room);
   }
   if (!label.empty()) {
     // a light halo keeps the label readable over stripes and hatches
-    out += "<text class=\"bar-label\" x=\"" + svg::num(box.x0 + box.width / 2) + "\" y=\"" +
-           svg::num(box.y + kBarHeight / 2 + font * 0.35 + 1) + "\" font-size=\"" + svg::num(font) +
-           "\" text-anchor=\"middle\" fill=\"" + std::string(kTextColor) +
+    out += "<text class=\"bar-label\" x=\"" + chart::num(box.x0 + box.width / 2) + "\" y=\"" +
+           chart::num(box.y + kBarHeight / 2 + font * 0.35 + 1) + "\" font-size=\"" + chart::num(font) +
+           "\" text-anchor=\"middle\" fill=\"" + std::string(chart::kTextColor) +
            "\" stroke=\"#ffffff\" stroke-opacity=\"0.6\" stroke-width=\"2.5\" paint-order=\"stroke\""
            " pointer-events=\"none\">" +
-           svg::escape(label) + "</text>\n";
+           chart::escape(label) + "</text>\n";
   }
 }
 
 std::string markTitle(const GanttMark& mark) {
-  const std::string span = svg::num(mark.start) + "\xE2\x80\x93" + svg::num(mark.end) + " s";
-  const std::string who = svg::escape(mark.task) + " on " + svg::escape(mark.worker);
+  const std::string span = chart::num(mark.start) + "\xE2\x80\x93" + chart::num(mark.end) + " s";
+  const std::string who = chart::escape(mark.task) + " on " + chart::escape(mark.worker);
   switch (mark.kind) {
     case MarkKind::kSlowdown:
-      return "slowed down near a person, " + who + ": " + span + ", speed down to " + svg::num(mark.speed * 100, 0) +
+      return "slowed down near a person, " + who + ": " + span + ", speed down to " + chart::num(mark.speed * 100, 0) +
              "%";
     case MarkKind::kStop:
       return "stopped by a person, " + who + ": " + span;
     case MarkKind::kZoneWait:
-      return "waiting for zone '" + svg::escape(mark.zone) + "', " + who + ": " + span;
+      return "waiting for zone '" + chart::escape(mark.zone) + "', " + who + ": " + span;
     case MarkKind::kWorkerWait:
       return who + " waiting for its worker: " + span;
   }
   return span;
 }
 
-void drawMark(std::string& out, const GanttMark& mark, double row_top, const TimeScale& scale) {
-  const double x0 = scale.x(std::min(mark.start, mark.end));
-  const double width = std::max(scale.x(std::max(mark.start, mark.end)) - x0, 1.0);
+void drawMark(std::string& out, const GanttMark& mark, double row_top, const chart::Axis& scale) {
+  const double x0 = scale.pixel(std::min(mark.start, mark.end));
+  const double width = std::max(scale.pixel(std::max(mark.start, mark.end)) - x0, 1.0);
   const double bar_y = row_top + kBarTop;
   std::string geometry;
   std::string paint;
   switch (mark.kind) {
     case MarkKind::kSlowdown:
-      geometry = rectAttributes(x0, row_top + kSpeedStripTop, width, kSpeedStrip);
+      geometry = chart::rectAttributes(x0, row_top + kSpeedStripTop, width, kSpeedStrip);
       paint = "fill=\"" + std::string(kSlowColor) + "\"";
       break;
     case MarkKind::kStop:
-      geometry = rectAttributes(x0, row_top + kSpeedStripTop, width, kSpeedStrip);
+      geometry = chart::rectAttributes(x0, row_top + kSpeedStripTop, width, kSpeedStrip);
       paint = "fill=\"" + std::string(kStopColor) + "\"";
       break;
     case MarkKind::kZoneWait:
-      geometry = rectAttributes(x0, bar_y, width, kBarHeight);
+      geometry = chart::rectAttributes(x0, bar_y, width, kBarHeight);
       paint = "fill=\"" + hatchFill(kWaitHatchId) + "\"";
       break;
     case MarkKind::kWorkerWait:
-      geometry = rectAttributes(x0, row_top + kWaitLaneTop, width, kWaitLaneHeight);
+      geometry = chart::rectAttributes(x0, row_top + kWaitLaneTop, width, kWaitLaneHeight);
       paint =
           "fill=\"" + hatchFill(kWaitHatchId) + "\" stroke=\"" + std::string(kWaitColor) + "\" stroke-width=\"0.8\"";
       break;
   }
   const std::string kind(toString(mark.kind));
-  out += "<rect class=\"mark " + kind + "\" data-mark=\"" + kind + "\" data-worker=\"" + svg::escape(mark.worker) +
-         "\" data-bar=\"" + svg::escape(mark.task) + "\" data-from=\"" + svg::exact(mark.start) + "\" data-to=\"" +
-         svg::exact(mark.end) + "\"";
+  out += "<rect class=\"mark " + kind + "\" data-mark=\"" + kind + "\" data-worker=\"" + chart::escape(mark.worker) +
+         "\" data-bar=\"" + chart::escape(mark.task) + "\" data-from=\"" + chart::exact(mark.start) + "\" data-to=\"" +
+         chart::exact(mark.end) + "\"";
   if (mark.kind == MarkKind::kSlowdown || mark.kind == MarkKind::kStop) {
-    out += " data-speed=\"" + svg::exact(mark.speed) + "\"";
+    out += " data-speed=\"" + chart::exact(mark.speed) + "\"";
   }
   if (!mark.zone.empty()) {
-    out += " data-zone=\"" + svg::escape(mark.zone) + "\"";
+    out += " data-zone=\"" + chart::escape(mark.zone) + "\"";
   }
   out += " " + geometry + " " + paint + "><title>" + markTitle(mark) + "</title></rect>\n";
 }
 
-/// Draws one panel starting at `top` and returns its height.
-double drawPanel(std::string& out, const GanttPanel& panel, const std::vector<std::string>& rows,
-                 double top, const TimeScale& scale) {
-  const double left = scale.left_;
-  const double right = scale.left_ + scale.width_;
-  const double rows_top = top + kTitleHeight;
+/// Where a panel's rows are; their width is the time axis's, as it was given.
+struct PanelBox {
+  chart::Area rows;
+  double width = 0;
+};
+
+// alternating row bands make long rows easy to follow; the worker's name left of its row, the time
+// grid over all rows
+void drawRows(std::string& out, const std::vector<std::string>& rows, const PanelBox& box, const chart::Axis& scale) {
   const auto row_count = std::max<std::size_t>(rows.size(), 1);
-  const double rows_bottom = rows_top + static_cast<double>(row_count) * kRowHeight;
-  const std::vector<double> tick_values = svg::ticks(scale.lo_, scale.hi_, scale.step_);
-
-  out += "<g class=\"panel\" data-title=\"" + svg::escape(panel.title) + "\">\n";
-  out += "<text class=\"panel-title\" x=\"" + svg::num(left) + "\" y=\"" + svg::num(top + 18) +
-         "\" font-size=\"" + svg::num(kTitleFont) + "\" font-weight=\"bold\" fill=\"" +
-         std::string(kTextColor) + "\">" + svg::escape(panelTitle(panel)) + "</text>\n";
-
-  // alternating row bands make long rows easy to follow
   for (std::size_t i = 0; i < row_count; ++i) {
-    const double row_top = rows_top + static_cast<double>(i) * kRowHeight;
-    out += "<rect class=\"row-band\" x=\"" + svg::num(left) + "\" y=\"" + svg::num(row_top) +
-           "\" width=\"" + svg::num(scale.width_) + "\" height=\"" + svg::num(kRowHeight) +
-           "\" fill=\"" + (i % 2 == 0 ? "#f4f6f8" : "#ffffff") + "\"/>\n";
+    const double row_top = box.rows.top + static_cast<double>(i) * kRowHeight;
+    out += "<rect class=\"row-band\" " + chart::rectAttributes(box.rows.left, row_top, box.width, kRowHeight) +
+           " fill=\"" + std::string(i % 2 == 0 ? chart::kBandColor : "#ffffff") + "\"/>\n";
   }
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const double center = rows_top + static_cast<double>(i) * kRowHeight + kBarTop + kBarHeight / 2;
-    const std::string name = svg::fitText(rows[i], kWorkerFont, left - 16);
-    out += "<text class=\"worker-label\" data-worker=\"" + svg::escape(rows[i]) + "\" x=\"" +
-           svg::num(left - 8) + "\" y=\"" + svg::num(center + kWorkerFont * 0.35) +
-           "\" font-size=\"" + svg::num(kWorkerFont) + "\" text-anchor=\"end\" fill=\"" +
-           std::string(kTextColor) + "\">" + svg::escape(name) + "</text>\n";
+    const double center = box.rows.top + static_cast<double>(i) * kRowHeight + kBarTop + kBarHeight / 2;
+    const std::string name = chart::fitText(rows[i], kWorkerFont, box.rows.left - 16);
+    out += "<text class=\"worker-label\" data-worker=\"" + chart::escape(rows[i]) + "\" x=\"" +
+           chart::num(box.rows.left - 8) + "\" y=\"" + chart::num(center + kWorkerFont * 0.35) + "\" font-size=\"" +
+           chart::num(kWorkerFont) + "\" text-anchor=\"end\" fill=\"" + std::string(chart::kTextColor) + "\">" +
+           chart::escape(name) + "</text>\n";
   }
-  for (const double t : tick_values) {
-    out += "<line class=\"grid\" x1=\"" + svg::num(scale.x(t)) + "\" y1=\"" + svg::num(rows_top) +
-           "\" x2=\"" + svg::num(scale.x(t)) + "\" y2=\"" + svg::num(rows_bottom) +
-           "\" stroke=\"#dde1e6\" stroke-width=\"1\"/>\n";
+  for (const double t : scale.major) {
+    out += "<line class=\"grid\" x1=\"" + chart::num(scale.pixel(t)) + "\" y1=\"" + chart::num(box.rows.top) +
+           "\" x2=\"" + chart::num(scale.pixel(t)) + "\" y2=\"" + chart::num(box.rows.bottom) + "\" stroke=\"" +
+           std::string(chart::kGridColor) + "\" stroke-width=\"1\"/>\n";
   }
+}
 
+// bars, then the marks over them, then the estimates, then the labels on top of everything
+void drawBars(std::string& out, const GanttPanel& panel, const std::vector<std::string>& rows, const PanelBox& box,
+              const chart::Axis& scale) {
   std::unordered_map<std::string, std::size_t> row_of;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     row_of.emplace(rows[i], i);
   }
   auto rowTop = [&](const std::string& worker) {
-    return rows_top + static_cast<double>(row_of.at(worker)) * kRowHeight;
+    return box.rows.top + static_cast<double>(row_of.at(worker)) * kRowHeight;
   };
-  // bars, then the marks over them, then the estimates, then the labels on top of everything
   std::vector<BarBox> boxes;
   boxes.reserve(panel.bars.size());
   for (const auto& bar : panel.bars) {
@@ -411,48 +358,69 @@ double drawPanel(std::string& out, const GanttPanel& panel, const std::vector<st
   for (std::size_t i = 0; i < panel.bars.size(); ++i) {
     drawBarLabel(out, panel.bars[i], boxes[i]);
   }
+}
 
+// a vertical line across all rows at x, rising a little above them, with a tooltip
+std::string timeMarker(std::string_view attributes, double x, const PanelBox& box, std::string_view paint,
+                       std::string_view title) {
+  return "<line " + std::string(attributes) + " x1=\"" + chart::num(x) + "\" y1=\"" + chart::num(box.rows.top - 3) +
+         "\" x2=\"" + chart::num(x) + "\" y2=\"" + chart::num(box.rows.bottom) + "\" " + std::string(paint) +
+         "><title>" + std::string(title) + "</title></line>\n";
+}
+
+// where each group began, dashed, and the makespan, solid
+void drawTimeMarkers(std::string& out, const GanttPanel& panel, const PanelBox& box, const chart::Axis& scale) {
   for (const double g : panel.group_starts) {
-    if (!std::isfinite(g)) {
-      continue;
+    if (std::isfinite(g)) {
+      out +=
+          timeMarker("class=\"group-start\" data-time=\"" + chart::exact(g) + "\"", scale.pixel(g), box,
+                     "stroke=\"" + std::string(chart::kAxisColor) + "\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"",
+                     "group starts at " + chart::num(g) + " s");
     }
-    out += "<line class=\"group-start\" data-time=\"" + svg::exact(g) + "\" x1=\"" +
-           svg::num(scale.x(g)) + "\" y1=\"" + svg::num(rows_top - 3) + "\" x2=\"" +
-           svg::num(scale.x(g)) + "\" y2=\"" + svg::num(rows_bottom) +
-           "\" stroke=\"#4a5260\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"><title>group starts at " +
-           svg::num(g) + " s</title></line>\n";
   }
   if (panel.makespan > 0 && std::isfinite(panel.makespan)) {
-    const double x = scale.x(panel.makespan);
-    out += "<line class=\"makespan\" x1=\"" + svg::num(x) + "\" y1=\"" + svg::num(rows_top - 3) +
-           "\" x2=\"" + svg::num(x) + "\" y2=\"" + svg::num(rows_bottom) +
-           "\" stroke=\"" + std::string(kTextColor) + "\" stroke-width=\"1.5\"><title>makespan " +
-           svg::num(panel.makespan) + " s</title></line>\n";
+    out += timeMarker("class=\"makespan\"", scale.pixel(panel.makespan), box,
+                      "stroke=\"" + std::string(chart::kTextColor) + "\" stroke-width=\"1.5\"",
+                      "makespan " + chart::num(panel.makespan) + " s");
   }
+}
 
-  out += "<rect class=\"frame\" x=\"" + svg::num(left) + "\" y=\"" + svg::num(rows_top) +
-         "\" width=\"" + svg::num(scale.width_) + "\" height=\"" + svg::num(rows_bottom - rows_top) +
-         "\" fill=\"none\" stroke=\"#9aa3ae\" stroke-width=\"1\"/>\n";
-
-  // time axis under every panel so each one reads on its own
+// the time axis under every panel, so that each one reads on its own
+void drawTimeAxis(std::string& out, const PanelBox& box, const chart::Axis& scale) {
   out += "<g class=\"axis\">\n";
-  out += "<line x1=\"" + svg::num(left) + "\" y1=\"" + svg::num(rows_bottom) + "\" x2=\"" +
-         svg::num(right) + "\" y2=\"" + svg::num(rows_bottom) +
-         "\" stroke=\"#4a5260\" stroke-width=\"1\"/>\n";
-  for (const double t : tick_values) {
-    const double x = scale.x(t);
-    out += "<line x1=\"" + svg::num(x) + "\" y1=\"" + svg::num(rows_bottom) + "\" x2=\"" +
-           svg::num(x) + "\" y2=\"" + svg::num(rows_bottom + 5) +
-           "\" stroke=\"#4a5260\" stroke-width=\"1\"/>\n";
-    out += "<text class=\"tick-label\" x=\"" + svg::num(x) + "\" y=\"" + svg::num(rows_bottom + 18) +
-           "\" font-size=\"" + svg::num(kTickFont) + "\" text-anchor=\"middle\" fill=\"#333a44\">" +
-           svg::num(t) + "</text>\n";
+  out += chart::line(box.rows.left, box.rows.bottom, box.rows.right, box.rows.bottom, chart::kAxisColor, 1);
+  for (const double t : scale.major) {
+    const double x = scale.pixel(t);
+    out += chart::line(x, box.rows.bottom, x, box.rows.bottom + 5, chart::kAxisColor, 1);
+    out += chart::text(x, box.rows.bottom + 18, chart::kTickFont, "middle", chart::kTickTextColor, chart::num(t),
+                       "tick-label");
   }
-  out += "<text class=\"axis-label\" x=\"" + svg::num(left + scale.width_ / 2) + "\" y=\"" +
-         svg::num(rows_bottom + 36) + "\" font-size=\"" + svg::num(kTickFont) +
-         "\" text-anchor=\"middle\" fill=\"#555d69\">time [s]</text>\n";
-  out += "</g>\n</g>\n";
-  return kTitleHeight + (rows_bottom - rows_top) + kAxisHeight;
+  out += chart::text(box.rows.left + box.width / 2, box.rows.bottom + 36, chart::kTickFont, "middle", kMutedColor,
+                     "time [s]", "axis-label");
+  out += "</g>\n";
+}
+
+/// Draws one panel starting at `top` and returns its height.
+double drawPanel(std::string& out, const GanttPanel& panel, const std::vector<std::string>& rows, double top,
+                 const chart::Axis& scale) {
+  PanelBox box;
+  box.rows.left = scale.from;
+  box.width = scale.extent;
+  box.rows.right = scale.from + scale.extent;
+  box.rows.top = top + kTitleHeight;
+  box.rows.bottom = box.rows.top + static_cast<double>(std::max<std::size_t>(rows.size(), 1)) * kRowHeight;
+
+  out += "<g class=\"panel\" data-title=\"" + chart::escape(panel.title) + "\">\n";
+  out += "<text class=\"panel-title\" x=\"" + chart::num(box.rows.left) + "\" y=\"" + chart::num(top + 18) +
+         "\" font-size=\"" + chart::num(kPanelTitleFont) + "\" font-weight=\"bold\" fill=\"" +
+         std::string(chart::kTextColor) + "\">" + chart::escape(panelTitle(panel)) + "</text>\n";
+  drawRows(out, rows, box, scale);
+  drawBars(out, panel, rows, box, scale);
+  drawTimeMarkers(out, panel, box, scale);
+  out += chart::frame(box.rows.left, box.rows.top, box.width, box.rows.bottom - box.rows.top, chart::kFrameColor);
+  drawTimeAxis(out, box, scale);
+  out += "</g>\n";
+  return kTitleHeight + (box.rows.bottom - box.rows.top) + kAxisHeight;
 }
 
 /// One entry of the legend: what it is called in data-mark, what it says, how its swatch is drawn.
@@ -481,11 +449,11 @@ std::vector<LegendItem> legendItems(const std::vector<GanttPanel>& panels) {
       marks[static_cast<std::size_t>(mark.kind)] = true;
     }
   }
-  const std::string box = rectAttributes(0, 0, kLegendSwatch, 12);
-  const std::string strip = rectAttributes(0, -2, kLegendSwatch, kSpeedStrip);
+  const std::string box = chart::rectAttributes(0, 0, kLegendSwatch, 12);
+  const std::string strip = chart::rectAttributes(0, -2, kLegendSwatch, kSpeedStrip);
   // the speed strips sit just above their bar, as in the chart
   const std::string raised =
-      "<rect " + rectAttributes(0, 3, kLegendSwatch, 9) + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"#6f8090\"/>";
+      "<rect " + chart::rectAttributes(0, 3, kLegendSwatch, 9) + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"#6f8090\"/>";
   const std::string plain = "<rect " + box + " rx=\"2\" fill=\"#c5d3e0\" stroke=\"#6f8090\"/>";
   std::vector<LegendItem> items;
   if (bars) {
@@ -525,55 +493,52 @@ std::vector<LegendItem> legendItems(const std::vector<GanttPanel>& panels) {
   }
   if (marks[static_cast<std::size_t>(MarkKind::kWorkerWait)]) {
     items.push_back({"worker_wait", "waiting for its worker",
-                     "<rect " + rectAttributes(0, 4, kLegendSwatch, kWaitLaneHeight) + " fill=\"" +
+                     "<rect " + chart::rectAttributes(0, 4, kLegendSwatch, kWaitLaneHeight) + " fill=\"" +
                          hatchFill(kWaitHatchId) + "\" stroke=\"" + std::string(kWaitColor) +
                          "\" stroke-width=\"0.8\"/>"});
   }
   if (groups) {
     items.push_back({"group_start", "group starts",
-                     "<path d=\"M11 -2 V14\" stroke=\"#4a5260\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"/>"});
+                     "<path d=\"M11 -2 V14\" stroke=\"" + std::string(chart::kAxisColor) +
+                         "\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"/>"});
   }
   if (makespan) {
-    items.push_back({"makespan", "makespan",
-                     "<path d=\"M11 -2 V14\" stroke=\"" + std::string(kTextColor) + "\" stroke-width=\"1.5\"/>"});
+    items.push_back(
+        {"makespan", "makespan",
+         "<path d=\"M11 -2 V14\" stroke=\"" + std::string(chart::kTextColor) + "\" stroke-width=\"1.5\"/>"});
   }
   return items;
 }
 
 /// Where each legend item goes: left to right from `left`, wrapping before `right`.
-std::vector<std::pair<double, double>> legendPlaces(const std::vector<LegendItem>& items, double left, double right) {
-  std::vector<std::pair<double, double>> places;
-  double x = left;
-  double line = 0;
+std::vector<chart::LegendPlace> legendPlaces(const std::vector<LegendItem>& items, double left, double right) {
+  std::vector<double> widths;
   for (const auto& item : items) {
-    const double width = kLegendSwatch + 6 + svg::textWidth(item.text, kLegendFont) + 18;
-    if (x > left && x + width > right) {
-      x = left;
-      line += 1;
-    }
-    places.emplace_back(x, line * kLegendRow);
-    x += width;
+    widths.push_back(kLegendSwatch + 6 + chart::textWidth(item.text, chart::kLegendFont) + 18);
   }
-  return places;
+  return chart::flowLayout(widths, left, right);
 }
 
-double legendHeight(const std::vector<std::pair<double, double>>& places) {
-  return places.empty() ? 0 : places.back().second + kLegendRow + 4;
+double rowOffset(const chart::LegendPlace& place) { return static_cast<double>(place.row) * chart::kLegendRow; }
+
+double legendHeight(const std::vector<chart::LegendPlace>& places) {
+  return places.empty() ? 0 : rowOffset(places.back()) + chart::kLegendRow + 4;
 }
 
-void drawLegend(std::string& out, const std::vector<LegendItem>& items,
-                const std::vector<std::pair<double, double>>& places, double top) {
+void drawLegend(std::string& out, const std::vector<LegendItem>& items, const std::vector<chart::LegendPlace>& places,
+                double top) {
   if (items.empty()) {
     return;
   }
   out += "<g class=\"legend\">\n";
   for (std::size_t i = 0; i < items.size(); ++i) {
-    const auto [x, dy] = places[i];
-    const double y = top + dy;
+    const double x = places[i].x;
+    const double y = top + rowOffset(places[i]);
     out += "<g class=\"legend-item\" data-mark=\"" + items[i].mark + "\">";
-    out += "<g transform=\"translate(" + svg::num(x) + " " + svg::num(y + 2) + ")\">" + items[i].swatch + "</g>";
-    out += "<text x=\"" + svg::num(x + kLegendSwatch + 6) + "\" y=\"" + svg::num(y + 12) + "\" font-size=\"" +
-           svg::num(kLegendFont) + "\" fill=\"#333a44\">" + svg::escape(items[i].text) + "</text></g>\n";
+    out += "<g transform=\"translate(" + chart::num(x) + " " + chart::num(y + 2) + ")\">" + items[i].swatch + "</g>";
+    out += "<text x=\"" + chart::num(x + kLegendSwatch + 6) + "\" y=\"" + chart::num(y + 12) + "\" font-size=\"" +
+           chart::num(chart::kLegendFont) + "\" fill=\"" + std::string(chart::kTickTextColor) + "\">" +
+           chart::escape(items[i].text) + "</text></g>\n";
   }
   out += "</g>\n";
 }
@@ -586,7 +551,7 @@ std::string hatchPattern(std::string_view id, std::string_view color, double opa
            "\" fill-opacity=\"0.55\"/>";
   }
   out += "<rect x=\"0\" y=\"0\" width=\"2\" height=\"6\" fill=\"" + std::string(color) + "\" fill-opacity=\"" +
-         svg::num(opacity) + "\"/></pattern>\n";
+         chart::num(opacity) + "\"/></pattern>\n";
   return out;
 }
 
@@ -613,7 +578,7 @@ std::string ganttSvg(const std::vector<GanttPanel>& panels) {
     rows.push_back(rowOrder(panel));
   }
   const double left = labelColumnWidth(rows);
-  const TimeScale scale = makeScale(panels, left, kWidth - left - kMarginRight);
+  const chart::Axis scale = makeScale(panels, left, kWidth - left - kMarginRight);
   const std::vector<LegendItem> legend = legendItems(panels);
   const auto legend_places = legendPlaces(legend, left, kWidth - kMarginRight);
 
@@ -628,21 +593,19 @@ std::string ganttSvg(const std::vector<GanttPanel>& panels) {
     height += static_cast<double>(panels.size() - 1) * kPanelGap;
   }
 
-  std::string out = svg::documentStart(kWidth, height);
+  std::string out = chart::documentStart(kWidth, height);
   out += "<defs>\n" + hatchPattern(kHatchId, kFailColor, 0.55, "") +
          hatchPattern(kTimeoutHatchId, kTimeoutColor, 0.55, "") +
          hatchPattern(kWaitHatchId, kWaitColor, 0.6, "#ffffff") + "</defs>\n";
   if (panels.empty()) {
-    out += "<text x=\"" + svg::num(kWidth / 2) + "\" y=\"" + svg::num(kMarginTop + 18) +
-           "\" font-size=\"" + svg::num(kTitleFont) + "\" text-anchor=\"middle\" fill=\"#555d69\">"
-           "no episodes</text>\n";
+    out += chart::text(kWidth / 2, kMarginTop + 18, kPanelTitleFont, "middle", kMutedColor, "no episodes");
   }
   drawLegend(out, legend, legend_places, kMarginTop);
   double top = kMarginTop + legendHeight(legend_places);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     top += drawPanel(out, panels[i], rows[i], top, scale) + kPanelGap;
   }
-  out += svg::documentEnd();
+  out += chart::documentEnd();
   return out;
 }
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "svg.hpp"
+#include "workcell/report/chart.hpp"
 
 namespace workcell::report {
 namespace {
@@ -16,134 +16,37 @@ namespace {
 constexpr double kPlotWidth = 600;
 constexpr double kPlotHeight = 380;
 constexpr double kInset = 10;  // keeps markers off the frame
-constexpr double kTitleFont = 15;
-constexpr double kLabelFont = 12;
-constexpr double kTickFont = 11;
 constexpr double kLegendFont = 12;
-constexpr double kLegendRow = 20;
 constexpr double kLegendSample = 28;
 constexpr double kMarkerRadius = 3.5;
 constexpr int kTargetTicksX = 8;
 constexpr int kTargetTicksY = 6;
 
-// strong, distinguishable line colours; dash patterns cycle at a different period so that
-// series sharing a colour still differ
-constexpr std::array<std::string_view, 8> kColors = {
-    "#1f6fb4", "#e8731a", "#2b9a3e", "#c9302c", "#7b52ab", "#8a5a44", "#d6549e", "#5f6b78",
-};
+// dash patterns cycle at a different period from the colours so that series sharing a colour still differ
 constexpr std::array<std::string_view, 5> kDashes = {"", "7 3", "2 3", "9 3 2 3", "4 4"};
-constexpr std::string_view kTextColor = "#1b1f24";
-constexpr std::string_view kAxisColor = "#4a5260";
+constexpr std::string_view kMinorGridColor = "#f0f2f4";
 
-/// One axis: data range, ticks and the mapping to pixels.
-struct Axis {
-  bool log_ = false;
-  double lo_ = 0;  ///< data units, or log10 units on a log axis
-  double hi_ = 1;
-  double pixel_from_ = 0;  ///< pixel of lo_
-  double pixel_to_ = 1;    ///< pixel of hi_
-  int decimals_ = 0;       ///< tick label precision of a linear axis
-  std::vector<double> major_;  ///< data units
-  std::vector<double> minor_;  ///< data units
-
-  [[nodiscard]] bool accepts(double v) const { return std::isfinite(v) && (!log_ || v > 0); }
-
-  [[nodiscard]] double pixel(double v) const {
-    const double u = log_ ? std::log10(v) : v;
-    return pixel_from_ + (u - lo_) / (hi_ - lo_) * (pixel_to_ - pixel_from_);
-  }
-
-  [[nodiscard]] std::string label(double v) const {
-    if (!log_) {
-      return svg::num(v, decimals_);
-    }
-    const auto k = static_cast<int>(std::lround(std::log10(v)));
-    if (k < -4 || k > 6) {
-      return "1e" + std::to_string(k);
-    }
-    return svg::num(v, std::max(0, -k));
-  }
-};
-
-Axis makeAxis(const std::vector<double>& values, bool log, int target_ticks) {
-  Axis axis;
-  axis.log_ = log;
-  double lo = INFINITY;
-  double hi = -INFINITY;
+/// An axis over the values it can show: decades on a log axis, else nice steps.
+chart::Axis makeAxis(const std::vector<double>& values, bool log, int target_ticks) {
+  chart::Axis probe;
+  probe.log = log;
+  chart::Extent extent;
   for (const double v : values) {
-    if (axis.accepts(v)) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
+    if (probe.accepts(v)) {
+      extent.include(v);
     }
   }
-
   if (log) {
-    if (!(lo <= hi)) {
-      lo = 1;
-      hi = 10;
-    }
-    // whole decades; the epsilon keeps exact powers of ten from growing an extra decade
-    const double klo = std::floor(std::log10(lo) + 1e-12);
-    double khi = std::ceil(std::log10(hi) - 1e-12);
-    if (khi <= klo) {
-      khi = klo + 1;
-    }
-    axis.lo_ = klo;
-    axis.hi_ = khi;
-    const auto first = static_cast<int>(klo);
-    const auto last = static_cast<int>(khi);
-    // thin out labelled decades on very wide ranges
-    const int every = std::max(1, (last - first + 7) / 8);
-    for (int k = first; k <= last; ++k) {
-      const double decade = std::pow(10.0, k);
-      if ((k - first) % every == 0) {
-        axis.major_.push_back(decade);
-      } else {
-        axis.minor_.push_back(decade);
-      }
-      if (k < last && every == 1) {
-        for (int m = 2; m <= 9; ++m) {
-          axis.minor_.push_back(m * decade);
-        }
-      }
-    }
-    return axis;
+    return extent.empty() ? chart::decadeAxis(1, 10) : chart::decadeAxis(extent.lo, extent.hi);
   }
-
-  if (!(lo <= hi)) {
-    lo = 0;
-    hi = 1;
-  }
+  double lo = extent.empty() ? 0 : extent.lo;
+  double hi = extent.empty() ? 1 : extent.hi;
   if (hi - lo <= 0) {
     const double pad = lo != 0 ? std::abs(lo) * 0.1 : 1.0;
     lo -= pad;
     hi += pad;
   }
-  const double step = svg::niceStep(hi - lo, target_ticks);
-  axis.lo_ = std::floor(lo / step + 1e-9) * step;
-  axis.hi_ = std::ceil(hi / step - 1e-9) * step;
-  axis.major_ = svg::ticks(axis.lo_, axis.hi_, step);
-  axis.decimals_ = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 10);
-  return axis;
-}
-
-double widestLabel(const Axis& axis, double font) {
-  double widest = 0;
-  for (const double v : axis.major_) {
-    widest = std::max(widest, svg::textWidth(axis.label(v), font));
-  }
-  return widest;
-}
-
-std::string joined(const std::vector<double>& values) {
-  std::string out;
-  for (const double v : values) {
-    if (!out.empty()) {
-      out += ' ';
-    }
-    out += svg::exact(v);
-  }
-  return out;
+  return chart::linearAxis(lo, hi, target_ticks);
 }
 
 std::string dashAttribute(std::size_t index) {
@@ -151,9 +54,18 @@ std::string dashAttribute(std::size_t index) {
   return dash.empty() ? std::string() : " stroke-dasharray=\"" + std::string(dash) + "\"";
 }
 
-}  // namespace
+/// Where everything goes: the plot area, the legend beside it and the document around both.
+struct Layout {
+  chart::Axis x;
+  chart::Axis y;
+  chart::Area plot;  ///< inside the frame
+  double legend_width = 0;
+  double width = 0;
+  double height = 0;
+};
 
-std::string linePlotSvg(const std::vector<Series>& series, const PlotOptions& options) {
+// axes over every point of every series, margins that grow with the text around the plot area
+Layout layout(const std::vector<Series>& series, const PlotOptions& options) {
   std::vector<double> xs;
   std::vector<double> ys;
   for (const auto& s : series) {
@@ -161,172 +73,183 @@ std::string linePlotSvg(const std::vector<Series>& series, const PlotOptions& op
     xs.insert(xs.end(), s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(n));
     ys.insert(ys.end(), s.y.begin(), s.y.begin() + static_cast<std::ptrdiff_t>(n));
   }
-  Axis x_axis = makeAxis(xs, options.log_x, kTargetTicksX);
-  Axis y_axis = makeAxis(ys, options.log_y, kTargetTicksY);
+  Layout l;
+  l.x = makeAxis(xs, options.log_x, kTargetTicksX);
+  l.y = makeAxis(ys, options.log_y, kTargetTicksY);
 
-  // margins grow with the text around the plot area
-  const double left = 12 + (options.y_label.empty() ? 0 : 24) + widestLabel(y_axis, kTickFont) + 10;
-  const double top = options.title.empty() ? 16 : 44;
+  l.plot.left = 12 + (options.y_label.empty() ? 0 : 24) + chart::widestLabel(l.y, chart::kTickFont) + 10;
+  l.plot.top = options.title.empty() ? 16 : 44;
   const double bottom_margin = 30 + (options.x_label.empty() ? 0 : 22) + 8;
-  double legend_width = 0;
   for (const auto& s : series) {
-    legend_width = std::max(legend_width, svg::textWidth(s.label, kLegendFont));
+    l.legend_width = std::max(l.legend_width, chart::textWidth(s.label, kLegendFont));
   }
-  legend_width = series.empty() ? 0 : legend_width + kLegendSample + 28;
-  const double right = left + kPlotWidth;
-  const double bottom = top + kPlotHeight;
-  const double width = right + (series.empty() ? 16 : 16 + legend_width + 12);
-  const double height = std::max(bottom + bottom_margin,
-                                 top + 12 + static_cast<double>(series.size()) * kLegendRow + 12);
+  l.legend_width = series.empty() ? 0 : l.legend_width + kLegendSample + 28;
+  l.plot.right = l.plot.left + kPlotWidth;
+  l.plot.bottom = l.plot.top + kPlotHeight;
+  l.width = l.plot.right + (series.empty() ? 16 : 16 + l.legend_width + 12);
+  l.height = std::max(l.plot.bottom + bottom_margin,
+                      l.plot.top + 12 + static_cast<double>(series.size()) * chart::kLegendRow + 12);
 
-  x_axis.pixel_from_ = left + kInset;
-  x_axis.pixel_to_ = right - kInset;
-  y_axis.pixel_from_ = bottom - kInset;
-  y_axis.pixel_to_ = top + kInset;
+  l.x.place(l.plot.left + kInset, l.plot.right - kInset);
+  l.y.place(l.plot.bottom - kInset, l.plot.top + kInset);
+  return l;
+}
 
-  std::string out = svg::documentStart(width, height);
-  if (!options.title.empty()) {
-    out += "<text class=\"title\" x=\"" + svg::num(left + kPlotWidth / 2) + "\" y=\"28\" font-size=\"" +
-           svg::num(kTitleFont) + "\" font-weight=\"bold\" text-anchor=\"middle\" fill=\"" +
-           std::string(kTextColor) + "\">" + svg::escape(options.title) + "</text>\n";
+// vertical grid lines at x values, then horizontal ones at y values, in one colour
+void drawGridLines(std::string& out, const Layout& l, const std::vector<double>& xs, const std::vector<double>& ys,
+                   std::string_view color) {
+  const std::string stroke = "\" stroke=\"" + std::string(color) + "\"/>\n";
+  for (const double v : xs) {
+    const std::string px = chart::num(l.x.pixel(v));
+    out += "<line x1=\"" + px + "\" y1=\"" + chart::num(l.plot.top) + "\" x2=\"" + px + "\" y2=\"" +
+           chart::num(l.plot.bottom) + stroke;
   }
+  for (const double v : ys) {
+    const std::string py = chart::num(l.y.pixel(v));
+    out += "<line x1=\"" + chart::num(l.plot.left) + "\" y1=\"" + py + "\" x2=\"" + chart::num(l.plot.right) +
+           "\" y2=\"" + py + stroke;
+  }
+}
 
-  // grid first so that curves draw over it
+// the grid (minor lines under major ones) and the frame; drawn first so that curves draw over them
+void drawGrid(std::string& out, const Layout& l) {
   out += "<g class=\"grid\" stroke-width=\"1\">\n";
-  for (const double v : x_axis.minor_) {
-    const std::string px = svg::num(x_axis.pixel(v));
-    out += "<line x1=\"" + px + "\" y1=\"" + svg::num(top) + "\" x2=\"" + px + "\" y2=\"" +
-           svg::num(bottom) + "\" stroke=\"#f0f2f4\"/>\n";
+  drawGridLines(out, l, l.x.minor, l.y.minor, kMinorGridColor);
+  drawGridLines(out, l, l.x.major, l.y.major, chart::kGridColor);
+  out += "</g>\n";
+  out += chart::frame(l.plot.left, l.plot.top, kPlotWidth, kPlotHeight, chart::kAxisColor);
+}
+
+std::string tickLabel(const chart::Axis& axis, double v, double x, double y, std::string_view anchor) {
+  return "<text class=\"tick-label\" data-value=\"" + chart::exact(v) + "\" x=\"" + chart::num(x) + "\" y=\"" +
+         chart::num(y) + "\" font-size=\"" + chart::num(chart::kTickFont) + "\" text-anchor=\"" + std::string(anchor) +
+         "\" stroke=\"none\" fill=\"" + std::string(chart::kTickTextColor) + "\">" + axis.label(v) + "</text>\n";
+}
+
+// ticks outside the frame, long for majors and short for log minors, and the major ticks' labels
+void drawTicks(std::string& out, const Layout& l) {
+  const std::string group = "\" stroke=\"" + std::string(chart::kAxisColor) + "\" stroke-width=\"1\">\n";
+  out += "<g class=\"x-axis" + group;
+  for (const double v : l.x.minor) {
+    const std::string px = chart::num(l.x.pixel(v));
+    out += "<line class=\"minor-tick\" x1=\"" + px + "\" y1=\"" + chart::num(l.plot.bottom) + "\" x2=\"" + px +
+           "\" y2=\"" + chart::num(l.plot.bottom + 3) + "\"/>\n";
   }
-  for (const double v : y_axis.minor_) {
-    const std::string py = svg::num(y_axis.pixel(v));
-    out += "<line x1=\"" + svg::num(left) + "\" y1=\"" + py + "\" x2=\"" + svg::num(right) +
-           "\" y2=\"" + py + "\" stroke=\"#f0f2f4\"/>\n";
-  }
-  for (const double v : x_axis.major_) {
-    const std::string px = svg::num(x_axis.pixel(v));
-    out += "<line x1=\"" + px + "\" y1=\"" + svg::num(top) + "\" x2=\"" + px + "\" y2=\"" +
-           svg::num(bottom) + "\" stroke=\"#dde1e6\"/>\n";
-  }
-  for (const double v : y_axis.major_) {
-    const std::string py = svg::num(y_axis.pixel(v));
-    out += "<line x1=\"" + svg::num(left) + "\" y1=\"" + py + "\" x2=\"" + svg::num(right) +
-           "\" y2=\"" + py + "\" stroke=\"#dde1e6\"/>\n";
+  for (const double v : l.x.major) {
+    const double px = l.x.pixel(v);
+    out += "<line x1=\"" + chart::num(px) + "\" y1=\"" + chart::num(l.plot.bottom) + "\" x2=\"" + chart::num(px) +
+           "\" y2=\"" + chart::num(l.plot.bottom + 6) + "\"/>\n";
+    out += tickLabel(l.x, v, px, l.plot.bottom + 19, "middle");
   }
   out += "</g>\n";
-
-  out += "<rect class=\"frame\" x=\"" + svg::num(left) + "\" y=\"" + svg::num(top) + "\" width=\"" +
-         svg::num(kPlotWidth) + "\" height=\"" + svg::num(kPlotHeight) + "\" fill=\"none\" stroke=\"" +
-         std::string(kAxisColor) + "\" stroke-width=\"1\"/>\n";
-
-  // ticks outside the frame: long for majors, short for log minors
-  out += "<g class=\"x-axis\" stroke=\"" + std::string(kAxisColor) + "\" stroke-width=\"1\">\n";
-  for (const double v : x_axis.minor_) {
-    const std::string px = svg::num(x_axis.pixel(v));
-    out += "<line class=\"minor-tick\" x1=\"" + px + "\" y1=\"" + svg::num(bottom) + "\" x2=\"" + px +
-           "\" y2=\"" + svg::num(bottom + 3) + "\"/>\n";
+  out += "<g class=\"y-axis" + group;
+  for (const double v : l.y.minor) {
+    const std::string py = chart::num(l.y.pixel(v));
+    out += "<line class=\"minor-tick\" x1=\"" + chart::num(l.plot.left - 3) + "\" y1=\"" + py + "\" x2=\"" +
+           chart::num(l.plot.left) + "\" y2=\"" + py + "\"/>\n";
   }
-  for (const double v : x_axis.major_) {
-    const double px = x_axis.pixel(v);
-    out += "<line x1=\"" + svg::num(px) + "\" y1=\"" + svg::num(bottom) + "\" x2=\"" + svg::num(px) +
-           "\" y2=\"" + svg::num(bottom + 6) + "\"/>\n";
-    out += "<text class=\"tick-label\" data-value=\"" + svg::exact(v) + "\" x=\"" + svg::num(px) +
-           "\" y=\"" + svg::num(bottom + 19) + "\" font-size=\"" + svg::num(kTickFont) +
-           "\" text-anchor=\"middle\" stroke=\"none\" fill=\"#333a44\">" + x_axis.label(v) + "</text>\n";
+  for (const double v : l.y.major) {
+    const double py = l.y.pixel(v);
+    out += "<line x1=\"" + chart::num(l.plot.left - 6) + "\" y1=\"" + chart::num(py) + "\" x2=\"" +
+           chart::num(l.plot.left) + "\" y2=\"" + chart::num(py) + "\"/>\n";
+    out += tickLabel(l.y, v, l.plot.left - 9, py + chart::kTickFont * 0.35, "end");
   }
   out += "</g>\n";
-  out += "<g class=\"y-axis\" stroke=\"" + std::string(kAxisColor) + "\" stroke-width=\"1\">\n";
-  for (const double v : y_axis.minor_) {
-    const std::string py = svg::num(y_axis.pixel(v));
-    out += "<line class=\"minor-tick\" x1=\"" + svg::num(left - 3) + "\" y1=\"" + py + "\" x2=\"" +
-           svg::num(left) + "\" y2=\"" + py + "\"/>\n";
-  }
-  for (const double v : y_axis.major_) {
-    const double py = y_axis.pixel(v);
-    out += "<line x1=\"" + svg::num(left - 6) + "\" y1=\"" + svg::num(py) + "\" x2=\"" +
-           svg::num(left) + "\" y2=\"" + svg::num(py) + "\"/>\n";
-    out += "<text class=\"tick-label\" data-value=\"" + svg::exact(v) + "\" x=\"" +
-           svg::num(left - 9) + "\" y=\"" + svg::num(py + kTickFont * 0.35) + "\" font-size=\"" +
-           svg::num(kTickFont) + "\" text-anchor=\"end\" stroke=\"none\" fill=\"#333a44\">" +
-           y_axis.label(v) + "</text>\n";
-  }
-  out += "</g>\n";
+}
 
+// the title, centred above the plot area
+void drawTitle(std::string& out, const Layout& l, const PlotOptions& options) {
+  if (!options.title.empty()) {
+    out += "<text class=\"title\" x=\"" + chart::num(l.plot.left + kPlotWidth / 2) + "\" y=\"28\" font-size=\"" +
+           chart::num(chart::kTitleFont) + "\" font-weight=\"bold\" text-anchor=\"middle\" fill=\"" +
+           std::string(chart::kTextColor) + "\">" + chart::escape(options.title) + "</text>\n";
+  }
+}
+
+// the axis labels, below and left of the plot area
+void drawAxisLabels(std::string& out, const Layout& l, const PlotOptions& options) {
   if (!options.x_label.empty()) {
-    out += "<text class=\"x-label\" x=\"" + svg::num(left + kPlotWidth / 2) + "\" y=\"" +
-           svg::num(bottom + 44) + "\" font-size=\"" + svg::num(kLabelFont) +
-           "\" text-anchor=\"middle\" fill=\"" + std::string(kTextColor) + "\">" +
-           svg::escape(options.x_label) + "</text>\n";
+    out += chart::text(l.plot.left + kPlotWidth / 2, l.plot.bottom + 44, chart::kLabelFont, "middle", chart::kTextColor,
+                       options.x_label, "x-label");
   }
   if (!options.y_label.empty()) {
-    const std::string cx = svg::num(20);
-    const std::string cy = svg::num(top + kPlotHeight / 2);
-    out += "<text class=\"y-label\" x=\"" + cx + "\" y=\"" + cy + "\" transform=\"rotate(-90 " + cx +
-           " " + cy + ")\" font-size=\"" + svg::num(kLabelFont) + "\" text-anchor=\"middle\" fill=\"" +
-           std::string(kTextColor) + "\">" + svg::escape(options.y_label) + "</text>\n";
+    out += chart::yLabel(20, l.plot.top + kPlotHeight / 2, options.y_label);
   }
+}
 
+// one curve: a polyline through the points both axes can show, and a marker at each
+void drawSeries(std::string& out, const Layout& l, const Series& s, std::size_t index) {
+  const std::string color = chart::lineColor(index);
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  std::vector<double> kept_x;
+  std::vector<double> kept_y;
+  for (std::size_t j = 0; j < n; ++j) {
+    // points a log axis cannot show are dropped, the line joins their neighbours
+    if (l.x.accepts(s.x[j]) && l.y.accepts(s.y[j])) {
+      kept_x.push_back(s.x[j]);
+      kept_y.push_back(s.y[j]);
+    }
+  }
+  std::string points;
+  for (std::size_t j = 0; j < kept_x.size(); ++j) {
+    if (!points.empty()) {
+      points += ' ';
+    }
+    points += chart::num(l.x.pixel(kept_x[j])) + "," + chart::num(l.y.pixel(kept_y[j]));
+  }
+  const std::string label = chart::escape(s.label);
+  out += "<g class=\"series\" data-label=\"" + label + "\">\n";
+  out += "<polyline data-label=\"" + label + "\" data-x=\"" + chart::joined(kept_x) + "\" data-y=\"" +
+         chart::joined(kept_y) + "\" points=\"" + points + "\" fill=\"none\" stroke=\"" + color +
+         "\" stroke-width=\"2\"" + dashAttribute(index) + " stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+  for (std::size_t j = 0; j < kept_x.size(); ++j) {
+    const std::string x = chart::exact(kept_x[j]);
+    const std::string y = chart::exact(kept_y[j]);
+    out += "<circle data-x=\"" + x + "\" data-y=\"" + y + "\" cx=\"" + chart::num(l.x.pixel(kept_x[j])) + "\" cy=\"" +
+           chart::num(l.y.pixel(kept_y[j])) + "\" r=\"" + chart::num(kMarkerRadius) + "\" fill=\"" + color +
+           "\" stroke=\"#ffffff\" stroke-width=\"1\"><title>" + label + ": (" + x + ", " + y + ")</title></circle>\n";
+  }
+  out += "</g>\n";
+}
+
+// the legend in a box right of the plot area, so it never hides data
+void drawLegend(std::string& out, const Layout& l, const std::vector<Series>& series) {
+  if (series.empty()) {
+    return;
+  }
+  const double lx = l.plot.right + 16;
+  const double ly = l.plot.top;
+  out += "<g class=\"legend\">\n";
+  out += "<rect " +
+         chart::rectAttributes(lx, ly, l.legend_width, static_cast<double>(series.size()) * chart::kLegendRow + 12) +
+         " fill=\"#ffffff\" stroke=\"" + std::string(chart::kFrameColor) + "\" stroke-width=\"1\"/>\n";
   for (std::size_t i = 0; i < series.size(); ++i) {
-    const Series& s = series[i];
-    const std::string color(kColors[i % kColors.size()]);
-    const std::size_t n = std::min(s.x.size(), s.y.size());
-    std::vector<double> kept_x;
-    std::vector<double> kept_y;
-    for (std::size_t j = 0; j < n; ++j) {
-      // points a log axis cannot show are dropped, the line joins their neighbours
-      if (x_axis.accepts(s.x[j]) && y_axis.accepts(s.y[j])) {
-        kept_x.push_back(s.x[j]);
-        kept_y.push_back(s.y[j]);
-      }
-    }
-    std::string points;
-    for (std::size_t j = 0; j < kept_x.size(); ++j) {
-      if (!points.empty()) {
-        points += ' ';
-      }
-      points += svg::num(x_axis.pixel(kept_x[j])) + "," + svg::num(y_axis.pixel(kept_y[j]));
-    }
-    const std::string label = svg::escape(s.label);
-    out += "<g class=\"series\" data-label=\"" + label + "\">\n";
-    out += "<polyline data-label=\"" + label + "\" data-x=\"" + joined(kept_x) + "\" data-y=\"" +
-           joined(kept_y) + "\" points=\"" + points + "\" fill=\"none\" stroke=\"" + color +
-           "\" stroke-width=\"2\"" + dashAttribute(i) +
-           " stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
-    for (std::size_t j = 0; j < kept_x.size(); ++j) {
-      out += "<circle data-x=\"" + svg::exact(kept_x[j]) + "\" data-y=\"" + svg::exact(kept_y[j]) +
-             "\" cx=\"" + svg::num(x_axis.pixel(kept_x[j])) + "\" cy=\"" +
-             svg::num(y_axis.pixel(kept_y[j])) + "\" r=\"" + svg::num(kMarkerRadius) + "\" fill=\"" +
-             color + "\" stroke=\"#ffffff\" stroke-width=\"1\"><title>" + label + ": (" +
-             svg::exact(kept_x[j]) + ", " + svg::exact(kept_y[j]) + ")</title></circle>\n";
-    }
-    out += "</g>\n";
+    const std::string color = chart::lineColor(i);
+    const double cy = ly + 6 + (static_cast<double>(i) + 0.5) * chart::kLegendRow;
+    const double sx = lx + 10;
+    out += chart::line(sx, cy, sx + kLegendSample, cy, color, 2, dashAttribute(i));
+    out += "<circle cx=\"" + chart::num(sx + kLegendSample / 2) + "\" cy=\"" + chart::num(cy) + "\" r=\"" +
+           chart::num(kMarkerRadius) + "\" fill=\"" + color + "\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
+    out += chart::text(sx + kLegendSample + 8, cy + kLegendFont * 0.35, kLegendFont, "start", chart::kTextColor,
+                       series[i].label, "legend-label");
   }
+  out += "</g>\n";
+}
 
-  // legend outside the plot area so it never hides data
-  if (!series.empty()) {
-    const double lx = right + 16;
-    const double ly = top;
-    out += "<g class=\"legend\">\n";
-    out += "<rect x=\"" + svg::num(lx) + "\" y=\"" + svg::num(ly) + "\" width=\"" +
-           svg::num(legend_width) + "\" height=\"" +
-           svg::num(static_cast<double>(series.size()) * kLegendRow + 12) +
-           "\" fill=\"#ffffff\" stroke=\"#9aa3ae\" stroke-width=\"1\"/>\n";
-    for (std::size_t i = 0; i < series.size(); ++i) {
-      const std::string color(kColors[i % kColors.size()]);
-      const double cy = ly + 6 + (static_cast<double>(i) + 0.5) * kLegendRow;
-      const double sx = lx + 10;
-      out += "<line x1=\"" + svg::num(sx) + "\" y1=\"" + svg::num(cy) + "\" x2=\"" +
-             svg::num(sx + kLegendSample) + "\" y2=\"" + svg::num(cy) + "\" stroke=\"" + color +
-             "\" stroke-width=\"2\"" + dashAttribute(i) + "/>\n";
-      out += "<circle cx=\"" + svg::num(sx + kLegendSample / 2) + "\" cy=\"" + svg::num(cy) + "\" r=\"" +
-             svg::num(kMarkerRadius) + "\" fill=\"" + color + "\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
-      out += "<text class=\"legend-label\" x=\"" + svg::num(sx + kLegendSample + 8) + "\" y=\"" +
-             svg::num(cy + kLegendFont * 0.35) + "\" font-size=\"" + svg::num(kLegendFont) + "\" fill=\"" +
-             std::string(kTextColor) + "\">" + svg::escape(series[i].label) + "</text>\n";
-    }
-    out += "</g>\n";
+}  // namespace
+
+std::string linePlotSvg(const std::vector<Series>& series, const PlotOptions& options) {
+  const Layout l = layout(series, options);
+  std::string out = chart::documentStart(l.width, l.height);
+  drawTitle(out, l, options);
+  drawGrid(out, l);
+  drawTicks(out, l);
+  drawAxisLabels(out, l, options);
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    drawSeries(out, l, series[i], i);
   }
-  out += svg::documentEnd();
+  drawLegend(out, l, series);
+  out += chart::documentEnd();
   return out;
 }
 
