@@ -1,7 +1,10 @@
 #include "workcell/report/run_report.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -20,31 +23,90 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
+// the report's value for an episode's: the one paired with it in `table`, else `fallback`
+template <typename From, typename To, std::size_t N>
+To lookup(const std::array<std::pair<From, To>, N>& table, From value, To fallback) {
+  const auto it = std::find_if(table.begin(), table.end(), [value](const auto& entry) { return entry.first == value; });
+  return it != table.end() ? it->second : fallback;
+}
+
+// succeeded is never asked for: a bar's failure is read only when it failed
 BarFailure barFailure(episode::TaskOutcome outcome) {
-  switch (outcome) {
-    case episode::TaskOutcome::kHalted:
-      return BarFailure::kHalted;
-    case episode::TaskOutcome::kTimedOut:
-      return BarFailure::kTimedOut;
-    case episode::TaskOutcome::kSucceeded:
-    case episode::TaskOutcome::kFailed:
-      break;
-  }
-  return BarFailure::kFailed;
+  using episode::TaskOutcome;
+  constexpr std::array<std::pair<TaskOutcome, BarFailure>, 2> kTable = {{
+      {TaskOutcome::kHalted, BarFailure::kHalted},
+      {TaskOutcome::kTimedOut, BarFailure::kTimedOut},
+  }};
+  return lookup(kTable, outcome, BarFailure::kFailed);
 }
 
 MarkKind markKind(episode::IntervalKind kind) {
-  switch (kind) {
-    case episode::IntervalKind::kSlowdown:
-      return MarkKind::kSlowdown;
-    case episode::IntervalKind::kStop:
-      return MarkKind::kStop;
-    case episode::IntervalKind::kZoneWait:
-      return MarkKind::kZoneWait;
-    case episode::IntervalKind::kWorkerWait:
-      return MarkKind::kWorkerWait;
+  using episode::IntervalKind;
+  constexpr std::array<std::pair<IntervalKind, MarkKind>, 4> kTable = {{
+      {IntervalKind::kSlowdown, MarkKind::kSlowdown},
+      {IntervalKind::kStop, MarkKind::kStop},
+      {IntervalKind::kZoneWait, MarkKind::kZoneWait},
+      {IntervalKind::kWorkerWait, MarkKind::kWorkerWait},
+  }};
+  return lookup(kTable, kind, MarkKind::kSlowdown);
+}
+
+// the items as a JSON array, each written by `write`
+template <typename Item, typename Write>
+Json arrayOf(const std::vector<Item>& items, Write write) {
+  Json out = Json::array();
+  for (const auto& item : items) out.push_back(write(item));
+  return out;
+}
+
+Json failureJson(const episode::Failure& f) {
+  Json o = {{"t", f.t}, {"kind", f.kind}, {"message", f.message}};
+  if (!f.task.empty()) o["task"] = f.task;
+  if (!f.worker.empty()) o["worker"] = f.worker;
+  return o;
+}
+
+Json taskJson(const episode::TaskRecord& t) {
+  Json o = {{"task", t.task},
+            {"worker", t.worker},
+            {"group", t.group},
+            {"start", t.start},
+            {"end", t.end},
+            {"estimated_duration", t.estimated},
+            {"measured_duration", t.measured}};
+  if (t.failed) o["failed"] = t.reason;
+  return o;
+}
+
+Json workerJson(const episode::WorkerSummary& w) {
+  return {{"worker", w.worker}, {"kind", std::string(job::toString(w.kind))}, {"busy", w.busy}, {"idle", w.idle}};
+}
+
+Json groupJson(const episode::GroupRecord& g) { return {{"group", g.name}, {"start", g.start}, {"end", g.end}}; }
+
+// what the executor measured, each field only when it measured it (all but the fault)
+void addFigures(Json& s, const episode::ExecutorFigures& f) {
+  if (f.parts_placed) s["parts_placed"] = *f.parts_placed;
+  if (f.parts_expected) s["parts_expected"] = *f.parts_expected;
+  if (f.parts_lost) s["parts_lost"] = *f.parts_lost;
+  if (!f.parts.empty()) {
+    s["parts"] = arrayOf(f.parts, [](const auto& p) -> Json {
+      return {{"part", p.part},
+              {"slot", p.slot},
+              {"placed", p.placed},
+              {"position", {p.position[0], p.position[1], p.position[2]}}};
+    });
   }
-  return MarkKind::kSlowdown;
+  if (f.physics_steps) s["physics_steps"] = *f.physics_steps;
+  if (!f.contacts.empty()) {
+    Json contacts = Json::object();
+    for (const auto& c : f.contacts) {
+      Json o = {{"max_penetration", c.max_penetration}, {"steps", c.steps}};
+      if (c.steps_while_moving) o["steps_while_moving"] = *c.steps_while_moving;
+      contacts[c.pair_class] = o;
+    }
+    s["contacts"] = contacts;
+  }
 }
 
 }  // namespace
@@ -60,82 +122,16 @@ std::string summaryJson(const episode::RunResult& r) {
   s["seed"] = r.seed;
   s["status"] = r.success ? "success" : "failure";
   if (!r.success) s["failure"] = r.failure();
-  auto failures = Json::array();
-  for (const auto& f : r.failures) {
-    Json o;
-    o["t"] = f.t;
-    o["kind"] = f.kind;
-    o["message"] = f.message;
-    if (!f.task.empty()) o["task"] = f.task;
-    if (!f.worker.empty()) o["worker"] = f.worker;
-    failures.push_back(o);
-  }
-  s["failures"] = failures;
+  s["failures"] = arrayOf(r.failures, failureJson);
   s["makespan"] = r.makespan;
-  auto tasks = Json::array();
-  for (const auto& t : r.tasks) {
-    Json o;
-    o["task"] = t.task;
-    o["worker"] = t.worker;
-    o["group"] = t.group;
-    o["start"] = t.start;
-    o["end"] = t.end;
-    o["estimated_duration"] = t.estimated;
-    o["measured_duration"] = t.measured;
-    if (t.failed) o["failed"] = t.reason;
-    tasks.push_back(o);
-  }
-  s["tasks"] = tasks;
-  auto workers = Json::array();
-  for (const auto& w : r.workers) {
-    Json o;
-    o["worker"] = w.worker;
-    o["kind"] = std::string(job::toString(w.kind));
-    o["busy"] = w.busy;
-    o["idle"] = w.idle;
-    workers.push_back(o);
-  }
-  s["workers"] = workers;
-  auto groups = Json::array();
-  for (const auto& g : r.groups) {
-    Json o;
-    o["group"] = g.name;
-    o["start"] = g.start;
-    o["end"] = g.end;
-    groups.push_back(o);
-  }
-  s["groups"] = groups;
+  s["tasks"] = arrayOf(r.tasks, taskJson);
+  s["workers"] = arrayOf(r.workers, workerJson);
+  s["groups"] = arrayOf(r.groups, groupJson);
   s["solves"] = r.solves;
   s["solve_time_ms"] = r.solve_time_ms;
   // what the executor measured
   const auto& f = r.figures;
-  if (f.parts_placed) s["parts_placed"] = *f.parts_placed;
-  if (f.parts_expected) s["parts_expected"] = *f.parts_expected;
-  if (f.parts_lost) s["parts_lost"] = *f.parts_lost;
-  if (!f.parts.empty()) {
-    auto parts = Json::array();
-    for (const auto& p : f.parts) {
-      Json o;
-      o["part"] = p.part;
-      o["slot"] = p.slot;
-      o["placed"] = p.placed;
-      o["position"] = {p.position[0], p.position[1], p.position[2]};
-      parts.push_back(o);
-    }
-    s["parts"] = parts;
-  }
-  if (f.physics_steps) s["physics_steps"] = *f.physics_steps;
-  if (!f.contacts.empty()) {
-    Json contacts = Json::object();
-    for (const auto& c : f.contacts) {
-      Json o;
-      o["max_penetration"] = c.max_penetration;
-      o["steps"] = c.steps;
-      if (c.steps_while_moving) o["steps_while_moving"] = *c.steps_while_moving;
-      contacts[c.pair_class] = o;
-    }
-    s["contacts"] = contacts;
-  }
+  addFigures(s, f);
   if (!f.fault.empty()) s["fault"] = f.fault;
   return s.dump(2) + "\n";
 }
@@ -175,9 +171,8 @@ void writeRunOutputs(const episode::RunResult& r, const OutputFolder& out) {
 }
 
 void printRun(std::ostream& out, const episode::RunResult& r) {
-  out << r.job << ": " << (r.success ? "success" : "FAILURE") << ", makespan " << fixed(r.makespan, 1)
-      << " s (policy " << r.policy << ", solver " << r.solver << ", " << r.executor << " executor, seed " << r.seed
-      << ")\n";
+  out << r.job << ": " << (r.success ? "success" : "FAILURE") << ", makespan " << fixed(r.makespan, 1) << " s (policy "
+      << r.policy << ", solver " << r.solver << ", " << r.executor << " executor, seed " << r.seed << ")\n";
   if (!r.success) out << "  failure: " << r.failure() << "\n";
   out << "  task           worker     start      end\n";
   for (const auto& t : r.tasks) {
@@ -213,8 +208,8 @@ std::string compareCsv(const std::vector<episode::RunResult>& results) {
 void printCompare(std::ostream& out, const std::vector<episode::RunResult>& results) {
   if (results.empty()) return;
   const auto& first = results.front();
-  out << first.job << ": " << results.size() << " policies, " << first.executor << " executor, solver "
-      << first.solver << ", seed " << first.seed << "\n";
+  out << first.job << ": " << results.size() << " policies, " << first.executor << " executor, solver " << first.solver
+      << ", seed " << first.seed << "\n";
   out << "  policy      status   makespan  solves";
   for (const auto& w : first.workers) out << "  idle " << w.worker;
   out << "\n";
