@@ -1,4 +1,5 @@
 add_executable(workcell_report_tests
+  chart_test.cpp
   gantt_test.cpp
   plot_test.cpp
   output_folder_test.cpp
