@@ -2,15 +2,19 @@
 # or nothing
 add_library(workcell_report
   event_json.cpp
+  chart.cpp
   gantt.cpp
   json_writer.cpp
   plot.cpp
   output_folder.cpp
   run_report.cpp
   statistics.cpp
-  sweep_report.cpp
+  sweep_charts.cpp
   sweep_folder.cpp
   text_channel.cpp
+  sweep_json.cpp
+  sweep_statistics.cpp
+  sweep_tables.cpp
 )
 add_library(workcell::report ALIAS workcell_report)
 target_include_directories(workcell_report PUBLIC

@@ -1,5 +1,6 @@
 add_executable(workcell_report_tests
   event_json_test.cpp
+  chart_test.cpp
   gantt_test.cpp
   plot_test.cpp
   output_folder_test.cpp
