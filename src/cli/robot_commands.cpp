@@ -14,6 +14,7 @@
 
 #include "arguments.hpp"
 #include "guard.hpp"
+#include "workcell/job/robot_rules.hpp"
 #include "workcell/robot/report.hpp"
 #include "workcell/sim/scene.hpp"
 
@@ -36,44 +37,55 @@ struct RobotOptions {
   int samples = 4000;
 };
 
+// X,Y,Z or ROLL,PITCH,YAW as given on the command line; checked for their count here, for their range by
+// the model rules
+job::Vec3 triple(const std::vector<double>& values, const std::string& message) {
+  if (values.size() != 3) throw std::invalid_argument(message);
+  return {values[0], values[1], values[2]};
+}
+
+// the gripper and its fingers, as the model rules allow them
+void setGripper(const RobotOptions& o, robot::RobotModelSpec& spec) {
+  if (!job::isGripperName(o.gripper)) {
+    throw std::invalid_argument("--gripper: expected workcell, own or none, found '" + o.gripper + "'");
+  }
+  spec.gripper = o.gripper == "own"    ? robot::GripperMode::kOwn
+                 : o.gripper == "none" ? robot::GripperMode::kNone
+                                       : robot::GripperMode::kWorkcell;
+  switch (job::fingersFit(o.gripper, !o.fingers.empty())) {
+    case job::FingersFit::kMissing:
+      throw std::invalid_argument("--fingers: missing; --gripper own drives the model's finger joints");
+    case job::FingersFit::kNotOwn:
+      throw std::invalid_argument("--fingers: only with --gripper own");
+    case job::FingersFit::kFits:
+      break;
+  }
+  if (const auto k = job::repeatedFinger(o.fingers)) {
+    throw std::invalid_argument("--fingers: '" + o.fingers[*k] + "' is listed twice");
+  }
+  spec.fingers = o.fingers;
+}
+
 robot::RobotModelSpec specOf(const RobotOptions& o) {
   robot::RobotModelSpec spec;
-  const std::string ext = fs::path(o.model).extension().string();
-  if (ext == ".urdf") spec.urdf = o.model;
-  else if (ext == ".xml" || ext == ".mjcf") spec.mjcf = o.model;
-  else throw std::invalid_argument("MODEL: '" + o.model + "' is neither a .urdf nor an MJCF .xml file");
+  const auto format = job::modelFormatOf(o.model);
+  if (!format) throw std::invalid_argument("MODEL: '" + o.model + "' is neither a .urdf nor an MJCF .xml file");
+  (*format == job::ModelFormat::kUrdf ? spec.urdf : spec.mjcf) = o.model;
   spec.tool = o.tool;
   spec.base = o.base;
   if (!o.tcp_offset.empty()) {
-    if (o.tcp_offset.size() != 3) throw std::invalid_argument("--tcp-offset: expected X,Y,Z in metres");
-    for (double c : o.tcp_offset) {
-      if (std::abs(c) > 1) throw std::invalid_argument("--tcp-offset: expected X,Y,Z within 1 m of the tool frame");
+    spec.tcp_offset = triple(o.tcp_offset, "--tcp-offset: expected X,Y,Z in metres");
+    if (!job::tcpOffsetFits(spec.tcp_offset)) {
+      throw std::invalid_argument("--tcp-offset: expected X,Y,Z within 1 m of the tool frame");
     }
-    spec.tcp_offset = {o.tcp_offset[0], o.tcp_offset[1], o.tcp_offset[2]};
   }
   if (!o.tcp_rpy.empty()) {
-    if (o.tcp_rpy.size() != 3) throw std::invalid_argument("--tcp-rpy: expected ROLL,PITCH,YAW in degrees");
-    for (double c : o.tcp_rpy) {
-      if (std::abs(c) > 360) throw std::invalid_argument("--tcp-rpy: expected ROLL,PITCH,YAW in degrees, each within 360");
-    }
-    spec.tcp_rpy = {o.tcp_rpy[0], o.tcp_rpy[1], o.tcp_rpy[2]};
-  }
-  if (o.gripper == "workcell") spec.gripper = robot::GripperMode::kWorkcell;
-  else if (o.gripper == "own") spec.gripper = robot::GripperMode::kOwn;
-  else if (o.gripper == "none") spec.gripper = robot::GripperMode::kNone;
-  else throw std::invalid_argument("--gripper: expected workcell, own or none, found '" + o.gripper + "'");
-  if (spec.gripper == robot::GripperMode::kOwn && o.fingers.empty()) {
-    throw std::invalid_argument("--fingers: missing; --gripper own drives the model's finger joints");
-  }
-  if (spec.gripper != robot::GripperMode::kOwn && !o.fingers.empty()) {
-    throw std::invalid_argument("--fingers: only with --gripper own");
-  }
-  for (std::size_t k = 0; k < o.fingers.size(); ++k) {
-    for (std::size_t j = 0; j < k; ++j) {
-      if (o.fingers[j] == o.fingers[k]) throw std::invalid_argument("--fingers: '" + o.fingers[k] + "' is listed twice");
+    spec.tcp_rpy = triple(o.tcp_rpy, "--tcp-rpy: expected ROLL,PITCH,YAW in degrees");
+    if (!job::tcpRpyFits(spec.tcp_rpy)) {
+      throw std::invalid_argument("--tcp-rpy: expected ROLL,PITCH,YAW in degrees, each within 360");
     }
   }
-  spec.fingers = o.fingers;
+  setGripper(o, spec);
   for (const auto& p : o.packages) {
     const auto eq = p.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == p.size()) {

@@ -1,4 +1,4 @@
-add_library(workcell_job job.cpp steps.cpp yaml_reader.cpp)
+add_library(workcell_job job.cpp robot_rules.cpp steps.cpp yaml_reader.cpp)
 add_library(workcell::job ALIAS workcell_job)
 target_include_directories(workcell_job PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -1,4 +1,5 @@
 #include "workcell/job/job.hpp"
+#include "workcell/job/robot_rules.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -270,16 +271,12 @@ class Reader : public YamlReader {
     if (n["base"]) m.base = text(n["base"], path + ".base");
     if (n["tcp_offset"]) {
       const Vec3 v = vector(n["tcp_offset"], path + ".tcp_offset", false);
-      for (double c : v) {
-        if (std::abs(c) > 1) fail(n["tcp_offset"], path + ".tcp_offset", "expected [x, y, z] within 1 m of the tool frame");
-      }
+      if (!tcpOffsetFits(v)) fail(n["tcp_offset"], path + ".tcp_offset", "expected [x, y, z] within 1 m of the tool frame");
       m.tcp_offset = v;
     }
     if (n["tcp_rpy"]) {
       const Vec3 v = vector(n["tcp_rpy"], path + ".tcp_rpy", false);
-      for (double c : v) {
-        if (std::abs(c) > 360) fail(n["tcp_rpy"], path + ".tcp_rpy", "expected [roll, pitch, yaw] in degrees, each within 360");
-      }
+      if (!tcpRpyFits(v)) fail(n["tcp_rpy"], path + ".tcp_rpy", "expected [roll, pitch, yaw] in degrees, each within 360");
       m.tcp_rpy = v;
     }
     if (const YAML::Node ready = n["ready"]) {
@@ -294,23 +291,22 @@ class Reader : public YamlReader {
     }
     if (n["gripper"]) {
       m.gripper = text(n["gripper"], path + ".gripper");
-      if (m.gripper != "workcell" && m.gripper != "own" && m.gripper != "none") {
+      if (!isGripperName(m.gripper)) {
         fail(n["gripper"], path + ".gripper", "expected workcell (the shipped gripper), own (the model's fingers) or none, found '" +
                                                   m.gripper + "'");
       }
     }
     if (const YAML::Node fingers = n["fingers"]) {
-      if (m.gripper != "own") fail(fingers, path + ".fingers", "fingers are for gripper: own; expected no fingers with gripper: " + m.gripper);
+      if (fingersFit(m.gripper, true) == FingersFit::kNotOwn) {
+        fail(fingers, path + ".fingers", "fingers are for gripper: own; expected no fingers with gripper: " + m.gripper);
+      }
       if (!fingers.IsSequence() || fingers.size() == 0) fail(fingers, path + ".fingers", "expected a list of the model's finger joints");
       for (std::size_t k = 0; k < fingers.size(); ++k) {
         const std::string p = path + ".fingers[" + std::to_string(k) + "]";
-        const std::string finger = text(fingers[k], p);
-        if (std::find(m.fingers.begin(), m.fingers.end(), finger) != m.fingers.end()) {
-          fail(fingers[k], p, "finger '" + finger + "' is listed twice");
-        }
-        m.fingers.push_back(finger);
+        m.fingers.push_back(text(fingers[k], p));
+        if (repeatedFinger(m.fingers)) fail(fingers[k], p, "finger '" + m.fingers.back() + "' is listed twice");
       }
-    } else if (m.gripper == "own") {
+    } else if (fingersFit(m.gripper, false) == FingersFit::kMissing) {
       fail(n, path + ".fingers", "missing; gripper: own drives the model's finger joints, expected fingers: [JOINT, ...]");
     }
     return m;

@@ -1,4 +1,4 @@
-add_executable(workcell_job_tests job_test.cpp steps_test.cpp robot_model_test.cpp)
+add_executable(workcell_job_tests job_test.cpp steps_test.cpp robot_model_test.cpp robot_rules_test.cpp)
 target_link_libraries(workcell_job_tests PRIVATE workcell::job GTest::gtest_main GTest::gmock)
 target_compile_definitions(workcell_job_tests PRIVATE WORKCELL_JOBS_DIR="${PROJECT_SOURCE_DIR}/jobs")
 workcell_warnings(workcell_job_tests)
