@@ -43,6 +43,23 @@ struct JobPlan {
 
 }  // namespace
 
+std::string policyListExpected() {
+  std::string known;
+  for (const auto& n : alloc::availabilityPolicyNames()) known += (known.empty() ? "" : ", ") + n;
+  return "expected a comma-separated list of " + known;
+}
+
+void checkPolicyNames(const std::vector<std::string>& policies) {
+  for (std::size_t k = 0; k < policies.size(); ++k) {
+    if (!alloc::makeAvailabilityPolicy(policies[k])) {
+      throw std::invalid_argument("--policies: unknown policy '" + policies[k] + "'; " + policyListExpected());
+    }
+    for (std::size_t j = 0; j < k; ++j) {
+      if (policies[j] == policies[k]) throw std::invalid_argument("--policies: '" + policies[k] + "' is listed twice");
+    }
+  }
+}
+
 std::vector<std::uint64_t> parseSeedList(const std::string& text) {
   constexpr std::uint64_t kMaxSeeds = 10'000'000;
   std::vector<std::uint64_t> seeds;
@@ -85,18 +102,7 @@ void checkSweep(const SweepSpec& spec, const ExecutorRegistry& registry) {
     }
   }
   if (spec.policies.empty()) throw std::invalid_argument("--policies: expected at least one policy");
-  std::string known;
-  for (const auto& n : alloc::availabilityPolicyNames()) known += (known.empty() ? "" : ", ") + n;
-  for (std::size_t k = 0; k < spec.policies.size(); ++k) {
-    if (!alloc::makeAvailabilityPolicy(spec.policies[k])) {
-      throw std::invalid_argument("--policies: unknown policy '" + spec.policies[k] +
-                                  "'; expected a comma-separated list of " + known);
-    }
-    for (std::size_t j = 0; j < k; ++j) {
-      if (spec.policies[j] == spec.policies[k])
-        throw std::invalid_argument("--policies: '" + spec.policies[k] + "' is listed twice");
-    }
-  }
+  checkPolicyNames(spec.policies);
   if (spec.seeds.empty()) throw std::invalid_argument("--seeds: expected at least one seed");
   for (std::size_t k = 1; k < spec.seeds.size(); ++k) {
     if (spec.seeds[k] <= spec.seeds[k - 1])

@@ -1,5 +1,5 @@
 add_executable(workcell_episode_tests pah_test.cpp episode_test.cpp event_log_test.cpp variability_test.cpp text_channel_test.cpp
-  optimum_test.cpp sweep_test.cpp allocation_order_test.cpp bookkeeping_test.cpp timeline_test.cpp)
+  optimum_test.cpp sweep_test.cpp sweep_plan_test.cpp allocation_order_test.cpp bookkeeping_test.cpp timeline_test.cpp)
 target_link_libraries(workcell_episode_tests PRIVATE workcell::episode GTest::gtest_main GTest::gmock)
 target_compile_definitions(workcell_episode_tests PRIVATE WORKCELL_JOBS_DIR="${PROJECT_SOURCE_DIR}/jobs")
 workcell_warnings(workcell_episode_tests)

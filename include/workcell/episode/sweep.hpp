@@ -80,6 +80,13 @@ void runSweep(const SweepSpec& spec, const std::vector<SweepKey>& todo,
               const std::function<void(const SweepKey&, SweepRow)>& on_row,
               const ExecutorRegistry& registry = ExecutorRegistry::global());
 
+/// What a list of availability policies is expected to be: "expected a comma-separated list of none,
+/// binary, ..." (every known policy).
+std::string policyListExpected();
+
+/// Checks that each policy is known and listed once; throws std::invalid_argument naming --policies.
+void checkPolicyNames(const std::vector<std::string>& policies);
+
 /// Seeds written as a list: "1-200", "1,5,9", "1-10,20-30"; ascending after sorting, no repeats. Throws
 /// std::invalid_argument naming --seeds.
 std::vector<std::uint64_t> parseSeedList(const std::string& text);
