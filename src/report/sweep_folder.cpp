@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "workcell/episode/sweep_plan.hpp"
 #include "workcell/report/sweep_report.hpp"
 #include "workcell/version.hpp"
 
@@ -190,6 +191,125 @@ void SweepFolder::finish(const std::map<std::string, std::string>& files) {
   // each file is whole or as it was: written beside its name, then renamed over it
   for (const auto& [name, content] : files) replaceFile(dir_, name, content);
   writeManifest(true, names);
+}
+
+std::map<std::string, std::string> sweepFiles(const std::vector<episode::SweepRow>& rows,
+                                              const SweepSettings& settings, const SweepSummary& summary) {
+  std::vector<SummaryField> extra;
+  // the settings, but not where the job folders are: the same sweep elsewhere gives the same summary
+  for (const auto& [k, v] : settings) {
+    if (k != "jobs") extra.push_back({"sweep_" + k, v});
+  }
+  extra.push_back({"episodes", static_cast<std::uint64_t>(rows.size())});
+  return {{"episodes.csv", episodesCsv(rows)},
+          {"timing.csv", timingCsv(rows)},
+          {"summary.json", sweepSummaryJson(summary, extra)},
+          {"makespan.svg", makespanSvg(summary)},
+          {"paired.svg", pairedSvg(summary)}};
+}
+
+SweepSummary finishSweep(SweepFolder& folder, const std::vector<episode::SweepRow>& rows,
+                         const std::vector<std::string>& policies) {
+  SweepSummary summary = summariseSweep(rows, policies, kSweepBootstrapSeed);
+  folder.finish(sweepFiles(rows, folder.settings(), summary));
+  return summary;
+}
+
+namespace {
+
+// the shard a merged folder is, and its settings without what may differ between the shards
+struct ShardPart {
+  std::string shard_text;  // "I/N" as the manifest gives it
+  int index = 0;           // 0-based
+  int count = 1;
+  SweepSettings settings;  // less "shard" and "jobs"
+};
+
+// the manifest of a shard's folder: a complete shard of a sweep
+ShardPart readShardManifest(const std::string& d) {
+  const auto m = readSweepManifest(d);
+  if (!m) throw std::invalid_argument("sweep merge: '" + d + "' holds no workcell sweep (no sweep manifest)");
+  if (!m->complete) throw std::invalid_argument("sweep merge: '" + d + "' is not complete; finish it with --resume first");
+  ShardPart part;
+  part.settings = m->settings;
+  auto shard = part.settings.find("shard");
+  if (shard == part.settings.end())
+    throw std::invalid_argument("sweep merge: '" + d + "' is a whole sweep, not a shard (--shard I/N)");
+  part.shard_text = shard->second;
+  std::tie(part.index, part.count) = episode::parseShard(part.shard_text);
+  part.settings.erase(shard);
+  // where the job folders were does not matter (shards run on other machines); what they held does
+  part.settings.erase("jobs");
+  return part;
+}
+
+// a later shard has the split and the settings of the first
+void checkSameSweep(const std::string& d, const ShardPart& part, const SweepSettings& common, int count) {
+  if (part.count != count)
+    throw std::invalid_argument("sweep merge: '" + d + "' is shard " + part.shard_text + ", of another split");
+  for (const auto& [key, value] : common) {
+    auto it = part.settings.find(key);
+    if (it == part.settings.end() || it->second != value) {
+      throw std::invalid_argument("sweep merge: '" + d + "' is a shard of another sweep: its " + key + " is " +
+                                  (it == part.settings.end() ? std::string("(none)") : it->second) + ", not " + value);
+    }
+  }
+  if (part.settings.size() != common.size())
+    throw std::invalid_argument("sweep merge: '" + d + "' is a shard of another sweep");
+}
+
+// the shard's rows, which must be exactly its episodes: none missing, none twice, none of another shard
+std::vector<episode::SweepRow> readShardRows(const std::string& d, const ShardPart& part) {
+  std::size_t dropped = 0;
+  auto rows = readJournal(d, &dropped);
+  if (dropped > 0) throw std::invalid_argument("sweep merge: '" + d + "' has a damaged results.jsonl");
+  const std::set<episode::SweepEpisode> expected = episode::shardEpisodes(part.settings, part.index, part.count);
+  std::set<episode::SweepEpisode> seen;
+  for (const auto& r : rows) {
+    const auto key = std::make_tuple(r.job, r.policy, r.seed);
+    if (expected.count(key) == 0 || !seen.insert(key).second) {
+      throw std::invalid_argument("sweep merge: '" + d + "' holds an episode that is not its shard's, or one twice (" +
+                                  r.job + ", " + r.policy + ", seed " + std::to_string(r.seed) + ")");
+    }
+  }
+  if (seen.size() != expected.size()) {
+    throw std::invalid_argument("sweep merge: '" + d + "' holds " + std::to_string(seen.size()) + " of its shard's " +
+                                std::to_string(expected.size()) + " episodes");
+  }
+  return rows;
+}
+
+}  // namespace
+
+MergedSweep readSweepShards(const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw std::invalid_argument("sweep merge: expected the output folders of the shards");
+  MergedSweep merged;
+  std::set<int> shards;
+  int count = 0;
+  for (const auto& d : dirs) {
+    const ShardPart part = readShardManifest(d);
+    if (count == 0) {
+      merged.settings = part.settings;
+      count = part.count;
+    } else {
+      checkSameSweep(d, part, merged.settings, count);
+    }
+    if (!shards.insert(part.index).second)
+      throw std::invalid_argument("sweep merge: shard " + part.shard_text + " is given twice");
+    const auto rows = readShardRows(d, part);
+    merged.rows.insert(merged.rows.end(), rows.begin(), rows.end());
+  }
+  if (static_cast<int>(shards.size()) != count) {
+    std::string missing;
+    for (int i = 0; i < count; ++i) {
+      if (shards.count(i) == 0) missing += (missing.empty() ? "" : ", ") + std::to_string(i + 1) + "/" + std::to_string(count);
+    }
+    throw std::invalid_argument("sweep merge: shard(s) " + missing + " missing");
+  }
+  merged.policies = episode::splitList(merged.settings["policies"]);
+  // jobs in the order the sweep gave them
+  episode::sortSweepRows(merged.rows, episode::splitList(merged.settings["job_names"]), merged.policies);
+  return merged;
 }
 
 }  // namespace workcell::report

@@ -4,6 +4,7 @@ add_executable(workcell_report_tests
   output_folder_test.cpp
   statistics_test.cpp
   sweep_report_test.cpp
+  sweep_folder_test.cpp
   run_report_test.cpp
 )
 # tinyxml2 parses the generated SVG back; the library itself does not need it

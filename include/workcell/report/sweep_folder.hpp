@@ -8,13 +8,18 @@
 #include <vector>
 
 #include "workcell/episode/sweep.hpp"
+#include "workcell/episode/sweep_plan.hpp"
 #include "workcell/report/output_folder.hpp"
+#include "workcell/report/sweep_report.hpp"
 
 namespace workcell::report {
 
-/// The settings that make a sweep what it is, each as canonical text ("policies" -> "none,wait", ...).
-/// Two runs with equal settings compute the same rows; a resume and a merge check them.
-using SweepSettings = std::map<std::string, std::string>;
+/// The settings that make a sweep what it is (episode::sweepSettings); a resume and a merge check them.
+using SweepSettings = episode::SweepSettings;
+
+/// The seed of the paired bootstrap of every sweep's summary: fixed, so that the summary is a function
+/// of the rows alone.
+inline constexpr std::uint64_t kSweepBootstrapSeed = 20261213;
 
 /// What the manifest of a sweep's folder says.
 struct SweepManifest {
@@ -47,6 +52,8 @@ class SweepFolder {
   SweepFolder& operator=(const SweepFolder&) = delete;
 
   const std::filesystem::path& path() const { return dir_; }
+  /// The settings the manifest records.
+  const SweepSettings& settings() const { return settings_; }
   /// The rows an earlier, interrupted run of this sweep left in the journal (empty for a new sweep).
   const std::vector<episode::SweepRow>& previous() const { return previous_; }
   /// Appends one row to the journal and flushes it; throws WriteError.
@@ -63,5 +70,28 @@ class SweepFolder {
   std::vector<std::string> kept_;  // files of the run this one resumes, still named until replaced
   std::FILE* journal_ = nullptr;
 };
+
+/// The files every sweep (a single run, a shard, a merge) writes from its rows: episodes.csv,
+/// timing.csv, summary.json (with the settings, less where the job folders are, and the episode count),
+/// makespan.svg and paired.svg.
+std::map<std::string, std::string> sweepFiles(const std::vector<episode::SweepRow>& rows,
+                                              const SweepSettings& settings, const SweepSummary& summary);
+
+/// Summarises the rows (in sweep order) with kSweepBootstrapSeed, writes the final files into the folder
+/// (sweepFiles of its settings) and marks it complete; returns the summary. Throws WriteError.
+SweepSummary finishSweep(SweepFolder& folder, const std::vector<episode::SweepRow>& rows,
+                         const std::vector<std::string>& policies);
+
+/// The shards of one sweep, read back from their folders for `sweep merge`.
+struct MergedSweep {
+  SweepSettings settings;             ///< the shards' common settings, less "shard" and "jobs"
+  std::vector<std::string> policies;  ///< in the order the sweep gave them
+  std::vector<episode::SweepRow> rows;  ///< every shard's rows, in sweep order
+};
+
+/// Reads the folders of the shards of one sweep and checks that they fit: each a complete shard
+/// (--shard I/N) with an undamaged journal holding exactly its episodes, all of the same settings and
+/// split, no shard twice and none missing. Throws std::invalid_argument naming the folder at fault.
+MergedSweep readSweepShards(const std::vector<std::string>& dirs);
 
 }  // namespace workcell::report
