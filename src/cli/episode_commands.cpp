@@ -33,15 +33,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunArgs {
+struct RunArgs : EpisodeArgs {
   std::string job;
-  std::string executor = "auto";
-  std::string policy = "remaining";
-  std::string solver = "auto";
-  std::string seed = "0";
-  std::string out;
-  bool out_given = false;  // --out was on the command line (an empty value is then an error)
-  bool force = false;
   std::string policies = "none,binary,remaining";
   std::string human_in;   // text channel: reports from this file ("-" = stdin)
   std::string human_out;  // text channel: task messages to this file ("-" = stdout)
@@ -51,20 +44,7 @@ struct RunArgs {
   std::string camera = "auto";
   std::string overlay = "compact";
   std::string video;
-  double time_limit = 0;
 };
-
-episode::RunSpec specOf(const RunArgs& a, const job::Job& job, const std::string& policy) {
-  episode::RunSpec spec;
-  spec.job = &job;
-  spec.policy = policy;
-  spec.solver = *alloc::parseSolverChoice(a.solver);
-  spec.executor = a.executor;
-  spec.seed = parseSeed(a.seed);
-  spec.time_limit = a.time_limit;
-  spec.cancel = &cancelFlag();
-  return spec;
-}
 
 // a file the text channel writes: a new file, a pipe or a device, never an existing file's content
 void checkChannelOutput(const std::string& path, bool force) {
@@ -103,13 +83,13 @@ class CreatedFile {
 };
 
 int run(const RunArgs& a) {
-  if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
+  checkOutGiven(a);
   if (!a.video.empty() && a.render_dir.empty() && a.executor == "nominal") {
     throw std::invalid_argument("--video: rendering needs the physics executor (a job with a physics workcell)");
   }
   const episode::OverlayMode overlay = parseOverlayMode(a.overlay);
   const job::Job job = job::loadJob(a.job);
-  episode::RunSpec spec = specOf(a, job, a.policy);
+  episode::RunSpec spec = runSpecOf(a, job, a.policy);
   const std::string name = folderName(job);
   // every destination is checked, and its staging folder made, before the episode starts
   report::OutputFolder out(outputRequest(job, "--out", a.out, fs::path("out") / name, a.force));
@@ -118,15 +98,9 @@ int run(const RunArgs& a) {
   fs::path video_staged;
   CreatedFile video_guard;
   if (!a.render_dir.empty() || !a.video.empty()) {
-    const auto [width, height] = parseFrameSize(a.size);
-    frames.emplace(outputRequest(job, "--render", a.render_dir, fs::path("out") / (name + "-frames"), a.force));
-    episode::RecorderSpec rec;
+    episode::RecorderSpec rec = recorderSpec(a.fps, a.size, a.camera, overlay);
+    frames.emplace(framesRequest(job, a.render_dir, a.force));
     rec.dir = frames->path();
-    rec.fps = a.fps;
-    rec.width = width;
-    rec.height = height;
-    rec.camera = a.camera;
-    rec.overlay = overlay;
     if (!a.video.empty()) {
       std::error_code ec;
       if (fs::exists(fs::symlink_status(a.video, ec)) && !a.force) {
@@ -201,33 +175,14 @@ int run(const RunArgs& a) {
   return r.success ? 0 : 1;
 }
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
-  return out;
-}
-
 int compare(const RunArgs& a) {
-  if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
-  const std::vector<std::string> policies = splitList(a.policies);
-  std::string known;
-  for (const auto& n : alloc::availabilityPolicyNames()) known += (known.empty() ? "" : ", ") + n;
-  if (policies.empty()) throw std::invalid_argument("--policies: expected a comma-separated list of " + known);
-  for (std::size_t k = 0; k < policies.size(); ++k) {
-    const auto& p = policies[k];
-    if (!alloc::makeAvailabilityPolicy(p)) {
-      throw std::invalid_argument("--policies: unknown policy '" + p + "'; expected a comma-separated list of " + known);
-    }
-    for (std::size_t j = 0; j < k; ++j) {
-      if (policies[j] == p) throw std::invalid_argument("--policies: '" + p + "' is listed twice");
-    }
-  }
+  checkOutGiven(a);
+  const std::vector<std::string> policies = parsePolicies(a.policies, true);
   const job::Job job = job::loadJob(a.job);
   report::OutputFolder out(outputRequest(job, "--out", a.out, fs::path("out") / (folderName(job) + "-compare"), a.force));
   std::vector<episode::RunResult> results;
   for (const auto& p : policies) {
-    episode::RunSpec spec = specOf(a, job, p);
+    episode::RunSpec spec = runSpecOf(a, job, p);
     Progress progress(job.name + " (" + p + ")");
     spec.on_advance = [&progress](double t) { progress(t); };
     results.push_back(episode::run(spec));
@@ -261,19 +216,15 @@ int buildTree(const std::string& job_path, bool to_stdout, bool force) {
   return 0;
 }
 
-void addRunOptions(CLI::App& cmd, RunArgs& a) {
+// JOB and the options run and compare share; `out` words --out, `policy` --policy (run only)
+void addRunOptions(CLI::App& cmd, RunArgs& a, const std::string& out, const std::string& policy) {
   cmd.add_option("JOB", a.job, "job folder (holding job.yaml and tree.xml)")->required()->check(CLI::ExistingPath);
-  cmd.add_option("--executor", a.executor,
-                 "how tasks are executed (auto: physics when the job has a physics workcell, else nominal)")
-      ->capture_default_str();
-  cmd.add_option("--solver", a.solver, "allocation solver (auto: the exact assignment fast path unless budgets)")
-      ->check(CLI::IsMember({"auto", "glpk", "lsap"}))
-      ->capture_default_str();
-  cmd.add_option("--seed", a.seed, "seed of the episode's random generator (0 to 2^64-1)")->capture_default_str();
-  cmd.add_option("--time-limit", a.time_limit,
-                 "simulated seconds after which an episode fails (default: 10 x the job's nominal length + 60)")
-      ->check(finiteNumber() & CLI::Range(0.0, 1e9));
-  cmd.add_flag("--force", a.force, "replace an earlier workcell output of the same name");
+  EpisodeOptionHelp help;
+  help.solver = "allocation solver (auto: the exact assignment fast path unless budgets)";
+  help.time_limit = "simulated seconds after which an episode fails (default: 10 x the job's nominal length + 60)";
+  help.out = out;
+  help.policy = policy;
+  addEpisodeOptions(cmd, a, help);
 }
 
 }  // namespace
@@ -282,12 +233,8 @@ void addEpisodeCommands(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
 
   auto* run_cmd = app.add_subcommand("run", "Run one episode of a job and write events.jsonl, summary.json, gantt.svg");
-  addRunOptions(*run_cmd, *args);
-  run_cmd->add_option("--policy", args->policy, "availability policy")
-      ->check(CLI::IsMember(alloc::availabilityPolicyNames()))
-      ->capture_default_str();
-  run_cmd->add_option("--out", args->out, "output folder (default out/FOLDER, FOLDER being the job folder's name)")
-      ->each([args](const std::string&) { args->out_given = true; });
+  addRunOptions(*run_cmd, *args, "output folder (default out/FOLDER, FOLDER being the job folder's name)",
+                "availability policy");
   run_cmd->add_option("--human-in", args->human_in,
                       "play the human workers over text: read their reports from FILE (- for stdin); nominal executor");
   run_cmd->add_option("--human-out", args->human_out, "where the human workers' task messages go (default stdout)");
@@ -309,10 +256,8 @@ void addEpisodeCommands(CLI::App& app) {
   run_cmd->callback([args] { guarded([&] { return run(*args); }); });
 
   auto* cmp = app.add_subcommand("compare", "Run a job under several availability policies and compare them");
-  addRunOptions(*cmp, *args);
+  addRunOptions(*cmp, *args, "output folder (default out/FOLDER-compare)", "");
   cmp->add_option("--policies", args->policies, "comma-separated policies")->capture_default_str();
-  cmp->add_option("--out", args->out, "output folder (default out/FOLDER-compare)")
-      ->each([args](const std::string&) { args->out_given = true; });
   cmp->callback([args] { guarded([&] { return compare(*args); }); });
 
   // tree build sits with the other tree commands

@@ -87,6 +87,14 @@ void setCommandLine(int argc, char** argv) {
 
 const std::string& commandLine() { return g_command; }
 
+bool isInputError(const std::exception& e) {
+  return dynamic_cast<const job::JobError*>(&e) != nullptr || dynamic_cast<const bt::RuntimeError*>(&e) != nullptr ||
+         dynamic_cast<const report::OutputRefused*>(&e) != nullptr ||
+         dynamic_cast<const episode::TextChannelError*>(&e) != nullptr ||
+         // a bad argument or setting found by a library (an unknown camera, say)
+         dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+}
+
 void guarded(const std::function<int()>& command) {
   int code = 0;
   try {
@@ -94,30 +102,13 @@ void guarded(const std::function<int()>& command) {
     if (g_cancel.load()) code = interruptedExit();
   } catch (const episode::Interrupted&) {
     code = interruptedExit();
-  } catch (const report::WriteError& e) {
-    std::cerr << e.what() << "\n";
-    code = 1;
-  } catch (const job::JobError& e) {
-    std::cerr << e.what() << "\n";
-    code = 2;
-  } catch (const bt::RuntimeError& e) {
-    std::cerr << e.what() << "\n";
-    code = 2;
-  } catch (const report::OutputRefused& e) {
-    std::cerr << e.what() << "\n";
-    code = 2;
-  } catch (const episode::TextChannelError& e) {
-    std::cerr << e.what() << "\n";
-    code = 2;
-  } catch (const std::invalid_argument& e) {
-    // a bad argument or setting found by a library (an unknown camera, say)
-    std::cerr << e.what() << "\n";
-    code = 2;
   } catch (const std::exception& e) {
-    // anything else (frames that cannot be written, say) is a failed run, reported, never an abort; the
-    // unfinished outputs are gone with the stack
-    std::cerr << "workcell: " << e.what() << "\n";
-    code = 1;
+    // a failed write or anything else (frames that cannot be written, say) is a failed run, reported,
+    // never an abort; the unfinished outputs are gone with the stack
+    const bool input = isInputError(e);
+    const bool write = dynamic_cast<const report::WriteError*>(&e) != nullptr;
+    std::cerr << (input || write ? "" : "workcell: ") << e.what() << "\n";
+    code = input ? 2 : 1;
   }
   throw CLI::RuntimeError(code);
 }

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <exception>
 #include <functional>
 #include <string>
 
@@ -28,6 +29,9 @@ void clearCancel();
 /// as *** (a manifest is no place for a secret).
 void setCommandLine(int argc, char** argv);
 const std::string& commandLine();
+
+/// Bad input to a command: a job, tree, argument or output destination found wrong (exit code 2).
+bool isInputError(const std::exception& e);
 
 /// Runs a command and turns its outcome into the process's exit code (thrown as CLI::RuntimeError):
 /// its own code; 2 with one message for bad input (job, tree, arguments, output destination); 1 for a

@@ -37,36 +37,6 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
   return out;
 }
 
-// every item between commas, empty ones included (so that "none," names its empty policy)
-std::vector<std::string> splitCommas(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t from = 0;
-  for (std::size_t comma = text.find(','); comma != std::string::npos; comma = text.find(',', from)) {
-    out.push_back(text.substr(from, comma - from));
-    from = comma + 1;
-  }
-  out.push_back(text.substr(from));
-  return out;
-}
-
-// the policies of --policies, each known and listed once, in the order given
-std::vector<std::string> parsePolicies(const std::string& text) {
-  const std::vector<std::string> known = alloc::availabilityPolicyNames();
-  const std::string expected = "expected a comma-separated list of " + joined(known, ", ");
-  if (text.empty()) throw std::invalid_argument("--policies: " + expected);
-  const std::vector<std::string> policies = splitCommas(text);
-  for (std::size_t k = 0; k < policies.size(); ++k) {
-    const auto& p = policies[k];
-    if (std::find(known.begin(), known.end(), p) == known.end()) {
-      throw std::invalid_argument("--policies: unknown policy '" + p + "'; " + expected);
-    }
-    for (std::size_t j = 0; j < k; ++j) {
-      if (policies[j] == p) throw std::invalid_argument("--policies: '" + p + "' is listed twice");
-    }
-  }
-  return policies;
-}
-
 std::string seconds(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", v);
@@ -139,7 +109,7 @@ void printGaps(std::ostream& out, const job::Job& job, const episode::JobOptimum
 }
 
 int optimum(const OptimumArgs& a) {
-  const std::vector<std::string> policies = parsePolicies(a.policies);
+  const std::vector<std::string> policies = parsePolicies(a.policies, false);
   const std::uint64_t seed = parseSeed(a.seed);
   const job::Job job = job::loadJob(a.job);
   const episode::JobOptimum o = episode::jobOptimum(job);

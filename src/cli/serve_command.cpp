@@ -31,16 +31,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct ServeArgs {
+struct ServeArgs : EpisodeArgs {
   std::string job;
-  std::string executor = "auto";
-  std::string policy = "remaining";
-  std::string solver = "auto";
-  std::string seed = "0";
-  double time_limit = 0;
-  std::string out;
-  bool out_given = false;
-  bool force = false;
   int port = 8765;
   std::string bind = "127.0.0.1";
   std::string token;
@@ -127,7 +119,7 @@ class Announce final : public episode::EpisodeObserver {
 };
 
 int serve(const ServeArgs& a) {
-  if (a.out_given && a.out.empty()) throw std::invalid_argument("--out: expected a folder name, found ''");
+  checkOutGiven(a);
   const episode::OverlayMode overlay = parseOverlayMode(a.overlay);
   const job::Job job = job::loadJob(a.job);
   const std::set<std::string> people = browserPeople(job, a.humans);
@@ -136,15 +128,9 @@ int serve(const ServeArgs& a) {
     throw std::invalid_argument("--human: a person at the browser plays human workers of the nominal executor; in the "
                                 "physics workcell the people are simulated (use --executor nominal)");
   }
-  episode::RunSpec spec;
-  spec.job = &job;
-  spec.policy = a.policy;
-  spec.solver = *alloc::parseSolverChoice(a.solver);
-  spec.executor = a.executor;
-  spec.seed = parseSeed(a.seed);
+  episode::RunSpec spec = runSpecOf(a, job, a.policy);
   // the live executor needs the limit, so it is set here rather than by run()
-  spec.time_limit = a.time_limit > 0 ? a.time_limit : episode::defaultTimeLimit(job);
-  spec.cancel = &cancelFlag();
+  if (spec.time_limit <= 0) spec.time_limit = episode::defaultTimeLimit(job);
 
   const std::string name = folderName(job);
   report::OutputFolder out(outputRequest(job, "--out", a.out, fs::path("out") / name, a.force));
@@ -152,20 +138,14 @@ int serve(const ServeArgs& a) {
   std::optional<report::OutputFolder> frames;
   std::unique_ptr<ScratchFolder> scratch;
   if (executor == "physics") {
-    const auto [width, height] = parseFrameSize(a.size);
-    episode::RecorderSpec rec;
+    episode::RecorderSpec rec = recorderSpec(a.fps, a.size, a.camera, overlay);
     if (!a.render_dir.empty()) {
-      frames.emplace(outputRequest(job, "--render", a.render_dir, fs::path("out") / (name + "-frames"), a.force));
+      frames.emplace(framesRequest(job, a.render_dir, a.force));
       rec.dir = frames->path();
     } else {
       scratch = std::make_unique<ScratchFolder>();
       rec.dir = scratch->path();
     }
-    rec.fps = a.fps;
-    rec.width = width;
-    rec.height = height;
-    rec.camera = a.camera;
-    rec.overlay = overlay;
     rec.on_frame = [&board](const fs::path& frame) { board.setFrame(readFile(frame)); };
     spec.recorder = rec;
   } else if (!a.render_dir.empty()) {
@@ -236,25 +216,15 @@ void addServeCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--bind", a->bind, "address to listen on; other than loopback needs --token")->capture_default_str();
   cmd->add_option("--token", a->token, "a secret every request must carry (Authorization: Bearer T, or ?token=T)");
-  cmd->add_option("--executor", a->executor,
-                  "how tasks are executed (auto: physics when the job has a physics workcell, else nominal)")
-      ->capture_default_str();
+  EpisodeOptionHelp help;
+  help.time_limit = "simulated seconds after which the episode fails";
+  help.policy = "availability policy";
+  help.out = "output folder (default out/FOLDER), written as `run` writes it";
+  addEpisodeOptions(*cmd, *a, help);
   cmd->add_option("--speed", a->speed, "simulated seconds per real second")
       ->check(finiteNumber() & CLI::Range(0.01, 1000.0))
       ->capture_default_str();
   cmd->add_option("--human", a->humans, "human workers a person plays at the page, NAME[,NAME] (nominal executor)");
-  cmd->add_option("--policy", a->policy, "availability policy")
-      ->check(CLI::IsMember(alloc::availabilityPolicyNames()))
-      ->capture_default_str();
-  cmd->add_option("--solver", a->solver, "allocation solver")
-      ->check(CLI::IsMember({"auto", "glpk", "lsap"}))
-      ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "seed of the episode's random generator (0 to 2^64-1)")->capture_default_str();
-  cmd->add_option("--time-limit", a->time_limit, "simulated seconds after which the episode fails")
-      ->check(finiteNumber() & CLI::Range(0.0, 1e9));
-  cmd->add_option("--out", a->out, "output folder (default out/FOLDER), written as `run` writes it")
-      ->each([a](const std::string&) { a->out_given = true; });
-  cmd->add_flag("--force", a->force, "replace an earlier workcell output of the same name");
   cmd->add_option("--render", a->render_dir, "also keep the live view's frames in DIR (physics)");
   cmd->add_option("--fps", a->fps, "frames of the live view per simulated second")
       ->check(finiteNumber() & CLI::Range(0.1, 60.0))
