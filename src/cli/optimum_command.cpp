@@ -24,11 +24,11 @@ namespace workcell::cli {
 
 namespace {
 
-struct OptimumArgs {
+// the episodes of optimum are nominal: the optimum is a figure of the nominal durations
+struct OptimumArgs : EpisodeArgs {
+  OptimumArgs() { executor = "nominal"; }
   std::string job;
   std::string policies;  // set to every policy name when the command is added
-  std::string seed = "0";
-  std::string solver = "auto";
 };
 
 std::string joined(const std::vector<std::string>& items, const std::string& separator) {
@@ -110,21 +110,12 @@ void printGaps(std::ostream& out, const job::Job& job, const episode::JobOptimum
 
 int optimum(const OptimumArgs& a) {
   const std::vector<std::string> policies = parsePolicies(a.policies, false);
-  const std::uint64_t seed = parseSeed(a.seed);
+  (void)parseSeed(a.seed);  // a bad seed is found before the job is read
   const job::Job job = job::loadJob(a.job);
   const episode::JobOptimum o = episode::jobOptimum(job);
 
   std::vector<episode::RunResult> results;
-  for (const auto& p : policies) {
-    episode::RunSpec spec;
-    spec.job = &job;
-    spec.policy = p;
-    spec.solver = *alloc::parseSolverChoice(a.solver);
-    spec.executor = "nominal";
-    spec.seed = seed;
-    spec.cancel = &cancelFlag();
-    results.push_back(episode::run(spec));
-  }
+  for (const auto& p : policies) results.push_back(episode::run(runSpecOf(a, job, p)));
   if (cancelFlag().load()) throw episode::Interrupted();
 
   // printed only once everything is known, so a failed command prints no half table
@@ -148,10 +139,12 @@ void addOptimumCommand(CLI::App& app) {
                                  "groups in sequence) and each policy's gap to it in a nominal episode");
   cmd->add_option("JOB", args->job, "job folder (holding job.yaml)")->required()->check(CLI::ExistingPath);
   cmd->add_option("--policies", args->policies, "comma-separated availability policies to run")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed of the episodes' random generator (0 to 2^64-1)")->capture_default_str();
-  cmd->add_option("--solver", args->solver, "allocation solver of the episodes (the optimum always uses GLPK)")
-      ->check(CLI::IsMember({"auto", "glpk", "lsap"}))
-      ->capture_default_str();
+  EpisodeOptionHelp help;
+  help.executor.clear();
+  help.force.clear();
+  help.seed = "seed of the episodes' random generator (0 to 2^64-1)";
+  help.solver = "allocation solver of the episodes (the optimum always uses GLPK)";
+  addEpisodeOptions(*cmd, *args, help);
   cmd->footer(
       "Exit code 1 when an episode fails. The optimum assumes the groups run one after another, as in the "
       "standard tree; the episodes run the job's tree.xml when it has one.\n");

@@ -103,10 +103,9 @@ episode::SweepSpec sweepSpec(const SweepArgs& a, const std::vector<job::Job>& jo
 report::OutputRequest sweepRequest(const SweepArgs& a, const std::vector<job::Job>& jobs) {
   report::OutputRequest request = outputRequest(jobs.front(), "--out", a.out,
                                                 fs::path("out") / (folderName(jobs.front()) + "-sweep"), a.force);
-  request.protected_paths.clear();
-  for (const auto& j : jobs) {
-    request.protected_paths.push_back(j.dir);
-    request.protected_paths.push_back(j.file);
+  for (std::size_t k = 1; k < jobs.size(); ++k) {
+    request.protected_paths.push_back(jobs[k].dir);
+    request.protected_paths.push_back(jobs[k].file);
   }
   return request;
 }
