@@ -48,13 +48,17 @@ TEST(SweepPlanTest, Shards) {
   EXPECT_EQ(parseShard("1/1"), (std::pair<int, int>{0, 1}));
   EXPECT_EQ(parseShard("3/4"), (std::pair<int, int>{2, 4}));
   EXPECT_EQ(parseShard("100000/100000"), (std::pair<int, int>{99999, 100000}));
-  for (const char* bad : {"", "1", "/2", "2/", "0/2", "3/2", "1/2/3", "a/2", "1/100001", "-1/2"}) {
+  // the message a shard is refused with; empty when it is taken
+  auto refusal = [](const std::string& text) -> std::string {
     try {
-      parseShard(bad);
-      ADD_FAILURE() << "accepted '" << bad << "'";
+      parseShard(text);
+      return "";
     } catch (const std::invalid_argument& e) {
-      EXPECT_THAT(e.what(), HasSubstr("--shard: expected I/N")) << bad;
+      return e.what();
     }
+  };
+  for (const char* bad : {"", "1", "/2", "2/", "0/2", "3/2", "1/2/3", "a/2", "1/100001", "-1/2"}) {
+    EXPECT_THAT(refusal(bad), HasSubstr("--shard: expected I/N")) << bad;
   }
 }
 
