@@ -6,6 +6,7 @@ add_executable(workcell_report_tests
   output_folder_test.cpp
   statistics_test.cpp
   sweep_report_test.cpp
+  sweep_folder_test.cpp
   run_report_test.cpp
   text_channel_test.cpp
 )
