@@ -14,6 +14,9 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/workcell-consumer.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$root"
 src=$(pwd -P)
+# Ninja and ccache when they are installed: with ccache, the objects ./build already has are lookups
+# shellcheck source=scripts/build_tools.sh
+source scripts/build_tools.sh
 
 # until the top-level CMakeLists.txt includes cmake/install.cmake, include it at the end of its
 # configure through a project hook (install.cmake is include_guard'ed, so both at once are harmless)
@@ -36,9 +39,10 @@ check() {
   log=$root/$variant.log
   local start=$SECONDS
   : >"$log"
+  buildTools "$build"
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWORKCELL_WITH_SIM="$sim" \
     -DWORKCELL_BUILD_TESTS=OFF -DWORKCELL_BUILD_BENCH=OFF -DWORKCELL_BUILD_FUZZERS=OFF \
-    -DCMAKE_INSTALL_PREFIX="$prefix" "${hook[@]}" >>"$log" 2>&1 || fail "$variant" "configure failed"
+    -DCMAKE_INSTALL_PREFIX="$prefix" "${hook[@]}" "${build_tools[@]}" >>"$log" 2>&1 || fail "$variant" "configure failed"
   cmake --build "$build" -j"$jobs" >>"$log" 2>&1 || fail "$variant" "build failed"
   local built=$((SECONDS - start))
   cmake --install "$build" --prefix "$prefix" >>"$log" 2>&1 || fail "$variant" "install failed"

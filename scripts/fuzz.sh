@@ -19,9 +19,14 @@ if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER_ID:INTERNAL=
     "$build/CMakeCache.txt"; then
   rm -rf "$build/CMakeCache.txt" "$build/CMakeFiles"
 fi
+# Ninja and ccache when they are installed
+# shellcheck source=scripts/build_tools.sh
+source scripts/build_tools.sh
+buildTools "$build"
 echo "fuzz: building into ./$build (log: $build/build.log)"
 if ! CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWORKCELL_BUILD_FUZZERS=ON \
-    -DWORKCELL_WITH_SIM=OFF -DWORKCELL_BUILD_TESTS=OFF -DWORKCELL_BUILD_BENCH=OFF >"$build/build.log" 2>&1 ||
+    -DWORKCELL_WITH_SIM=OFF -DWORKCELL_BUILD_TESTS=OFF -DWORKCELL_BUILD_BENCH=OFF "${build_tools[@]}" \
+    >"$build/build.log" 2>&1 ||
    ! cmake --build "$build" -j"$(nproc)" --target workcell_fuzz_tree workcell_fuzz_job >>"$build/build.log" 2>&1; then
   grep -E 'error|Error' -A5 "$build/build.log" | head -60 >&2
   echo "fuzz: the build failed; see $build/build.log" >&2

@@ -22,11 +22,12 @@ build_type="${BUILD_TYPE:-Release}"
 # what to build: the workcell program by default (the first command needs nothing else); scripts/test.sh
 # asks for everything (SETUP_TARGETS=all: the tests and the benchmarks too)
 targets="${SETUP_TARGETS:-workcell}"
+# Ninja and ccache when they are installed (scripts/build_tools.sh)
+# shellcheck source=scripts/build_tools.sh
+source scripts/build_tools.sh
+buildTools build
 if [ ! -f build/CMakeCache.txt ]; then
-  launcher=()
-  # ccache when it is installed (never required): a rebuild of the same sources is then a lookup
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-  cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" "${launcher[@]}" >/dev/null
+  cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" "${build_tools[@]}" >/dev/null
 fi
 echo "setup: building ${targets} into ./build (log: build/build.log)"
 # on a terminal, the build's percentage on one line; elsewhere only the lines above and below

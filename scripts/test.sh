@@ -26,7 +26,8 @@ part() {
 # shellcheck source=scripts/packages.sh
 source scripts/packages.sh
 installMissing test chromium python3
-part "build and test suite" bash -c 'SETUP_TARGETS=all bash scripts/setup.sh && ctest --test-dir build --output-on-failure -j2'
+# --timeout: a test that hangs fails after 15 minutes (the slowest take seconds) instead of holding CI
+part "build and test suite" bash -c 'SETUP_TARGETS=all bash scripts/setup.sh && ctest --test-dir build --output-on-failure -j2 --timeout 900'
 # MuJoCo's messages go to the episode: no test may leave its log file behind
 logs=$(find . -name MUJOCO_LOG.TXT -not -path "./.git/*" | head -5)
 if [ -n "$logs" ]; then
