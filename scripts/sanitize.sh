@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 build=build-asan
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 # -O1 with line tables only (-g1): the sanitizers check the same and still name file:line in their
-# reports, and a source compiles in less than half the time of RelWithDebInfo's own -O2 -g
+# reports, and a source compiles in about half the time of RelWithDebInfo's own -O2 -g
 opt="-O1 -g1 -DNDEBUG"
 
 mkdir -p "$build"
