@@ -15,6 +15,7 @@ option(WORKCELL_WITH_SIM "Build the MuJoCo physics workcell" ON)
 option(WORKCELL_BUILD_FUZZERS "Build the libFuzzer targets" OFF)
 # precompiled headers for the targets whose sources share big library headers (cmake/precompiled_headers.cmake)
 option(WORKCELL_PCH "Precompile the big library headers" ON)
+option(WORKCELL_UNITY "Compile the command sources of the workcell program as two unity sources" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -80,6 +81,11 @@ workcell_pch(workcell_human <Eigen/Dense> <Eigen/Geometry> <mujoco/mujoco.h>)
 workcell_pch(workcell_robot <Eigen/Dense> <Eigen/Geometry> <mujoco/mujoco.h>)
 workcell_pch(workcell_sim <Eigen/Dense> <Eigen/Geometry> <mujoco/mujoco.h>)
 workcell_pch(workcell_render <mujoco/mujoco.h>)
+# the program's command sources all include CLI11, whose inline functions were compiled again in each:
+# two unity sources (one per core of a small machine) compile them twice. Only here: a unity source
+# makes each file's anonymous namespace visible to the next, where an overload of the same name can
+# silently win, so the names of src/cli's anonymous namespaces are kept distinct.
+workcell_unity(workcell)
 if(WORKCELL_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()

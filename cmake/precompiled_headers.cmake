@@ -15,3 +15,14 @@ function(workcell_pch target)
     target_precompile_headers(${target} PRIVATE ${WORKCELL_PCH_STD} ${ARGN})
   endif()
 endfunction()
+
+# workcell_unity(TARGET): TARGET's sources compile as two unity sources (WORKCELL_UNITY), so that what
+# every one of them instantiates is compiled twice instead of once per source, on both cores
+function(workcell_unity target)
+  if(WORKCELL_UNITY AND TARGET ${target})
+    get_target_property(_sources ${target} SOURCES)
+    list(LENGTH _sources _count)
+    math(EXPR _batch "(${_count} + 1) / 2")
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${_batch})
+  endif()
+endfunction()

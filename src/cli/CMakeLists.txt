@@ -21,6 +21,3 @@ if(TARGET workcell_serve)
   target_link_libraries(workcell PRIVATE workcell::serve)
   target_compile_definitions(workcell PRIVATE WORKCELL_HAS_SERVE)
 endif()
-# every command source includes CLI11, whose inline functions are compiled again in each: two unity
-# sources (one per core of a small machine) compile them twice instead of once per command
-set_target_properties(workcell PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)

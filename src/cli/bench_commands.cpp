@@ -172,7 +172,7 @@ Throughput sweepRate(const job::Job& job, const std::string& executor, int episo
   int failed = 0;
   const double cpu0 = cpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
-  episode::runSweep(spec, keys, [&](const episode::SweepKey&, episode::SweepRow row) { failed += row.status != "success"; });
+  episode::runSweep(spec, keys, [&](const episode::SweepKey&, episode::SweepRow row) { failed += row.status != episode::RowStatus::kSuccess; });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpuSeconds() - cpu0;
   if (failed > 0) std::printf("  (%d of %d episodes failed)\n", failed, episodes);

@@ -16,6 +16,7 @@
 #include "guard.hpp"
 #include "workcell/job/robot_rules.hpp"
 #include "workcell/robot/report.hpp"
+#include "workcell/sim/physics_executor.hpp"
 #include "workcell/sim/scene.hpp"
 
 namespace workcell::cli {
@@ -46,13 +47,10 @@ job::Vec3 triple(const std::vector<double>& values, const std::string& message) 
 
 // the gripper and its fingers, as the model rules allow them
 void setGripper(const RobotOptions& o, robot::RobotModelSpec& spec) {
-  if (!job::isGripperName(o.gripper)) {
-    throw std::invalid_argument("--gripper: expected workcell, own or none, found '" + o.gripper + "'");
-  }
-  spec.gripper = o.gripper == "own"    ? robot::GripperMode::kOwn
-                 : o.gripper == "none" ? robot::GripperMode::kNone
-                                       : robot::GripperMode::kWorkcell;
-  switch (job::fingersFit(o.gripper, !o.fingers.empty())) {
+  const std::optional<job::Gripper> gripper = job::gripperNamed(o.gripper);
+  if (!gripper) throw std::invalid_argument("--gripper: expected workcell, own or none, found '" + o.gripper + "'");
+  spec.gripper = sim::gripperMode(*gripper);
+  switch (job::fingersFit(*gripper, !o.fingers.empty())) {
     case job::FingersFit::kMissing:
       throw std::invalid_argument("--fingers: missing; --gripper own drives the model's finger joints");
     case job::FingersFit::kNotOwn:

@@ -1,5 +1,7 @@
 #include "tree_commands.hpp"
 
+#include "guard.hpp"
+
 #include <iostream>
 
 #include "node_registry.hpp"
@@ -48,19 +50,6 @@ int exportTree(const std::string& file, bool builtin) {
   factory.checkDocument(doc, options);
   std::cout << bt::writeDocumentXml(doc, factory, builtin) << std::flush;
   return 0;
-}
-
-// runs a command, turning a bad file into "FILE:LINE: message" and exit code 2
-template <typename F>
-void guarded(F&& f) {
-  int code = 0;
-  try {
-    code = f();
-  } catch (const bt::RuntimeError& e) {
-    std::cerr << e.what() << "\n";
-    code = 2;
-  }
-  throw CLI::RuntimeError(code);
 }
 
 }  // namespace

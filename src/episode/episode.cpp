@@ -115,7 +115,7 @@ void Episode::run() {
     try {
       status = tree.tickOnce();
     } catch (const bt::RuntimeError& e) {
-      ctx.addFailure("tree", std::string("the tree failed: ") + e.what());
+      ctx.addFailure(FailureKind::kTree, std::string("the tree failed: ") + e.what());
       status = bt::NodeStatus::kFailure;
     }
     if (status != bt::NodeStatus::kRunning) break;
@@ -123,7 +123,7 @@ void Episode::run() {
     ticks_at_this_time = 0;
     const double next = std::min(executor.nextEventTime(), tree.nextWakeUp());
     if (next == bt::kNever) {
-      ctx.addFailure("stall", "the episode stalled: nothing is running and no waiting task can start");
+      ctx.addFailure(FailureKind::kStall, "the episode stalled: nothing is running and no waiting task can start");
       tree.haltTree();
       status = bt::NodeStatus::kFailure;
       break;
@@ -139,7 +139,7 @@ void Episode::run() {
       char text[96];
       std::snprintf(text, sizeof text, "the time limit of %.1f s of simulated time was reached", options.time_limit);
       // recorded before the halt, so it comes before the halted tasks it causes
-      ctx.addFailure("time_limit", text);
+      ctx.addFailure(FailureKind::kTimeLimit, text);
       tree.haltTree();
       status = bt::NodeStatus::kFailure;
       break;
@@ -149,7 +149,7 @@ void Episode::run() {
     if (options.on_advance) options.on_advance(executor.clock().now());
     if (const std::string fault = executor.fault(); !fault.empty()) {
       // the executor cannot go on (its physics is no longer physics): the episode fails with its reason
-      ctx.addFailure("executor", fault);
+      ctx.addFailure(FailureKind::kExecutor, fault);
       tree.haltTree();
       status = bt::NodeStatus::kFailure;
       break;
@@ -175,7 +175,7 @@ RunResult Episode::result() {
   r.solver = solverName(options.solver);
   r.seed = options.seed;
   r.success = state_->status == bt::NodeStatus::kSuccess;
-  if (!r.success && ctx.failures().empty()) ctx.addFailure("tree", "the tree returned FAILURE");
+  if (!r.success && ctx.failures().empty()) ctx.addFailure(FailureKind::kTree, "the tree returned FAILURE");
   for (const auto& t : ctx.records()) r.makespan = std::max(r.makespan, t.end);
   r.makespan = std::max(r.makespan, r.success ? 0.0 : ctx.now());
   {

@@ -78,6 +78,27 @@ std::optional<std::string> EpisodeContext::startTask(const std::string& task, co
   return std::nullopt;
 }
 
+namespace {
+constexpr std::pair<FailureKind, std::string_view> kFailureNames[] = {
+    {FailureKind::kTask, "task"},   {FailureKind::kStart, "start"},          {FailureKind::kAllocation, "allocation"},
+    {FailureKind::kTree, "tree"},   {FailureKind::kStall, "stall"},          {FailureKind::kTimeLimit, "time_limit"},
+    {FailureKind::kExecutor, "executor"}};
+}  // namespace
+
+std::string_view toString(FailureKind kind) {
+  for (const auto& [k, name] : kFailureNames) {
+    if (k == kind) return name;
+  }
+  return "tree";
+}
+
+std::optional<FailureKind> failureKindNamed(std::string_view name) {
+  for (const auto& [k, text] : kFailureNames) {
+    if (text == name) return k;
+  }
+  return std::nullopt;
+}
+
 std::string_view toString(TaskOutcome outcome) {
   switch (outcome) {
     case TaskOutcome::kSucceeded: return "succeeded";
@@ -94,7 +115,7 @@ TaskOutcome EpisodeContext::outcomeOf(const exec::TaskProgress& progress) const 
   if (progress.reason != "halted") return TaskOutcome::kFailed;
   // the episode records its time limit before it halts the tree, so a halt after it is the limit's doing
   for (const auto& f : failures_) {
-    if (f.kind == "time_limit") return TaskOutcome::kTimedOut;
+    if (f.kind == FailureKind::kTimeLimit) return TaskOutcome::kTimedOut;
   }
   return TaskOutcome::kHalted;
 }
@@ -114,12 +135,12 @@ void EpisodeContext::endTask(const std::string& task, const exec::TaskProgress& 
     events_.add(now(), exec::TaskFinished{task, r.worker, r.measured});
   } else {
     events_.add(now(), exec::TaskFailed{task, r.worker, r.measured, progress.reason});
-    addFailure("task", "task '" + task + "' on '" + r.worker + "' failed: " + progress.reason, task, r.worker);
+    addFailure(FailureKind::kTask, "task '" + task + "' on '" + r.worker + "' failed: " + progress.reason, task, r.worker);
   }
 }
 
-void EpisodeContext::addFailure(std::string kind, std::string message, std::string task, std::string worker) {
-  failures_.push_back({now(), std::move(kind), std::move(message), std::move(task), std::move(worker)});
+void EpisodeContext::addFailure(FailureKind kind, std::string message, std::string task, std::string worker) {
+  failures_.push_back({now(), kind, std::move(message), std::move(task), std::move(worker)});
 }
 
 double EpisodeContext::consumed(const std::string& budget) const {

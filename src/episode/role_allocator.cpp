@@ -131,7 +131,7 @@ bool RoleAllocator::allocate() {
   try {
     solution = ctx_->policy().allocate(problem, availability, ctx_->solver());
   } catch (const std::exception& e) {
-    ctx_->addFailure("allocation", std::string("allocation failed: ") + e.what());
+    ctx_->addFailure(FailureKind::kAllocation, std::string("allocation failed: ") + e.what());
     return false;
   }
   ctx_->solve_time_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -156,7 +156,7 @@ bool RoleAllocator::allocate() {
     e.status = "infeasible";
     e.reason = "no worker present can do task " + names;
     ctx_->events().add(ctx_->now(), std::move(e));
-    ctx_->addFailure("allocation",
+    ctx_->addFailure(FailureKind::kAllocation,
                      "allocation infeasible: no worker present in the workcell can do task " + names + " (" + why + ")");
     return false;
   }
@@ -164,7 +164,7 @@ bool RoleAllocator::allocate() {
     e.status = "infeasible";
     e.reason = solution.message;
     ctx_->events().add(ctx_->now(), std::move(e));
-    ctx_->addFailure("allocation", "allocation infeasible: " + solution.message);
+    ctx_->addFailure(FailureKind::kAllocation, "allocation infeasible: " + solution.message);
     return false;
   }
 

@@ -17,6 +17,41 @@
 
 namespace workcell::episode {
 
+std::string_view toString(RowStatus status) {
+  switch (status) {
+    case RowStatus::kSuccess: return "success";
+    case RowStatus::kFailure: return "failure";
+    case RowStatus::kTask: return toString(FailureKind::kTask);
+    case RowStatus::kStart: return toString(FailureKind::kStart);
+    case RowStatus::kAllocation: return toString(FailureKind::kAllocation);
+    case RowStatus::kTree: return toString(FailureKind::kTree);
+    case RowStatus::kStall: return toString(FailureKind::kStall);
+    case RowStatus::kTimeLimit: return toString(FailureKind::kTimeLimit);
+    case RowStatus::kExecutor: return toString(FailureKind::kExecutor);
+  }
+  return "failure";
+}
+
+RowStatus rowStatusOf(FailureKind kind) {
+  switch (kind) {
+    case FailureKind::kTask: return RowStatus::kTask;
+    case FailureKind::kStart: return RowStatus::kStart;
+    case FailureKind::kAllocation: return RowStatus::kAllocation;
+    case FailureKind::kTree: return RowStatus::kTree;
+    case FailureKind::kStall: return RowStatus::kStall;
+    case FailureKind::kTimeLimit: return RowStatus::kTimeLimit;
+    case FailureKind::kExecutor: return RowStatus::kExecutor;
+  }
+  return RowStatus::kFailure;
+}
+
+std::optional<RowStatus> rowStatusNamed(std::string_view name) {
+  if (name == "success") return RowStatus::kSuccess;
+  if (name == "failure") return RowStatus::kFailure;
+  if (const auto kind = failureKindNamed(name)) return rowStatusOf(*kind);
+  return std::nullopt;
+}
+
 namespace {
 
 std::uint64_t parseWhole(const std::string& text, const std::string& whole) {
@@ -159,7 +194,8 @@ SweepRow sweepRow(const RunResult& r, double optimum) {
   row.seed = r.seed;
   row.executor = r.executor;
   row.solver = r.solver;
-  row.status = r.success ? "success" : (r.failures.empty() ? "failure" : r.failures.front().kind);
+  row.status = r.success ? RowStatus::kSuccess
+                         : (r.failures.empty() ? RowStatus::kFailure : rowStatusOf(r.failures.front().kind));
   row.makespan = r.makespan;
   row.optimum = optimum;
   double robot_busy = 0;

@@ -27,7 +27,7 @@ NodeStatus TaskAction::onStart() {
   const job::Worker* worker = index < 0 ? nullptr : &ctx_->job().workers[static_cast<std::size_t>(index)];
   auto refuse = [&](const std::string& reason) {
     ctx_->events().add(ctx_->now(), exec::TaskFailed{task_, worker_, std::nullopt, reason});
-    ctx_->addFailure("start", "task '" + task_ + "': " + reason, task_, worker_);
+    ctx_->addFailure(FailureKind::kStart, "task '" + task_ + "': " + reason, task_, worker_);
     return NodeStatus::kFailure;
   };
   if (worker == nullptr) return refuse("the task is not allocated to any worker");

@@ -24,6 +24,15 @@ std::string_view toString(Integrator integrator) {
   return "euler";
 }
 
+std::string_view toString(Gripper gripper) {
+  switch (gripper) {
+    case Gripper::kWorkcell: return "workcell";
+    case Gripper::kOwn: return "own";
+    case Gripper::kNone: return "none";
+  }
+  return "workcell";
+}
+
 std::string_view toString(CostSource costs) { return costs == CostSource::kEstimate ? "estimate" : "job"; }
 
 const Worker* Job::findWorker(std::string_view name) const {
@@ -300,15 +309,18 @@ class Reader : public YamlReader {
       }
     }
     if (n["gripper"]) {
-      m.gripper = text(n["gripper"], path + ".gripper");
-      if (!isGripperName(m.gripper)) {
+      const std::string name = text(n["gripper"], path + ".gripper");
+      if (const auto g = gripperNamed(name)) {
+        m.gripper = *g;
+      } else {
         fail(n["gripper"], path + ".gripper", "expected workcell (the shipped gripper), own (the model's fingers) or none, found '" +
-                                                  m.gripper + "'");
+                                                  name + "'");
       }
     }
     if (const YAML::Node fingers = n["fingers"]) {
       if (fingersFit(m.gripper, true) == FingersFit::kNotOwn) {
-        fail(fingers, path + ".fingers", "fingers are for gripper: own; expected no fingers with gripper: " + m.gripper);
+        fail(fingers, path + ".fingers", "fingers are for gripper: own; expected no fingers with gripper: " +
+                                               std::string(toString(m.gripper)));
       }
       if (!fingers.IsSequence() || fingers.size() == 0) fail(fingers, path + ".fingers", "expected a list of the model's finger joints");
       for (std::size_t k = 0; k < fingers.size(); ++k) {
@@ -325,7 +337,7 @@ class Reader : public YamlReader {
   // a robot without a gripper cannot be given a task that picks, grasps, releases or places
   void checkGrippers(const Job& job) const {
     for (const auto& w : job.workers) {
-      if (!w.model || w.model->gripper != "none") continue;
+      if (!w.model || w.model->gripper != Gripper::kNone) continue;
       for (const auto& t : job.tasks) {
         if (!t.capable(w.name)) continue;
         for (const auto& step : t.primitives) {

@@ -20,11 +20,16 @@ bool tcpRpyFits(const Vec3& rpy) {
   return std::all_of(rpy.begin(), rpy.end(), [](double c) { return !(std::abs(c) > kTcpAngleLimit); });
 }
 
-bool isGripperName(std::string_view gripper) { return gripper == "workcell" || gripper == "own" || gripper == "none"; }
+std::optional<Gripper> gripperNamed(std::string_view name) {
+  if (name == "workcell") return Gripper::kWorkcell;
+  if (name == "own") return Gripper::kOwn;
+  if (name == "none") return Gripper::kNone;
+  return std::nullopt;
+}
 
-FingersFit fingersFit(std::string_view gripper, bool has_fingers) {
-  if (gripper == "own" && !has_fingers) return FingersFit::kMissing;
-  if (gripper != "own" && has_fingers) return FingersFit::kNotOwn;
+FingersFit fingersFit(Gripper gripper, bool has_fingers) {
+  if (gripper == Gripper::kOwn && !has_fingers) return FingersFit::kMissing;
+  if (gripper != Gripper::kOwn && has_fingers) return FingersFit::kNotOwn;
   return FingersFit::kFits;
 }
 

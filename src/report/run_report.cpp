@@ -61,7 +61,7 @@ Json arrayOf(const std::vector<Item>& items, Write write) {
 }
 
 Json failureJson(const episode::Failure& f) {
-  Json o = {{"t", f.t}, {"kind", f.kind}, {"message", f.message}};
+  Json o = {{"t", f.t}, {"kind", std::string(episode::toString(f.kind))}, {"message", f.message}};
   if (!f.task.empty()) o["task"] = f.task;
   if (!f.worker.empty()) o["worker"] = f.worker;
   return o;

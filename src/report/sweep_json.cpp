@@ -109,7 +109,7 @@ std::string rowJsonLine(const episode::SweepRow& row) {
                   {"seed", row.seed},
                   {"executor", row.executor},
                   {"solver", row.solver},
-                  {"status", row.status},
+                  {"status", std::string(episode::toString(row.status))},
                   {"makespan", jsonNumber(row.makespan)},
                   {"optimum", jsonNumber(row.optimum)},
                   {"idle", idle},
@@ -134,13 +134,17 @@ std::optional<episode::SweepRow> parseRowJsonLine(std::string_view line) {
     if (!readReal(value, seconds)) return std::nullopt;
     row.idle.emplace_back(worker, seconds);
   }
+  std::string status;
   const bool ok = readText(j, "job", row.job) && readText(j, "policy", row.policy) &&
                   readText(j, "executor", row.executor) && readText(j, "solver", row.solver) &&
-                  readText(j, "status", row.status) && readReal(j, "makespan", row.makespan) &&
+                  readText(j, "status", status) && readReal(j, "makespan", row.makespan) &&
                   readReal(j, "optimum", row.optimum) && readReal(j, "human_wait", row.human_wait) &&
                   readReal(j, "robot_utilisation", row.robot_utilisation) && readInt(j, "solves", row.solves) &&
                   readReal(j, "wall_ms", row.wall_ms);
   if (!ok) return std::nullopt;
+  const auto named = episode::rowStatusNamed(status);
+  if (!named) return std::nullopt;
+  row.status = *named;
   return row;
 }
 

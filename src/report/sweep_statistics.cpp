@@ -47,7 +47,7 @@ PolicyStats policyStats(const std::string& policy, const std::vector<const episo
   std::vector<double> gaps;
   for (const auto* row : rows) {
     ++ps.episodes;
-    if (row->status != "success") continue;
+    if (row->status != episode::RowStatus::kSuccess) continue;
     ++ps.successes;
     ps.makespans.push_back(row->makespan);
     if (std::isfinite(row->optimum)) gaps.push_back(row->makespan - row->optimum);
@@ -240,7 +240,7 @@ SweepSummary summariseSweep(const std::vector<episode::SweepRow>& rows, const st
       for (const auto* row : job_rows) {
         if (row->policy != policy) continue;
         policy_rows.push_back(row);
-        if (row->status == "success") by_seed.emplace(row->seed, row->makespan);
+        if (row->status == episode::RowStatus::kSuccess) by_seed.emplace(row->seed, row->makespan);
       }
       job.policies.push_back(policyStats(policy, policy_rows));
       successes.push_back(std::move(by_seed));

@@ -86,7 +86,7 @@ std::string episodesCsv(const std::vector<episode::SweepRow>& rows) {
   std::string out = csvRow(header);
   for (const auto& row : rows) {
     std::vector<std::string> fields = {row.job,    row.policy, std::to_string(row.seed), row.executor,
-                                       row.solver, row.status, csvNumber(row.makespan),  csvNumber(row.optimum)};
+                                       row.solver, std::string(episode::toString(row.status)), csvNumber(row.makespan),  csvNumber(row.optimum)};
     for (const auto& w : workers) {
       const auto it = std::find_if(row.idle.begin(), row.idle.end(), [&w](const auto& e) { return e.first == w; });
       fields.push_back(it != row.idle.end() ? csvNumber(it->second) : std::string());

@@ -248,10 +248,18 @@ std::string resolveMeshUri(const std::string& uri, const std::string& model_file
     }
     std::string list;
     for (const auto& s : searched) list += (list.empty() ? "" : ", ") + s;
-    throw std::runtime_error(model_file + ": link '" + link + "': mesh '" + uri + "' not found; package '" + name +
-                             "' searched in " + (list.empty() ? "no folder" : list) +
-                             " (model.packages, the package.xml above the model, then ROS_PACKAGE_PATH" +
-                             (env != nullptr ? "=" + std::string(env) : " which is not set") + ")");
+    // appended piece by piece: GCC 12 warns falsely (-Wstringop-overflow) on a literal + a temporary here
+    std::string why = model_file + ": link '" + link + "': mesh '" + uri + "' not found; package '" + name +
+                      "' searched in " + (list.empty() ? "no folder" : list) +
+                      " (model.packages, the package.xml above the model, then ROS_PACKAGE_PATH";
+    if (env != nullptr) {
+      why += '=';
+      why += env;
+    } else {
+      why += " which is not set";
+    }
+    why += ')';
+    throw std::runtime_error(why);
   }
   const std::string path = uri.rfind(file, 0) == 0 ? uri.substr(file.size()) : uri;
   const fs::path p = fs::path(path).is_absolute() ? fs::path(path) : model_dir / path;

@@ -43,6 +43,15 @@ double heldOpening(const robot::Arm& arm, const mjData* d) {
 
 }  // namespace
 
+robot::GripperMode gripperMode(job::Gripper gripper) {
+  switch (gripper) {
+    case job::Gripper::kOwn: return robot::GripperMode::kOwn;
+    case job::Gripper::kNone: return robot::GripperMode::kNone;
+    case job::Gripper::kWorkcell: break;
+  }
+  return robot::GripperMode::kWorkcell;
+}
+
 robot::RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker) {
   robot::RobotModelSpec spec;
   if (!worker.model) return spec;  // the shipped arm
@@ -53,7 +62,7 @@ robot::RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& wor
   spec.base = m.base;
   if (m.tcp_offset) spec.tcp_offset = *m.tcp_offset;
   if (m.tcp_rpy) spec.tcp_rpy = *m.tcp_rpy;
-  spec.gripper = m.gripper == "own" ? robot::GripperMode::kOwn : m.gripper == "none" ? robot::GripperMode::kNone : robot::GripperMode::kWorkcell;
+  spec.gripper = gripperMode(m.gripper);
   spec.fingers = m.fingers;
   for (const auto& [name, dir] : job.packages) spec.packages[name] = dir.string();
   return spec;
@@ -128,6 +137,13 @@ PhysicsExecutor::PhysicsExecutor(const job::Job& job, PhysicsOptions options)
 }
 
 PhysicsExecutor::~PhysicsExecutor() = default;
+
+const std::string* PhysicsExecutor::runningTask(const std::string& worker) const {
+  for (const auto& [task, r] : tasks_) {
+    if (r.worker == worker && r.state == exec::TaskState::kRunning) return &task;
+  }
+  return nullptr;
+}
 
 // the job's scene, compiled once per distinct scene in the process (this episode simulates a private
 // copy of it); what MuJoCo or the importer refuses is a job error at the line that brought it in
@@ -417,17 +433,17 @@ void PhysicsExecutor::releaseZones(const mjData* d) {
     const Eigen::Vector3d at = arm != arms_.end() ? Eigen::Vector3d(d->site_xpos + 3 * arm->second->tcpSite())
                                                   : person->second->pose(d).hand;
     // a person with nothing to do (no task, not walking back) holds no zone, wherever the hand rests
-    const bool idle_person = person != humans_.end() && busy_.count(z.holder) == 0 && stepping_back_.count(z.holder) == 0;
+    const std::string* busy = runningTask(z.holder);
+    const bool idle_person = person != humans_.end() && busy == nullptr && stepping_back_.count(z.holder) == 0;
     if (zoneAt(at) == k && !idle_person) continue;
     // the tool or hand is out; still held while the current motion heads into it
-    auto busy = busy_.find(z.holder);
-    if (busy != busy_.end()) {
-      const Running& r = tasks_.at(busy->second);
+    if (busy != nullptr) {
+      const Running& r = tasks_.at(*busy);
       const Eigen::Vector3d* heading = r.runner ? r.runner->heading() : r.human->heading();
       if (heading != nullptr && zoneAt(*heading) == k) continue;
     }
     pending_.push_back({clock_.now(), exec::ZoneChanged{exec::ZoneChanged::Kind::kLeave, z.holder,
-                                                        busy != busy_.end() ? busy->second : std::string(), z.name, {}, 0}});
+                                                        busy != nullptr ? *busy : std::string(), z.name, {}, 0}});
     z.holder.clear();
   }
 }
@@ -459,9 +475,9 @@ double PhysicsExecutor::expectedZoneWait(const job::Task& task, const std::strin
     const int k = s.motion ? zoneAt(s.target) : -1;
     if (k < 0 || !seen.insert(k).second) continue;
     const double arrive = s.start;
-    for (const auto& [other, running] : busy_) {
-      if (other == worker || arms_.count(other) == 0) continue;
-      const Running& r = tasks_.at(running);
+    for (const auto& [running, r] : tasks_) {
+      const std::string& other = r.worker;
+      if (r.state != exec::TaskState::kRunning || other == worker || arms_.count(other) == 0) continue;
       std::optional<std::vector<PlannedStep>> rest = r.runner->remaining(clock_.now());
       if (!rest) {
         auto planned = schedules_.find({running, other});
@@ -475,7 +491,7 @@ double PhysicsExecutor::expectedZoneWait(const job::Task& task, const std::strin
     }
     // an idle arm on its way home out of the zone
     const std::string& holder = zones_[static_cast<std::size_t>(k)].holder;
-    if (!holder.empty() && holder != worker && busy_.count(holder) == 0) {
+    if (!holder.empty() && holder != worker && runningTask(holder) == nullptr) {
       if (auto back = returning_.find(holder); back != returning_.end()) {
         wait = std::max(wait, back->second.path.duration() - back->second.time - arrive);
       }
@@ -548,7 +564,7 @@ std::string PhysicsExecutor::cannotDo(const std::string& task, const std::string
 std::optional<std::string> PhysicsExecutor::start(const std::string& task, const std::string& worker) {
   const job::Task* t = job_.findTask(task);
   if (t == nullptr) return "unknown task '" + task + "'";
-  if (busy_.count(worker) != 0) return "worker '" + worker + "' is busy";
+  if (runningTask(worker) != nullptr) return "worker '" + worker + "' is busy";
   if (!fault_.empty()) return fault_;
   waiting_.erase(worker);
   stopped_since_.erase(worker);
@@ -570,7 +586,6 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
     r.human->setGate([this, worker, task](const Eigen::Vector3d& hand) { return passZone(worker, task, hand); });
     stepping_back_.erase(worker);
     tasks_[task] = std::move(r);
-    busy_[worker] = task;
     return std::nullopt;
   }
   auto arm = arms_.find(worker);
@@ -584,7 +599,6 @@ std::optional<std::string> PhysicsExecutor::start(const std::string& task, const
   r.runner->setGate([this, worker, task](const Eigen::Vector3d& target) { return passZone(worker, task, target); });
   returning_.erase(worker);
   tasks_[task] = std::move(r);
-  busy_[worker] = task;
   return std::nullopt;
 }
 
@@ -606,7 +620,6 @@ void PhysicsExecutor::halt(const std::string& task) {
   it->second.state = exec::TaskState::kFailed;
   it->second.reason = "halted";
   it->second.end = clock_.now();
-  busy_.erase(it->second.worker);
   waiting_.erase(it->second.worker);
   // a halted arm goes back to its ready pose from where it stopped
   if (auto arm = arms_.find(it->second.worker); arm != arms_.end()) {
@@ -615,7 +628,9 @@ void PhysicsExecutor::halt(const std::string& task) {
 }
 
 double PhysicsExecutor::nextEventTime() const {
-  if (busy_.empty()) return bt::kNever;
+  if (std::none_of(tasks_.begin(), tasks_.end(), [](const auto& t) { return t.second.state == exec::TaskState::kRunning; })) {
+    return bt::kNever;
+  }
   // the next tree tick, on a fixed grid of simulation time
   const double period = 1.0 / options_.tick_rate;
   return (std::floor(clock_.now() / period + 1e-6) + 1) * period;
@@ -627,11 +642,10 @@ void PhysicsExecutor::stepOnce() {
   const PrimitiveWorld w = world();
   const std::vector<Capsule> people = peopleCapsules(d);
   for (auto& [name, arm] : arms_) {
-    auto busy = busy_.find(name);
-    if (busy == busy_.end()) {
-      stepIdleArm(name, *arm, w, people);
+    if (const std::string* task = runningTask(name)) {
+      stepArmTask(name, *arm, w, people, *task);
     } else {
-      stepArmTask(name, *arm, w, people, busy);
+      stepIdleArm(name, *arm, w, people);
     }
   }
   releaseZones(d);
@@ -668,10 +682,10 @@ void PhysicsExecutor::stepIdleArm(const std::string& name, robot::Arm& arm, cons
 // one step of the task an arm runs: its zone wait and stop limits, speed and separation monitoring,
 // and its primitive
 void PhysicsExecutor::stepArmTask(const std::string& name, robot::Arm& arm, const PrimitiveWorld& w,
-                                  const std::vector<Capsule>& people, std::map<std::string, std::string>::iterator busy) {
+                                  const std::vector<Capsule>& people, const std::string& task) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  Running& r = tasks_.at(busy->second);
+  Running& r = tasks_.at(task);
   // a motion that has waited too long for a shared zone fails: the holder may itself be waiting
   if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
     r.state = exec::TaskState::kFailed;
@@ -680,7 +694,6 @@ void PhysicsExecutor::stepArmTask(const std::string& name, robot::Arm& arm, cons
                "'";
     r.end = clock_.now();
     waiting_.erase(wait);
-    busy_.erase(busy);
     returning_[name] = Return{pathHome(name), 0.0};
     return;
   }
@@ -697,7 +710,7 @@ void PhysicsExecutor::stepArmTask(const std::string& name, robot::Arm& arm, cons
     if (state(speed) != state(reported) || std::abs(speed - reported) > 0.25) {
       using Kind = exec::SpeedChanged::Kind;
       const Kind kind = speed >= 1 ? Kind::kResume : (speed <= 0 ? Kind::kStop : Kind::kSlowdown);
-      pending_.push_back({clock_.now(), exec::SpeedChanged{kind, name, busy->second, speed, distance,
+      pending_.push_back({clock_.now(), exec::SpeedChanged{kind, name, task, speed, distance,
                                                            geomName(people[static_cast<std::size_t>(near.first)].geom),
                                                            geomName(robot[static_cast<std::size_t>(near.second)].geom)}});
       reported = speed;
@@ -714,8 +727,7 @@ void PhysicsExecutor::stepArmTask(const std::string& name, robot::Arm& arm, cons
       r.end = clock_.now();
       stopped_since_.erase(name);
       waiting_.erase(name);
-      busy_.erase(busy);
-      returning_[name] = Return{pathHome(name), 0.0};
+        returning_[name] = Return{pathHome(name), 0.0};
       return;
     }
   } else {
@@ -726,7 +738,6 @@ void PhysicsExecutor::stepArmTask(const std::string& name, robot::Arm& arm, cons
     r.reason = outcome->reason;
     r.timed_out = outcome->timed_out;
     r.end = clock_.now();
-    busy_.erase(busy);
     waiting_.erase(name);
     // back to the ready pose, out of the shared zones
     returning_[name] = Return{pathHome(name), 0.0};
@@ -739,8 +750,8 @@ void PhysicsExecutor::stepPeople() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   for (auto& [name, proxy] : humans_) {
-    auto busy = busy_.find(name);
-    if (busy == busy_.end()) {
+    const std::string* running = runningTask(name);
+    if (running == nullptr) {
       // a person without a task walks back to their station, out of the arms' way
       auto back = stepping_back_.find(name);
       if (back != stepping_back_.end() && back->second->step(model_.get(), d, clock_.now(), m->opt.timestep)) {
@@ -748,7 +759,8 @@ void PhysicsExecutor::stepPeople() {
       }
       continue;
     }
-    Running& r = tasks_.at(busy->second);
+    const std::string task = *running;
+    Running& r = tasks_.at(task);
     if (auto wait = waiting_.find(name); wait != waiting_.end() && clock_.now() - wait->second.second > kZoneWaitLimit) {
       r.state = exec::TaskState::kFailed;
       r.timed_out = true;
@@ -756,8 +768,6 @@ void PhysicsExecutor::stepPeople() {
       r.end = clock_.now();
       worked_[name] += r.end - r.start;
       waiting_.erase(wait);
-      const std::string task = busy->second;
-      busy_.erase(busy);
       stepBack(name, task);
       continue;
     }
@@ -766,8 +776,6 @@ void PhysicsExecutor::stepPeople() {
       r.reason = outcome->reason;
       r.end = clock_.now();
       worked_[name] += r.end - r.start;
-      const std::string task = busy->second;
-      busy_.erase(busy);
       stepBack(name, task);
     }
   }
@@ -799,7 +807,7 @@ void PhysicsExecutor::measurePeopleOverlap() {
   const mjData* d = data_.get();
   // the contacts mj_step found at the start of the step, with the arms that were running tasks; people
   // are mocap bodies, which MuJoCo never collides with each other: their overlap is measured here
-  for (std::size_t k = 0; k < arm_order_.size(); ++k) moving_[k] = busy_.count(arm_order_[k]) != 0;
+  for (std::size_t k = 0; k < arm_order_.size(); ++k) moving_[k] = runningTask(arm_order_[k]) != nullptr;
   if (person_geoms_.size() > 1) {
     // each person's capsules once, then every pair of people
     std::vector<std::vector<Capsule>> bodies;
@@ -851,7 +859,6 @@ void PhysicsExecutor::fail(const std::string& why) {
     r.reason = fault_;
     r.end = clock_.now();
   }
-  busy_.clear();
 }
 
 void PhysicsExecutor::takeEvents(exec::EventLog& log) {
@@ -865,8 +872,8 @@ std::string PhysicsExecutor::activity() const {
   std::string out;
   for (const auto& w : job_.workers) {
     if (arms_.count(w.name) == 0 && humans_.count(w.name) == 0) continue;
-    auto busy = busy_.find(w.name);
-    out += w.name + ": " + (busy == busy_.end() ? std::string("idle") : busy->second) + "\n";
+    const std::string* busy = runningTask(w.name);
+    out += w.name + ": " + (busy == nullptr ? std::string("idle") : *busy) + "\n";
   }
   return out;
 }

@@ -166,7 +166,7 @@ budgets:
   EXPECT_FALSE(r.success);
   EXPECT_THAT(r.failure(), HasSubstr("infeasible"));
   ASSERT_FALSE(r.failures.empty());
-  EXPECT_EQ(r.failures.front().kind, "allocation");
+  EXPECT_EQ(r.failures.front().kind, FailureKind::kAllocation);
   EXPECT_EQ(test::parsedEvents(r.events).back()["type"], "episode_end");
 }
 
@@ -311,7 +311,7 @@ TEST(EpisodeTest, TimeLimitEndsTheEpisode) {
   const RunResult r = run(spec);
   EXPECT_FALSE(r.success);
   ASSERT_FALSE(r.failures.empty());
-  EXPECT_EQ(r.failures.front().kind, "time_limit");
+  EXPECT_EQ(r.failures.front().kind, FailureKind::kTimeLimit);
   EXPECT_THAT(r.failure(), HasSubstr("time limit of 5.0 s"));
   EXPECT_DOUBLE_EQ(r.makespan, 5);
 }

@@ -31,7 +31,7 @@ SweepSpec spec(const job::Job& job, int threads) {
 // every field but the wall time, comparable
 std::string text(const SweepRow& r) {
   std::string t = r.job + "," + r.policy + "," + std::to_string(r.seed) + "," + r.executor + "," + r.solver + "," +
-                  r.status + "," + std::to_string(r.makespan) + "," + std::to_string(r.optimum) + "," +
+                  std::string(toString(r.status)) + "," + std::to_string(r.makespan) + "," + std::to_string(r.optimum) + "," +
                   std::to_string(r.human_wait) + "," + std::to_string(r.robot_utilisation) + "," +
                   std::to_string(r.solves);
   for (const auto& [w, idle] : r.idle) t += "," + w + "=" + std::to_string(idle);
@@ -121,7 +121,7 @@ TEST(SweepTest, RowFigures) {
   r.policy = "remaining";
   const RunResult result = run(r);
   const SweepRow row = sweepRow(result, 100.0);
-  EXPECT_EQ(row.status, "success");
+  EXPECT_EQ(row.status, RowStatus::kSuccess);
   EXPECT_DOUBLE_EQ(row.makespan, 119.0);
   ASSERT_EQ(row.idle.size(), 4u);
   double robot_busy = 0;
@@ -171,6 +171,25 @@ TEST(SweepTest, CancelStops) {
                         }),
                Interrupted);
   EXPECT_LT(rows, 60);
+}
+
+}  // namespace
+}  // namespace workcell::episode
+
+namespace workcell::episode {
+namespace {
+
+// Tests that every row status reads back from its name, and that a failure kind maps to the status of
+// the same name.
+TEST(SweepRowStatus, NamesRoundTrip) {
+  for (RowStatus s : {RowStatus::kSuccess, RowStatus::kFailure, RowStatus::kTask, RowStatus::kStart, RowStatus::kAllocation,
+                      RowStatus::kTree, RowStatus::kStall, RowStatus::kTimeLimit, RowStatus::kExecutor}) {
+    EXPECT_EQ(rowStatusNamed(toString(s)), s) << toString(s);
+  }
+  EXPECT_EQ(toString(rowStatusOf(FailureKind::kTimeLimit)), "time_limit");
+  EXPECT_EQ(failureKindNamed("allocation"), FailureKind::kAllocation);
+  EXPECT_FALSE(rowStatusNamed("sucess"));
+  EXPECT_FALSE(failureKindNamed("success"));
 }
 
 }  // namespace

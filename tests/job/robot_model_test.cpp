@@ -71,7 +71,7 @@ TEST_F(RobotModelJobTest, ReadsModelPackagesAndScene) {
   EXPECT_EQ(w.model->urdf, (dir_ / "robots" / "ur_description" / "urdf" / "ur5.urdf").lexically_normal());
   EXPECT_EQ(w.model->tool, "tool0");
   EXPECT_EQ(w.model->base, "base_link");
-  EXPECT_EQ(w.model->gripper, "own");
+  EXPECT_EQ(w.model->gripper, Gripper::kOwn);
   EXPECT_EQ(w.model->fingers, (std::vector<std::string>{"f1", "f2"}));
   ASSERT_TRUE(w.model->tcp_offset.has_value());
   EXPECT_DOUBLE_EQ((*w.model->tcp_offset)[2], 0.1);

@@ -29,13 +29,13 @@ TEST(RobotRulesTest, TcpBounds) {
 
 // Tests the grippers and how fingers fit them.
 TEST(RobotRulesTest, GrippersAndFingers) {
-  for (const char* g : {"workcell", "own", "none"}) EXPECT_TRUE(isGripperName(g)) << g;
-  EXPECT_FALSE(isGripperName("claw"));
-  EXPECT_FALSE(isGripperName(""));
-  EXPECT_EQ(fingersFit("own", true), FingersFit::kFits);
-  EXPECT_EQ(fingersFit("own", false), FingersFit::kMissing);
-  EXPECT_EQ(fingersFit("workcell", true), FingersFit::kNotOwn);
-  EXPECT_EQ(fingersFit("none", false), FingersFit::kFits);
+  for (const Gripper g : {Gripper::kWorkcell, Gripper::kOwn, Gripper::kNone}) EXPECT_EQ(gripperNamed(toString(g)), g);
+  EXPECT_FALSE(gripperNamed("claw"));
+  EXPECT_FALSE(gripperNamed(""));
+  EXPECT_EQ(fingersFit(Gripper::kOwn, true), FingersFit::kFits);
+  EXPECT_EQ(fingersFit(Gripper::kOwn, false), FingersFit::kMissing);
+  EXPECT_EQ(fingersFit(Gripper::kWorkcell, true), FingersFit::kNotOwn);
+  EXPECT_EQ(fingersFit(Gripper::kNone, false), FingersFit::kFits);
   EXPECT_FALSE(repeatedFinger({}));
   EXPECT_FALSE(repeatedFinger({"a", "b"}));
   EXPECT_EQ(repeatedFinger({"a", "b", "c", "b", "a"}), 3u);

@@ -37,7 +37,7 @@ class SweepFolderTest : public ::testing::Test {
     r.seed = seed;
     r.executor = "nominal";
     r.solver = "auto";
-    r.status = "success";
+    r.status = episode::RowStatus::kSuccess;
     r.makespan = 10.0 + static_cast<double>(seed) + (policy == "wait" ? 1.0 : 0.0);
     r.optimum = 10;
     return r;

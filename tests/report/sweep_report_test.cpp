@@ -29,7 +29,7 @@ using tinyxml2::XMLElement;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 SweepRow row(const std::string& job, const std::string& policy, std::uint64_t seed, double makespan,
-             const std::string& status = "success", double optimum = 50) {
+             episode::RowStatus status = episode::RowStatus::kSuccess, double optimum = 50) {
   SweepRow r;
   r.job = job;
   r.policy = policy;
@@ -50,7 +50,7 @@ std::vector<SweepRow> table(const std::string& job, const std::vector<std::strin
   std::vector<SweepRow> rows;
   for (std::size_t p = 0; p < policies.size(); ++p) {
     for (std::size_t s = 0; s < makespans[p].size(); ++s) {
-      rows.push_back(row(job, policies[p], s + 1, makespans[p][s], "success", optimum));
+      rows.push_back(row(job, policies[p], s + 1, makespans[p][s], episode::RowStatus::kSuccess, optimum));
     }
   }
   return rows;
@@ -172,7 +172,7 @@ TEST(SummariseSweep, NeverDifferWarning) {
 // Tests that failed episodes are counted, left out of the statistics and of the pairs, and warned of.
 TEST(SummariseSweep, FailuresAreExcludedAndWarned) {
   auto rows = clearTable();
-  rows[7].status = "time_limit";  // wait, seed 3 (57)
+  rows[7].status = episode::RowStatus::kTimeLimit;  // wait, seed 3 (57)
   rows[7].makespan = 300;
   const SweepSummary s = summariseSweep(rows, {"none", "wait"}, 1);
   const PolicyStats& wait = policy(s.jobs[0], "wait");
@@ -235,12 +235,12 @@ TEST(SummariseSweep, PairIntervalsAreIndependent) {
 
 // Tests the csv header (union of workers in order of first appearance), empty cells, NaN and quoting.
 TEST(EpisodesCsv, UnionOfWorkersEmptyCellsAndQuoting) {
-  SweepRow a = row("a", "none", 1, 12.5, "success", 10);
+  SweepRow a = row("a", "none", 1, 12.5, episode::RowStatus::kSuccess, 10);
   a.idle = {{"h1", 1.5}, {"r1", 0.25}};
   a.human_wait = 1.5;
   a.robot_utilisation = 0.8;
   a.solves = 3;
-  SweepRow b = row("b,c", "none", 2, 0.1 + 0.2, "say \"hi\"", kNaN);
+  SweepRow b = row("b,\"c\"", "none", 2, 0.1 + 0.2, episode::RowStatus::kTimeLimit, kNaN);
   b.idle = {{"h1", 2}, {"r2", 0.1}};
   b.human_wait = 2;
   b.robot_utilisation = 0.5;
@@ -250,7 +250,7 @@ TEST(EpisodesCsv, UnionOfWorkersEmptyCellsAndQuoting) {
             "job,policy,seed,executor,solver,status,makespan,optimum,idle_h1,idle_r1,idle_r2,human_wait,"
             "robot_utilisation,solves\n"
             "a,none,1,nominal,auto,success,12.5,10,1.5,0.25,,1.5,0.8,3\n"
-            "\"b,c\",none,2,nominal,auto,\"say \"\"hi\"\"\",0.30000000000000004,,2,,0.1,2,0.5,0\n");
+            "\"b,\"\"c\"\"\",none,2,nominal,auto,time_limit,0.30000000000000004,,2,,0.1,2,0.5,0\n");
 }
 
 // Tests timing.csv: wall time only there.
@@ -262,7 +262,7 @@ TEST(EpisodesCsv, TimingHoldsWallTime) {
 }
 
 SweepRow awkwardRow() {
-  SweepRow r = row("job \"x\"\n", "wait", 18446744073709551615ULL, 0.1 + 0.2, "time_limit", kNaN);
+  SweepRow r = row("job \"x\"\n", "wait", 18446744073709551615ULL, 0.1 + 0.2, episode::RowStatus::kTimeLimit, kNaN);
   r.idle = {{"zeta", 1.0 / 3}, {"alpha", 5e-324}, {"mid", -0.0}};
   r.human_wait = 1e300;
   r.robot_utilisation = 2.0 / 3;
@@ -380,7 +380,7 @@ TEST(SweepSummaryJson, ClashingExtraFieldThrows) {
 // Tests the printed table: every policy and pair, the sentence, the warnings, short lines.
 TEST(PrintSweep, TableHoldsStatisticsSentenceAndWarnings) {
   auto rows = clearTable();
-  rows[2].status = "allocation";
+  rows[2].status = episode::RowStatus::kAllocation;
   const SweepSummary s = summariseSweep(rows, {"none", "wait"}, 1);
   std::ostringstream out;
   printSweep(out, s);
@@ -470,7 +470,7 @@ TEST(MakespanSvg, BoxesQuartilesAndOptimum) {
 // when the second policy is shorter.
 TEST(PairedSvg, DotsIntervalAndZeroLine) {
   auto rows = clearTable();
-  rows[7].status = "time_limit";
+  rows[7].status = episode::RowStatus::kTimeLimit;
   const SweepSummary s = summariseSweep(rows, {"none", "wait"}, 1);
   const std::string svg = pairedSvg(s);
   XMLDocument doc;

@@ -1181,7 +1181,9 @@ TEST_F(MjcfImportTest, GravcompIsAppliedToItsBody) {
     const int dof = m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, r.arm_joints[static_cast<std::size_t>(k)].c_str())];
     const int act = mj_name2id(m.get(), mjOBJ_ACTUATOR, r.arm_actuators[static_cast<std::size_t>(k)].c_str());
     EXPECT_NEAR(data_->ctrl[act] + data_->qfrc_applied[dof], d_plain->ctrl[act], 1e-9) << k;
-    if (k >= 3) EXPECT_EQ(data_->qfrc_applied[dof], 0.0) << k;
+    if (k >= 3) {
+      EXPECT_EQ(data_->qfrc_applied[dof], 0.0) << k;
+    }
     lifted += std::abs(data_->qfrc_applied[dof]);
   }
   EXPECT_GT(lifted, 0.1);

@@ -186,7 +186,7 @@ TEST(LiveExecutorTest, PersonWhoNeverReportsMeetsTheTimeLimit) {
   const auto r = workcell::episode::run(spec);
   EXPECT_FALSE(r.success);
   ASSERT_FALSE(r.failures.empty());
-  EXPECT_EQ(r.failures.front().kind, "time_limit");
+  EXPECT_EQ(r.failures.front().kind, workcell::episode::FailureKind::kTimeLimit);
   EXPECT_DOUBLE_EQ(r.failures.front().t, 30.0);
 }
 

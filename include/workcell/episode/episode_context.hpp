@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -41,9 +42,17 @@ struct TaskRecord {
 /// failed), start (a task could not start), allocation (no feasible assignment), tree (the tree raised
 /// an error), stall (nothing can progress), time_limit, executor (the executor's own fault, such as a
 /// physics instability).
+/// What failed: a task ("task"), a task's start ("start"), an allocation ("allocation"), the tree
+/// ("tree"), the episode stalled ("stall") or ran out of time ("time_limit"), or the executor itself
+/// ("executor"); the names are how summary.json and the sweep files write them.
+enum class FailureKind { kTask, kStart, kAllocation, kTree, kStall, kTimeLimit, kExecutor };
+std::string_view toString(FailureKind kind);
+/// The kind of this name; nullopt for any other.
+std::optional<FailureKind> failureKindNamed(std::string_view name);
+
 struct Failure {
   double t = 0;
-  std::string kind;
+  FailureKind kind = FailureKind::kTree;
   std::string message;  // a sentence
   std::string task;
   std::string worker;
@@ -118,7 +127,7 @@ class EpisodeContext {
   int solves = 0;
   double solve_time_ms = 0;
   /// Records a failure at the current time.
-  void addFailure(std::string kind, std::string message, std::string task = {}, std::string worker = {});
+  void addFailure(FailureKind kind, std::string message, std::string task = {}, std::string worker = {});
   /// Every failure so far, in order.
   const std::vector<Failure>& failures() const { return failures_; }
   /// The first failure's sentence ("" when none).

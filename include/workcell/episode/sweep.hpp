@@ -3,7 +3,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -16,13 +18,22 @@ namespace workcell::episode {
 
 /// One episode of a sweep, as episodes.csv holds it: everything but wall_ms is a function of the sweep's
 /// arguments alone, so the same arguments give the same rows whatever the threads, shards or ranks.
+/// How an episode of a sweep ended: success, or the kind of its first failure (kFailure when it failed
+/// without one recorded). The names are "success", "failure" and those of FailureKind.
+enum class RowStatus { kSuccess, kFailure, kTask, kStart, kAllocation, kTree, kStall, kTimeLimit, kExecutor };
+std::string_view toString(RowStatus status);
+/// The status of this name; nullopt for any other (a journal line that is not a row).
+std::optional<RowStatus> rowStatusNamed(std::string_view name);
+/// The status of an episode that failed first on this kind.
+RowStatus rowStatusOf(FailureKind kind);
+
 struct SweepRow {
   std::string job;     ///< the job's name (job: in job.yaml)
   std::string policy;  ///< none, binary, remaining, wait, greedy
   std::uint64_t seed = 0;
   std::string executor;  ///< nominal or physics (auto resolved)
   std::string solver;    ///< auto, glpk or lsap
-  std::string status;    ///< "success", else the kind of the first failure ("time_limit", "allocation", ...)
+  RowStatus status = RowStatus::kSuccess;
   double makespan = 0;   ///< seconds of simulated time
   double optimum = 0;    ///< the job's offline optimum at nominal durations (NaN: none could be found)
   /// Idle seconds of each worker of the job (makespan minus busy time), in job order.

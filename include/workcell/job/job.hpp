@@ -37,6 +37,11 @@ struct Source {
 /// A position in metres, x y z.
 using Vec3 = std::array<double, 3>;
 
+/// Which gripper a robot model uses (`gripper:`): workcell, the shipped gripper mounted on its tool;
+/// own, the model's finger joints; none.
+enum class Gripper { kWorkcell, kOwn, kNone };
+std::string_view toString(Gripper gripper);
+
 /// The robot a worker is, as its `model:` key writes it (paths resolved against the job folder).
 struct RobotModel {
   std::filesystem::path urdf;          ///< a URDF file, or empty
@@ -46,7 +51,7 @@ struct RobotModel {
   std::optional<Vec3> tcp_rpy;         ///< the tool centre point's frame turned against the tool frame [deg]
   std::vector<double> ready;           ///< the arm's ready pose, one angle per arm joint [rad]; empty: the model's
   std::string base;                    ///< the first link of the chain; empty: the root link
-  std::string gripper = "workcell";    ///< workcell, own or none
+  Gripper gripper = Gripper::kWorkcell;
   std::vector<std::string> fingers;    ///< gripper own: the model's finger joints
   Source source;                       ///< where the model was written
 };

@@ -27,12 +27,13 @@ inline constexpr double kTcpAngleLimit = 360.0;
 bool tcpOffsetFits(const Vec3& offset);
 bool tcpRpyFits(const Vec3& rpy);
 
-/// workcell (the shipped gripper), own (the model's finger joints) or none.
-bool isGripperName(std::string_view gripper);
+/// The gripper of this name: workcell (the shipped gripper), own (the model's finger joints) or none;
+/// nullopt for any other.
+std::optional<Gripper> gripperNamed(std::string_view name);
 
 /// How a model's finger joints fit its gripper: gripper own needs them, the others take none.
 enum class FingersFit { kFits, kMissing, kNotOwn };
-FingersFit fingersFit(std::string_view gripper, bool has_fingers);
+FingersFit fingersFit(Gripper gripper, bool has_fingers);
 
 /// The place of the first finger joint that repeats an earlier one; nullopt when each is named once.
 std::optional<std::size_t> repeatedFinger(const std::vector<std::string>& fingers);

@@ -57,7 +57,9 @@ struct PhysicsFigures final : exec::FiguresExtension {
 /// The physics figures of an episode's result; throws std::logic_error when its executor gave none.
 const PhysicsFigures& physicsFigures(const exec::ExecutorFigures& figures);
 
-/// Settings of the physics executor.
+/// The importer's gripper mode for a job's `gripper:`.
+robot::GripperMode gripperMode(job::Gripper gripper);
+
 /// The robot a job's worker asks for (job.yaml `model:` and `packages:`); the shipped arm without a model.
 robot::RobotModelSpec robotModelSpec(const job::Job& job, const job::Worker& worker);
 
@@ -75,6 +77,7 @@ struct ExportedScene {
 /// Checks the job as an episode does (job::JobError at the job.yaml line) and exports its scene.
 ExportedScene exportScene(const job::Job& job, const std::string& models_dir = {});
 
+/// Settings of the physics executor.
 struct PhysicsOptions {
   double tick_rate = 50;  // Hz of tree ticks, in simulation time
   std::uint64_t seed = 0; // the episode's seed: human paces are drawn from it
@@ -158,6 +161,9 @@ class PhysicsExecutor final : public exec::Executor, public mujoco::SceneSource 
   // the planned duration of the task's primitives from the ready pose (cached), NaN when it cannot be
   // planned; a person's nominal time
   double plannedDuration(const std::string& task, const std::string& worker) const;
+  // the task the worker runs now, or null; the episode's worker board owns busy state, this is the
+  // executor's own view of the tasks it runs
+  const std::string* runningTask(const std::string& worker) const;
   // the steps of the constructor
   std::shared_ptr<const SharedScene> compileScene(const job::Job& job, const SceneSpec& spec) const;
   void setUpMonitors(const SceneSpec& spec, const SharedScene& scene);
@@ -167,7 +173,7 @@ class PhysicsExecutor final : public exec::Executor, public mujoco::SceneSource 
   void stepOnce();
   void stepIdleArm(const std::string& name, robot::Arm& arm, const PrimitiveWorld& w, const std::vector<Capsule>& people);
   void stepArmTask(const std::string& name, robot::Arm& arm, const PrimitiveWorld& w, const std::vector<Capsule>& people,
-                   std::map<std::string, std::string>::iterator busy);
+                   const std::string& task);
   void stepPeople();
   std::optional<mujoco::SimFault> stepPhysics();
   void measurePeopleOverlap();
@@ -186,7 +192,6 @@ class PhysicsExecutor final : public exec::Executor, public mujoco::SceneSource 
   std::map<std::string, double> worked_;                       // seconds each person has worked
   exec::HumanPace pace_;                                       // the people's pace, from the seed
   std::map<std::string, Eigen::VectorXd> home_;         // each arm's starting joint angles
-  std::map<std::string, std::string> busy_;             // worker -> running task
   std::map<std::string, Running> tasks_;
   mutable std::map<std::pair<std::string, std::string>, double> estimates_;
   // why a robot's estimate found no plan, by (task, worker)
