@@ -319,8 +319,16 @@ std::vector<std::pair<std::string, std::optional<std::string>>> MeshLibrary::add
   std::vector<std::pair<std::string, std::optional<std::string>>> out;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     // each part is a file of its own in the VFS: an OBJ named after the COLLADA file and its place in it
-    const std::string key = path + (merge ? "#all" : "#" + std::to_string(k));
-    const std::string stem = fs::path(path).stem().string() + (merge ? "" : "_" + std::to_string(k));
+    // (appended, not "#" + a temporary: GCC 12 warns falsely on that with -O3)
+    std::string key = path, stem = fs::path(path).stem().string();
+    if (merge) {
+      key += "#all";
+    } else {
+      key += '#';
+      key += std::to_string(k);
+      stem += '_';
+      stem += std::to_string(k);
+    }
     const std::string as_obj = (fs::path(path).parent_path() / (stem + ".obj")).string();
     if (vfs_name_by_path_.count(key) == 0) {
       if (const std::string problem = mujoco::meshProblem(parts[k].obj, as_obj); !problem.empty()) {
