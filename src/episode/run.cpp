@@ -199,10 +199,8 @@ RunResult run(const RunSpec& spec, const exec::ExecutorRegistry& registry) {
   const job::Job& job = *spec.job;
   const std::string executor_name = registry.resolve(spec.executor, job);
   if (!registry.has(executor_name)) {
-    std::string known;
-    for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("--executor: '" + executor_name + "' is not available in this build; expected one of: " +
-                                known);
+                                registry.namesText());
   }
   if (spec.recorder && executor_name == "nominal") {
     throw std::invalid_argument("--render: rendering needs the physics executor (a job with a physics workcell)");

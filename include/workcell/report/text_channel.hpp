@@ -1,7 +1,6 @@
 #pragma once
 
 #include <istream>
-#include <map>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
